@@ -19,6 +19,18 @@ wheelset::FrameMotion frame_motion(const Scenario& s, double rolling_radius_m) {
   return wheelset::FrameMotion::steady_curve(s.run.speed_m_s, radius, s.cant_angle_rad(), rolling_radius_m);
 }
 
+int spin_mode_of(const wheelset::WheelsetModel& w) {
+  const wheelset::EulerianTensors& t = w.tensors();
+  // int rho Phi^T J u = position[x z] - position[z x].
+  const auto spin_projection = [&](int i) { return std::abs(t.position[2](i) - t.position[6](i)); };
+  int spin = -1;
+  for (int i = 0; i < static_cast<int>(w.basis().modes.size()); ++i) {
+    if (w.basis().modes[i].rigid && (spin < 0 || spin_projection(i) > spin_projection(spin))) spin = i;
+  }
+  if (spin < 0) throw std::logic_error("wheelset model without rigid modes: no spin mode");
+  return spin;
+}
+
 }  // namespace
 
 CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem::path& cache_dir, const Warn& warn) {
@@ -38,6 +50,9 @@ CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem
   m.damping_ = eq.gyroscopic();
   m.damping_.diagonal() += m.wheelset_->modal_damping_coefficients();
   m.stiffness_ = eq.stiffness();
+  m.spin_mode_ = spin_mode_of(*m.wheelset_);
+  m.stiffness_.row(m.spin_mode_).setZero();
+  m.stiffness_.col(m.spin_mode_).setZero();
   m.inertial_force_ = eq.inertial_force();
 
   m.track_ = std::make_shared<const track::Track>(track::Track::build(s.track, s.curve));
@@ -82,6 +97,12 @@ double CoupledModel::rail_position_m(Wheel wheel, double t_s) const {
 
 double CoupledModel::rail_speed_m_s(Wheel wheel) const {
   return scenario_->run.speed_m_s * track_->rail_length_factor(side_of(wheel));
+}
+
+Eigen::VectorXd CoupledModel::configuration(const Eigen::VectorXd& q) const {
+  Eigen::VectorXd c = q;
+  c(spin_mode_) = 0.0;
+  return c;
 }
 
 double CoupledModel::lateral_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const {
@@ -132,6 +153,7 @@ void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& o
   table_->interpolate(wheel, y_rel, out.geometry);
 
   const int n = wheelset_modes();
+  const Eigen::VectorXd q = configuration(state.q);
   const double sigma = geometry::side_sign(wheel);
   const double rolled = scenario_->run.start_position_m + scenario_->run.speed_m_s * state.t_s;
   const double wheel_deviation = excitation_.wheel_radial_deviation_m(rolled);
@@ -150,8 +172,8 @@ void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& o
     surface_[j]->evaluate(sigma * (s_w + p.y_wheel_m), phi[i], L_phi);
     // eq. (34): the wheel's displacement, with its out-of-roundness along the outward radius
     // (-Z_T at the bottom); eq. (35): its material velocity.
-    const Eigen::Vector3d r_w = phi[i] * state.q + Eigen::Vector3d(0.0, 0.0, -wheel_deviation);
-    const Eigen::Vector3d v_w = phi[i] * state.qd + spin_rad_s_ * (L_phi * state.q);
+    const Eigen::Vector3d r_w = phi[i] * q + Eigen::Vector3d(0.0, 0.0, -wheel_deviation);
+    const Eigen::Vector3d v_w = phi[i] * state.qd + spin_rad_s_ * (L_phi * q);
     // eqs. (33), (36), (37): the rail's, with its irregularity along +Z_T.
     offset[i] = rail_offset_m(wheel, p.eta_m);
     const track::RailPoint rp = track::Track::point(shapes, offset[i], rq, rqd, v_rail);

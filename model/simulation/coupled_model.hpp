@@ -88,6 +88,18 @@ class CoupledModel {
   const excitation::Excitation& excitation() const { return excitation_; }
   const BoundaryConditions& boundary() const { return boundary_; }
   int wheelset_modes() const { return static_cast<int>(stiffness_.rows()); }
+  // The rigid spin mode (the rigid mode with the largest projection on the spin field J u). Its
+  // coordinate is cyclic: a rigid spin maps the axisymmetric wheelset onto itself, so only its
+  // rate is physical (the spin perturbation); see configuration().
+  int spin_mode() const { return spin_mode_; }
+  // The modal coordinates that set the wheelset's configuration: q with the spin mode's entry
+  // removed. Linearising the finite spin rotation in Eulerian coordinates leaves two artefacts
+  // that grow with the spin angle: a convective velocity Omega (L Phi_s) q_s at the contact
+  // points and a negative stiffness Omega^2 (A - C)_ss = -Omega^2 on the spin (identity 1 of
+  // wheelset-equations.md makes every other entry of its row and column of A - C vanish). The
+  // stiffness row and column of the spin mode are therefore zero, and every position-dependent
+  // term reads configuration(q).
+  Eigen::VectorXd configuration(const Eigen::VectorXd& q) const;
 
   // At rest: no deformation, the centred wheelset touching undeformed rails (q = 0 puts the axle
   // at the contact table's centred contact height). Runs start from solve_steady_state()
@@ -139,6 +151,7 @@ class CoupledModel {
   Eigen::MatrixXd damping_, stiffness_;
   Eigen::VectorXd inertial_force_;
   double spin_rad_s_ = 0.0;
+  int spin_mode_ = 0;
   double seat_y_m_ = 1.0;
 };
 

@@ -143,16 +143,10 @@ std::array<double, 2> primary_contacts(const Evaluation& e) {
 
 SteadyState solve_steady_state(const CoupledModel& m, const SteadyStateOptions& o) {
   const wheelset::ModalBasis& basis = m.wheelset().basis();
-  const wheelset::EulerianTensors& tensors = m.wheelset().tensors();
   const int n = m.wheelset_modes();
   std::vector<int> rigid, elastic;
   for (int i = 0; i < n; ++i) (basis.modes[i].rigid ? rigid : elastic).push_back(i);
-  // The spin mode: the rigid mode with the largest projection on the spin field J u.
-  int spin = rigid.front();
-  for (int i : rigid) {
-    const double p = std::abs(tensors.position[2](i) - tensors.position[6](i));
-    if (p > std::abs(tensors.position[2](spin) - tensors.position[6](spin))) spin = i;
-  }
+  const int spin = m.spin_mode();
   const double mass = m.wheelset().section().integrals(m.scenario().wheelset.material.density_kg_per_m3).mass_kg;
   const double scale = std::sqrt(mass);
   RigidProblem problem(m, rigid, spin, scale);
@@ -191,7 +185,7 @@ SteadyState solve_steady_state(const CoupledModel& m, const SteadyStateOptions& 
     const double rail_per_N = unloaded - problem.evaluation().wheels[0].rail_vertical_m;
     const double drop = std::pow(N0 / C, 2.0 / 3.0) + rail_per_N * N0;
     for (std::size_t k = 0; k < rigid.size(); ++k) {
-      if (rigid[k] != spin) u(k) = -drop * tensors.translation(rigid[k], 2);
+      if (rigid[k] != spin) u(k) = -drop * m.wheelset().tensors().translation(rigid[k], 2);
     }
     for (int j = 0; j < 2; ++j) u(rigid.size() + 3 * j + 2) = -N0;
   }

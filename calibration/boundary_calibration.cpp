@@ -3,7 +3,10 @@
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 
+#include <algorithm>
+#include <array>
 #include <memory>
+#include <vector>
 #include <sstream>
 
 #include "references/check_table.hpp"
@@ -40,17 +43,23 @@ Vector5 target_vector(const BoundaryTargets& t) {
 }
 
 // The steady state under the boundary x, started from the last one found: Ceres evaluates
-// nearby boundaries one after the other, so Newton starts next to the answer.
+// nearby boundaries one after the other, so Newton starts next to the answer. Every steady state
+// found is kept by its boundary, so that the one at Ceres's final iterate is the one reported
+// (a fresh solve there could land on another branch of the curving equilibrium).
 struct SteadyStateResidual {
+  struct Found {
+    std::array<double, 5> x;
+    simulation::SteadyState state;
+  };
   const simulation::CoupledModel& model;
   Vector5 target;
-  std::shared_ptr<simulation::SteadyState> last = std::make_shared<simulation::SteadyState>();
-  std::shared_ptr<bool> have_last = std::make_shared<bool>(false);
+  std::shared_ptr<std::vector<Found>> found = std::make_shared<std::vector<Found>>();
+
   bool operator()(const double* x, double* r) const {
     const simulation::CoupledModel candidate = model.with_boundary(boundary_of(x));
     simulation::SteadyState s;
     simulation::SteadyStateOptions o;
-    if (*have_last) o.warm_start = last.get();
+    if (!found->empty()) o.warm_start = &found->back().state;
     try {
       s = simulation::solve_steady_state(candidate, o);
     } catch (const std::runtime_error&) {
@@ -63,11 +72,17 @@ struct SteadyStateResidual {
         return false;
       }
     }
-    *last = s;
-    *have_last = true;
     const Vector5 d = (contact_quantities(s) - target) * 1e-3;  // kN
     for (int i = 0; i < 5; ++i) r[i] = d(i);
+    found->push_back({{x[0], x[1], x[2], x[3], x[4]}, std::move(s)});
     return true;
+  }
+
+  const simulation::SteadyState* at(const double* x) const {
+    for (auto it = found->rbegin(); it != found->rend(); ++it) {
+      if (std::equal(it->x.begin(), it->x.end(), x)) return &it->state;
+    }
+    return nullptr;
   }
 };
 
@@ -102,7 +117,8 @@ std::string BoundaryCalibrationOptions::summary() const {
 
 std::string BoundaryCalibration::summary() const {
   std::ostringstream s;
-  s << "calibrated " << boundary.summary() << " after " << iterations << " iterations; residuals [N]: "
+  s << "calibrated " << boundary.summary() << " after " << iterations << " iterations (" << termination
+    << "); residuals [N]: "
     << residual_N.transpose() << "; standard deviation per N of residual: vertical " << std::sqrt(covariance(0, 0))
     << " / " << std::sqrt(covariance(1, 1)) << " N, lateral " << std::sqrt(covariance(2, 2)) << " N, offsets "
     << std::sqrt(covariance(3, 3)) << " / " << std::sqrt(covariance(4, 4)) << " m\n"
@@ -134,11 +150,31 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
   double x[5] = {1e-3 * (vertical_share + vertical_split), 1e-3 * (vertical_share - vertical_split), 1e-3 * lateral_seat,
                  1e3 * offset, -1e3 * offset};
 
+  // The steady state at that start by continuation in the yaw moment: from centred bogie offsets
+  // up to the start's, each step warm-started from the last, since a cold Newton start cannot
+  // reach the flange-contact branch a large yaw moment puts the wheelset on.
+  auto* functor = new SteadyStateResidual{model, target_vector(targets)};
+  const auto found = functor->found;
+  // Where the start's yaw moment exceeds what the creep forces can balance, Ceres starts from the
+  // last offsets that have a steady state.
+  constexpr int kContinuationSteps = 8;
+  const double offsets[2] = {x[3], x[4]};
+  for (int k = 0; k <= kContinuationSteps; ++k) {
+    double xk[5] = {x[0], x[1], x[2], offsets[0] * k / kContinuationSteps, offsets[1] * k / kContinuationSteps};
+    double r[5];
+    if (!(*functor)(xk, r)) {
+      if (k == 0) {
+        throw simulation::SteadyStateError("boundary calibration: no steady state at the start " + boundary_of(xk).summary());
+      }
+      break;
+    }
+    x[3] = xk[3];
+    x[4] = xk[4];
+  }
+
   ceres::Problem problem;
   ceres::NumericDiffOptions diff;
   diff.relative_step_size = o.relative_step;
-  auto* functor = new SteadyStateResidual{model, target_vector(targets)};
-  const auto last = functor->last;
   auto* cost = new ceres::NumericDiffCostFunction<SteadyStateResidual, ceres::CENTRAL, 5, 5>(
       functor, ceres::TAKE_OWNERSHIP, 5, diff);
   problem.AddResidualBlock(cost, nullptr, x);
@@ -162,12 +198,15 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
 
   BoundaryCalibration c;
   c.boundary = boundary_of(x);
-  double r[5];
-  if (!(*functor)(x, r)) {
-    throw simulation::SteadyStateError("boundary calibration: no steady state at Ceres's solution (" +
+  const SteadyStateResidual finder{model, target_vector(targets), found};
+  const simulation::SteadyState* at_solution = finder.at(x);
+  if (!at_solution) {
+    throw simulation::SteadyStateError("boundary calibration: Ceres's solution was never evaluated (" +
                                        summary.BriefReport() + ")");
   }
-  c.steady = *last;
+  c.steady = *at_solution;
+  c.termination = ceres::TerminationTypeToString(summary.termination_type);
+  c.converged = summary.termination_type == ceres::CONVERGENCE;
   c.residual_N = contact_quantities(c.steady) - target_vector(targets);
   c.iterations = static_cast<int>(summary.iterations.size());
   ceres::Covariance::Options co;

@@ -46,6 +46,11 @@ struct BoundaryCalibration {
   Eigen::Matrix<double, 5, 5> covariance;    // of (outer_vertical_N, inner_vertical_N, lateral_N,
                                              // outer offset m, inner offset m) per N² of residual
   int iterations = 0;
+  // Ceres's termination. Without convergence the boundary is the least-squares optimum Ceres
+  // reached (targets that the contact cannot deliver, e.g. creep forces beyond friction, leave a
+  // residual): callers check residual_N, never just this flag.
+  std::string termination;
+  bool converged = false;
   std::string summary() const;
 };
 

@@ -111,7 +111,7 @@ void run_boundary(const BoundaryArgs& a) {
   std::cout << c.summary() << "\n";
   std::ostringstream header;
   header << "# railvv calibrate boundary " << a.deck << " --targets " << targets_file.string() << "\n# residuals [N]: "
-         << c.residual_N.transpose() << "\n";
+         << c.residual_N.transpose() << " (Ceres: " << c.termination << ")\n";
   std::ofstream out(a.out);
   if (!out) throw std::runtime_error("cannot write " + a.out);
   out << deck::boundary_deck_text(a.deck, c.boundary, header.str());

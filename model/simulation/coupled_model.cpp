@@ -200,7 +200,10 @@ void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& o
     state.penetration[j].update(wheel, out.geometry, rel);
   }
   contact::WheelInput in;
-  in.angle_of_attack_rad = out.yaw_rad;
+  // The yaw's lateral creepage is already in the relative velocity: the convective term
+  // Omega (L Phi) q of eq. (35) of the rigid yaw mode is (0, -V psi, 0) at the contact, the
+  // kinematics of a yawed rolling wheel. Eq. (41)'s -sigma cos(gamma) would count it twice.
+  in.angle_of_attack_rad = 0.0;
   for (int i = 0; i < contact::kMaxContactPoints; ++i) {
     out.penetration_m[i] = state.penetration[j].penetration(i);
     in.points[i].penetration_m = out.penetration_m[i];

@@ -1,0 +1,165 @@
+#define BOOST_TEST_MODULE simulation_energy
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <filesystem>
+
+#include "model/deck/scenario_deck.hpp"
+#include "model/simulation/steady_state.hpp"
+#include "verification/simulation_energy.hpp"
+#include "verification/simulation_receptance.hpp"
+
+using namespace railvv;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path cache_dir() {
+  const fs::path p = fs::temp_directory_path() / "railvv-test-simulation-cache";
+  fs::create_directories(p);
+  return p;
+}
+
+// The small fast scenario of tests/test_simulation.cpp (rigid wheelset, 20 bays, rail modes to
+// 2 kHz), standing, frictionless and undamped: a conservative system.
+simulation::Scenario conservative_scenario() {
+  const std::string text = R"(
+[wheelset]
+model = "rigid"
+[primary_suspension]
+longitudinal_damping_Ns_per_m = 0.0
+lateral_damping_Ns_per_m = 0.0
+vertical_damping_Ns_per_m = 0.0
+[track]
+sleepers = 20
+max_frequency_Hz = 2000.0
+pad_damping_Ns_per_m = 0.0
+ballast_damping_Ns_per_m = 0.0
+rail_modal_damping = 0.0
+[track.lateral]
+pad_damping_Ns_per_m = 0.0
+ballast_damping_Ns_per_m = 0.0
+pad_roll_damping_Nms_per_rad = 0.0
+)";
+  simulation::Scenario s = deck::read_scenario(deck::Deck::parse(text, "conservative.toml"));
+  s.run.speed_m_s = 0.0;
+  s.contact.friction = 0.0;
+  return s;
+}
+
+struct Fixture {
+  simulation::Scenario scenario = conservative_scenario();
+  simulation::CoupledModel model = simulation::CoupledModel::build(scenario, cache_dir());
+  simulation::SteadyState steady = simulation::solve_steady_state(model);
+  // A state off equilibrium: the wheelset lifted by 2 um and the rails' vertical modes deflected.
+  simulation::CoupledState off() const {
+    simulation::CoupledState s = steady.state;
+    s.q += 2e-6 * model.wheelset().tensors().translation.col(2);
+    for (int j = 0; j < 2; ++j) s.track.q[j] *= 1.01;
+    s.track.sleeper *= 0.99;
+    simulation::Evaluation e;
+    model.evaluate(s, e);
+    return s;
+  }
+};
+
+double potential(const simulation::CoupledModel& m, simulation::CoupledState s) {
+  simulation::Evaluation e;
+  m.evaluate(s, e);
+  const verification::EnergyBudget b = verification::energy_budget(m, s, e);
+  return b.total_J() - b.wheelset_kinetic_J - b.rail_kinetic_J - b.sleeper_kinetic_J;
+}
+
+}  // namespace
+
+// The energy functional's potential part is the potential of the model's forces: its gradient
+// along any coordinate equals minus the generalised force the model applies there (unit modal
+// masses; sleeper inertias for the sleepers), so nothing the coupling applies lacks a term in the
+// budget, and no term of the budget lacks its force.
+BOOST_FIXTURE_TEST_SUITE(energy_budget, Fixture)
+
+BOOST_AUTO_TEST_CASE(gradient_of_the_potential_is_the_models_force_on_the_wheelset) {
+  const simulation::CoupledState s = off();
+  simulation::CoupledState tmp = s;
+  simulation::Evaluation e;
+  model.evaluate(tmp, e);
+  const Eigen::VectorXd vertical = model.wheelset().tensors().translation.col(2);
+  const double h = 1e-9;
+  simulation::CoupledState plus = s, minus = s;
+  plus.q += h * vertical;
+  minus.q -= h * vertical;
+  const double gradient = (potential(model, plus) - potential(model, minus)) / (2.0 * h);
+  const double force = e.qdd.dot(vertical);
+  BOOST_TEST(std::abs(force) > 1e3);
+  BOOST_TEST(std::abs(gradient + force) <= 1e-4 * std::abs(force), "dV/dz " << gradient << " N, force " << force << " N");
+}
+
+BOOST_AUTO_TEST_CASE(gradient_of_the_potential_is_the_models_force_on_the_rails_and_sleepers) {
+  const simulation::CoupledState s = off();
+  simulation::CoupledState tmp = s;
+  simulation::Evaluation e;
+  model.evaluate(tmp, e);
+  // The outer rail's modal coordinate with the largest force, and the sleeper under the wheel.
+  Eigen::Index r = 0;
+  e.track.qddot[0].cwiseAbs().maxCoeff(&r);
+  const double h = 1e-10;
+  simulation::CoupledState plus = s, minus = s;
+  plus.track.q[0](r) += h;
+  minus.track.q[0](r) -= h;
+  const double rail_gradient = (potential(model, plus) - potential(model, minus)) / (2.0 * h);
+  const double rail_force = e.track.qddot[0](r);
+  BOOST_TEST(std::abs(rail_gradient + rail_force) <= 1e-4 * std::abs(rail_force),
+             "dV/dq_r " << rail_gradient << ", force " << rail_force);
+
+  plus = s;
+  minus = s;
+  plus.track.sleeper(1, 0) += h;
+  minus.track.sleeper(1, 0) -= h;
+  const double sleeper_gradient = (potential(model, plus) - potential(model, minus)) / (2.0 * h);
+  const double sleeper_force = e.track.sleeper_acceleration(1, 0) * model.track().station().sleeper_inertia()(1);
+  BOOST_TEST(std::abs(sleeper_gradient + sleeper_force) <= 1e-4 * std::abs(sleeper_force),
+             "dV/dz_sleeper " << sleeper_gradient << " N, force " << sleeper_force << " N");
+}
+
+BOOST_AUTO_TEST_CASE(kinetic_terms_are_half_the_squared_rates) {
+  simulation::CoupledState s = steady.state;
+  s.qd.setZero();
+  s.qd(0) = 2.0;
+  s.track.qdot[1].setZero();
+  s.track.qdot[1](0) = 3.0;
+  s.track.sleeper_rate.setZero();
+  s.track.sleeper_rate(1, 2) = 0.5;
+  simulation::Evaluation e;
+  model.evaluate(s, e);
+  const verification::EnergyBudget b = verification::energy_budget(model, s, e);
+  BOOST_TEST(b.wheelset_kinetic_J == 2.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(b.rail_kinetic_J == 4.5, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(b.sleeper_kinetic_J == 0.5 * model.track().station().sleeper_inertia()(1) * 0.25,
+             boost::test_tools::tolerance(1e-12));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The pieces of the linear-limit closed form: the Hertz term is 1/k_H with k_H = dN/dp at the
+// steady load, and the receptances are consistently signed (e^{+i omega t}: a spring positive,
+// a mass negative).
+BOOST_FIXTURE_TEST_SUITE(receptance_coupling, Fixture)
+
+BOOST_AUTO_TEST_CASE(hertz_term_is_the_linearised_spring_at_the_steady_load) {
+  const verification::LinearContactCoupling c(model, steady.evaluation, 0.0);
+  const auto& w = steady.evaluation.wheels[0];
+  const auto& p = w.geometry.points[w.primary];
+  const double N = w.forces.points[w.primary].normal_N;
+  // dN/dp of N = C p^(3/2) at the steady penetration.
+  const double pen = std::pow(N / p.hertz_C, 2.0 / 3.0);
+  BOOST_TEST(c.hertz_stiffness_N_per_m() == 1.5 * p.hertz_C * std::sqrt(pen), boost::test_tools::tolerance(1e-9));
+  const verification::ContactReceptances r = c.at(50.0);
+  // Below every resonance of the track and of the contact, the track and the contact are
+  // springs (positive real receptance); the wheelset on its soft suspension is a mass above its
+  // suspension frequency (negative real receptance).
+  BOOST_TEST(r.rail_m_per_N.real() > 0.0);
+  BOOST_TEST(r.contact_m_per_N.real() > 0.0);
+  BOOST_TEST(r.wheel_m_per_N.real() < 0.0);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

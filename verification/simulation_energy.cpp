@@ -1,0 +1,94 @@
+#include "verification/simulation_energy.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace railvv::verification {
+
+double EnergyBudget::total_J() const {
+  return wheelset_kinetic_J + wheelset_strain_J + rail_kinetic_J + rail_strain_J + sleeper_kinetic_J + support_J +
+         suspension_J + hertz_J + load_J;
+}
+
+double EnergyBudget::magnitude_J() const {
+  return std::abs(wheelset_kinetic_J) + std::abs(wheelset_strain_J) + std::abs(rail_kinetic_J) +
+         std::abs(rail_strain_J) + std::abs(sleeper_kinetic_J) + std::abs(support_J) + std::abs(suspension_J) +
+         std::abs(hertz_J) + std::abs(load_J);
+}
+
+EnergyBudget EnergyBudget::operator-(const EnergyBudget& o) const {
+  EnergyBudget d;
+  d.wheelset_kinetic_J = wheelset_kinetic_J - o.wheelset_kinetic_J;
+  d.wheelset_strain_J = wheelset_strain_J - o.wheelset_strain_J;
+  d.rail_kinetic_J = rail_kinetic_J - o.rail_kinetic_J;
+  d.rail_strain_J = rail_strain_J - o.rail_strain_J;
+  d.sleeper_kinetic_J = sleeper_kinetic_J - o.sleeper_kinetic_J;
+  d.support_J = support_J - o.support_J;
+  d.suspension_J = suspension_J - o.suspension_J;
+  d.hertz_J = hertz_J - o.hertz_J;
+  d.load_J = load_J - o.load_J;
+  return d;
+}
+
+std::string EnergyBudget::summary() const {
+  std::ostringstream s;
+  s << "wheelset kinetic " << wheelset_kinetic_J << " J, strain " << wheelset_strain_J << " J; rails kinetic "
+    << rail_kinetic_J << " J, strain " << rail_strain_J << " J; sleepers kinetic " << sleeper_kinetic_J
+    << " J; supports " << support_J << " J; suspension " << suspension_J << " J; Hertz " << hertz_J
+    << " J; constant loads " << load_J << " J; total " << total_J() << " J";
+  return s.str();
+}
+
+EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulation::CoupledState& state,
+                           const simulation::Evaluation& evaluation) {
+  EnergyBudget e;
+  e.wheelset_kinetic_J = 0.5 * state.qd.squaredNorm();
+  e.wheelset_strain_J = 0.5 * state.q.dot(model.stiffness() * state.q);
+
+  const track::Track& track = model.track();
+  const track::TrackDynamics& dynamics = model.track_dynamics();
+  const int N = track.sleepers();
+  Eigen::MatrixXd U(9, N);  // SupportStation coordinates at every sleeper
+  for (track::Side side : track::kSides) {
+    const int j = track::index_of(side);
+    const track::CyclicRail& rail = track.rail(side);
+    e.rail_kinetic_J += 0.5 * state.track.qdot[j].squaredNorm();
+    for (int r = 0; r < rail.mode_count(); ++r) {
+      const double w = rail.mode(r).omega_rad_s;
+      e.rail_strain_J += 0.5 * w * w * state.track.q[j](r) * state.track.q[j](r);
+    }
+    U.middleRows(3 * j, 3) = dynamics.support_displacements(side, state.track.q[j]);
+  }
+  U.bottomRows(3) = state.track.sleeper;
+  const Eigen::Vector3d& inertia = track.station().sleeper_inertia();
+  e.sleeper_kinetic_J = 0.5 * (inertia.asDiagonal() * state.track.sleeper_rate.cwiseAbs2()).sum();
+  for (const track::SupportElement& el : track.station().elements()) {
+    e.support_J += 0.5 * el.stiffness * (el.b.transpose() * U).squaredNorm();
+  }
+
+  const simulation::PrimarySuspension& ps = model.scenario().suspension;
+  const simulation::BoundaryConditions& bc = model.boundary();
+  e.load_J = -model.inertial_force().dot(state.q);
+  for (geometry::Wheel w : geometry::kWheels) {
+    const int j = geometry::index(w);
+    const bool outer = w == geometry::Wheel::outer;
+    const Eigen::Vector3d u = model.seat_displacement_m(w, state.q);
+    const Eigen::Vector3d du = u - state.seat_reference[j];
+    const double offset = outer ? bc.outer_longitudinal_offset_m : bc.inner_longitudinal_offset_m;
+    e.suspension_J += 0.5 * ps.longitudinal_stiffness_N_per_m * (u.x() - offset) * (u.x() - offset) +
+                      0.5 * ps.lateral_stiffness_N_per_m * du.y() * du.y() +
+                      0.5 * ps.vertical_stiffness_N_per_m * du.z() * du.z();
+    const Eigen::Vector3d prescribed(0.0, 0.5 * bc.lateral_N, -(outer ? *bc.outer_vertical_N : *bc.inner_vertical_N));
+    e.load_J -= prescribed.dot(u);
+
+    const simulation::WheelRail& wr = evaluation.wheels[j];
+    for (int i = 0; i < contact::kMaxContactPoints; ++i) {
+      if (!wr.forces.points[i].in_contact) continue;
+      const double p = wr.penetration_m[i];
+      e.hertz_J += 0.4 * wr.geometry.points[i].hertz_C * p * p * std::sqrt(p);
+    }
+  }
+  return e;
+}
+
+}  // namespace railvv::verification

@@ -1,0 +1,53 @@
+// The mechanical energy of the coupled wheelset-track system at one state, by component: what an
+// undamped, frictionless free vibration of the standing wheelset (V = 0, Omega = 0) conserves
+// (verification/simulation/energy).
+//
+//   simulation::CentralDifference integ(model, h, start);
+//   EnergyBudget e = energy_budget(model, integ.state(), integ.evaluation());
+//   double E = e.total_J();
+//
+// Components, each from the model's own operators (so a term the coupling drops or doubles shows):
+//   wheelset   1/2 qd.qd (mass-normalised modes) and 1/2 q.K q with K = CoupledModel::stiffness()
+//   rails      1/2 |qdot_r|^2 + 1/2 omega_r^2 q_r^2 per free-rail mode (mass-normalised)
+//   sleepers   1/2 m_d v_d^2 over (y, z, phi) of every sleeper
+//   supports   1/2 k_e (b_e . u)^2 per SupportStation element per sleeper
+//   suspension 1/2 k_x (u_x - offset)^2 + 1/2 k_y du_y^2 + 1/2 k_z du_z^2 per seat (du about the
+//              seat reference, as CoupledModel::evaluate applies them)
+//   Hertz      2/5 C p^(5/2) per contact point in contact (N = C p^(3/2), ContactForceModel)
+//   loads      -F.q for the constant generalised forces: the weight and frame inertia of eq. (26)
+//              (CoupledModel::inertial_force) and the prescribed seat forces
+// Valid where the model is conservative: no damping, friction 0, Omega = 0 (no gyroscopic or
+// centrifugal terms), no excitation. The Hertz term uses C of the table at the current lateral
+// position, so it is a potential only while the lateral position moves little.
+#pragma once
+
+#include <string>
+
+#include "model/simulation/coupled_model.hpp"
+
+namespace railvv::verification {
+
+struct EnergyBudget {
+  double wheelset_kinetic_J = 0.0;
+  double wheelset_strain_J = 0.0;
+  double rail_kinetic_J = 0.0;
+  double rail_strain_J = 0.0;
+  double sleeper_kinetic_J = 0.0;
+  double support_J = 0.0;
+  double suspension_J = 0.0;
+  double hertz_J = 0.0;
+  double load_J = 0.0;  // -F.q of the constant loads
+
+  double total_J() const;
+  // Sum of the components' magnitudes: the scale of the budget's rounding.
+  double magnitude_J() const;
+  EnergyBudget operator-(const EnergyBudget& other) const;
+  std::string summary() const;
+};
+
+// `evaluation` must be the model's evaluation at `state` (it supplies the contact geometry and
+// penetrations).
+EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulation::CoupledState& state,
+                           const simulation::Evaluation& evaluation);
+
+}  // namespace railvv::verification

@@ -22,10 +22,8 @@ fs::path cache_dir() {
 
 // The small fast scenario of tests/test_simulation.cpp (rigid wheelset, 20 bays, rail modes to
 // 2 kHz), standing, frictionless and undamped: a conservative system.
-simulation::Scenario conservative_scenario() {
-  const std::string text = R"(
-[wheelset]
-model = "rigid"
+simulation::Scenario conservative_scenario(bool rigid = true) {
+  const std::string text = std::string(rigid ? "[wheelset]\nmodel = \"rigid\"\n" : "[wheelset]\nmodal_damping = 0.0\n") + R"(
 [primary_suspension]
 longitudinal_damping_Ns_per_m = 0.0
 lateral_damping_Ns_per_m = 0.0
@@ -48,7 +46,8 @@ pad_roll_damping_Nms_per_rad = 0.0
 }
 
 struct Fixture {
-  simulation::Scenario scenario = conservative_scenario();
+  explicit Fixture(bool rigid = true) : scenario(conservative_scenario(rigid)) {}
+  simulation::Scenario scenario;
   simulation::CoupledModel model = simulation::CoupledModel::build(scenario, cache_dir());
   simulation::SteadyState steady = simulation::solve_steady_state(model);
   // A state off equilibrium: the wheelset lifted by 2 um and the rails' vertical modes deflected.
@@ -140,6 +139,49 @@ BOOST_AUTO_TEST_CASE(kinetic_terms_are_half_the_squared_rates) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+struct FlexibleFixture : Fixture {
+  FlexibleFixture() : Fixture(false) {}
+};
+
+BOOST_FIXTURE_TEST_SUITE(energy_budget_flexible, FlexibleFixture)
+
+// On the flexible wheelset the statically deformed wheel and rail make eq. (38)'s increments
+// depend on where the contact point sits: moving a mode that shifts the contact laterally changes
+// the penetration by n . (dr/ds) ds, on which the normal force does no work. The budget's gradient
+// less those terms (ContactPointMotion, table_geometry_energy_J) is the model's force.
+BOOST_AUTO_TEST_CASE(gradient_less_eq38_geometry_terms_is_the_models_force_on_every_wheelset_mode) {
+  const simulation::CoupledState s = off();
+  simulation::CoupledState tmp = s;
+  simulation::Evaluation e;
+  model.evaluate(tmp, e);
+  const verification::ContactPointMotion motion(model);
+  const Eigen::MatrixXd& K = model.stiffness();
+  BOOST_TEST((K - K.transpose()).norm() <= 1e-9 * K.norm(), "asymmetry " << (K - K.transpose()).norm() / K.norm());
+  const double h = 1e-10, scale = e.qdd.cwiseAbs().maxCoeff();
+  auto moved = [&](int m, double dq, double& source) {
+    simulation::CoupledState x = s;
+    x.q(m) += dq;
+    simulation::Evaluation ex;
+    model.evaluate(x, ex);
+    source = verification::table_geometry_energy_J(e, ex) + motion.energy_J(s, e, x, ex);
+    const verification::EnergyBudget b = verification::energy_budget(model, x, ex);
+    return b.total_J() - b.wheelset_kinetic_J - b.rail_kinetic_J - b.sleeper_kinetic_J;
+  };
+  int checked = 0;
+  for (int m = 0; m < model.wheelset_modes(); ++m) {
+    const double force = e.qdd(m);
+    if (std::abs(force) < 1e-3 * scale) continue;
+    double source_plus = 0.0, source_minus = 0.0;
+    const double V_plus = moved(m, h, source_plus), V_minus = moved(m, -h, source_minus);
+    const double gradient = (V_plus - V_minus - (source_plus - source_minus)) / (2.0 * h);
+    BOOST_TEST(std::abs(gradient + force) <= 1e-4 * scale, "mode " << m << ": dV/dq " << gradient << ", force " << force);
+    ++checked;
+  }
+  BOOST_TEST(checked > 0);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
 // The pieces of the linear-limit closed form: the Hertz term is 1/k_H with k_H = dN/dp at the
 // steady load, and the receptances are consistently signed (e^{+i omega t}: a spring positive,
 // a mass negative).
@@ -148,18 +190,24 @@ BOOST_FIXTURE_TEST_SUITE(receptance_coupling, Fixture)
 BOOST_AUTO_TEST_CASE(hertz_term_is_the_linearised_spring_at_the_steady_load) {
   const verification::LinearContactCoupling c(model, steady.evaluation, 0.0);
   const auto& w = steady.evaluation.wheels[0];
-  const auto& p = w.geometry.points[w.primary];
-  const double N = w.forces.points[w.primary].normal_N;
-  // dN/dp of N = C p^(3/2) at the steady penetration.
-  const double pen = std::pow(N / p.hertz_C, 2.0 / 3.0);
-  BOOST_TEST(c.hertz_stiffness_N_per_m() == 1.5 * p.hertz_C * std::sqrt(pen), boost::test_tools::tolerance(1e-9));
+  BOOST_TEST_REQUIRE(c.points() >= 1);
+  // dN/dp of N = C p^(3/2) at the steady penetration of the first point in contact.
+  int slot = 0;
+  while (!w.forces.points[slot].in_contact) ++slot;
+  const auto& p = w.geometry.points[slot];
+  const double pen = std::pow(w.forces.points[slot].normal_N / p.hertz_C, 2.0 / 3.0);
+  BOOST_TEST(c.hertz_stiffness_N_per_m()(0) == 1.5 * p.hertz_C * std::sqrt(pen), boost::test_tools::tolerance(1e-9));
   const verification::ContactReceptances r = c.at(50.0);
   // Below every resonance of the track and of the contact, the track and the contact are
   // springs (positive real receptance); the wheelset on its soft suspension is a mass above its
   // suspension frequency (negative real receptance).
-  BOOST_TEST(r.rail_m_per_N.real() > 0.0);
-  BOOST_TEST(r.contact_m_per_N.real() > 0.0);
-  BOOST_TEST(r.wheel_m_per_N.real() < 0.0);
+  BOOST_TEST(r.rail_m_per_N(0, 0).real() > 0.0);
+  BOOST_TEST(r.contact_m_per_N(0, 0).real() > 0.0);
+  BOOST_TEST(r.wheel_m_per_N(0, 0).real() < 0.0);
+  // Reciprocity of the symmetric parts (Maxwell-Betti): the rail's and contact's matrices are
+  // symmetric.
+  BOOST_TEST(std::abs(r.rail_m_per_N(0, r.rail_m_per_N.cols() - 1) - r.rail_m_per_N(r.rail_m_per_N.rows() - 1, 0)) <=
+             1e-9 * std::abs(r.rail_m_per_N(0, 0)));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

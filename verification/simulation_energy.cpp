@@ -91,4 +91,68 @@ EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulati
   return e;
 }
 
+double table_geometry_energy_J(const simulation::Evaluation& before, const simulation::Evaluation& after) {
+  double source = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    const simulation::WheelRail& b = before.wheels[j];
+    const simulation::WheelRail& a = after.wheels[j];
+    for (int i = 0; i < contact::kMaxContactPoints; ++i) {
+      const bool in_b = b.forces.points[i].in_contact, in_a = a.forces.points[i].in_contact;
+      auto hertz = [](const simulation::WheelRail& w, int k) {
+        const double p = w.penetration_m[k];
+        return 0.4 * w.geometry.points[k].hertz_C * p * p * std::sqrt(p);
+      };
+      if (in_b && in_a) {
+        const double N = 0.5 * (b.forces.points[i].normal_N + a.forces.points[i].normal_N);
+        const double H_per_C = 0.5 * (hertz(b, i) / b.geometry.points[i].hertz_C + hertz(a, i) / a.geometry.points[i].hertz_C);
+        source += -N * (a.geometry.points[i].delta_m - b.geometry.points[i].delta_m) +
+                  H_per_C * (a.geometry.points[i].hertz_C - b.geometry.points[i].hertz_C);
+      } else if (in_a && !b.geometry.points[i].active) {
+        source += hertz(a, i);  // born in contact
+      } else if (in_b && !a.geometry.points[i].active) {
+        source -= hertz(b, i);  // left the list while in contact
+      }
+    }
+  }
+  return source;
+}
+
+ContactPointMotion::ContactPointMotion(const simulation::CoupledModel& model)
+    : model_(model), surface_{model.wheelset().surface_table(+1), model.wheelset().surface_table(-1)} {}
+
+Eigen::Vector3d ContactPointMotion::relative_m(int j, const contact::ContactPoint& p, const Eigen::VectorXd& q,
+                                               const track::TrackState& track, double t_s) const {
+  const geometry::Wheel w = static_cast<geometry::Wheel>(j);
+  const double sigma = geometry::side_sign(w);
+  const int n = model_.wheelset_modes();
+  Eigen::Matrix3Xd phi(3, n), L_phi(3, n);
+  surface_[j].evaluate(sigma * (model_.scenario().contact.layout.taping_half_distance_m() + p.y_wheel_m), phi, L_phi);
+  const track::Side side = w == geometry::Wheel::outer ? track::Side::outer : track::Side::inner;
+  const int r = track::index_of(side);
+  const track::RailPoint rp = model_.track().point(side, model_.rail_position_m(w, t_s), model_.rail_offset_m(w, p.eta_m),
+                                                   track.q[r], track.qdot[r], model_.rail_speed_m_s(w));
+  return phi * q - rp.displacement_m;
+}
+
+double ContactPointMotion::energy_J(const simulation::CoupledState& before, const simulation::Evaluation& eb,
+                                    const simulation::CoupledState& after, const simulation::Evaluation& ea) const {
+  const Eigen::VectorXd q = 0.5 * (before.q + after.q);
+  track::TrackState mid = after.track;
+  for (int k = 0; k < 2; ++k) mid.q[k] = 0.5 * (before.track.q[k] + after.track.q[k]);
+  const double t = 0.5 * (before.t_s + after.t_s);
+  double source = 0.0;
+  for (int j = 0; j < 2; ++j) {
+    const geometry::Wheel w = static_cast<geometry::Wheel>(j);
+    for (int i = 0; i < contact::kMaxContactPoints; ++i) {
+      if (!eb.wheels[j].forces.points[i].in_contact || !ea.wheels[j].forces.points[i].in_contact) continue;
+      const contact::ContactPoint& pb = eb.wheels[j].geometry.points[i];
+      const contact::ContactPoint& pa = ea.wheels[j].geometry.points[i];
+      const Eigen::Vector3d n = contact::normal_into_rail(w, 0.5 * (pa.gamma_rad + pb.gamma_rad));
+      const double slide = n.dot(relative_m(j, pa, q, mid, t) - relative_m(j, pb, q, mid, t));
+      source += 0.5 * (eb.wheels[j].forces.points[i].normal_N + ea.wheels[j].forces.points[i].normal_N) * slide;
+    }
+  }
+  return source;
+}
+
 }  // namespace railvv::verification

@@ -50,4 +50,31 @@ struct EnergyBudget {
 EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulation::CoupledState& state,
                            const simulation::Evaluation& evaluation);
 
+// The energy that the contact table's geometry adds to the budget between two successive
+// evaluations, by the terms of eq. (38)-(39) that no force balances: a change of a point's
+// undeformed distance delta at load N (-N d delta, the increment's -d delta term), a change of
+// its Hertz constant at penetration p (2/5 p^(5/2) dC), and the Hertz energy of a point that
+// enters or leaves the table's list while in contact. Trapezoidal in the step. With one contact
+// point per wheel (delta = 0) and a constant C it is zero; summed over a run, E(t) minus it is
+// what the rest of the coupling and the integrator must conserve.
+double table_geometry_energy_J(const simulation::Evaluation& before, const simulation::Evaluation& after);
+
+// The energy that eq. (38)'s increments add when a contact point moves over the deformed wheel or
+// rail: n . (r(s_after) - r(s_before)) at the step's mean configuration, the part of the
+// penetration's increment that is not a material displacement (the force does no work on it).
+// Zero on undeformed bodies and for rigid translations; N times the deformation's gradient along
+// the surface times the point's travel otherwise. Trapezoidal in the step.
+class ContactPointMotion {
+ public:
+  explicit ContactPointMotion(const simulation::CoupledModel& model);
+  double energy_J(const simulation::CoupledState& before, const simulation::Evaluation& eval_before,
+                  const simulation::CoupledState& after, const simulation::Evaluation& eval_after) const;
+
+ private:
+  Eigen::Vector3d relative_m(int wheel, const contact::ContactPoint& p, const Eigen::VectorXd& q,
+                             const track::TrackState& track, double t_s) const;
+  const simulation::CoupledModel& model_;
+  std::array<wheelset::SurfaceModeTable, 2> surface_;
+};
+
 }  // namespace railvv::verification

@@ -27,6 +27,14 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
+std::string scientific(double v) {
+  std::ostringstream s;
+  s.setf(std::ios::scientific);
+  s.precision(4);
+  s << v;
+  return s.str();
+}
+
 // ---------------------------------------------------------------------------------------------
 // Energy
 
@@ -64,7 +72,8 @@ struct EnergyRun {
   double h_s = 0.0;
   double drift_rel = 0.0;       // max |E(t) - E(0)| / (E(0) - E_steady)
   double final_rel = 0.0;       // (E(T) - E(0)) / (E(0) - E_steady)
-  std::vector<double> t_s, error_rel;
+  double table_corrected_rel = 0.0;  // the same for E(t) less eq. (38)'s geometry terms
+  std::vector<double> t_s, error_rel, corrected_rel;
   std::vector<EnergyBudget> budgets;  // every `sample_every` steps, perturbation part (minus steady)
   double wall_s = 0.0;
 };
@@ -79,14 +88,27 @@ EnergyRun free_vibration(const simulation::CoupledModel& model, const simulation
   run.h_s = h;
   const long steps = std::lround(T / h);
   const long every = std::max(1L, steps / 2000);
+  double table_source = 0.0;
+  const ContactPointMotion motion(model);
+  simulation::Evaluation previous = integ.evaluation();
+  simulation::CoupledState previous_state = integ.state();
   for (long k = 0; k <= steps; ++k) {
-    if (k > 0) integ.step();
+    if (k > 0) {
+      integ.step();
+      table_source += table_geometry_energy_J(previous, integ.evaluation()) +
+                      motion.energy_J(previous_state, previous, integ.state(), integ.evaluation());
+      previous = integ.evaluation();
+      previous_state = integ.state();
+    }
     const EnergyBudget e = energy_budget(model, integ.state(), integ.evaluation());
     const double err = (e.total_J() - e0.total_J()) / vibration;
+    const double corrected = err - table_source / vibration;
     run.drift_rel = std::max(run.drift_rel, std::abs(err));
+    run.table_corrected_rel = std::max(run.table_corrected_rel, std::abs(corrected));
     if (k % every == 0 || k == steps) {
       run.t_s.push_back(integ.state().t_s);
       run.error_rel.push_back(err);
+      run.corrected_rel.push_back(corrected);
       run.budgets.push_back(e - steady);
     }
     if (k == steps) run.final_rel = err;
@@ -107,6 +129,13 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   // of the accuracy-set default step, and the run is repeated at twice that step to show the
   // error is the integrator's (second order: four times larger), not the coupling's (which would
   // not fall with h).
+  //
+  // Finding: the budget as defined drifts by ~7 % of the vibration's energy, independently of h.
+  // Eq. (38)'s incremental penetration takes n . (r(t) - r(t - dt)) at the contact points of each
+  // step, so when a point moves over the statically deformed wheel or rail it changes p by
+  // n . dr/ds ds, on which the normal force does no work (and the table's delta and C change with
+  // the lateral position). energy_drift_less_eq38_geometry_rel removes exactly those terms
+  // (verification/simulation_energy.hpp) and is what the coupling and integrator conserve.
   const simulation::Scenario s = undamped_standing_scenario(70);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
@@ -127,6 +156,12 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   out.report("energy_drift_double_step_rel", coarse.drift_rel, "1");
   out.report("drift_ratio_double_step", coarse.drift_rel / fine.drift_rel, "1");
   out.report("energy_final_rel", fine.final_rel, "1");
+  // What eq. (38)'s increments add without a force doing work on it (verification/simulation_energy.hpp:
+  // the contact points' travel over the deformed wheel and rail, the table's delta and C changes):
+  // the energy less those terms is what the coupling and the integrator must conserve.
+  out.measure("energy_drift_less_eq38_geometry_rel", fine.table_corrected_rel);
+  out.report("energy_drift_less_eq38_geometry_double_step_rel", coarse.table_corrected_rel, "1");
+  out.report("eq38_geometry_drift_ratio_double_step", coarse.table_corrected_rel / fine.table_corrected_rel, "1");
   out.report("time_step_s", h, "s");
   out.report("default_time_step_s", h_default, "s");
   out.report("vibration_energy_J", fine.budgets.front().total_J(), "J");
@@ -171,6 +206,8 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   err.y_label = "(E(t) - E(0)) / (E(0) - E_steady)";
   err.series.push_back({"h = " + fixed(h * 1e6, 3) + " us", fine.t_s, fine.error_rel, harness::Series::Style::lines});
   err.series.push_back({"h = " + fixed(2 * h * 1e6, 3) + " us", coarse.t_s, coarse.error_rel, harness::Series::Style::lines});
+  err.series.push_back({"less eq. (38)'s geometry terms, h = " + fixed(h * 1e6, 3) + " us", fine.t_s, fine.corrected_rel,
+                        harness::Series::Style::lines});
   err.bands.push_back({"+-1e-4", {0.0, duration_s}, {-1e-4, -1e-4}, {1e-4, 1e-4}});
   out.add_figure(std::move(err));
   return out;
@@ -228,7 +265,7 @@ residual_flexibility = false
   harness::Table table;
   table.name = "linear_limit";
   table.title = "Dynamic vertical contact force per unit irregularity: coupled run against the receptance coupling";
-  table.columns = {"f [Hz]", "|alpha_wheel| [m/N]", "alpha_contact [m/N]", "|alpha_rail| [m/N]", "closed form |F/z| [N/m]",
+  table.columns = {"f [Hz]", "|alpha_wheel,11| [m/N]", "alpha_contact,11 [m/N]", "|alpha_rail,11| [m/N]", "closed form |F/z| [N/m]",
                    "run |F/z| [N/m]", "ratio", "phase diff [deg]", "window A/B change"};
   harness::Figure fig;
   fig.name = "linear_limit";
@@ -276,8 +313,8 @@ residual_flexibility = false
     out.report("phase_difference_" + tag + "_deg", std::arg(F / F_cf) * 180.0 / kPi, "deg");
     out.report("inner_to_outer_" + tag, std::abs(F_inner / F), "1");
     out.report("window_halves_change_" + tag, std::abs(Fa - Fb) / std::abs(F), "1");
-    table.rows.push_back({fixed(f, 0), std::to_string(std::abs(r.wheel_m_per_N)), std::to_string(r.contact_m_per_N.real()),
-                          std::to_string(std::abs(r.rail_m_per_N)), std::to_string(std::abs(F_cf)), std::to_string(std::abs(F)),
+    table.rows.push_back({fixed(f, 0), std::to_string(std::abs(r.wheel_m_per_N(0, 0))),
+                          std::to_string(r.contact_m_per_N(0, 0).real()), std::to_string(std::abs(r.rail_m_per_N(0, 0))), std::to_string(std::abs(F_cf)), std::to_string(std::abs(F)),
                           fixed(std::abs(F) / std::abs(F_cf), 4), fixed(std::arg(F / F_cf) * 180.0 / kPi, 2),
                           fixed(std::abs(Fa - Fb) / std::abs(F), 4)});
     closed.x.push_back(f);
@@ -286,8 +323,11 @@ residual_flexibility = false
     measured.y.push_back(std::abs(F));
     out.note(r.summary());
     if (k == 0) {
-      out.report("hertz_stiffness_N_per_m", coupling.hertz_stiffness_N_per_m(), "N/m");
-      out.report("contact_angle_rad", r.gamma_rad, "rad");
+      out.report("contact_points", coupling.points(), "1");
+      for (int a = 0; a < coupling.points(); ++a) {
+        out.report("hertz_stiffness_point_" + std::to_string(a + 1) + "_N_per_m", coupling.hertz_stiffness_N_per_m()(a), "N/m");
+        out.report("contact_angle_point_" + std::to_string(a + 1) + "_rad", std::acos(coupling.cos_gamma()(a)), "rad");
+      }
       out.report("time_step_s", integ.time_step_s(), "s");
       out.note("steady state: " + ss.summary());
     }

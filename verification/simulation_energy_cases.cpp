@@ -313,8 +313,8 @@ residual_flexibility = false
     out.report("phase_difference_" + tag + "_deg", std::arg(F / F_cf) * 180.0 / kPi, "deg");
     out.report("inner_to_outer_" + tag, std::abs(F_inner / F), "1");
     out.report("window_halves_change_" + tag, std::abs(Fa - Fb) / std::abs(F), "1");
-    table.rows.push_back({fixed(f, 0), std::to_string(std::abs(r.wheel_m_per_N(0, 0))),
-                          std::to_string(r.contact_m_per_N(0, 0).real()), std::to_string(std::abs(r.rail_m_per_N(0, 0))), std::to_string(std::abs(F_cf)), std::to_string(std::abs(F)),
+    table.rows.push_back({fixed(f, 0), scientific(std::abs(r.wheel_m_per_N(0, 0))), scientific(r.contact_m_per_N(0, 0).real()),
+                          scientific(std::abs(r.rail_m_per_N(0, 0))), scientific(std::abs(F_cf)), scientific(std::abs(F)),
                           fixed(std::abs(F) / std::abs(F_cf), 4), fixed(std::arg(F / F_cf) * 180.0 / kPi, 2),
                           fixed(std::abs(Fa - Fb) / std::abs(F), 4)});
     closed.x.push_back(f);

@@ -1,6 +1,7 @@
 #include "validation/coupled_cases.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "calibration/boundary_calibration.hpp"
@@ -10,78 +11,236 @@
 
 namespace railvv::validation {
 
+using geometry::Wheel;
+
 namespace {
 
-harness::Figure force_history(const simulation::Signals& s, const std::string& name, const std::string& title,
-                              double from_s, double to_s) {
+// One wheel-flat run of a deck: its steady state, the run from it, and the peaks of each force.
+struct FlatRun {
+  simulation::SteadyState steady;
+  simulation::SimulationResult result;
+
+  const std::vector<double>& channel(const std::string& wheel, const char* component) const {
+    return result.signals[wheel + "_" + component + "_N"];
+  }
+  // Largest magnitude of the force's excursion in its steady direction (the longitudinal and
+  // lateral forces of the curve are negative on one wheel).
+  double peak(const std::string& wheel, const char* component) const {
+    const auto& v = channel(wheel, component);
+    const double steady = v.front();
+    double best = 0.0;
+    for (double x : v) best = std::max(best, steady >= 0.0 ? x : -x);
+    return best;
+  }
+  double steady_vertical(const std::string& wheel) const { return channel(wheel, "vertical").front(); }
+  bool lost_contact_before_peak(const std::string& wheel) const {
+    const auto& f = channel(wheel, "vertical");
+    const auto at_peak = std::max_element(f.begin(), f.end());
+    return *std::min_element(f.begin(), at_peak) == 0.0;
+  }
+};
+
+simulation::Scenario deck_scenario(const harness::CaseContext& ctx, const char* deck, bool rigid) {
+  simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck));
+  s.wheelset.rigid = rigid;
+  return s;
+}
+
+FlatRun run_flat(const harness::CaseContext& ctx, const char* deck, bool rigid) {
+  const simulation::CoupledModel model = simulation::CoupledModel::build(deck_scenario(ctx, deck, rigid), ctx.cache_dir);
+  FlatRun r;
+  r.steady = simulation::solve_steady_state(model);
+  r.result = simulation::simulate(model, r.steady.state);
+  return r;
+}
+
+harness::Figure flat_figure(const std::vector<std::pair<std::string, const FlatRun*>>& runs, const char* component,
+                            const std::string& name, const std::string& title) {
   harness::Figure f;
   f.name = name;
   f.title = title;
   f.x_label = "t [s]";
-  f.y_label = "vertical contact force on the rail [kN]";
-  for (const char* wheel : {"outer", "inner"}) {
-    harness::Series series{std::string(wheel) + " wheel", {}, {}, harness::Series::Style::lines};
-    for (std::size_t i = 0; i < s.samples(); ++i) {
-      if (s.time_s()[i] < from_s || s.time_s()[i] > to_s) continue;
-      series.x.push_back(s.time_s()[i]);
-      series.y.push_back(1e-3 * s[std::string(wheel) + "_vertical_N"][i]);
+  f.y_label = std::string(component) + " contact force on the rail [kN]";
+  for (const auto& [label, run] : runs) {
+    for (const char* wheel : {"outer", "inner"}) {
+      harness::Series series{label + std::string(", ") + wheel + " wheel", {}, {}, harness::Series::Style::lines};
+      const auto& v = run->channel(wheel, component);
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        series.x.push_back(run->result.signals.time_s()[i]);
+        series.y.push_back(1e-3 * v[i]);
+      }
+      f.series.push_back(std::move(series));
     }
-    f.series.push_back(std::move(series));
   }
   return f;
 }
 
 harness::Outcome wheel_flat_tangent(const harness::CaseContext& ctx) {
-  const simulation::Scenario s =
-      deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
-  const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
-  const simulation::SteadyState ss = simulation::solve_steady_state(model);
-  const simulation::SimulationResult r = simulation::simulate(model, ss.state, {}, ctx.progress);
-  const auto& f = r.signals["outer_vertical_N"];
-  const std::size_t at_peak = std::max_element(f.begin(), f.end()) - f.begin();
-  const double min_before = *std::min_element(f.begin(), f.begin() + at_peak);
+  const FlatRun r = run_flat(ctx, "tangent-wheel-flat.toml", false);
   harness::Outcome out;
-  out.measure("peak_vertical_N", f[at_peak]);
-  out.measure("contact_lost_before_impact", min_before == 0.0 ? 1.0 : 0.0);
-  out.report("steady_vertical_N", ss.evaluation.wheels[0].forces.vertical_N, "N");
-  out.report("peak_over_steady", f[at_peak] / ss.evaluation.wheels[0].forces.vertical_N, "-");
-  out.report("peak_time_s", r.signals.time_s()[at_peak], "s");
-  out.report("real_time_factor", r.real_time_factor(), "-");
-  out.add_figure(force_history(r.signals, "vertical_force", "Vertical contact forces, 50 mm wheel flat, tangent track, 150 km/h (cf. Fig. 13)",
-                               0.0, s.run.duration_s));
-  out.note(ss.summary());
-  out.note(r.summary());
+  out.measure("peak_vertical_N", r.peak("outer", "vertical"));
+  out.measure("contact_lost_before_impact", r.lost_contact_before_peak("outer") ? 1.0 : 0.0);
+  out.report("steady_vertical_N", r.steady_vertical("outer"), "N");
+  out.report("peak_over_steady", r.peak("outer", "vertical") / r.steady_vertical("outer"), "-");
+  out.report("real_time_factor", r.result.real_time_factor(), "-");
+  out.add_figure(flat_figure({{"flexible", &r}}, "vertical", "vertical_force",
+                             "Vertical contact forces, 50 mm wheel flat, tangent track, 150 km/h (cf. Fig. 13)"));
+  out.note(r.steady.summary());
+  out.note(r.result.summary());
   return out;
 }
 
+harness::Outcome wheel_flat_curve(const harness::CaseContext& ctx) {
+  const FlatRun r = run_flat(ctx, "curve-wheel-flat.toml", false);
+  harness::Outcome out;
+  out.measure("outer_peak_vertical_N", r.peak("outer", "vertical"));
+  out.measure("outer_peak_over_steady", r.peak("outer", "vertical") / r.steady_vertical("outer"));
+  out.measure("inner_peak_over_steady", r.peak("inner", "vertical") / r.steady_vertical("inner"));
+  out.measure("lateral_peak_larger_on_outer", r.peak("outer", "lateral") > r.peak("inner", "lateral") ? 1.0 : 0.0);
+  out.measure("contact_lost_both_wheels",
+              r.lost_contact_before_peak("outer") && r.lost_contact_before_peak("inner") ? 1.0 : 0.0);
+  for (const char* wheel : {"outer", "inner"}) {
+    const std::string w(wheel);
+    out.report(w + "_steady_vertical_N", r.steady_vertical(w), "N");
+    out.report(w + "_peak_vertical_N", r.peak(w, "vertical"), "N");
+    out.report(w + "_peak_lateral_N", r.peak(w, "lateral"), "N");
+    out.report(w + "_peak_longitudinal_N", r.peak(w, "longitudinal"), "N");
+  }
+  const std::vector<std::pair<std::string, const FlatRun*>> runs{{"flexible", &r}};
+  out.add_figure(flat_figure(runs, "vertical", "vertical_force", "Vertical contact forces, 50 mm wheel flat, R 1000 m, 150 km/h (cf. Fig. 10)"));
+  out.add_figure(flat_figure(runs, "lateral", "lateral_force", "Lateral contact forces, 50 mm wheel flat, R 1000 m, 150 km/h (cf. Fig. 11)"));
+  out.add_figure(flat_figure(runs, "longitudinal", "longitudinal_force",
+                             "Longitudinal contact forces, 50 mm wheel flat, R 1000 m, 150 km/h (cf. Fig. 12)"));
+  out.note(r.steady.summary());
+  out.note(r.result.summary());
+  return out;
+}
+
+harness::Outcome curve_against_tangent(const harness::CaseContext& ctx) {
+  const FlatRun curve = run_flat(ctx, "curve-wheel-flat.toml", false);
+  const FlatRun tangent = run_flat(ctx, "tangent-wheel-flat.toml", false);
+  harness::Outcome out;
+  out.measure("peak_vertical_curve_over_tangent", curve.peak("outer", "vertical") / tangent.peak("outer", "vertical"));
+  out.report("curve_outer_peak_vertical_N", curve.peak("outer", "vertical"), "N");
+  out.report("tangent_peak_vertical_N", tangent.peak("outer", "vertical"), "N");
+  harness::Figure f = flat_figure({{"curve", &curve}}, "vertical", "curve_and_tangent",
+                                  "Vertical contact forces, 50 mm wheel flat, curve and tangent track (cf. Figs. 10 and 13)");
+  harness::Series t{"tangent track", tangent.result.signals.time_s(), {}, harness::Series::Style::lines};
+  for (double v : tangent.channel("outer", "vertical")) t.y.push_back(1e-3 * v);
+  f.series.push_back(std::move(t));
+  out.add_figure(std::move(f));
+  return out;
+}
+
+harness::Outcome rigid_against_flexible(const harness::CaseContext& ctx) {
+  const FlatRun flexible = run_flat(ctx, "curve-wheel-flat.toml", false);
+  const FlatRun rigid = run_flat(ctx, "curve-wheel-flat.toml", true);
+  harness::Outcome out;
+  for (const char* component : {"vertical", "longitudinal", "lateral"}) {
+    out.measure(std::string("outer_peak_") + component + "_rigid_over_flexible",
+                rigid.peak("outer", component) / flexible.peak("outer", component));
+    out.report(std::string("outer_peak_") + component + "_rigid_N", rigid.peak("outer", component), "N");
+    out.report(std::string("outer_peak_") + component + "_flexible_N", flexible.peak("outer", component), "N");
+  }
+  const std::vector<std::pair<std::string, const FlatRun*>> runs{{"flexible", &flexible}, {"rigid", &rigid}};
+  for (const char* component : {"vertical", "lateral", "longitudinal"}) {
+    out.add_figure(flat_figure(runs, component, std::string(component) + "_force",
+                               std::string(component) + " contact forces, rigid and flexible wheelset, curve wheel flat (cf. Figs. 10-12)"));
+  }
+  return out;
+}
+
+// The wheelset's equilibrium: contact forces against seat forces, weight and the canted frame's
+// inertial loads, relative to the axle load.
+struct Balance {
+  double vertical_rel, lateral_rel;
+};
+Balance balance(const simulation::Scenario& s, const simulation::CoupledModel& model, const simulation::BoundaryConditions& b,
+                const simulation::Evaluation& e) {
+  const double m = model.wheelset().section().integrals(s.wheelset.material.density_kg_per_m3).mass_kg;
+  const double phi = s.cant_angle_rad(), a = s.run.speed_m_s * s.run.speed_m_s / *s.curve.radius_m, g = 9.81;
+  const auto& o = e.wheels[0].forces;
+  const auto& i = e.wheels[1].forces;
+  return {(o.vertical_N + i.vertical_N - *b.outer_vertical_N - *b.inner_vertical_N - m * (g * std::cos(phi) + a * std::sin(phi))) /
+              s.wheelset.axle_load_N,
+          (o.lateral_N + i.lateral_N - b.lateral_N - m * (a * std::cos(phi) - g * std::sin(phi))) / s.wheelset.axle_load_N};
+}
+
+// The paper's angle of attack: Table 2's signs put its Y_T towards the curve centre (see
+// references/validation/coupled/calibration.csv), so its yaw is minus ours.
+double angle_of_attack_rad(const simulation::Evaluation& e) { return -e.wheels[0].yaw_rad; }
+
 harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
-  const simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/paper-curve.toml"));
+  const simulation::Scenario s = deck_scenario(ctx, "paper-curve.toml", false);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const auto targets = calibration::BoundaryTargets::read(ctx.reference("validation/coupled/calibration.csv"));
   const calibration::BoundaryCalibration c = calibration::calibrate_boundary(model, targets);
   const auto& o = c.steady.evaluation.wheels[0].forces;
   const auto& i = c.steady.evaluation.wheels[1].forces;
-  const double m = model.wheelset().section().integrals(s.wheelset.material.density_kg_per_m3).mass_kg;
-  const double phi = s.cant_angle_rad(), a = s.run.speed_m_s * s.run.speed_m_s / *s.curve.radius_m, g = 9.81;
   harness::Outcome out;
   out.measure("outer_vertical_N", o.vertical_N);
   out.measure("inner_vertical_N", i.vertical_N);
   out.measure("lateral_sum_N", o.lateral_N + i.lateral_N);
   out.measure("outer_longitudinal_N", o.longitudinal_N);
   out.measure("inner_longitudinal_N", i.longitudinal_N);
-  const double seats = *c.boundary.outer_vertical_N + *c.boundary.inner_vertical_N;
-  out.measure("boundary_balance_vertical_rel",
-              (o.vertical_N + i.vertical_N - seats - m * (g * std::cos(phi) + a * std::sin(phi))) / s.wheelset.axle_load_N);
+  const Balance bal = balance(s, model, c.boundary, c.steady.evaluation);
+  out.measure("boundary_balance_vertical_rel", bal.vertical_rel);
+  out.measure("boundary_balance_lateral_rel", bal.lateral_rel);
+  out.measure("angle_of_attack_rad", angle_of_attack_rad(c.steady.evaluation));
+  // The deck's [boundary] must be this calibration's (rounded as written there).
+  const simulation::BoundaryConditions& d = s.boundary;
+  out.measure("deck_boundary_force_difference_N",
+              std::max({std::abs(*d.outer_vertical_N - *c.boundary.outer_vertical_N), std::abs(*d.inner_vertical_N - *c.boundary.inner_vertical_N),
+                        std::abs(d.lateral_N - c.boundary.lateral_N)}));
+  out.measure("deck_boundary_offset_difference_m",
+              std::max(std::abs(d.outer_longitudinal_offset_m - c.boundary.outer_longitudinal_offset_m),
+                       std::abs(d.inner_longitudinal_offset_m - c.boundary.inner_longitudinal_offset_m)));
   out.report("seat_outer_vertical_N", *c.boundary.outer_vertical_N, "N");
   out.report("seat_inner_vertical_N", *c.boundary.inner_vertical_N, "N");
   out.report("seat_lateral_N", c.boundary.lateral_N, "N");
   out.report("bogie_offset_outer_m", c.boundary.outer_longitudinal_offset_m, "m");
   out.report("bogie_offset_inner_m", c.boundary.inner_longitudinal_offset_m, "m");
-  out.report("yaw_rad", c.steady.evaluation.wheels[0].yaw_rad, "rad");
   out.report("outer_lateral_N", o.lateral_N, "N");
   out.report("inner_lateral_N", i.lateral_N, "N");
   out.report("ceres_iterations", c.iterations, "-");
+  out.report("ceres_converged", c.converged ? 1.0 : 0.0, "-");
   out.note(c.summary());
+  return out;
+}
+
+harness::Outcome table2_prediction(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  harness::Table table;
+  table.name = "table2";
+  table.title = "Steady state under the calibrated boundary (forces of the wheel on the rail, DESIGN.md signs)";
+  table.columns = {"quantity", "flexible model [kN]", "rigid model [kN]"};
+  std::array<simulation::SteadyState, 2> steady;
+  for (int k = 0; k < 2; ++k) {
+    const simulation::CoupledModel model =
+        simulation::CoupledModel::build(deck_scenario(ctx, "paper-curve.toml", k == 1), ctx.cache_dir);
+    steady[k] = simulation::solve_steady_state(model);
+  }
+  const auto& flex = steady[0].evaluation.wheels;
+  const auto& rigid = steady[1].evaluation.wheels;
+  for (Wheel w : geometry::kWheels) {
+    const int j = geometry::index(w);
+    const std::string name(geometry::name(w));
+    out.measure(name + "_vertical_N", flex[j].forces.vertical_N);
+    out.measure(name + "_lateral_N", flex[j].forces.lateral_N);
+    out.measure(name + "_longitudinal_N", flex[j].forces.longitudinal_N);
+    out.report("rigid_" + name + "_vertical_N", rigid[j].forces.vertical_N, "N");
+    out.report("rigid_" + name + "_lateral_N", rigid[j].forces.lateral_N, "N");
+    out.report("rigid_" + name + "_longitudinal_N", rigid[j].forces.longitudinal_N, "N");
+    auto kN = [](double v) { return std::to_string(1e-3 * v); };
+    table.rows.push_back({name + " vertical", kN(flex[j].forces.vertical_N), kN(rigid[j].forces.vertical_N)});
+    table.rows.push_back({name + " lateral", kN(flex[j].forces.lateral_N), kN(rigid[j].forces.lateral_N)});
+    table.rows.push_back({name + " longitudinal", kN(flex[j].forces.longitudinal_N), kN(rigid[j].forces.longitudinal_N)});
+  }
+  out.report("angle_of_attack_flexible_rad", angle_of_attack_rad(steady[0].evaluation), "rad");
+  out.report("angle_of_attack_rigid_rad", angle_of_attack_rad(steady[1].evaluation), "rad");
+  out.add_table(std::move(table));
+  out.note("flexible: " + steady[0].summary());
+  out.note("rigid: " + steady[1].summary());
   return out;
 }
 
@@ -91,6 +250,18 @@ void add_coupled_cases(harness::CaseRegistry& registry) {
   registry.add({"validation/coupled/calibration",
                 "Boundary forces calibrated with Ceres to Table 2's rigid multi-body steady state (flexible wheelset, curve)",
                 harness::CaseKind::validation, false, boundary_calibration});
+  registry.add({"validation/coupled/table2-prediction",
+                "Table 2 as prediction: the calibrated flexible steady state against the flexible column (lateral split from the contact model)",
+                harness::CaseKind::validation, false, table2_prediction});
+  registry.add({"validation/coupled/wheel-flat-curve",
+                "50 mm wheel flat in the curve at 150 km/h: peak vertical forces, lateral peaks and loss of contact (Figs. 10-12)",
+                harness::CaseKind::validation, false, wheel_flat_curve});
+  registry.add({"validation/coupled/curve-against-tangent",
+                "Wheel flat: peak vertical force in the curve over that on tangent track (Section 5.3, Conclusions)",
+                harness::CaseKind::validation, false, curve_against_tangent});
+  registry.add({"validation/coupled/rigid-against-flexible",
+                "Wheel flat in the curve: rigid over flexible wheelset, outer peak forces (Section 5.3)",
+                harness::CaseKind::validation, false, rigid_against_flexible});
   registry.add({"validation/coupled/wheel-flat-tangent",
                 "50 mm wheel flat on tangent track at 150 km/h: peak vertical force and loss of contact (Fig. 13)",
                 harness::CaseKind::validation, false, wheel_flat_tangent});

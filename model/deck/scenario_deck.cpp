@@ -25,6 +25,8 @@ simulation::RunOptions read_run(Table root) {
   o.time_step_s = t.optional_number("time_step_s", Range::positive("s"));
   o.output_step_s = t.number("output_step_s", o.output_step_s, Range::positive("s"));
   o.start_position_m = t.number("start_position_m", o.start_position_m, Range::any("m"));
+  o.integrator = t.choice("integrator", "reference", {"reference", "fast"}) == "fast" ? simulation::Integrator::fast
+                                                                                      : simulation::Integrator::reference;
   t.finish();
   return o;
 }

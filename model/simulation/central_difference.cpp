@@ -44,11 +44,10 @@ void CentralDifference::step() {
   for (int k = 0; k < 2; ++k) s.track.qdot[k] = rail_qd_old[k] + 0.5 * h * (a.track.qddot[k] + next_.track.qddot[k]);
   s.track.sleeper_rate = sleeper_rate_old + 0.5 * h * (a.track.sleeper_acceleration + next_.track.sleeper_acceleration);
   std::swap(evaluation_, next_);
-  check_finite();
+  check_finite(state_, evaluation_, steps_, h_);
 }
 
-void CentralDifference::check_finite() const {
-  const CoupledState& s = state_;
+void check_finite(const CoupledState& s, const Evaluation& evaluation, long steps, double h) {
   auto finite = [](const auto& m) { return m.allFinite(); };
   const char* what = !finite(s.q) ? "wheelset modal coordinates"
                      : !finite(s.qd) ? "wheelset modal rates"
@@ -57,7 +56,7 @@ void CentralDifference::check_finite() const {
                      : !finite(s.track.sleeper) || !finite(s.track.sleeper_rate) ? "sleeper coordinates"
                                                                               : nullptr;
   if (!what) {
-    for (const auto& w : evaluation_.wheels) {
+    for (const auto& w : evaluation.wheels) {
       if (!std::isfinite(w.forces.vertical_N) || !std::isfinite(w.forces.lateral_N) || !std::isfinite(w.forces.longitudinal_N)) {
         what = "contact forces";
       }
@@ -65,7 +64,7 @@ void CentralDifference::check_finite() const {
   }
   if (what) {
     std::ostringstream m;
-    m << "the run diverged at step " << steps_ << ", t = " << s.t_s << " s (h = " << h_ << " s): " << what
+    m << "the run diverged at step " << steps << ", t = " << s.t_s << " s (h = " << h << " s): " << what
       << " are not finite; wheelset |q| = " << s.q.norm() << ", |qd| = " << s.qd.norm();
     throw DivergenceError(m.str());
   }

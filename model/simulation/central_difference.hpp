@@ -25,6 +25,10 @@ class DivergenceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Throws DivergenceError naming the step, time and what is not finite in the state or the
+// evaluation's contact forces (both integrators' check after every step).
+void check_finite(const CoupledState& state, const Evaluation& evaluation, long steps, double time_step_s);
+
 class CentralDifference {
  public:
   // Throws std::invalid_argument when h exceeds the stability limit of the model.
@@ -37,7 +41,6 @@ class CentralDifference {
   long steps() const { return steps_; }
 
  private:
-  void check_finite() const;
   const CoupledModel& model_;
   double h_;
   CoupledState state_;

@@ -104,10 +104,19 @@ CoupledState CoupledModel::initial_state() const {
 
 void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& out, Eigen::VectorXd& Q_wheelset,
                                   Eigen::VectorXd& Q_rail) const {
-  const int j = geometry::index(wheel);
   const track::Side side = side_of(wheel);
-  const Eigen::VectorXd& rq = state.track.q[track::index_of(side)];
-  const Eigen::VectorXd& rqd = state.track.qdot[track::index_of(side)];
+  // Every point of this wheel sits at the same x on its rail: the rail's shapes once.
+  track::ModeShapes shapes(track_->rail(side).mode_count());
+  track_->rail(side).shapes(rail_position_m(wheel, state.t_s), shapes);
+  const track::RailMotion rail =
+      track::motion(shapes, state.track.q[track::index_of(side)], state.track.qdot[track::index_of(side)]);
+  const track::AxisVector rail_load = evaluate_contact(wheel, state, rail, out, Q_wheelset);
+  Q_rail.noalias() += shapes.value.transpose() * rail_load;
+}
+
+track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail,
+                                                 WheelRail& out, Eigen::VectorXd& Q_wheelset) const {
+  const int j = geometry::index(wheel);
   const double x = rail_position_m(wheel, state.t_s);
   const double v_rail = rail_speed_m_s(wheel);
   out.rail_position_m = x;
@@ -116,10 +125,7 @@ void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& o
   // The table's input: the wheel's lateral displacement at its taping line relative to the rail head.
   const double s_w = scenario_->contact.layout.taping_half_distance_m();
   const Eigen::Vector2d nominal = rail_offset_m(wheel, s_w);
-  // Every point of this wheel sits at the same x on its rail: the rail's shapes once.
-  track::ModeShapes shapes(track_->rail(side).mode_count());
-  track_->rail(side).shapes(x, shapes);
-  const double rail_lateral = track::Track::point(shapes, nominal, rq, rqd, v_rail).displacement_m.y();
+  const double rail_lateral = track::point(rail, nominal, v_rail).displacement_m.y();
   const double y_rel = lateral_displacement_m(wheel, state.q) - rail_lateral;
   out.lateral_relative_m = y_rel;
   if (!(y_rel >= table_->lateral_min_m() && y_rel <= table_->lateral_max_m())) {
@@ -154,7 +160,7 @@ void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& o
     const Eigen::Vector3d v_w = phi[i] * state.qd + spin_rad_s_ * (L_phi * state.q);
     // eqs. (33), (36), (37): the rail's, with its irregularity along +Z_T.
     offset[i] = rail_offset_m(wheel, p.eta_m);
-    const track::RailPoint rp = track::Track::point(shapes, offset[i], rq, rqd, v_rail);
+    const track::RailPoint rp = track::point(rail, offset[i], v_rail);
     rel[i] = r_w - (rp.displacement_m + Eigen::Vector3d(0.0, 0.0, rail_height));
     velocity[i] = v_w - rp.material_velocity_m_s;
     wheel_z[i] = r_w.z();
@@ -192,7 +198,7 @@ void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& o
     Q_wheelset.noalias() += phi[i].transpose() * f.on_wheel_N;
     rail_load.noalias() -= track::offset_matrix(offset[i]).transpose() * f.on_wheel_N;
   }
-  Q_rail.noalias() += shapes.value.transpose() * rail_load;
+  return rail_load;
 }
 
 void CoupledModel::evaluate(CoupledState& state, Evaluation& out) const {
@@ -205,7 +211,12 @@ void CoupledModel::evaluate(CoupledState& state, Evaluation& out) const {
     evaluate_wheel(w, state, out.wheels[geometry::index(w)], Q, Q_rail[track::index_of(side_of(w))]);
   }
   state.penetration_started = true;
+  add_seat_forces(state, out, Q);
+  out.qdd = Q - damping_ * state.qd - stiffness_ * state.q;
+  out.track = dynamics_->rates(state.track, Q_rail);
+}
 
+void CoupledModel::add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q) const {
   // Section 2.2: prescribed vertical and lateral seat forces; longitudinal spring-dampers to the
   // bogie's prescribed displacements. The lateral and vertical spring-dampers of Table 1 act
   // about the steady state's seat positions: the bogie above is quasi-static at these
@@ -226,8 +237,6 @@ void CoupledModel::evaluate(CoupledState& state, Evaluation& out) const {
     out.seat_force_N[j] = F;
     Q.noalias() += seat_[j].phi.transpose() * F;
   }
-  out.qdd = Q - damping_ * state.qd - stiffness_ * state.q;
-  out.track = dynamics_->rates(state.track, Q_rail);
 }
 
 double CoupledModel::stable_time_step_s() const {

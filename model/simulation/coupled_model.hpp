@@ -29,6 +29,7 @@
 #include "model/contact/contact_table.hpp"
 #include "model/excitation/excitation.hpp"
 #include "model/simulation/scenario.hpp"
+#include "model/track/rail_motion.hpp"
 #include "model/track/track.hpp"
 #include "model/track/track_dynamics.hpp"
 #include "model/wheelset/wheelset_model.hpp"
@@ -97,6 +98,16 @@ class CoupledModel {
   // (or starts them, on the first call). Throws std::runtime_error when the wheelset leaves the
   // contact table's lateral range.
   void evaluate(CoupledState& state, Evaluation& out) const;
+
+  // The parts of evaluate() for integrators that sum the rail's modes their own way
+  // (FastIntegrator): one wheel's contact from its rail's motion at rail_position_m(wheel, t)
+  // (fills `out`, adds the generalised contact forces to Q_wheelset, advances that wheel's
+  // penetrations, and returns the load on the rail axis at x, eq. 33's E^T F); and the seat forces
+  // of Section 2.2 (into out.seat_force_N / seat_displacement_m, added to Q_wheelset).
+  // evaluate() is these two, then the linear operators.
+  track::AxisVector evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail, WheelRail& out,
+                                     Eigen::VectorXd& Q_wheelset) const;
+  void add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q_wheelset) const;
 
   // Rail coordinate of the contact on `wheel`'s rail at time t.
   double rail_position_m(Wheel wheel, double t_s) const;

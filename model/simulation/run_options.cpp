@@ -4,11 +4,13 @@
 
 namespace railvv::simulation {
 
+const char* to_string(Integrator i) { return i == Integrator::fast ? "fast" : "reference"; }
+
 std::string RunOptions::summary() const {
   std::ostringstream s;
   s << "V " << speed_m_s << " m/s (" << speed_m_s * 3.6 << " km/h), " << duration_s << " s, time step "
     << (time_step_s ? std::to_string(*time_step_s) + " s" : std::string("automatic")) << ", output every "
-    << output_step_s << " s, start at " << start_position_m << " m";
+    << output_step_s << " s, start at " << start_position_m << " m, " << to_string(integrator) << " integrator";
   return s.str();
 }
 

@@ -17,12 +17,19 @@
 
 namespace railvv::simulation {
 
+// How a run is integrated: "reference", the paper-faithful substructured equations with explicit
+// central differences (CentralDifference), or "fast", the same equations integrated from their
+// structure (FastIntegrator: exact modal steps, Bloch supports).
+enum class Integrator { reference, fast };
+const char* to_string(Integrator i);
+
 struct RunOptions {
   double speed_m_s = 150.0 / 3.6;     // the paper's 150 km/h
   double duration_s = 0.2;
   std::optional<double> time_step_s;  // empty: a safe fraction of the stability limit
   double output_step_s = 1e-4;        // 10 kHz output
   double start_position_m = 0.0;      // centre-line position of the wheelset at t = 0
+  Integrator integrator = Integrator::reference;
   std::string summary() const;
 };
 

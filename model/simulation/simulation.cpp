@@ -1,5 +1,7 @@
 #include "model/simulation/simulation.hpp"
 
+#include "model/simulation/fast_integrator.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -49,14 +51,14 @@ void record(const CoupledModel& model, const CoupledState& state, const Evaluati
   signals.append("wheelset_yaw_rad", model.yaw_rad(state.q));
 }
 
-SimulationResult simulate(const CoupledModel& model, CoupledState initial, const SimulationOptions& options,
+namespace {
+
+template <class Integrator>
+SimulationResult run_with(const CoupledModel& model, double h, CoupledState initial,
                           const std::function<void(double)>& progress) {
   const RunOptions& run = model.scenario().run;
-  const double h = options.time_step_s ? *options.time_step_s
-                   : run.time_step_s   ? *run.time_step_s
-                                       : default_time_step_s(model);
   const auto t0 = std::chrono::steady_clock::now();
-  CentralDifference integ(model, h, std::move(initial));
+  Integrator integ(model, h, std::move(initial));
   SimulationResult result;
   result.time_step_s = h;
   const long steps = std::lround(run.duration_s / h);
@@ -70,6 +72,18 @@ SimulationResult simulate(const CoupledModel& model, CoupledState initial, const
   result.steps = integ.steps();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+}  // namespace
+
+SimulationResult simulate(const CoupledModel& model, CoupledState initial, const SimulationOptions& options,
+                          const std::function<void(double)>& progress) {
+  const RunOptions& run = model.scenario().run;
+  const double h = options.time_step_s ? *options.time_step_s
+                   : run.time_step_s   ? *run.time_step_s
+                                       : default_time_step_s(model);
+  return run.integrator == Integrator::fast ? run_with<FastIntegrator>(model, h, std::move(initial), progress)
+                                            : run_with<CentralDifference>(model, h, std::move(initial), progress);
 }
 
 }  // namespace railvv::simulation

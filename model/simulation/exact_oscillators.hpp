@@ -1,0 +1,35 @@
+// The exact step of many independent damped oscillators  q'' + c q' + k q = f(t), the linear part
+// of the fast integrator (FastIntegrator): the free-rail modes, the diagonal of the wheelset's
+// eq. (26) and the sleepers (k = c = 0). Over a step h:
+//
+//   predict:  (q, v) <- e^{A h} (q, v) + Gamma_0 f_n           f held at f_n (zero-order hold)
+//   correct:  v <- v + Gamma_1 (f_{n+1} - f_n)                 f ramped to f_{n+1} (first-order hold)
+//
+// with A = [0 1; -k -c] and Gamma_0, Gamma_1 from one 4 x 4 matrix exponential per oscillator
+// (Van Loan's augmented matrix). For k = c = 0 this is exactly the central-difference step of
+// CentralDifference (q + h v + h^2/2 a_n, v + h/2 (a_n + a_{n+1}), predictor v + h a_n), so the
+// fast path differs from the reference only where the oscillators are integrated exactly.
+//
+//   ExactOscillators rails(omega2, two_xi_omega, h);
+//   rails.predict(q, v, f_old);  ...evaluate f_new at (q, v)...;  rails.correct(v, f_old, f_new);
+#pragma once
+
+#include <Eigen/Dense>
+
+namespace railvv::simulation {
+
+class ExactOscillators {
+ public:
+  ExactOscillators(const Eigen::VectorXd& stiffness, const Eigen::VectorXd& damping, double time_step_s);
+
+  int size() const { return static_cast<int>(qq_.size()); }
+  void predict(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v, const Eigen::Ref<const Eigen::VectorXd>& f) const;
+  void correct(Eigen::Ref<Eigen::VectorXd> v, const Eigen::Ref<const Eigen::VectorXd>& f_old,
+               const Eigen::Ref<const Eigen::VectorXd>& f_new) const;
+
+ private:
+  // Rows of e^{A h} (qq, qv; vq, vv), the hold of f (fq, fv) and the ramp on v (rv).
+  Eigen::ArrayXd qq_, qv_, vq_, vv_, fq_, fv_, rv_;
+};
+
+}  // namespace railvv::simulation

@@ -1,0 +1,121 @@
+#include "model/simulation/fast_integrator.hpp"
+
+#include <chrono>
+#include <sstream>
+#include <stdexcept>
+
+namespace railvv::simulation {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
+
+Eigen::SparseMatrix<double> off_diagonal(const Eigen::MatrixXd& A) {
+  Eigen::MatrixXd off = A;
+  off.diagonal().setZero();
+  return off.sparseView(0.0, 0.0);  // exact zeros only: nothing is dropped
+}
+
+ExactOscillators rail_oscillators(const track::CyclicRail& rail, double h) {
+  Eigen::VectorXd k(rail.mode_count()), c(rail.mode_count());
+  for (int r = 0; r < rail.mode_count(); ++r) {
+    const double w = rail.mode(r).omega_rad_s;
+    k(r) = w * w;
+    c(r) = 2.0 * rail.modal_damping() * w;
+  }
+  return ExactOscillators(k, c, h);
+}
+
+double positive_step(double h) {
+  if (!(h > 0.0)) throw std::invalid_argument("time step " + std::to_string(h) + " s: the fast integrator needs h > 0");
+  return h;
+}
+
+Eigen::Map<Eigen::VectorXd> flat(Eigen::MatrixXd& m) { return {m.data(), m.size()}; }
+
+}  // namespace
+
+std::string StepTiming::summary(long steps) const {
+  std::ostringstream s;
+  const double per = steps > 0 ? 1e6 / steps : 0.0;
+  s << "per step: contact " << contact_s * per << " us, wheelset " << wheelset_s * per << " us, track " << track_s * per << " us";
+  return s.str();
+}
+
+FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState initial)
+    : model_(model),
+      h_(positive_step(h)),
+      state_(std::move(initial)),
+      wheelset_(model.stiffness().diagonal(), model.damping().diagonal(), h),
+      rails_{rail_oscillators(model.track().rail(track::Side::outer), h), rail_oscillators(model.track().rail(track::Side::inner), h)},
+      sleepers_(Eigen::VectorXd::Zero(3 * model.track().sleepers()), Eigen::VectorXd::Zero(3 * model.track().sleepers()), h),
+      damping_off_(off_diagonal(model.damping())),
+      stiffness_off_(off_diagonal(model.stiffness())),
+      samplers_{track::RailPointSampler(model.track().rail(track::Side::outer)),
+                track::RailPointSampler(model.track().rail(track::Side::inner))},
+      supports_(std::make_unique<track::BlochSupports>(model.track())) {
+  evaluate();
+  timing_ = {};  // the steps' cost only
+}
+
+void FastIntegrator::evaluate() {
+  CoupledState& s = state_;
+  Evaluation& e = evaluation_;
+  const auto t0 = Clock::now();
+  e.qdd = model_.inertial_force();
+  for (int j = 0; j < 2; ++j) e.track.qddot[j].setZero(s.track.q[j].size());
+  for (Wheel w : geometry::kWheels) {
+    const int j = track::index_of(side_of(w));
+    samplers_[j].evaluate(model_.rail_position_m(w, s.t_s), trig_[j]);
+    const track::RailMotion rail = samplers_[j].motion(trig_[j], s.track.q[j], s.track.qdot[j]);
+    const track::AxisVector load = model_.evaluate_contact(w, s, rail, e.wheels[geometry::index(w)], e.qdd);
+    samplers_[j].add_generalised_force(trig_[j], load, e.track.qddot[j]);
+  }
+  s.penetration_started = true;
+  const auto t1 = Clock::now();
+  model_.add_seat_forces(s, e, e.qdd);
+  e.qdd.noalias() -= damping_off_ * s.qd;
+  e.qdd.noalias() -= stiffness_off_ * s.q;
+  const auto t2 = Clock::now();
+  supports_->add_support_forces(s.track, e.track.qddot, e.track.sleeper_acceleration);
+  const auto t3 = Clock::now();
+  timing_.contact_s += seconds(t0, t1);
+  timing_.wheelset_s += seconds(t1, t2);
+  timing_.track_s += seconds(t2, t3);
+}
+
+void FastIntegrator::step() {
+  CoupledState& s = state_;
+  Evaluation& e = evaluation_;
+  const auto t0 = Clock::now();
+  wheelset_force_old_ = e.qdd;
+  wheelset_.predict(s.q, s.qd, e.qdd);
+  const auto t1 = Clock::now();
+  for (int j = 0; j < 2; ++j) {
+    rail_force_old_[j] = e.track.qddot[j];
+    rails_[j].predict(s.track.q[j], s.track.qdot[j], e.track.qddot[j]);
+  }
+  sleeper_force_old_ = e.track.sleeper_acceleration;
+  sleepers_.predict(flat(s.track.sleeper), flat(s.track.sleeper_rate), flat(e.track.sleeper_acceleration));
+  const auto t2 = Clock::now();
+  s.t_s += h_;
+  ++steps_;
+
+  evaluate();
+
+  const auto t3 = Clock::now();
+  wheelset_.correct(s.qd, wheelset_force_old_, e.qdd);
+  const auto t4 = Clock::now();
+  for (int j = 0; j < 2; ++j) rails_[j].correct(s.track.qdot[j], rail_force_old_[j], e.track.qddot[j]);
+  sleepers_.correct(flat(s.track.sleeper_rate), flat(sleeper_force_old_), flat(e.track.sleeper_acceleration));
+  const auto t5 = Clock::now();
+  timing_.wheelset_s += seconds(t0, t1) + seconds(t3, t4);
+  timing_.track_s += seconds(t1, t2) + seconds(t4, t5);
+  check_finite(s, e, steps_, h_);
+}
+
+}  // namespace railvv::simulation

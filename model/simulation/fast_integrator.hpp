@@ -1,0 +1,82 @@
+// The fast integration path of the coupled model ([run] integrator = "fast"): the same equations
+// as CoupledModel::evaluate + CentralDifference (the reference path), integrated from their
+// structure:
+//
+//  * the linear, diagonal parts exactly (ExactOscillators): every free-rail mode with its own
+//    omega and damping, the diagonal of the wheelset's eq. (26), the sleepers as free masses;
+//  * everything else as forces over the step, held at f_n for the positions and ramped to f_{n+1}
+//    for the velocities (the contact, the sleeper supports, the seats, the off-diagonal part of
+//    eq. 26's gyroscopic and stiffness matrices) - one contact evaluation per step, as in the
+//    reference, and the reference's central-difference step where an oscillator has k = c = 0;
+//  * the support forces through the Bloch structure of the equally spaced sleepers
+//    (track::BlochSupports: FFTs over the N stations instead of N x modes products);
+//  * the rail's modal sums at the moving contact by angle addition (track::RailPointSampler).
+//
+//   FastIntegrator integ(model, h, steady.state);
+//   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference
+//   integ.timing();                                  // wall seconds in contact / wheelset / track
+//
+// evaluation() holds the contact, seat and point outputs as the reference's; its qdd and track
+// rates are the explicit (non-diagonal) accelerations the step holds, not the total ones.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+
+#include "model/simulation/central_difference.hpp"
+#include "model/simulation/coupled_model.hpp"
+#include "model/simulation/exact_oscillators.hpp"
+#include "model/track/bloch_supports.hpp"
+#include "model/track/rail_point_sampler.hpp"
+
+#include <Eigen/Sparse>
+
+namespace railvv::simulation {
+
+// Wall seconds spent per part since the integrator was built.
+struct StepTiming {
+  double contact_s = 0.0;   // rail sums at the contacts and the contact forces
+  double wheelset_s = 0.0;  // seats, off-diagonal eq. (26), the wheelset's exact step
+  double track_s = 0.0;     // support forces (Bloch) and the rails' and sleepers' exact step
+  std::string summary(long steps) const;
+};
+
+class FastIntegrator {
+ public:
+  // Throws std::invalid_argument when h is not positive.
+  FastIntegrator(const CoupledModel& model, double time_step_s, CoupledState initial);
+
+  void step();
+  const CoupledState& state() const { return state_; }
+  const Evaluation& evaluation() const { return evaluation_; }
+  double time_step_s() const { return h_; }
+  long steps() const { return steps_; }
+  const StepTiming& timing() const { return timing_; }
+
+ private:
+  // The explicit accelerations at state_ into evaluation_ (qdd, track.qddot, sleeper_acceleration).
+  void evaluate();
+
+  const CoupledModel& model_;
+  double h_;
+  CoupledState state_;
+  Evaluation evaluation_;
+  long steps_ = 0;
+  StepTiming timing_;
+
+  ExactOscillators wheelset_;
+  std::array<ExactOscillators, 2> rails_;
+  ExactOscillators sleepers_;
+  // Off-diagonal parts of eq. (26)'s damping and stiffness (explicit).
+  Eigen::SparseMatrix<double> damping_off_, stiffness_off_;
+  std::array<track::RailPointSampler, 2> samplers_;
+  std::array<track::RailPointSampler::Trig, 2> trig_;
+  std::unique_ptr<track::BlochSupports> supports_;
+  // f_n, kept for the velocity ramp.
+  Eigen::VectorXd wheelset_force_old_;
+  std::array<Eigen::VectorXd, 2> rail_force_old_;
+  Eigen::MatrixXd sleeper_force_old_;
+};
+
+}  // namespace railvv::simulation

@@ -1,0 +1,58 @@
+// The cyclic rail's modal sums at one moving point, cheaply: what CyclicRail::shapes followed by
+// dense (5 x modes) products gives, in O(modes) work with no trigonometric call per mode.
+//
+// Every mode of the cyclic rail is cos or sin(k_n x) with k_n = 2 pi n / L, so all shapes at x
+// follow from e^{i k_1 x} by angle addition (re-anchored on exact cos/sin every kAnchor
+// wavenumbers, so the round-off stays ~1e-14). A mode's axis row and its rotation row are fixed by
+// its family, so the shapes reduce to two numbers per mode, c_r (the displacement's trig factor)
+// and s_r (the rotation's), and the products to a few weighted dot products.
+//
+//   track::RailPointSampler sampler(track.rail(track::Side::outer));
+//   track::RailPointSampler::Trig at;
+//   sampler.evaluate(x, at);                                   // c_r, s_r of every mode at x
+//   track::RailMotion m = sampler.motion(at, q, qdot);          // == motion(shapes(x), q, qdot)
+//   sampler.add_generalised_force(at, load, Q);                 // Q += shapes(x).value^T load
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <complex>
+#include <vector>
+
+#include "model/track/cyclic_rail.hpp"
+#include "model/track/rail_motion.hpp"
+
+namespace railvv::track {
+
+class RailPointSampler {
+ public:
+  static constexpr int kAnchor = 32;
+
+  struct Trig {
+    Eigen::ArrayXd c, s;  // per mode: displacement and rotation trig factors at x
+    std::vector<std::complex<double>> phase;  // e^{i n k_1 x}, n = 0..max n (scratch)
+  };
+
+  explicit RailPointSampler(const CyclicRail& rail);
+
+  int mode_count() const { return static_cast<int>(n_.size()); }
+  void evaluate(double x, Trig& out) const;
+  RailMotion motion(const Trig& at, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
+  void add_generalised_force(const Trig& at, const AxisVector& load, Eigen::VectorXd& Q) const;
+
+ private:
+  struct Block {  // one family's contiguous modes
+    int first = 0, count = 0;
+    int displacement_row = 0, rotation_row = -1;  // RailAxis rows; -1: none (torsion)
+  };
+  double two_pi_over_L_;
+  int max_n_ = 0;
+  Eigen::ArrayXi n_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> cosine_;
+  // Per mode: displacement amplitude A, signed rotation amplitude (psi_y = -B s, psi_z = +B s),
+  // and both times k, for the slopes (dc/dx = -k s_r, ds/dx = k c_r).
+  Eigen::ArrayXd a_, b_, ak_, bk_;
+  std::array<Block, 3> blocks_;
+};
+
+}  // namespace railvv::track

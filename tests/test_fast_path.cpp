@@ -1,0 +1,243 @@
+#define BOOST_TEST_MODULE fast_path
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "model/deck/scenario_deck.hpp"
+#include "model/simulation/exact_oscillators.hpp"
+#include "model/simulation/fast_integrator.hpp"
+#include "model/simulation/simulation.hpp"
+#include "model/simulation/steady_state.hpp"
+#include "model/track/bloch_supports.hpp"
+#include "model/track/rail_point_sampler.hpp"
+
+using namespace railvv;
+namespace fs = std::filesystem;
+namespace tt = boost::test_tools;
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+fs::path cache_dir() {
+  const fs::path p = fs::temp_directory_path() / "railvv-test-fast-path-cache";
+  fs::create_directories(p);
+  return p;
+}
+
+// A curved track (different bay lengths on the two rails, shared sleeper index).
+track::Track curved_track(int sleepers, double max_frequency_Hz) {
+  track::TrackOptions o;
+  o.sleepers = sleepers;
+  o.max_frequency_Hz = max_frequency_Hz;
+  track::Curve c;
+  c.radius_m = 1000.0;
+  return track::Track::build(o, c);
+}
+
+track::TrackState random_state(const track::Track& t, unsigned seed) {
+  std::mt19937 g(seed);
+  std::normal_distribution<double> n(0.0, 1e-4);
+  track::TrackState s;
+  for (track::Side side : track::kSides) {
+    const int m = t.rail(side).mode_count();
+    s.q[track::index_of(side)] = Eigen::VectorXd::NullaryExpr(m, [&] { return n(g); });
+    s.qdot[track::index_of(side)] = Eigen::VectorXd::NullaryExpr(m, [&] { return 1e2 * n(g); });
+  }
+  s.sleeper = Eigen::MatrixXd::NullaryExpr(3, t.sleepers(), [&] { return n(g); });
+  s.sleeper_rate = Eigen::MatrixXd::NullaryExpr(3, t.sleepers(), [&] { return 1e2 * n(g); });
+  return s;
+}
+
+double relative_difference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+// The small scenario of tests/test_simulation.cpp with a wheel flat: rigid wheelset, 20 bays,
+// rail modes to 2 kHz, tangent track.
+simulation::Scenario small_flat_scenario(const std::string& integrator) {
+  const std::string text = R"(
+[run]
+speed_kmh = 100.0
+duration_s = 0.03
+output_step_s = 2e-5
+integrator = ")" + integrator + R"("
+[wheelset]
+model = "rigid"
+[track]
+sleepers = 20
+max_frequency_Hz = 2000.0
+[excitation]
+kind = "wheel_flat"
+flat_length_m = 0.050
+flat_angle_rad = 3.14159265358979
+)";
+  return deck::read_scenario(deck::Deck::parse(text, "small.toml"));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(bloch_supports)
+
+BOOST_AUTO_TEST_CASE(support_displacements_equal_the_dense_products) {
+  for (int N : {20, 70}) {
+    const track::Track t = curved_track(N, N == 20 ? 2000.0 : 8000.0);
+    const track::TrackDynamics dense(t);
+    track::BlochSupports bloch(t);
+    const track::TrackState s = random_state(t, 7);
+    Eigen::MatrixXd U, V;
+    bloch.station_motion(s, U, V);
+    for (track::Side side : track::kSides) {
+      const int j = track::index_of(side);
+      BOOST_TEST(relative_difference(U.middleRows(3 * j, 3), dense.support_displacements(side, s.q[j])) < 1e-12);
+      BOOST_TEST(relative_difference(V.middleRows(3 * j, 3), dense.support_displacements(side, s.qdot[j])) < 1e-12);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(generalised_support_forces_equal_the_dense_products) {
+  for (int N : {20, 70}) {
+    const track::Track t = curved_track(N, N == 20 ? 2000.0 : 8000.0);
+    const track::TrackDynamics dense(t);
+    track::BlochSupports bloch(t);
+    const track::TrackState s = random_state(t, 11);
+    std::array<Eigen::VectorXd, 2> zero, Q;
+    for (int j = 0; j < 2; ++j) zero[j] = Q[j] = Eigen::VectorXd::Zero(s.q[j].size());
+    Eigen::MatrixXd sleeper_acceleration;
+    bloch.add_support_forces(s, Q, sleeper_acceleration);
+    const track::TrackRates r = dense.rates(s, zero);
+    for (track::Side side : track::kSides) {
+      const int j = track::index_of(side);
+      const track::CyclicRail& rail = t.rail(side);
+      // The dense rates less the free rail's own terms are the support forces.
+      Eigen::VectorXd support = r.qddot[j];
+      for (int m = 0; m < rail.mode_count(); ++m) {
+        const double w = rail.mode(m).omega_rad_s;
+        support(m) += 2.0 * rail.modal_damping() * w * s.qdot[j](m) + w * w * s.q[j](m);
+      }
+      BOOST_TEST(relative_difference(Q[j], support) < 1e-10);
+    }
+    BOOST_TEST(relative_difference(sleeper_acceleration, r.sleeper_acceleration) < 1e-12);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(rail_point_sampler)
+
+BOOST_AUTO_TEST_CASE(shapes_at_a_moving_point_equal_the_closed_form_shapes) {
+  const track::Track t = curved_track(70, 8000.0);
+  const track::TrackState s = random_state(t, 3);
+  for (track::Side side : track::kSides) {
+    const int j = track::index_of(side);
+    const track::CyclicRail& rail = t.rail(side);
+    const track::RailPointSampler sampler(rail);
+    track::RailPointSampler::Trig at;
+    for (double x : {0.0, 0.1234, 17.5, 41.99, 250.3}) {
+      track::ModeShapes phi(rail.mode_count());
+      rail.shapes(x, phi);
+      sampler.evaluate(x, at);
+      const track::RailMotion a = sampler.motion(at, s.q[j], s.qdot[j]), b = track::motion(phi, s.q[j], s.qdot[j]);
+      BOOST_TEST(relative_difference(a.axis, b.axis) < 1e-11);
+      BOOST_TEST(relative_difference(a.slope, b.slope) < 1e-11);
+      BOOST_TEST(relative_difference(a.rate, b.rate) < 1e-11);
+      const track::AxisVector load = (track::AxisVector() << 1e3, -7e4, 12.0, -30.0, 5.0).finished();
+      Eigen::VectorXd Q = Eigen::VectorXd::Zero(rail.mode_count());
+      sampler.add_generalised_force(at, load, Q);
+      BOOST_TEST(relative_difference(Q, phi.value.transpose() * load) < 1e-11);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(exact_oscillators)
+
+BOOST_AUTO_TEST_CASE(free_masses_take_the_central_difference_step) {
+  const double h = 1e-5;
+  const simulation::ExactOscillators o(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), h);
+  Eigen::VectorXd q(1), v(1), f(1), g(1);
+  q << 0.3;
+  v << -2.0;
+  f << 5.0;
+  g << 7.0;
+  o.predict(q, v, f);
+  BOOST_TEST(q(0) == 0.3 - 2.0 * h + 0.5 * h * h * 5.0, tt::tolerance(1e-14));
+  BOOST_TEST(v(0) == -2.0 + h * 5.0, tt::tolerance(1e-14));
+  o.correct(v, f, g);
+  BOOST_TEST(v(0) == -2.0 + 0.5 * h * (5.0 + 7.0), tt::tolerance(1e-14));
+}
+
+BOOST_AUTO_TEST_CASE(a_damped_oscillator_is_stepped_exactly) {
+  // q'' + c q' + k q = f0 + f1 t / h from q = 1, v = 0: closed form by superposition of the free
+  // response and the particular solution of the ramp, q_p = a + b t.
+  const double k = std::pow(2.0 * M_PI * 5000.0, 2), c = 2.0 * 0.02 * std::sqrt(k), h = 4e-5, f0 = 3e4, f1 = -1e4;
+  const simulation::ExactOscillators o(Eigen::VectorXd::Constant(1, k), Eigen::VectorXd::Constant(1, c), h);
+  Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 1.0), v = Eigen::VectorXd::Zero(1);
+  const Eigen::VectorXd fa = Eigen::VectorXd::Constant(1, f0), fb = Eigen::VectorXd::Constant(1, f0 + f1);
+  o.predict(q, v, fa);
+  o.correct(v, fa, fb);
+  const double rate = f1 / h, b = rate / k, a = (f0 - c * b) / k;  // particular: k (a + b t) + c b = f0 + rate t
+  const double wd = std::sqrt(k - 0.25 * c * c), sigma = 0.5 * c;
+  const double A = 1.0 - a, B = (0.0 - b + sigma * A) / wd;  // homogeneous: e^{-sigma t}(A cos + B sin)
+  const double e = std::exp(-sigma * h);
+  const double v_exact = b + e * (-sigma * (A * std::cos(wd * h) + B * std::sin(wd * h)) + wd * (-A * std::sin(wd * h) + B * std::cos(wd * h)));
+  BOOST_TEST(v(0) == v_exact, tt::tolerance(1e-10));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(fast_run)
+
+BOOST_AUTO_TEST_CASE(fast_path_follows_the_reference_path_through_a_wheel_flat_impact) {
+  std::array<simulation::SimulationResult, 2> r;
+  for (int k = 0; k < 2; ++k) {
+    const auto model = simulation::CoupledModel::build(small_flat_scenario(k == 0 ? "reference" : "fast"), cache_dir());
+    r[k] = simulation::simulate(model, simulation::solve_steady_state(model).state);
+    BOOST_TEST_MESSAGE((k == 0 ? "reference: " : "fast: ") << r[k].summary());
+  }
+  for (const std::string ch : {"outer_vertical_N", "inner_vertical_N"}) {
+    const auto &a = r[0].signals[ch], &b = r[1].signals[ch];
+    BOOST_REQUIRE_EQUAL(a.size(), b.size());
+    const double peak_a = *std::max_element(a.begin(), a.end()), peak_b = *std::max_element(b.begin(), b.end());
+    double d2 = 0.0, a2 = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) d2 += (a[i] - b[i]) * (a[i] - b[i]), a2 += a[i] * a[i];
+    BOOST_TEST_MESSAGE(ch << ": peaks " << peak_a << " / " << peak_b << " N, rms difference " << std::sqrt(d2 / a2));
+    BOOST_TEST(peak_b == peak_a, tt::tolerance(0.005));
+    BOOST_TEST(std::sqrt(d2 / a2) < 0.01);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_deck_selects_the_integrator) {
+  BOOST_TEST((small_flat_scenario("fast").run.integrator == simulation::Integrator::fast));
+  BOOST_TEST((deck::read_scenario(deck::Deck::parse("[run]\nduration_s = 0.1\n", "d.toml")).run.integrator ==
+              simulation::Integrator::reference));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(bad_input)
+
+BOOST_AUTO_TEST_CASE(an_unknown_integrator_names_the_key_and_the_choices) {
+  const auto m = error_of([] { deck::read_scenario(deck::Deck::parse("[run]\nintegrator = \"quick\"\n", "d.toml")); });
+  BOOST_TEST(m.find("d.toml:2") != std::string::npos, m);
+  BOOST_TEST(m.find("integrator") != std::string::npos, m);
+  BOOST_TEST(m.find("fast") != std::string::npos, m);
+}
+
+BOOST_AUTO_TEST_CASE(a_non_positive_step_is_refused) {
+  const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
+  const auto m = error_of([&] { simulation::FastIntegrator(model, 0.0, model.initial_state()); });
+  BOOST_TEST(m.find("the fast integrator needs h > 0") != std::string::npos, m);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

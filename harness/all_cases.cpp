@@ -6,6 +6,7 @@
 #include "verification/contact_cases.hpp"
 #include "verification/excitation_cases.hpp"
 #include "verification/simulation_cases.hpp"
+#include "verification/fast_path_cases.hpp"
 #include "verification/track_cases.hpp"
 #include "verification/wheelset_cases.hpp"
 
@@ -18,6 +19,7 @@ CaseRegistry all_cases() {
   verification::add_track_cases(registry);
   verification::add_wheelset_cases(registry);
   verification::add_simulation_cases(registry);
+  verification::add_fast_path_cases(registry);
   calibration_cases::add_track_calibration_cases(registry);
   validation::add_coupled_cases(registry);
   validation::add_excitation_cases(registry);

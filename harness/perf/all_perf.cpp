@@ -9,6 +9,7 @@ void add_contact_perf(PerfRegistry& registry);
 void add_wheelset_perf(PerfRegistry& registry);
 void add_calibration_perf(PerfRegistry& registry);
 void add_simulation_perf(PerfRegistry& registry);
+void add_fast_path_perf(PerfRegistry& registry);
 
 PerfRegistry all_perf() {
   PerfRegistry registry;
@@ -17,6 +18,7 @@ PerfRegistry all_perf() {
   add_wheelset_perf(registry);
   add_calibration_perf(registry);
   add_simulation_perf(registry);
+  add_fast_path_perf(registry);
   return registry;
 }
 

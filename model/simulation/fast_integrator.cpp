@@ -14,10 +14,12 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
 
-Eigen::SparseMatrix<double> off_diagonal(const Eigen::MatrixXd& A) {
-  Eigen::MatrixXd off = A;
-  off.diagonal().setZero();
-  return off.sparseView(0.0, 0.0);  // exact zeros only: nothing is dropped
+Eigen::MatrixXd off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
+  Eigen::MatrixXd off(stiffness.rows(), 2 * stiffness.cols());
+  off << stiffness, damping;
+  off.leftCols(stiffness.cols()).diagonal().setZero();
+  off.rightCols(damping.cols()).diagonal().setZero();
+  return off;
 }
 
 ExactOscillators rail_oscillators(const track::CyclicRail& rail, double h) {
@@ -53,8 +55,7 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
       wheelset_(model.stiffness().diagonal(), model.damping().diagonal(), h),
       rails_{rail_oscillators(model.track().rail(track::Side::outer), h), rail_oscillators(model.track().rail(track::Side::inner), h)},
       sleepers_(Eigen::VectorXd::Zero(3 * model.track().sleepers()), Eigen::VectorXd::Zero(3 * model.track().sleepers()), h),
-      damping_off_(off_diagonal(model.damping())),
-      stiffness_off_(off_diagonal(model.stiffness())),
+      coupling_off_(off_diagonal(model.stiffness(), model.damping())),
       samplers_{track::RailPointSampler(model.track().rail(track::Side::outer)),
                 track::RailPointSampler(model.track().rail(track::Side::inner))},
       supports_(std::make_unique<track::BlochSupports>(model.track())) {
@@ -78,8 +79,9 @@ void FastIntegrator::evaluate() {
   s.penetration_started = true;
   const auto t1 = Clock::now();
   model_.add_seat_forces(s, e, e.qdd);
-  e.qdd.noalias() -= damping_off_ * s.qd;
-  e.qdd.noalias() -= stiffness_off_ * s.q;
+  wheelset_coordinates_.resize(2 * s.q.size());
+  wheelset_coordinates_ << s.q, s.qd;
+  e.qdd.noalias() -= coupling_off_ * wheelset_coordinates_;
   const auto t2 = Clock::now();
   supports_->add_support_forces(s.track, e.track.qddot, e.track.sleeper_acceleration);
   const auto t3 = Clock::now();

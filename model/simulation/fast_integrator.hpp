@@ -30,8 +30,6 @@
 #include "model/track/bloch_supports.hpp"
 #include "model/track/rail_point_sampler.hpp"
 
-#include <Eigen/Sparse>
-
 namespace railvv::simulation {
 
 // Wall seconds spent per part since the integrator was built.
@@ -68,8 +66,10 @@ class FastIntegrator {
   ExactOscillators wheelset_;
   std::array<ExactOscillators, 2> rails_;
   ExactOscillators sleepers_;
-  // Off-diagonal parts of eq. (26)'s damping and stiffness (explicit).
-  Eigen::SparseMatrix<double> damping_off_, stiffness_off_;
+  // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit; dense: the Eulerian terms
+  // couple most modes), applied to [q; qd].
+  Eigen::MatrixXd coupling_off_;
+  Eigen::VectorXd wheelset_coordinates_;
   std::array<track::RailPointSampler, 2> samplers_;
   std::array<track::RailPointSampler::Trig, 2> trig_;
   std::unique_ptr<track::BlochSupports> supports_;

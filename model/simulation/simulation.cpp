@@ -1,6 +1,5 @@
 #include "model/simulation/simulation.hpp"
 
-#include "model/simulation/fast_integrator.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -9,7 +8,10 @@
 namespace railvv::simulation {
 
 std::string SimulationOptions::summary() const {
-  return time_step_s ? "time step " + std::to_string(*time_step_s) + " s" : "time step: an eighth of the stability limit";
+  std::string s = time_step_s ? "time step " + std::to_string(*time_step_s) + " s" : "time step: the integrator's default";
+  if (integrator) s += ", " + std::string(to_string(*integrator)) + " integrator";
+  if (output_step_s) s += ", output every " + std::to_string(*output_step_s) + " s";
+  return s;
 }
 
 double SimulationResult::real_time_factor() const {
@@ -25,6 +27,8 @@ std::string SimulationResult::summary() const {
 }
 
 double default_time_step_s(const CoupledModel& model) { return model.stable_time_step_s() / 8.0; }
+
+double fast_time_step_s(const CoupledModel& model) { return 1.0 * default_time_step_s(model); }
 
 void record(const CoupledModel& model, const CoupledState& state, const Evaluation& e, Signals& signals) {
   signals.append_time(state.t_s);
@@ -54,7 +58,7 @@ void record(const CoupledModel& model, const CoupledState& state, const Evaluati
 namespace {
 
 template <class Integrator>
-SimulationResult run_with(const CoupledModel& model, double h, CoupledState initial,
+SimulationResult run_with(const CoupledModel& model, double h, double output_step_s, CoupledState initial,
                           const std::function<void(double)>& progress) {
   const RunOptions& run = model.scenario().run;
   const auto t0 = std::chrono::steady_clock::now();
@@ -62,7 +66,7 @@ SimulationResult run_with(const CoupledModel& model, double h, CoupledState init
   SimulationResult result;
   result.time_step_s = h;
   const long steps = std::lround(run.duration_s / h);
-  const long every = std::max(1L, std::lround(run.output_step_s / h));
+  const long every = std::max(1L, std::lround(output_step_s / h));
   record(model, integ.state(), integ.evaluation(), result.signals);
   for (long k = 1; k <= steps; ++k) {
     integ.step();
@@ -70,6 +74,7 @@ SimulationResult run_with(const CoupledModel& model, double h, CoupledState init
     if (k % 2000 == 0) progress(static_cast<double>(k) / steps);
   }
   result.steps = integ.steps();
+  if constexpr (requires { integ.timing(); }) result.timing = integ.timing();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }
@@ -79,11 +84,14 @@ SimulationResult run_with(const CoupledModel& model, double h, CoupledState init
 SimulationResult simulate(const CoupledModel& model, CoupledState initial, const SimulationOptions& options,
                           const std::function<void(double)>& progress) {
   const RunOptions& run = model.scenario().run;
+  const Integrator integrator = options.integrator.value_or(run.integrator);
   const double h = options.time_step_s ? *options.time_step_s
                    : run.time_step_s   ? *run.time_step_s
-                                       : default_time_step_s(model);
-  return run.integrator == Integrator::fast ? run_with<FastIntegrator>(model, h, std::move(initial), progress)
-                                            : run_with<CentralDifference>(model, h, std::move(initial), progress);
+                   : integrator == Integrator::fast ? fast_time_step_s(model)
+                                                    : default_time_step_s(model);
+  const double output = options.output_step_s.value_or(run.output_step_s);
+  return integrator == Integrator::fast ? run_with<FastIntegrator>(model, h, output, std::move(initial), progress)
+                                        : run_with<CentralDifference>(model, h, output, std::move(initial), progress);
 }
 
 }  // namespace railvv::simulation

@@ -18,12 +18,15 @@
 
 #include "model/simulation/central_difference.hpp"
 #include "model/simulation/coupled_model.hpp"
+#include "model/simulation/fast_integrator.hpp"
 #include "model/simulation/signals.hpp"
 
 namespace railvv::simulation {
 
 struct SimulationOptions {
-  std::optional<double> time_step_s;  // empty: the run's, else default_time_step_s()
+  std::optional<double> time_step_s;  // empty: the run's, else default_time_step_s() / fast_time_step_s()
+  std::optional<Integrator> integrator;  // empty: the run's
+  std::optional<double> output_step_s;   // empty: the run's
   std::string summary() const;
 };
 
@@ -32,6 +35,7 @@ struct SimulationResult {
   double time_step_s = 0.0;
   long steps = 0;
   double wall_s = 0.0;
+  std::optional<StepTiming> timing;  // the fast path's split of the wall time
   double real_time_factor() const;  // simulated seconds per wall second
   std::string summary() const;
 };
@@ -42,6 +46,11 @@ struct SimulationResult {
 // peak is 4 % low; from an eighth to a sixteenth it changes by 0.5 % (verification/simulation/
 // time-step).
 double default_time_step_s(const CoupledModel& model);
+// The fast path's step (FastIntegrator): the reference's default. At twice that the explicit creep
+// forces against the rail's small point mass at the contact (modes to 8 kHz) already lose the
+// lateral and longitudinal forces of the wheel-flat impact (RMS differences of 40-500 %), at four
+// times the vertical peak is 2.6 % low; the contact, not the linear parts, sets the step.
+double fast_time_step_s(const CoupledModel& model);
 
 // Records one sample of every channel at the integrator's current state.
 void record(const CoupledModel& model, const CoupledState& state, const Evaluation& e, Signals& signals);

@@ -3,12 +3,14 @@
 // Bloch structure of the equally spaced sleepers.
 //
 // Sleeper i sits at x_i = i L / N on each rail and every free-rail mode is A cos or A sin(2 pi n
-// x / L), so at the sleepers a mode only sees n mod N: folding the modal coordinates onto
-// p = n mod N (weight A for cosine parity, -i A for sine parity),
-//     Z_p = sum_{n_r = p mod N} w_r q_r,      u_i = Re sum_p Z_p e^{+2 pi i p i / N},
-// is one inverse N-point DFT per rail and axis row; the generalised support forces are its
-// adjoint, Q_r = Re(conj(w_r) G_{p_r}) with G = the forward DFT of the station forces. Two real
-// transforms share each complex FFT (Eigen's unsupported FFT, kissfft).
+// x / L), so at the sleepers a mode only sees the Bloch index p = n mod N, and p and N - p give the
+// same cos and opposite sin. Folding the modal coordinates onto the N real station harmonics
+// (cos 2 pi p i / N, p = 0..N/2; sin 2 pi p i / N, 0 < p < N/2),
+//     Z = sum over modes of w_r q_r e_{col(r)},      u = W Z,      (W: the N x N real DFT)
+// is one N x N product for all rails, rows, displacements and rates together; the generalised
+// support forces are its adjoint, Q_r = w_r (W^T F)_{col(r)}. O(modes + N^2) per evaluation
+// instead of O(N x modes); for the paper's N = 70 a dense real DFT (one GEMM) is faster than an
+// FFT of that mixed-radix length.
 //
 //   track::BlochSupports supports(track);
 //   std::array<Eigen::VectorXd, 2> Q = contact_forces;           // rail modal forces
@@ -16,14 +18,11 @@
 //   supports.add_support_forces(state, Q, sleeper_acceleration);  // Q += -Phi^T (K U + C V)
 //
 // Equal, to round-off, to the support terms of TrackDynamics::rates (tests/test_fast_path.cpp).
-// Holds FFT plans and scratch: one object per integrator, not shared between threads.
+// Holds scratch: one object per integrator, not shared between threads.
 #pragma once
 
 #include <Eigen/Dense>
 #include <array>
-#include <complex>
-#include <unsupported/Eigen/FFT>
-#include <vector>
 
 #include "model/track/track.hpp"
 #include "model/track/track_dynamics.hpp"
@@ -42,19 +41,18 @@ class BlochSupports {
   void add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration);
 
  private:
-  using Complex = std::complex<double>;
   struct RowFold {  // one rail's modes that move one axis row (one family)
     int first = 0, count = 0;
-    Eigen::ArrayXi p;         // n mod N of each mode
-    Eigen::ArrayXcd weight;   // A or -i A
+    Eigen::ArrayXi column;  // the station harmonic of each mode
+    Eigen::ArrayXd weight;  // +-A, or 0 where the harmonic vanishes at every station
   };
   int N_;
   std::array<std::array<RowFold, 3>, 2> folds_;  // [rail][axis row]
+  Eigen::MatrixXd W_;  // N x N: W(i, col) = harmonic col at station i
   Matrix9d K_, C_;
   Eigen::Vector3d inverse_sleeper_inertia_;
-  Eigen::FFT<double> fft_;
-  std::vector<Complex> spectrum_, signal_;
-  Eigen::MatrixXd U_, V_, F_;
+  // Scratch: folded coordinates (N x 12: rail, row, q | qdot), station motion, forces, spectra.
+  Eigen::MatrixXd Z_, S_, U_, V_, F_, G_;
 };
 
 }  // namespace railvv::track

@@ -45,21 +45,18 @@ RailPointSampler::RailPointSampler(const CyclicRail& rail)
 void RailPointSampler::evaluate(double x, Trig& out) const {
   // e^{i n theta} for n = 0..max_n by angle addition, re-anchored every kAnchor wavenumbers.
   const double theta = two_pi_over_L_ * x;
-  std::vector<std::complex<double>>& e = out.phase;
-  e.resize(max_n_ + 1);
+  out.cos_n.resize(max_n_ + 1);
+  out.sin_n.resize(max_n_ + 1);
   const std::complex<double> step(std::cos(theta), std::sin(theta));
+  std::complex<double> e;
   for (int n = 0; n <= max_n_; ++n) {
-    e[n] = n % kAnchor == 0 ? std::complex<double>(std::cos(n * theta), std::sin(n * theta)) : e[n - 1] * step;
+    e = n % kAnchor == 0 ? std::complex<double>(std::cos(n * theta), std::sin(n * theta)) : e * step;
+    out.cos_n(n) = e.real();
+    out.sin_n(n) = e.imag();
   }
-  const int M = mode_count();
-  out.c.resize(M);
-  out.s.resize(M);
-  for (int r = 0; r < M; ++r) {
-    // cosine parity: c = cos, s = sin; sine parity: c = sin, s = -cos (CyclicRail's header).
-    const std::complex<double>& z = e[n_(r)];
-    out.c(r) = cosine_(r) ? z.real() : z.imag();
-    out.s(r) = cosine_(r) ? z.imag() : -z.real();
-  }
+  // cosine parity: c = cos, s = sin; sine parity: c = sin, s = -cos (CyclicRail's header).
+  out.c = cosine_.select(out.cos_n(n_), out.sin_n(n_));
+  out.s = cosine_.select(out.sin_n(n_), -out.cos_n(n_));
 }
 
 RailMotion RailPointSampler::motion(const Trig& at, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {

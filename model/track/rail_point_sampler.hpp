@@ -16,8 +16,6 @@
 
 #include <Eigen/Dense>
 #include <array>
-#include <complex>
-#include <vector>
 
 #include "model/track/cyclic_rail.hpp"
 #include "model/track/rail_motion.hpp"
@@ -30,7 +28,7 @@ class RailPointSampler {
 
   struct Trig {
     Eigen::ArrayXd c, s;  // per mode: displacement and rotation trig factors at x
-    std::vector<std::complex<double>> phase;  // e^{i n k_1 x}, n = 0..max n (scratch)
+    Eigen::ArrayXd cos_n, sin_n;  // cos, sin(n k_1 x), n = 0..max n (scratch)
   };
 
   explicit RailPointSampler(const CyclicRail& rail);

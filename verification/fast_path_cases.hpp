@@ -1,0 +1,9 @@
+// Verification of the fast integration path (issue 9): it follows the reference path (the
+// paper-faithful substructured equations with central differences) through the wheel-flat impact.
+#pragma once
+
+#include "harness/case_registry.hpp"
+
+namespace railvv::verification {
+void add_fast_path_cases(harness::CaseRegistry& registry);
+}

@@ -6,6 +6,7 @@
 // The reference path's split is by subtraction at the run's final state: the track is
 // TrackDynamics::rates, the wheelset the products with eq. (26)'s matrices, the contact the rest of
 // CoupledModel::evaluate; the integrator's own update is what the step costs beyond evaluate.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -70,7 +71,7 @@ PerfResult side_by_side(const PerfContext& ctx, bool rigid) {
   ref_options.integrator = simulation::Integrator::reference;
   fast_options.time_step_s = h_fast;
   fast_options.integrator = simulation::Integrator::fast;
-  ref_options.output_step_s = fast_options.output_step_s = h_fast;
+  ref_options.output_step_s = fast_options.output_step_s = std::max(h_fast, s.run.output_step_s);
   const simulation::SimulationResult ref = simulation::simulate(model, steady.state, ref_options);
   const simulation::SimulationResult fast = simulation::simulate(model, steady.state, fast_options);
 

@@ -59,6 +59,8 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
       samplers_{track::RailPointSampler(model.track().rail(track::Side::outer)),
                 track::RailPointSampler(model.track().rail(track::Side::inner))},
       supports_(std::make_unique<track::BlochSupports>(model.track())) {
+  sleeper_ = supports_->to_harmonics(state_.track.sleeper);
+  sleeper_rate_ = supports_->to_harmonics(state_.track.sleeper_rate);
   evaluate();
   timing_ = {};  // the steps' cost only
 }
@@ -83,7 +85,7 @@ void FastIntegrator::evaluate() {
   wheelset_coordinates_ << s.q, s.qd;
   e.qdd.noalias() -= coupling_off_ * wheelset_coordinates_;
   const auto t2 = Clock::now();
-  supports_->add_support_forces(s.track, e.track.qddot, e.track.sleeper_acceleration);
+  supports_->add_support_forces(s.track.q, s.track.qdot, sleeper_, sleeper_rate_, e.track.qddot, sleeper_force_);
   const auto t3 = Clock::now();
   timing_.contact_s += seconds(t0, t1);
   timing_.wheelset_s += seconds(t1, t2);
@@ -101,8 +103,9 @@ void FastIntegrator::step() {
     rail_force_old_[j] = e.track.qddot[j];
     rails_[j].predict(s.track.q[j], s.track.qdot[j], e.track.qddot[j]);
   }
-  sleeper_force_old_ = e.track.sleeper_acceleration;
-  sleepers_.predict(flat(s.track.sleeper), flat(s.track.sleeper_rate), flat(e.track.sleeper_acceleration));
+  sleeper_force_old_ = sleeper_force_;
+  sleepers_.predict(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_));
+  sleepers_current_ = false;
   const auto t2 = Clock::now();
   s.t_s += h_;
   ++steps_;
@@ -113,11 +116,24 @@ void FastIntegrator::step() {
   wheelset_.correct(s.qd, wheelset_force_old_, e.qdd);
   const auto t4 = Clock::now();
   for (int j = 0; j < 2; ++j) rails_[j].correct(s.track.qdot[j], rail_force_old_[j], e.track.qddot[j]);
-  sleepers_.correct(flat(s.track.sleeper_rate), flat(sleeper_force_old_), flat(e.track.sleeper_acceleration));
+  sleepers_.correct(flat(sleeper_rate_), flat(sleeper_force_old_), flat(sleeper_force_));
   const auto t5 = Clock::now();
   timing_.wheelset_s += seconds(t0, t1) + seconds(t3, t4);
   timing_.track_s += seconds(t1, t2) + seconds(t4, t5);
+  if (!sleeper_.allFinite() || !sleeper_rate_.allFinite()) {
+    throw DivergenceError("the run diverged at step " + std::to_string(steps_) + ", t = " + std::to_string(s.t_s) +
+                          " s (h = " + std::to_string(h_) + " s): sleeper coordinates are not finite");
+  }
   check_finite(s, e, steps_, h_);
+}
+
+const CoupledState& FastIntegrator::state() const {
+  if (!sleepers_current_) {
+    state_.track.sleeper = supports_->to_stations(sleeper_);
+    state_.track.sleeper_rate = supports_->to_stations(sleeper_rate_);
+    sleepers_current_ = true;
+  }
+  return state_;
 }
 
 }  // namespace railvv::simulation

@@ -9,15 +9,17 @@
 //    eq. 26's gyroscopic and stiffness matrices) - one contact evaluation per step, as in the
 //    reference, and the reference's central-difference step where an oscillator has k = c = 0;
 //  * the support forces through the Bloch structure of the equally spaced sleepers
-//    (track::BlochSupports: FFTs over the N stations instead of N x modes products);
+//    (track::BlochSupports): the sleepers are integrated in station harmonics, where the supports
+//    act harmonic by harmonic, so no N x modes product and no transform is left per step;
 //  * the rail's modal sums at the moving contact by angle addition (track::RailPointSampler).
 //
 //   FastIntegrator integ(model, h, steady.state);
 //   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference
 //   integ.timing();                                  // wall seconds in contact / wheelset / track
 //
-// evaluation() holds the contact, seat and point outputs as the reference's; its qdd and track
-// rates are the explicit (non-diagonal) accelerations the step holds, not the total ones.
+// evaluation() holds the contact, seat and point outputs as the reference's; its qdd and rail
+// rates are the explicit (non-diagonal) accelerations the step holds, not the total ones, and it
+// has no sleeper accelerations (they are kept in harmonics).
 #pragma once
 
 #include <array>
@@ -46,7 +48,8 @@ class FastIntegrator {
   FastIntegrator(const CoupledModel& model, double time_step_s, CoupledState initial);
 
   void step();
-  const CoupledState& state() const { return state_; }
+  // The sleepers' station coordinates are brought up to date from their harmonics on demand.
+  const CoupledState& state() const;
   const Evaluation& evaluation() const { return evaluation_; }
   double time_step_s() const { return h_; }
   long steps() const { return steps_; }
@@ -58,7 +61,8 @@ class FastIntegrator {
 
   const CoupledModel& model_;
   double h_;
-  CoupledState state_;
+  mutable CoupledState state_;
+  mutable bool sleepers_current_ = true;
   Evaluation evaluation_;
   long steps_ = 0;
   StepTiming timing_;
@@ -76,7 +80,8 @@ class FastIntegrator {
   // f_n, kept for the velocity ramp.
   Eigen::VectorXd wheelset_force_old_;
   std::array<Eigen::VectorXd, 2> rail_force_old_;
-  Eigen::MatrixXd sleeper_force_old_;
+  // The sleepers in station harmonics (3 x N): coordinates, rates, explicit accelerations.
+  Eigen::MatrixXd sleeper_, sleeper_rate_, sleeper_force_, sleeper_force_old_;
 };
 
 }  // namespace railvv::simulation

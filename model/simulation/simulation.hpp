@@ -46,10 +46,11 @@ struct SimulationResult {
 // peak is 4 % low; from an eighth to a sixteenth it changes by 0.5 % (verification/simulation/
 // time-step).
 double default_time_step_s(const CoupledModel& model);
-// The fast path's step (FastIntegrator): the reference's default. At twice that the explicit creep
-// forces against the rail's small point mass at the contact (modes to 8 kHz) already lose the
-// lateral and longitudinal forces of the wheel-flat impact (RMS differences of 40-500 %), at four
-// times the vertical peak is 2.6 % low; the contact, not the linear parts, sets the step.
+// The fast path's step (FastIntegrator): the reference's default. Measured on the tangent wheel
+// flat: at twice that step the lateral and longitudinal contact forces already depart from the
+// reference's (RMS differences of 40-500 %), at four times the vertical peak is 2.6 % low, at
+// eight times the run diverges laterally; the explicit contact (most likely its creep forces
+// against the rail's small point mass with modes to 8 kHz), not the linear parts, sets the step.
 double fast_time_step_s(const CoupledModel& model);
 
 // Records one sample of every channel at the integrator's current state.

@@ -26,6 +26,7 @@ Eigen::MatrixXd station_harmonics(int N) {
 BlochSupports::BlochSupports(const Track& track)
     : N_(track.sleepers()),
       W_(station_harmonics(track.sleepers())),
+      D_((W_.transpose() * W_).diagonal()),
       K_(track.station().stiffness()),
       C_(track.station().damping()),
       inverse_sleeper_inertia_(track.station().sleeper_inertia().cwiseInverse()) {
@@ -67,46 +68,66 @@ BlochSupports::BlochSupports(const Track& track)
   }
 }
 
-void BlochSupports::station_motion(const TrackState& s, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
-  Z_.setZero(N_, 12);
+Eigen::MatrixXd BlochSupports::to_harmonics(const Eigen::MatrixXd& station_rows) const {
+  return (station_rows * W_) * D_.cwiseInverse().asDiagonal();
+}
+
+Eigen::MatrixXd BlochSupports::to_stations(const Eigen::MatrixXd& harmonic_rows) const {
+  return harmonic_rows * W_.transpose();
+}
+
+void BlochSupports::fold(const std::array<Eigen::VectorXd, 2>& q, Eigen::MatrixXd& harmonics) const {
   for (int j = 0; j < 2; ++j) {
     for (int a = 0; a < 3; ++a) {
       const RowFold& f = folds_[j][a];
-      const int col = 2 * (3 * j + a);
-      const double* q = s.q[j].data() + f.first;
-      const double* v = s.qdot[j].data() + f.first;
-      for (int k = 0; k < f.count; ++k) {
-        Z_(f.column(k), col) += f.weight(k) * q[k];
-        Z_(f.column(k), col + 1) += f.weight(k) * v[k];
-      }
+      auto row = harmonics.row(3 * j + a);
+      row.setZero();
+      const double* x = q[j].data() + f.first;
+      for (int k = 0; k < f.count; ++k) row(f.column(k)) += f.weight(k) * x[k];
     }
   }
-  S_.noalias() = W_ * Z_;  // N x 12: station values
-  U.resize(9, N_);
-  V.resize(9, N_);
-  for (int r = 0; r < 6; ++r) {
-    U.row(r) = S_.col(2 * r).transpose();
-    V.row(r) = S_.col(2 * r + 1).transpose();
-  }
+}
+
+void BlochSupports::station_motion(const TrackState& s, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
+  U_.resize(9, N_);
+  V_.resize(9, N_);
+  fold(s.q, U_);
+  fold(s.qdot, V_);
+  U = U_ * W_.transpose();
+  V = V_ * W_.transpose();
   U.bottomRows(3) = s.sleeper;
   V.bottomRows(3) = s.sleeper_rate;
 }
 
-void BlochSupports::add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q,
-                                       Eigen::MatrixXd& sleeper_acceleration) {
-  station_motion(s, U_, V_);
+void BlochSupports::add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
+                                       const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate,
+                                       std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) {
+  U_.resize(9, N_);
+  V_.resize(9, N_);
+  fold(q, U_);
+  fold(qdot, V_);
+  U_.bottomRows(3) = sleeper;
+  V_.bottomRows(3) = sleeper_rate;
+  // The elements are the same at every station: they act on each harmonic alone.
   F_.noalias() = -(K_ * U_);
   F_.noalias() -= C_ * V_;
-  G_.noalias() = W_.transpose() * F_.topRows(6).transpose();  // N x 6: harmonics of the rail forces
   for (int j = 0; j < 2; ++j) {
     for (int a = 0; a < 3; ++a) {
       const RowFold& f = folds_[j][a];
-      const double* g = G_.col(3 * j + a).data();
+      // Station forces F = F^ W^T; their generalised forces w_r (W^T F^T)_col = w_r D_col F^_col.
+      const Eigen::VectorXd g = F_.row(3 * j + a).transpose().cwiseProduct(D_);
       double* out = Q[j].data() + f.first;
-      for (int k = 0; k < f.count; ++k) out[k] += f.weight(k) * g[f.column(k)];
+      for (int k = 0; k < f.count; ++k) out[k] += f.weight(k) * g(f.column(k));
     }
   }
   sleeper_acceleration = inverse_sleeper_inertia_.asDiagonal() * F_.bottomRows(3);
+}
+
+void BlochSupports::add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q,
+                                       Eigen::MatrixXd& sleeper_acceleration) {
+  Eigen::MatrixXd harmonic_acceleration;
+  add_support_forces(s.q, s.qdot, to_harmonics(s.sleeper), to_harmonics(s.sleeper_rate), Q, harmonic_acceleration);
+  sleeper_acceleration = to_stations(harmonic_acceleration);
 }
 
 }  // namespace railvv::track

@@ -4,18 +4,19 @@
 //
 // Sleeper i sits at x_i = i L / N on each rail and every free-rail mode is A cos or A sin(2 pi n
 // x / L), so at the sleepers a mode only sees the Bloch index p = n mod N, and p and N - p give the
-// same cos and opposite sin. Folding the modal coordinates onto the N real station harmonics
-// (cos 2 pi p i / N, p = 0..N/2; sin 2 pi p i / N, 0 < p < N/2),
-//     Z = sum over modes of w_r q_r e_{col(r)},      u = W Z,      (W: the N x N real DFT)
-// is one N x N product for all rails, rows, displacements and rates together; the generalised
-// support forces are its adjoint, Q_r = w_r (W^T F)_{col(r)}. O(modes + N^2) per evaluation
-// instead of O(N x modes); for the paper's N = 70 a dense real DFT (one GEMM) is faster than an
-// FFT of that mixed-radix length.
+// same cos and opposite sin. In the N real station harmonics (columns of W: cos 2 pi p i / N,
+// p = 0..N/2, and sin 2 pi p i / N, 0 < p < N/2; W^T W = D diagonal) the rail's station motion is
+// the folded modal coordinates themselves,
+//     u = W Z,     Z = sum over modes of w_r q_r e_{col(r)},
+// and with the sleepers in the same harmonics (s = W s^) every support element, being the same at
+// every station, acts harmonic by harmonic: F^ = -(K U^ + C V^), and the generalised forces are
+// Q_r = w_r D_col(r) F^_col(r). No transform at all per evaluation: O(modes + 81 N) instead of the
+// O(N x modes) dense products of TrackDynamics::rates.
 //
 //   track::BlochSupports supports(track);
-//   std::array<Eigen::VectorXd, 2> Q = contact_forces;           // rail modal forces
-//   Eigen::MatrixXd sleeper_acceleration;                         // 3 x N
-//   supports.add_support_forces(state, Q, sleeper_acceleration);  // Q += -Phi^T (K U + C V)
+//   track::BlochSupports::Harmonics h = supports.to_harmonics(state.sleeper);   // 3 x N
+//   supports.add_support_forces(q, qdot, h_s, h_sd, Q, h_acceleration);   // all in harmonics
+//   supports.add_support_forces(state, Q, sleeper_acceleration);          // the same, at stations
 //
 // Equal, to round-off, to the support terms of TrackDynamics::rates (tests/test_fast_path.cpp).
 // Holds scratch: one object per integrator, not shared between threads.
@@ -34,10 +35,18 @@ class BlochSupports {
   explicit BlochSupports(const Track& track);
 
   int sleepers() const { return N_; }
+  // Rows of 3 x N station values to their station harmonics (s^ = s W D^-1) and back (s = s^ W^T).
+  Eigen::MatrixXd to_harmonics(const Eigen::MatrixXd& station_rows) const;
+  Eigen::MatrixXd to_stations(const Eigen::MatrixXd& harmonic_rows) const;
   // Station coordinates (rows 0..2 outer rail w_y, w_z, psi_x at each sleeper, 3..5 inner, 6..8
   // sleeper y, z, phi) of the state and their rates: 9 x N each.
   void station_motion(const TrackState& s, Eigen::MatrixXd& U, Eigen::MatrixXd& V);
-  // Q[side] += the generalised support forces on the rail modes; the sleepers' accelerations.
+  // Q[side] += the generalised support forces on the rail modes, and the sleepers' accelerations,
+  // with the sleepers' coordinates, rates and accelerations in station harmonics (3 x N).
+  void add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
+                          const Eigen::MatrixXd& sleeper_harmonics, const Eigen::MatrixXd& sleeper_rate_harmonics,
+                          std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration_harmonics);
+  // The same with the sleepers at the stations (TrackState's form).
   void add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration);
 
  private:
@@ -49,10 +58,12 @@ class BlochSupports {
   int N_;
   std::array<std::array<RowFold, 3>, 2> folds_;  // [rail][axis row]
   Eigen::MatrixXd W_;  // N x N: W(i, col) = harmonic col at station i
+  Eigen::VectorXd D_;  // W^T W (diagonal)
   Matrix9d K_, C_;
   Eigen::Vector3d inverse_sleeper_inertia_;
-  // Scratch: folded coordinates (N x 12: rail, row, q | qdot), station motion, forces, spectra.
-  Eigen::MatrixXd Z_, S_, U_, V_, F_, G_;
+  // Scratch: harmonic motion and forces (9 x N).
+  Eigen::MatrixXd U_, V_, F_;
+  void fold(const std::array<Eigen::VectorXd, 2>& q, Eigen::MatrixXd& harmonics) const;
 };
 
 }  // namespace railvv::track

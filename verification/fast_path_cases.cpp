@@ -11,9 +11,10 @@ namespace {
 
 harness::Outcome fast_path_agreement(const harness::CaseContext& ctx) {
   // The tangent-track wheel flat (validation/cases/tangent-wheel-flat.toml, flexible wheelset,
-  // full track) from the same steady state by both integrators, each at its own default step,
-  // sampled on the same time base: the fast path's peaks and its RMS difference from the
-  // reference, which is computed here.
+  // full track) from the same steady state by both integrators at the fast path's step (half the
+  // reference's default, where the reference's peak has converged to ~0.5 %, verification/
+  // simulation/time-step), sampled on the same time base: the fast path's peaks and its RMS
+  // difference from the reference, which is computed here.
   const simulation::Scenario s =
       deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
@@ -21,7 +22,7 @@ harness::Outcome fast_path_agreement(const harness::CaseContext& ctx) {
   simulation::SimulationOptions ref_options, fast_options;
   ref_options.integrator = simulation::Integrator::reference;
   fast_options.integrator = simulation::Integrator::fast;
-  const double h_ref = simulation::default_time_step_s(model), h_fast = simulation::fast_time_step_s(model);
+  const double h_fast = simulation::fast_time_step_s(model), h_ref = h_fast;
   ref_options.time_step_s = h_ref;
   fast_options.time_step_s = h_fast;
   ref_options.output_step_s = fast_options.output_step_s = std::max(h_fast, s.run.output_step_s);

@@ -64,7 +64,9 @@ PerfResult side_by_side(const PerfContext& ctx, bool rigid) {
   s.run.duration_s = kDuration_s;
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState steady = simulation::solve_steady_state(model);
-  const double h_ref = simulation::default_time_step_s(model), h_fast = simulation::fast_time_step_s(model);
+  // Both at the fast path's step, where they agree to round-off of the schemes (at the
+  // reference's default step, twice as long, each is about 0.5 % from the converged peak).
+  const double h_fast = simulation::fast_time_step_s(model), h_ref = h_fast;
   // Samples on the common time base of both steps.
   simulation::SimulationOptions ref_options, fast_options;
   ref_options.time_step_s = h_ref;

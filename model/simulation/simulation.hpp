@@ -46,11 +46,12 @@ struct SimulationResult {
 // peak is 4 % low; from an eighth to a sixteenth it changes by 0.5 % (verification/simulation/
 // time-step).
 double default_time_step_s(const CoupledModel& model);
-// The fast path's step (FastIntegrator): the reference's default. Measured on the tangent wheel
-// flat: at twice that step the lateral and longitudinal contact forces already depart from the
-// reference's (RMS differences of 40-500 %), at four times the vertical peak is 2.6 % low, at
-// eight times the run diverges laterally; the explicit contact (most likely its creep forces
-// against the rail's small point mass with modes to 8 kHz), not the linear parts, sets the step.
+// The fast path's step (FastIntegrator): half the reference's default. Measured on the tangent
+// wheel flat (flexible wheelset, full track): at h/2 the two paths' impact peaks agree within
+// 0.003 %, at the reference's h they differ by 1.1 % (each about 0.5 % from the h/2 value, with
+// opposite signs). At 2 h the lateral and longitudinal contact forces already depart from the
+// reference's and at 8 h the run diverges laterally: the explicit contact, not the linear parts,
+// sets the step.
 double fast_time_step_s(const CoupledModel& model);
 
 // Records one sample of every channel at the integrator's current state.

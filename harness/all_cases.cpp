@@ -7,6 +7,7 @@
 #include "verification/excitation_cases.hpp"
 #include "verification/simulation_cases.hpp"
 #include "verification/simulation_energy_cases.hpp"
+#include "verification/fast_path_cases.hpp"
 #include "verification/track_cases.hpp"
 #include "verification/wheelset_cases.hpp"
 
@@ -20,6 +21,7 @@ CaseRegistry all_cases() {
   verification::add_wheelset_cases(registry);
   verification::add_simulation_cases(registry);
   verification::add_simulation_energy_cases(registry);
+  verification::add_fast_path_cases(registry);
   calibration_cases::add_track_calibration_cases(registry);
   validation::add_coupled_cases(registry);
   validation::add_excitation_cases(registry);

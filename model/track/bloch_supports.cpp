@@ -1,0 +1,133 @@
+#include "model/track/bloch_supports.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <vector>
+
+namespace railvv::track {
+
+namespace {
+
+// The real station harmonics of N sleepers: columns 0..N/2 cos(2 pi p i / N), then sin for
+// 0 < p < N/2 (N columns in all, an orthogonal basis of R^N).
+Eigen::MatrixXd station_harmonics(int N) {
+  Eigen::MatrixXd W(N, N);
+  const int half = N / 2;
+  for (int i = 0; i < N; ++i) {
+    for (int p = 0; p <= half; ++p) W(i, p) = std::cos(2.0 * std::numbers::pi * p * i / N);
+    for (int p = 1; 2 * p < N; ++p) W(i, half + p) = std::sin(2.0 * std::numbers::pi * p * i / N);
+  }
+  return W;
+}
+
+}  // namespace
+
+BlochSupports::BlochSupports(const Track& track)
+    : N_(track.sleepers()),
+      W_(station_harmonics(track.sleepers())),
+      D_((W_.transpose() * W_).diagonal()),
+      K_(track.station().stiffness()),
+      C_(track.station().damping()),
+      inverse_sleeper_inertia_(track.station().sleeper_inertia().cwiseInverse()) {
+  constexpr Family row_family[3] = {Family::lateral, Family::vertical, Family::torsion};
+  const int half = N_ / 2;
+  for (Side side : kSides) {
+    const CyclicRail& rail = track.rail(side);
+    // The Bloch folding needs sleeper i at exactly i L / N.
+    const double bay = track.bay_length_m(side);
+    if (std::abs(rail.length_m() - N_ * bay) > 1e-9 * rail.length_m()) {
+      throw std::logic_error("BlochSupports: the cyclic rail is not N sleeper bays long");
+    }
+    for (int a = 0; a < 3; ++a) {
+      RowFold& f = folds_[index_of(side)][a];
+      f.first = -1;
+      std::vector<int> column;
+      std::vector<double> weight;
+      for (int r = 0; r < rail.mode_count(); ++r) {
+        const RailMode& m = rail.mode(r);
+        if (m.family != row_family[a]) continue;
+        if (f.first < 0) f.first = r;
+        if (r != f.first + f.count) throw std::logic_error("BlochSupports: the rail's mode families are not contiguous");
+        ++f.count;
+        const int p = m.n % N_, folded = std::min(p, N_ - p);
+        if (m.parity == Parity::cosine) {
+          column.push_back(folded);
+          weight.push_back(m.displacement_amplitude);
+        } else {
+          // sin(2 pi (N - p) i / N) = -sin(2 pi p i / N); sin vanishes at every station for p = 0, N/2.
+          const bool vanishes = folded == 0 || 2 * folded == N_;
+          column.push_back(vanishes ? 0 : half + folded);
+          weight.push_back(vanishes ? 0.0 : (p == folded ? 1.0 : -1.0) * m.displacement_amplitude);
+        }
+      }
+      f.first = std::max(f.first, 0);
+      f.column = Eigen::Map<Eigen::ArrayXi>(column.data(), static_cast<Eigen::Index>(column.size()));
+      f.weight = Eigen::Map<Eigen::ArrayXd>(weight.data(), static_cast<Eigen::Index>(weight.size()));
+    }
+  }
+}
+
+Eigen::MatrixXd BlochSupports::to_harmonics(const Eigen::MatrixXd& station_rows) const {
+  return (station_rows * W_) * D_.cwiseInverse().asDiagonal();
+}
+
+Eigen::MatrixXd BlochSupports::to_stations(const Eigen::MatrixXd& harmonic_rows) const {
+  return harmonic_rows * W_.transpose();
+}
+
+void BlochSupports::fold(const std::array<Eigen::VectorXd, 2>& q, Eigen::MatrixXd& harmonics) const {
+  for (int j = 0; j < 2; ++j) {
+    for (int a = 0; a < 3; ++a) {
+      const RowFold& f = folds_[j][a];
+      auto row = harmonics.row(3 * j + a);
+      row.setZero();
+      const double* x = q[j].data() + f.first;
+      for (int k = 0; k < f.count; ++k) row(f.column(k)) += f.weight(k) * x[k];
+    }
+  }
+}
+
+void BlochSupports::station_motion(const TrackState& s, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
+  U_.resize(9, N_);
+  V_.resize(9, N_);
+  fold(s.q, U_);
+  fold(s.qdot, V_);
+  U = U_ * W_.transpose();
+  V = V_ * W_.transpose();
+  U.bottomRows(3) = s.sleeper;
+  V.bottomRows(3) = s.sleeper_rate;
+}
+
+void BlochSupports::add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
+                                       const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate,
+                                       std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) {
+  U_.resize(9, N_);
+  V_.resize(9, N_);
+  fold(q, U_);
+  fold(qdot, V_);
+  U_.bottomRows(3) = sleeper;
+  V_.bottomRows(3) = sleeper_rate;
+  // The elements are the same at every station: they act on each harmonic alone.
+  F_.noalias() = -(K_ * U_);
+  F_.noalias() -= C_ * V_;
+  for (int j = 0; j < 2; ++j) {
+    for (int a = 0; a < 3; ++a) {
+      const RowFold& f = folds_[j][a];
+      // Station forces F = F^ W^T; their generalised forces w_r (W^T F^T)_col = w_r D_col F^_col.
+      const Eigen::VectorXd g = F_.row(3 * j + a).transpose().cwiseProduct(D_);
+      double* out = Q[j].data() + f.first;
+      for (int k = 0; k < f.count; ++k) out[k] += f.weight(k) * g(f.column(k));
+    }
+  }
+  sleeper_acceleration = inverse_sleeper_inertia_.asDiagonal() * F_.bottomRows(3);
+}
+
+void BlochSupports::add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q,
+                                       Eigen::MatrixXd& sleeper_acceleration) {
+  Eigen::MatrixXd harmonic_acceleration;
+  add_support_forces(s.q, s.qdot, to_harmonics(s.sleeper), to_harmonics(s.sleeper_rate), Q, harmonic_acceleration);
+  sleeper_acceleration = to_stations(harmonic_acceleration);
+}
+
+}  // namespace railvv::track

@@ -3,6 +3,7 @@
 #include "calibration/track_calibration_cases.hpp"
 #include "validation/coupled_cases.hpp"
 #include "validation/excitation_cases.hpp"
+#include "validation/roughness_cases.hpp"
 #include "verification/contact_cases.hpp"
 #include "verification/excitation_cases.hpp"
 #include "verification/simulation_cases.hpp"
@@ -21,6 +22,7 @@ CaseRegistry all_cases() {
   calibration_cases::add_track_calibration_cases(registry);
   validation::add_coupled_cases(registry);
   validation::add_excitation_cases(registry);
+  validation::add_roughness_cases(registry);
   return registry;
 }
 

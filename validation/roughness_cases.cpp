@@ -1,0 +1,301 @@
+#include "validation/roughness_cases.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "model/deck/scenario_deck.hpp"
+#include "model/signal/third_octave.hpp"
+#include "model/simulation/simulation.hpp"
+#include "model/simulation/steady_state.hpp"
+
+namespace railvv::validation {
+
+namespace {
+
+using geometry::Wheel;
+
+// Seeds 1..kSeeds, each giving both rails their own realisation of eq. (42). Five is the issue's
+// minimum; each seed costs one flexible and one rigid run.
+constexpr int kSeeds = 5;
+// The run starts from the steady state of the even track, so the roughness under the wheels
+// switches on at t = 0; 30 ms (two periods of the ~70 Hz P2 resonance, at its damping a decay to
+// a few per cent) are left out of every measure.
+constexpr double kSettle_s = 0.03;
+// Bands of the force spectra: up to half the 10 kHz Nyquist of the 20 kHz output, as the
+// paper's model is valid to 1.5 kHz and its Figs. 8-9 end at a few kHz.
+constexpr double kLowestBand_Hz = 31.5, kHighestBand_Hz = 5000.0;
+
+struct RoughnessRun {
+  simulation::Signals signals;
+  std::array<double, 2> steady_vertical_N{};           // by geometry::index(Wheel)
+  std::array<std::vector<double>, 2> roughness_m;      // the rail's height under each wheel, per sample
+  double real_time_factor = 0.0;
+};
+
+// The samples of `v` at t >= kSettle_s.
+std::vector<double> settled(const simulation::Signals& s, const std::vector<double>& v) {
+  std::vector<double> out;
+  for (std::size_t i = 0; i < s.samples(); ++i) {
+    if (s.time_s()[i] >= kSettle_s) out.push_back(v[i]);
+  }
+  return out;
+}
+
+// One run per seed, all from the steady state of the even track (it ignores the irregularity,
+// so every seed shares it; later seeds warm-start from the first).
+std::vector<RoughnessRun> run_seeds(simulation::Scenario s, bool rigid, const harness::CaseContext& ctx, int runs_before,
+                                    int runs_total) {
+  s.wheelset.rigid = rigid;
+  std::vector<RoughnessRun> runs;
+  std::optional<simulation::SteadyState> first;
+  for (int seed = 1; seed <= kSeeds; ++seed) {
+    s.excitation.random.seed = static_cast<std::uint64_t>(seed);
+    const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
+    simulation::SteadyStateOptions so;
+    if (first) so.warm_start = &*first;
+    const simulation::SteadyState ss = simulation::solve_steady_state(model, so);
+    if (!first) first = ss;
+    const int done = runs_before + seed - 1;
+    const simulation::SimulationResult r = simulation::simulate(
+        model, ss.state, {}, [&](double f) { ctx.progress((done + f) / runs_total); });
+    RoughnessRun run;
+    run.signals = r.signals;
+    run.real_time_factor = r.real_time_factor();
+    for (Wheel w : geometry::kWheels) {
+      const int k = geometry::index(w);
+      run.steady_vertical_N[k] = ss.evaluation.wheels[k].forces.vertical_N;
+      const auto rail = w == Wheel::outer ? excitation::Rail::outer : excitation::Rail::inner;
+      for (double t : r.signals.time_s()) {
+        run.roughness_m[k].push_back(model.excitation().rail_height_m(rail, model.rail_position_m(w, t)));
+      }
+    }
+    runs.push_back(std::move(run));
+    ctx.progress(static_cast<double>(done + 1) / runs_total);
+  }
+  return runs;
+}
+
+std::string vertical(Wheel w) { return std::string(geometry::name(w)) + "_vertical_N"; }
+
+// Extreme vertical force over the steady one: the maximum on the outer wheel, the minimum on
+// the inner (Section 5.2's "maximum dynamic force on the outer wheel", "minimum contact force
+// on the inner wheel").
+double extreme_over_steady(const RoughnessRun& run, Wheel w) {
+  const auto f = settled(run.signals, run.signals[vertical(w)]);
+  const double extreme = w == Wheel::outer ? *std::max_element(f.begin(), f.end()) : *std::min_element(f.begin(), f.end());
+  return extreme / run.steady_vertical_N[geometry::index(w)];
+}
+
+struct Spread {
+  double mean = 0.0, std = 0.0, min = 0.0, max = 0.0;
+};
+
+Spread spread_of(const std::vector<double>& v) {
+  Spread s;
+  s.mean = std::accumulate(v.begin(), v.end(), 0.0) / v.size();
+  for (double x : v) s.std += (x - s.mean) * (x - s.mean);
+  s.std = v.size() > 1 ? std::sqrt(s.std / (v.size() - 1)) : 0.0;
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  s.min = *lo;
+  s.max = *hi;
+  return s;
+}
+
+// Third-octave levels of a channel, its band mean squares averaged over the seeds (the energy
+// mean, the estimate of the band level of the random process), in dB re `reference`.
+std::vector<double> mean_band_levels(const std::vector<RoughnessRun>& runs,
+                                     const std::function<const std::vector<double>&(const RoughnessRun&)>& channel,
+                                     const std::vector<signal::Band>& bands, double reference) {
+  std::vector<double> ms(bands.size(), 0.0);
+  for (const RoughnessRun& run : runs) {
+    const double fs = (run.signals.samples() - 1) / (run.signals.time_s().back() - run.signals.time_s().front());
+    const auto m = signal::band_mean_square(settled(run.signals, channel(run)), fs, bands);
+    for (std::size_t b = 0; b < bands.size(); ++b) ms[b] += m[b] / runs.size();
+  }
+  std::vector<double> levels;
+  for (double m : ms) levels.push_back(signal::level_dB(m, reference));
+  return levels;
+}
+
+// Mean absolute level difference over the bands below (`above` false) or from 1 kHz up.
+double mean_abs_difference_dB(const std::vector<double>& a, const std::vector<double>& b,
+                              const std::vector<signal::Band>& bands, bool above) {
+  double sum = 0.0;
+  int n = 0;
+  for (std::size_t k = 0; k < bands.size(); ++k) {
+    if ((bands[k].nominal() >= 1000.0) != above) continue;
+    sum += std::abs(a[k] - b[k]);
+    ++n;
+  }
+  return sum / n;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream s;
+  s.precision(digits);
+  s << std::fixed << v;
+  return s.str();
+}
+
+harness::Series history(const RoughnessRun& run, const std::vector<double>& v, const std::string& label, double scale,
+                        double offset) {
+  harness::Series s{label, {}, {}, harness::Series::Style::lines};
+  for (std::size_t i = 0; i < run.signals.samples(); ++i) {
+    if (run.signals.time_s()[i] < kSettle_s) continue;
+    s.x.push_back(run.signals.time_s()[i]);
+    s.y.push_back(scale * v[i] + offset);
+  }
+  return s;
+}
+
+// Figs. 5-7: the force histories of seed 1, flexible and rigid; the vertical one with the
+// roughness under each wheel overlaid (scaled and offset, as the paper does in Fig. 3).
+harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun& rigid, const std::string& component,
+                                const std::string& title, bool with_roughness) {
+  harness::Figure fig;
+  fig.name = component + "_force";
+  fig.title = title;
+  fig.x_label = "t [s]";
+  fig.y_label = component + " contact force on the rail [kN]";
+  double lowest_kN = INFINITY;
+  for (const auto* run : {&flexible, &rigid}) {
+    for (Wheel w : geometry::kWheels) {
+      const std::string channel = std::string(geometry::name(w)) + "_" + component + "_N";
+      const std::string label = std::string(run == &flexible ? "flexible, " : "rigid, ") + std::string(geometry::name(w));
+      fig.series.push_back(history(*run, run->signals[channel], label, 1e-3, 0.0));
+      const auto& y = fig.series.back().y;
+      lowest_kN = std::min(lowest_kN, *std::min_element(y.begin(), y.end()));
+    }
+  }
+  if (with_roughness) {
+    for (Wheel w : geometry::kWheels) {
+      const auto& z = flexible.roughness_m[geometry::index(w)];
+      double peak_um = 0.0;
+      for (double v : z) peak_um = std::max(peak_um, 1e6 * std::abs(v));
+      const double offset_kN = std::floor(lowest_kN - peak_um - 2.0) - (w == Wheel::inner ? 2.0 * peak_um : 0.0);
+      const std::string label = std::string(geometry::name(w)) + " rail roughness, 1 um = 1 kN, offset " + fixed(offset_kN, 0) + " kN";
+      fig.series.push_back(history(flexible, z, label, 1e6, offset_kN));
+    }
+  }
+  return fig;
+}
+
+// Figs. 8-9: band levels of the vertical force (dB re 1 kN) of both models and of the roughness
+// under the wheel (dB re 1 um), all against frequency.
+harness::Figure band_spectrum_figure(Wheel w, const std::vector<signal::Band>& bands, const std::vector<double>& flexible,
+                                     const std::vector<double>& rigid, const std::vector<double>& roughness) {
+  const std::string wheel(geometry::name(w));
+  harness::Figure fig;
+  fig.name = wheel + "_band_spectrum";
+  fig.title = "Third-octave spectrum of the " + wheel + " vertical force, mean of " + std::to_string(kSeeds) +
+              " seeds (cf. Fig. " + (w == Wheel::inner ? "8" : "9") + ")";
+  fig.x_label = "third-octave band [Hz]";
+  fig.y_label = "force [dB re 1 kN], roughness [dB re 1 um]";
+  fig.axes = harness::Figure::Axes::log_x;
+  const std::array<std::pair<std::string, const std::vector<double>*>, 3> curves{
+      {{"flexible wheelset", &flexible}, {"rigid wheelset", &rigid}, {wheel + " rail roughness", &roughness}}};
+  for (const auto& [label, levels] : curves) {
+    harness::Series s{label, {}, {}, harness::Series::Style::linespoints};
+    for (std::size_t b = 0; b < bands.size(); ++b) {
+      if (!std::isfinite((*levels)[b])) continue;
+      s.x.push_back(bands[b].nominal());
+      s.y.push_back((*levels)[b]);
+    }
+    fig.series.push_back(std::move(s));
+  }
+  return fig;
+}
+
+harness::Outcome random_roughness(const harness::CaseContext& ctx) {
+  const simulation::Scenario s =
+      deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/curve-random-roughness.toml"));
+  const std::vector<RoughnessRun> flexible = run_seeds(s, false, ctx, 0, 2 * kSeeds);
+  const std::vector<RoughnessRun> rigid = run_seeds(s, true, ctx, kSeeds, 2 * kSeeds);
+  const auto bands = signal::third_octave_bands(kLowestBand_Hz, kHighestBand_Hz);
+
+  harness::Outcome out;
+  harness::Table per_seed{"extremes", "Extreme vertical force over the steady force, per seed",
+                          {"seed", "flexible outer max", "flexible inner min", "rigid outer max", "rigid inner min"}, {}};
+  std::array<std::vector<double>, 2> ratio_flexible, ratio_rigid;
+  for (int k = 0; k < kSeeds; ++k) {
+    std::vector<std::string> row{std::to_string(k + 1)};
+    for (Wheel w : geometry::kWheels) {
+      ratio_flexible[geometry::index(w)].push_back(extreme_over_steady(flexible[k], w));
+      ratio_rigid[geometry::index(w)].push_back(extreme_over_steady(rigid[k], w));
+    }
+    for (const auto* r : {&ratio_flexible, &ratio_rigid}) {
+      for (Wheel w : geometry::kWheels) row.push_back(fixed((*r)[geometry::index(w)].back(), 3));
+    }
+    per_seed.rows.push_back(std::move(row));
+  }
+  for (Wheel w : geometry::kWheels) {
+    const int k = geometry::index(w);
+    const std::string quantity = w == Wheel::outer ? "outer_max_over_steady" : "inner_min_over_steady";
+    const Spread f = spread_of(ratio_flexible[k]), r = spread_of(ratio_rigid[k]);
+    out.measure(quantity, f.mean);
+    out.report(quantity + "_std", f.std, "-");
+    out.report(quantity + "_seed_min", f.min, "-");
+    out.report(quantity + "_seed_max", f.max, "-");
+    out.report("rigid_" + quantity, r.mean, "-");
+    out.report("rigid_" + quantity + "_std", r.std, "-");
+    out.report(std::string(geometry::name(w)) + "_steady_vertical_N", flexible.front().steady_vertical_N[k], "N");
+    out.report("rigid_" + std::string(geometry::name(w)) + "_steady_vertical_N", rigid.front().steady_vertical_N[k], "N");
+  }
+
+  for (Wheel w : geometry::kWheels) {
+    const int k = geometry::index(w);
+    const std::string wheel(geometry::name(w));
+    const auto force = [&](const RoughnessRun& r) -> const std::vector<double>& { return r.signals[vertical(w)]; };
+    const auto height = [&](const RoughnessRun& r) -> const std::vector<double>& { return r.roughness_m[k]; };
+    const auto lf = mean_band_levels(flexible, force, bands, 1e3);
+    const auto lr = mean_band_levels(rigid, force, bands, 1e3);
+    const auto lz = mean_band_levels(flexible, height, bands, 1e-6);
+    const auto peak = [&](const std::vector<double>& l) { return bands[std::max_element(l.begin(), l.end()) - l.begin()].nominal(); };
+    out.measure(wheel + "_peak_band_Hz", peak(lf));
+    out.report("rigid_" + wheel + "_peak_band_Hz", peak(lr), "Hz");
+    const double below = mean_abs_difference_dB(lf, lr, bands, false), above = mean_abs_difference_dB(lf, lr, bands, true);
+    out.report(wheel + "_rigid_flexible_difference_below_1kHz_dB", below, "dB");
+    out.report(wheel + "_rigid_flexible_difference_above_1kHz_dB", above, "dB");
+    out.measure(wheel + "_models_differ_mainly_above_1kHz", below < above ? 1.0 : 0.0);
+    harness::Table levels{wheel + "_bands", "Third-octave levels, " + wheel + " wheel (mean of the seeds' band mean squares)",
+                          {"band_Hz", "flexible_dB_re_1kN", "rigid_dB_re_1kN", "roughness_dB_re_1um"}, {}};
+    for (std::size_t b = 0; b < bands.size(); ++b) {
+      levels.rows.push_back({fixed(bands[b].nominal(), 1), fixed(lf[b], 2), fixed(lr[b], 2), fixed(lz[b], 2)});
+    }
+    out.add_table(std::move(levels));
+    out.add_figure(band_spectrum_figure(w, bands, lf, lr, lz));
+  }
+  out.add_table(std::move(per_seed));
+  out.add_figure(force_histories(flexible.front(), rigid.front(), "vertical",
+                                 "Vertical contact forces, ISO 3095 random roughness, seed 1, curve at 150 km/h (cf. Fig. 5)", true));
+  out.add_figure(force_histories(flexible.front(), rigid.front(), "lateral",
+                                 "Lateral contact forces, ISO 3095 random roughness, seed 1 (cf. Fig. 6)", false));
+  out.add_figure(force_histories(flexible.front(), rigid.front(), "longitudinal",
+                                 "Longitudinal contact forces, ISO 3095 random roughness, seed 1 (cf. Fig. 7)", false));
+  out.report("seeds", kSeeds, "-");
+  out.report("analysed_record_s", s.run.duration_s - kSettle_s, "s");
+  out.report("flexible_real_time_factor", flexible.front().real_time_factor, "-");
+  out.report("rigid_real_time_factor", rigid.front().real_time_factor, "-");
+  out.note("Each seed is " + fixed(s.run.duration_s, 3) + " s of simulated time from the even track's steady state; the first " +
+           fixed(kSettle_s, 3) + " s (the roughness switching on) are left out. Band spectra: " + fixed(kLowestBand_Hz, 1) +
+           " Hz to " + fixed(kHighestBand_Hz, 0) + " Hz, the mean of the seeds' band mean squares.");
+  out.note("The roughness is the ISO 3095:2013 limit (the paper cites ISO 3095:2005); its longest band, 40 cm, is 104 Hz at "
+           "150 km/h, so nothing excites the track below it but the sleeper passing (69 Hz) and the start.");
+  out.note("Boundary forces are the uncalibrated defaults (validation/coupled/calibration does not converge yet), so the steady "
+           "state is not Table 2's; the checked quantities are ratios to the model's own steady state.");
+  return out;
+}
+
+}  // namespace
+
+void add_roughness_cases(harness::CaseRegistry& registry) {
+  registry.add({"validation/excitation/random-roughness",
+                "ISO 3095 random roughness in the curve at 150 km/h, 5 seeds, flexible and rigid wheelset: extreme vertical "
+                "forces and band spectra (Figs 5-9)",
+                harness::CaseKind::validation, false, random_roughness});
+}
+
+}  // namespace railvv::validation

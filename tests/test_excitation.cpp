@@ -129,6 +129,29 @@ BOOST_AUTO_TEST_CASE(realisation_reproduces_band_levels) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(wheel_roughness_is_periodic_on_the_circumference_and_its_own_stream) {
+  auto t = deck::Deck::parse("[excitation]\nkind = \"random\"\nwheel_spectrum = \"ISO3095\"\nseed = 5\n", "w.toml").root();
+  const auto e = excitation::build_excitation(deck::read_excitation(t), 0.46);
+  const double circumference = 2 * M_PI * 0.46;
+  BOOST_TEST(e.wheel_profile().components().size() == 22u);
+  BOOST_TEST(e.wheel_profile().rms_m() == e.rail_profile(excitation::Rail::outer).rms_m(), tt::tolerance(0.02));
+  for (double s : {0.1, 1.3, 2.7}) {
+    BOOST_TEST(std::abs(e.wheel_radial_deviation_m(s + 3 * circumference) - e.wheel_radial_deviation_m(s)) < 1e-12);
+    BOOST_TEST(e.wheel_radial_deviation_m(s) != e.rail_height_m(excitation::Rail::outer, s));
+    BOOST_TEST(e.wheel_radial_deviation_m(s) != e.rail_height_m(excitation::Rail::inner, s));
+  }
+  // Every wavelength a whole fraction of the circumference, inside its third-octave band.
+  const auto iso = excitation::read_band_spectrum(kIso);
+  for (std::size_t j = 0; j < iso.wavelength_m.size(); ++j) {
+    const double wavelength = e.wheel_profile().components()[j].wavelength_m();
+    const double order = circumference / wavelength;
+    BOOST_TEST(std::abs(order - std::round(order)) < 1e-9);
+    BOOST_TEST(signal::band_containing(1.0 / wavelength).index == signal::band_containing(1.0 / iso.wavelength_m[j]).index);
+  }
+  auto none = deck::Deck::parse("[excitation]\nkind = \"random\"\n", "n.toml").root();
+  BOOST_TEST(excitation::build_excitation(deck::read_excitation(none), 0.46).wheel_radial_deviation_m(0.3) == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(slope_is_the_derivative) {
   excitation::CosineProfile p;
   p.add(2e-6, 0.06, 0.4);

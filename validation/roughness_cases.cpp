@@ -171,13 +171,17 @@ harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun
     }
   }
   if (with_roughness) {
+    // Half a kN per um, the two rails stacked below the forces.
+    const double kN_per_m = 0.5e6;
+    double peak_kN = 0.0;
+    for (const auto& z : flexible.roughness_m) {
+      for (double v : z) peak_kN = std::max(peak_kN, kN_per_m * std::abs(v));
+    }
+    double offset_kN = std::floor(lowest_kN - peak_kN - 2.0);
     for (Wheel w : geometry::kWheels) {
-      const auto& z = flexible.roughness_m[geometry::index(w)];
-      double peak_um = 0.0;
-      for (double v : z) peak_um = std::max(peak_um, 1e6 * std::abs(v));
-      const double offset_kN = std::floor(lowest_kN - peak_um - 2.0) - (w == Wheel::inner ? 2.0 * peak_um : 0.0);
-      const std::string label = std::string(geometry::name(w)) + " rail roughness, 1 um = 1 kN, offset " + fixed(offset_kN, 0) + " kN";
-      fig.series.push_back(history(flexible, z, label, 1e6, offset_kN));
+      const std::string label = std::string(geometry::name(w)) + " rail roughness, 1 um = 0.5 kN, offset " + fixed(offset_kN, 0) + " kN";
+      fig.series.push_back(history(flexible, flexible.roughness_m[geometry::index(w)], label, kN_per_m, offset_kN));
+      offset_kN = std::floor(offset_kN - 2.0 * peak_kN - 2.0);
     }
   }
   return fig;
@@ -242,6 +246,13 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
     out.report("rigid_" + quantity, r.mean, "-");
     out.report("rigid_" + quantity + "_std", r.std, "-");
     out.report(std::string(geometry::name(w)) + "_steady_vertical_N", flexible.front().steady_vertical_N[k], "N");
+    // The window's mean over the steady force: 1 unless the run drifts from its steady state.
+    std::vector<double> mean_ratio;
+    for (const RoughnessRun& run : flexible) {
+      const auto f = settled(run.signals, run.signals[vertical(w)]);
+      mean_ratio.push_back(std::accumulate(f.begin(), f.end(), 0.0) / f.size() / run.steady_vertical_N[k]);
+    }
+    out.report(std::string(geometry::name(w)) + "_mean_over_steady", spread_of(mean_ratio).mean, "-");
     out.report("rigid_" + std::string(geometry::name(w)) + "_steady_vertical_N", rigid.front().steady_vertical_N[k], "N");
   }
 

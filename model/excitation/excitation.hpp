@@ -56,6 +56,7 @@ class Excitation {
   double wheel_radial_slope(double rolled_distance_m) const;
 
   const CosineProfile& rail_profile(Rail rail) const { return rail == Rail::outer ? outer_ : inner_; }
+  const CosineProfile& wheel_profile() const { return wheel_; }  // random wheel roughness (no flat)
   const std::optional<RoundedWheelFlat>& flat() const { return flat_; }
   std::string summary() const;
 

@@ -295,8 +295,14 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
            " Hz to " + fixed(kHighestBand_Hz, 0) + " Hz, the mean of the seeds' band mean squares.");
   out.note("The roughness is the ISO 3095:2013 limit (the paper cites ISO 3095:2005); its longest band, 40 cm, is 104 Hz at "
            "150 km/h, so nothing excites the track below it but the sleeper passing (69 Hz) and the start.");
-  out.note("Boundary forces are the uncalibrated defaults (validation/coupled/calibration does not converge yet), so the steady "
-           "state is not Table 2's; the checked quantities are ratios to the model's own steady state.");
+  const double sleeper_passing_Hz = s.run.speed_m_s / s.track.sleeper_spacing_m;
+  out.report("sleeper_passing_Hz", sleeper_passing_Hz, "Hz");
+  out.note("Sleeper passing (V/d = " + fixed(sleeper_passing_Hz, 1) + " Hz) falls in the " +
+           fixed(signal::band_containing(sleeper_passing_Hz).nominal(), 0) +
+           " Hz band: its response to the discrete supports is in the force spectra whatever the roughness.");
+  out.note("The deck carries no [boundary]: the uncalibrated defaults (each seat half the axle load less the weight, no lateral "
+           "force, no bogie offsets), so the steady state is not Table 2's; the checked quantities are ratios to the model's own "
+           "steady state.");
   return out;
 }
 

@@ -170,6 +170,10 @@ Balance balance(const simulation::Scenario& s, const simulation::CoupledModel& m
 // references/validation/coupled/calibration.csv), so its yaw is minus ours.
 double angle_of_attack_rad(const simulation::Evaluation& e) { return -e.wheels[0].yaw_rad; }
 
+// The decks of the paper's curve, which share the calibrated [boundary].
+constexpr const char* kCurveDecks[] = {"paper-curve.toml", "curve-wheel-flat.toml", "curve-corrugation.toml",
+                                       "curve-random-roughness.toml"};
+
 harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   const simulation::Scenario s = deck_scenario(ctx, "paper-curve.toml", false);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
@@ -187,14 +191,17 @@ harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   out.measure("boundary_balance_vertical_rel", bal.vertical_rel);
   out.measure("boundary_balance_lateral_rel", bal.lateral_rel);
   out.measure("angle_of_attack_rad", angle_of_attack_rad(c.steady.evaluation));
-  // The deck's [boundary] must be this calibration's (rounded as written there).
-  const simulation::BoundaryConditions& d = s.boundary;
-  out.measure("deck_boundary_force_difference_N",
-              std::max({std::abs(*d.outer_vertical_N - *c.boundary.outer_vertical_N), std::abs(*d.inner_vertical_N - *c.boundary.inner_vertical_N),
-                        std::abs(d.lateral_N - c.boundary.lateral_N)}));
-  out.measure("deck_boundary_offset_difference_m",
-              std::max(std::abs(d.outer_longitudinal_offset_m - c.boundary.outer_longitudinal_offset_m),
-                       std::abs(d.inner_longitudinal_offset_m - c.boundary.inner_longitudinal_offset_m)));
+  // Every curve deck's [boundary] must be this calibration's (rounded as written there).
+  double force_difference = 0.0, offset_difference = 0.0;
+  for (const char* deck : kCurveDecks) {
+    const simulation::BoundaryConditions& d = deck_scenario(ctx, deck, false).boundary;
+    force_difference = std::max({force_difference, std::abs(*d.outer_vertical_N - *c.boundary.outer_vertical_N),
+                                 std::abs(*d.inner_vertical_N - *c.boundary.inner_vertical_N), std::abs(d.lateral_N - c.boundary.lateral_N)});
+    offset_difference = std::max({offset_difference, std::abs(d.outer_longitudinal_offset_m - c.boundary.outer_longitudinal_offset_m),
+                                  std::abs(d.inner_longitudinal_offset_m - c.boundary.inner_longitudinal_offset_m)});
+  }
+  out.measure("deck_boundary_force_difference_N", force_difference);
+  out.measure("deck_boundary_offset_difference_m", offset_difference);
   out.report("seat_outer_vertical_N", *c.boundary.outer_vertical_N, "N");
   out.report("seat_inner_vertical_N", *c.boundary.inner_vertical_N, "N");
   out.report("seat_lateral_N", c.boundary.lateral_N, "N");

@@ -136,7 +136,7 @@ void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& o
 }
 
 track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail,
-                                                 WheelRail& out, Eigen::VectorXd& Q_wheelset) const {
+                                                 WheelRail& out, Eigen::VectorXd& Q_wheelset, ContactInputs* inputs) const {
   const int j = geometry::index(wheel);
   const double x = rail_position_m(wheel, state.t_s);
   const double v_rail = rail_speed_m_s(wheel);
@@ -216,6 +216,11 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
     in.points[i].relative_velocity_m_s = velocity[i];
   }
   forces_->evaluate(wheel, out.geometry, in, running_, out.forces);
+  if (inputs) {
+    inputs->input = in;
+    inputs->phi = phi[primary];
+    inputs->rail_offset_m = offset;
+  }
   track::AxisVector rail_load = track::AxisVector::Zero();  // on the rail axis at x (eq. 33's E^T F)
   for (int i = 0; i < contact::kMaxContactPoints; ++i) {
     const contact::PointForce& f = out.forces.points[i];

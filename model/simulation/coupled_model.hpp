@@ -65,6 +65,16 @@ struct WheelRail {
   double rail_vertical_m = 0.0;        // rail displacement at the primary contact, +Z_T
 };
 
+// The contact's inputs at one evaluation, for integrators that step the contact implicitly
+// (FastIntegrator): the force model's input, the wheel's mode shapes at the primary point
+// (3 x modes; its spin-mode column acts through the rates only, see configuration()) and every
+// point's rail offset of eq. (33).
+struct ContactInputs {
+  contact::WheelInput input;
+  Eigen::Matrix3Xd phi;
+  std::array<Eigen::Vector2d, contact::kMaxContactPoints> rail_offset_m{};
+};
+
 struct Evaluation {
   Eigen::VectorXd qdd;                 // wheelset accelerations
   track::TrackRates track;
@@ -88,6 +98,8 @@ class CoupledModel {
   const contact::ContactTable& contact_table() const { return *table_; }
   const excitation::Excitation& excitation() const { return excitation_; }
   const BoundaryConditions& boundary() const { return boundary_; }
+  const contact::ContactForceModel& contact_forces() const { return *forces_; }
+  const contact::RunningConditions& running_conditions() const { return running_; }
   int wheelset_modes() const { return static_cast<int>(stiffness_.rows()); }
   // The rigid spin mode (the rigid mode with the largest projection on the spin field J u). Its
   // coordinate is cyclic: a rigid spin maps the axisymmetric wheelset onto itself, so only its
@@ -117,8 +129,9 @@ class CoupledModel {
   // penetrations, and returns the load on the rail axis at x, eq. 33's E^T F); and the seat forces
   // of Section 2.2 (into out.seat_force_N / seat_displacement_m, added to Q_wheelset).
   // evaluate() is these two, then the linear operators.
+  // `inputs`, when given, receives what an implicit contact step linearises.
   track::AxisVector evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail, WheelRail& out,
-                                     Eigen::VectorXd& Q_wheelset) const;
+                                     Eigen::VectorXd& Q_wheelset, ContactInputs* inputs = nullptr) const;
   void add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q_wheelset) const;
 
   // Rail coordinate of the contact on `wheel`'s rail at time t.

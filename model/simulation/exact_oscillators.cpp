@@ -9,7 +9,7 @@ ExactOscillators::ExactOscillators(const Eigen::VectorXd& k, const Eigen::Vector
   if (k.size() != c.size()) throw std::invalid_argument("ExactOscillators: stiffness and damping differ in size");
   if (!(h > 0.0)) throw std::invalid_argument("ExactOscillators: the time step must be > 0");
   const Eigen::Index n = k.size();
-  for (Eigen::ArrayXd* a : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rv_}) a->resize(n);
+  for (Eigen::ArrayXd* a : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_}) a->resize(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     // State (q, h v, h^2 f, h^2 df) in time s = t / h, so that the matrix is well scaled
     // (entries k h^2, c h, 1): dq/ds = h v, d(h v)/ds = -k h^2 q - c h (h v) + h^2 f, and f
@@ -21,7 +21,7 @@ ExactOscillators::ExactOscillators(const Eigen::VectorXd& k, const Eigen::Vector
     M(1, 2) = 1.0;
     M(2, 3) = 1.0;
     const Eigen::Matrix4d E = M.exp();
-    qq_(i) = E(0, 0), qv_(i) = E(0, 1) * h, fq_(i) = E(0, 2) * h * h;
+    qq_(i) = E(0, 0), qv_(i) = E(0, 1) * h, fq_(i) = E(0, 2) * h * h, rq_(i) = E(0, 3) * h * h;
     vq_(i) = E(1, 0) / h, vv_(i) = E(1, 1), fv_(i) = E(1, 2) * h, rv_(i) = E(1, 3) * h;
   }
 }

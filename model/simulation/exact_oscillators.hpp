@@ -5,6 +5,10 @@
 //   predict:  (q, v) <- e^{A h} (q, v) + Gamma_0 f_n           f held at f_n (zero-order hold)
 //   correct:  v <- v + Gamma_1 (f_{n+1} - f_n)                 f ramped to f_{n+1} (first-order hold)
 //
+// The ramp's effect on q (position_ramp(), h^2/6 for k = c = 0) and on v (velocity_ramp(), h/2)
+// are the oscillators' responses over the step to a force increment, what an implicit force
+// (ImplicitContact) solves against.
+//
 // with A = [0 1; -k -c] and Gamma_0, Gamma_1 from one 4 x 4 matrix exponential per oscillator
 // (Van Loan's augmented matrix). For k = c = 0 this is exactly the central-difference step of
 // CentralDifference (q + h v + h^2/2 a_n, v + h/2 (a_n + a_{n+1}), predictor v + h a_n), so the
@@ -26,10 +30,12 @@ class ExactOscillators {
   void predict(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v, const Eigen::Ref<const Eigen::VectorXd>& f) const;
   void correct(Eigen::Ref<Eigen::VectorXd> v, const Eigen::Ref<const Eigen::VectorXd>& f_old,
                const Eigen::Ref<const Eigen::VectorXd>& f_new) const;
+  const Eigen::ArrayXd& position_ramp() const { return rq_; }
+  const Eigen::ArrayXd& velocity_ramp() const { return rv_; }
 
  private:
-  // Rows of e^{A h} (qq, qv; vq, vv), the hold of f (fq, fv) and the ramp on v (rv).
-  Eigen::ArrayXd qq_, qv_, vq_, vv_, fq_, fv_, rv_;
+  // Rows of e^{A h} (qq, qv; vq, vv), the hold of f (fq, fv) and the ramp on q and v (rq, rv).
+  Eigen::ArrayXd qq_, qv_, vq_, vv_, fq_, fv_, rq_, rv_;
 };
 
 }  // namespace railvv::simulation

@@ -4,10 +4,16 @@
 //
 //  * the linear, diagonal parts exactly (ExactOscillators): every free-rail mode with its own
 //    omega and damping, the diagonal of the wheelset's eq. (26), the sleepers as free masses;
+//  * the contact implicitly (ImplicitContact): its force ramps from f_n to f_{n+1} over the step
+//    on positions and velocities, f_{n+1} solved, linearised about the prediction, against the
+//    wheel's and rails' point responses over the step - one contact evaluation per step (and six
+//    of the force model alone for its derivatives), and the contact no longer sets the step;
+//  * the sleeper supports implicitly too, harmonic by harmonic (a 9 x 9 matrix per harmonic,
+//    precomputed): the stiff rail pads against the rails' light high modes no longer set the step;
 //  * everything else as forces over the step, held at f_n for the positions and ramped to f_{n+1}
-//    for the velocities (the contact, the sleeper supports, the seats, the off-diagonal part of
-//    eq. 26's gyroscopic and stiffness matrices) - one contact evaluation per step, as in the
-//    reference, and the reference's central-difference step where an oscillator has k = c = 0;
+//    for the velocities (the seats, the off-diagonal part of eq. 26's
+//    gyroscopic and stiffness matrices), the reference's central-difference step where an
+//    oscillator has k = c = 0;
 //  * the support forces through the Bloch structure of the equally spaced sleepers
 //    (track::BlochSupports): the sleepers are integrated in station harmonics, where the supports
 //    act harmonic by harmonic, so no N x modes product and no transform is left per step;
@@ -17,9 +23,10 @@
 //   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference
 //   integ.timing();                                  // wall seconds in contact / wheelset / track
 //
-// evaluation() holds the contact, seat and point outputs as the reference's; its qdd and rail
-// rates are the explicit (non-diagonal) accelerations the step holds, not the total ones, and it
-// has no sleeper accelerations (they are kept in harmonics).
+// evaluation() holds the contact, seat and point outputs as the reference's, the contact's moved to
+// the end of the step along the linearisation (apply_increment); its qdd and rail rates are the
+// explicit (non-diagonal) accelerations the step holds, not the total ones, and it has no sleeper
+// accelerations (they are kept in harmonics).
 #pragma once
 
 #include <array>
@@ -29,6 +36,7 @@
 #include "model/simulation/central_difference.hpp"
 #include "model/simulation/coupled_model.hpp"
 #include "model/simulation/exact_oscillators.hpp"
+#include "model/simulation/implicit_contact.hpp"
 #include "model/track/bloch_supports.hpp"
 #include "model/track/rail_point_sampler.hpp"
 
@@ -36,7 +44,7 @@ namespace railvv::simulation {
 
 // Wall seconds spent per part since the integrator was built.
 struct StepTiming {
-  double contact_s = 0.0;   // rail sums at the contacts and the contact forces
+  double contact_s = 0.0;   // rail sums at the contacts, the contact forces and their implicit step
   double wheelset_s = 0.0;  // seats, off-diagonal eq. (26), the wheelset's exact step
   double track_s = 0.0;     // support forces (Bloch) and the rails' and sleepers' exact step
   std::string summary(long steps) const;
@@ -58,6 +66,11 @@ class FastIntegrator {
  private:
   // The explicit accelerations at state_ into evaluation_ (qdd, track.qddot, sleeper_acceleration).
   void evaluate();
+  // After evaluate() at the predicted state: the contact's force at the end of the step, its
+  // generalised forces into evaluation_ and the ramp's displacement into state_.
+  void implicit_contact();
+  // The same for the sleeper supports, harmonic by harmonic (BlochSupports::implicit_forces).
+  void implicit_supports();
 
   const CoupledModel& model_;
   double h_;
@@ -77,11 +90,24 @@ class FastIntegrator {
   std::array<track::RailPointSampler, 2> samplers_;
   std::array<track::RailPointSampler::Trig, 2> trig_;
   std::unique_ptr<track::BlochSupports> supports_;
+  // The contact's share of the generalised forces (wheelset, rails), now and at f_n; the contact
+  // inputs of the last evaluation; each point's force on its wheel at f_n.
+  Eigen::VectorXd wheelset_contact_, wheelset_contact_old_;
+  std::array<Eigen::VectorXd, 2> rail_contact_, rail_contact_old_;
+  std::array<ContactInputs, 2> contact_inputs_;
+  PerPoint<Eigen::Vector3d> contact_force_old_{};
+  // The wheelset's position ramp with the spin mode's entry zero (its coordinate moves nothing).
+  Eigen::ArrayXd wheelset_position_ramp_;
+  // Each rail's axis compliance over the step (position, velocity ramps), uniform along it.
+  std::array<std::array<Matrix5d, 2>, 2> rail_compliance_;
   // f_n, kept for the velocity ramp.
   Eigen::VectorXd wheelset_force_old_;
   std::array<Eigen::VectorXd, 2> rail_force_old_;
   // The sleepers in station harmonics (3 x N): coordinates, rates, explicit accelerations.
   Eigen::MatrixXd sleeper_, sleeper_rate_, sleeper_force_, sleeper_force_old_;
+  // The support forces in harmonics (9 x N) now and at f_n; scratch for their change on the rails.
+  Eigen::MatrixXd support_force_, support_force_old_;
+  std::array<Eigen::VectorXd, 2> rail_support_change_;
 };
 
 }  // namespace railvv::simulation

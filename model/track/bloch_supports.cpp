@@ -99,9 +99,8 @@ void BlochSupports::station_motion(const TrackState& s, Eigen::MatrixXd& U, Eige
   V.bottomRows(3) = s.sleeper_rate;
 }
 
-void BlochSupports::add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
-                                       const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate,
-                                       std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) {
+void BlochSupports::harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
+                                    const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate, Eigen::MatrixXd& F) {
   U_.resize(9, N_);
   V_.resize(9, N_);
   fold(q, U_);
@@ -109,18 +108,59 @@ void BlochSupports::add_support_forces(const std::array<Eigen::VectorXd, 2>& q, 
   U_.bottomRows(3) = sleeper;
   V_.bottomRows(3) = sleeper_rate;
   // The elements are the same at every station: they act on each harmonic alone.
-  F_.noalias() = -(K_ * U_);
-  F_.noalias() -= C_ * V_;
+  F.noalias() = -(K_ * U_);
+  F.noalias() -= C_ * V_;
+}
+
+void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const {
   for (int j = 0; j < 2; ++j) {
     for (int a = 0; a < 3; ++a) {
       const RowFold& f = folds_[j][a];
       // Station forces F = F^ W^T; their generalised forces w_r (W^T F^T)_col = w_r D_col F^_col.
-      const Eigen::VectorXd g = F_.row(3 * j + a).transpose().cwiseProduct(D_);
+      const Eigen::VectorXd g = F.row(3 * j + a).transpose().cwiseProduct(D_);
       double* out = Q[j].data() + f.first;
       for (int k = 0; k < f.count; ++k) out[k] += f.weight(k) * g(f.column(k));
     }
   }
-  sleeper_acceleration = inverse_sleeper_inertia_.asDiagonal() * F_.bottomRows(3);
+  sleeper_acceleration = inverse_sleeper_inertia_.asDiagonal() * F.bottomRows(3);
+}
+
+void BlochSupports::add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
+                                       const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate,
+                                       std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) {
+  harmonic_forces(q, qdot, sleeper, sleeper_rate, F_);
+  distribute(F_, Q, sleeper_acceleration);
+}
+
+void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_position,
+                                      const std::array<Eigen::ArrayXd, 2>& rail_velocity, double sleeper_position,
+                                      double sleeper_velocity) {
+  // A harmonic force increment dF^_p moves mode r (folded onto p) by ramp_r w_r D_p dF^_p and the
+  // station coordinate U^_p = sum w_r q_r by sum w_r^2 ramp_r D_p dF^_p: diagonal per harmonic.
+  Eigen::MatrixXd gq = Eigen::MatrixXd::Zero(9, N_), gv = Eigen::MatrixXd::Zero(9, N_);
+  for (int j = 0; j < 2; ++j) {
+    for (int a = 0; a < 3; ++a) {
+      const RowFold& f = folds_[j][a];
+      for (int k = 0; k < f.count; ++k) {
+        const double w2 = f.weight(k) * f.weight(k) * D_(f.column(k));
+        gq(3 * j + a, f.column(k)) += w2 * rail_position[j](f.first + k);
+        gv(3 * j + a, f.column(k)) += w2 * rail_velocity[j](f.first + k);
+      }
+    }
+  }
+  gq.bottomRows(3).colwise() = sleeper_position * inverse_sleeper_inertia_;
+  gv.bottomRows(3).colwise() = sleeper_velocity * inverse_sleeper_inertia_;
+  implicit_.resize(N_);
+  for (int p = 0; p < N_; ++p) {
+    const Matrix9d A = Matrix9d::Identity() + K_ * gq.col(p).asDiagonal() + C_ * gv.col(p).asDiagonal();
+    implicit_[p] = A.inverse();
+  }
+}
+
+void BlochSupports::implicit_forces(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const {
+  if (static_cast<int>(implicit_.size()) != N_) throw std::logic_error("BlochSupports::implicit_forces before set_step_response");
+  F.resize(9, N_);
+  for (int p = 0; p < N_; ++p) F.col(p).noalias() = old.col(p) + implicit_[p] * (predicted.col(p) - old.col(p));
 }
 
 void BlochSupports::add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q,

@@ -18,12 +18,17 @@
 //   supports.add_support_forces(q, qdot, h_s, h_sd, Q, h_acceleration);   // all in harmonics
 //   supports.add_support_forces(state, Q, sleeper_acceleration);          // the same, at stations
 //
+// For an implicit step (FastIntegrator) the parts: harmonic_forces() at a state, implicit_forces()
+// the forces at the end of a step solved harmonic by harmonic against the rails' and sleepers'
+// responses over the step (set_step_response), and distribute() into generalised forces.
+//
 // Equal, to round-off, to the support terms of TrackDynamics::rates (tests/test_fast_path.cpp).
 // Holds scratch: one object per integrator, not shared between threads.
 #pragma once
 
 #include <Eigen/Dense>
 #include <array>
+#include <vector>
 
 #include "model/track/track.hpp"
 #include "model/track/track_dynamics.hpp"
@@ -49,6 +54,23 @@ class BlochSupports {
   // The same with the sleepers at the stations (TrackState's form).
   void add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration);
 
+  // The support forces in harmonics (9 x N: rows as station_motion's) at a state.
+  void harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
+                       const Eigen::MatrixXd& sleeper_harmonics, const Eigen::MatrixXd& sleeper_rate_harmonics,
+                       Eigen::MatrixXd& F);
+  // Q[side] += the generalised forces of harmonic forces F, and the sleepers' accelerations (3 x N,
+  // harmonics) they give.
+  void distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const;
+  // The step's responses: displacement and rate of each rail mode per unit generalised force
+  // ramped in over the step, and of a free sleeper per unit acceleration (ExactOscillators'
+  // position_ramp() and velocity_ramp()). Precomputes, per harmonic, the implicit step's matrix
+  // (I + K G_q + C G_v)^-1, G the station coordinates' response to a harmonic force increment.
+  void set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_position, const std::array<Eigen::ArrayXd, 2>& rail_velocity,
+                         double sleeper_position, double sleeper_velocity);
+  // F_{n+1} = F_n + (I + K G_q + C G_v)^-1 (F* - F_n): the forces at the end of the step, linear
+  // in the state, from those at the predicted state (F*) and at the step's start.
+  void implicit_forces(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const;
+
  private:
   struct RowFold {  // one rail's modes that move one axis row (one family)
     int first = 0, count = 0;
@@ -61,6 +83,7 @@ class BlochSupports {
   Eigen::VectorXd D_;  // W^T W (diagonal)
   Matrix9d K_, C_;
   Eigen::Vector3d inverse_sleeper_inertia_;
+  std::vector<Matrix9d> implicit_;  // per harmonic, set_step_response()
   // Scratch: harmonic motion and forces (9 x N).
   Eigen::MatrixXd U_, V_, F_;
   void fold(const std::array<Eigen::VectorXd, 2>& q, Eigen::MatrixXd& harmonics) const;

@@ -86,4 +86,20 @@ void RailPointSampler::add_generalised_force(const Trig& at, const AxisVector& l
   }
 }
 
+Eigen::Matrix<double, 5, 5> RailPointSampler::axis_compliance(const Trig& at, const Eigen::ArrayXd& gain) const {
+  // A family's modes move only its displacement and rotation rows: a 2 x 2 block per family.
+  Eigen::Matrix<double, 5, 5> G = Eigen::Matrix<double, 5, 5>::Zero();
+  for (const Block& b : blocks_) {
+    const auto g = gain.segment(b.first, b.count);
+    const auto u = a_.segment(b.first, b.count) * at.c.segment(b.first, b.count);
+    G(b.displacement_row, b.displacement_row) = (g * u * u).sum();
+    if (b.rotation_row >= 0) {
+      const auto r = b_.segment(b.first, b.count) * at.s.segment(b.first, b.count);
+      G(b.rotation_row, b.rotation_row) = (g * r * r).sum();
+      G(b.displacement_row, b.rotation_row) = G(b.rotation_row, b.displacement_row) = (g * u * r).sum();
+    }
+  }
+  return G;
+}
+
 }  // namespace railvv::track

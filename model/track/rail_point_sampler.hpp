@@ -12,6 +12,7 @@
 //   sampler.evaluate(x, at);                                   // c_r, s_r of every mode at x
 //   track::RailMotion m = sampler.motion(at, q, qdot);          // == motion(shapes(x), q, qdot)
 //   sampler.add_generalised_force(at, load, Q);                 // Q += shapes(x).value^T load
+//   sampler.axis_compliance(at, g);                             // shapes(x).value diag(g) value^T
 #pragma once
 
 #include <Eigen/Dense>
@@ -37,6 +38,9 @@ class RailPointSampler {
   void evaluate(double x, Trig& out) const;
   RailMotion motion(const Trig& at, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
   void add_generalised_force(const Trig& at, const AxisVector& load, Eigen::VectorXd& Q) const;
+  // The axis's response at x to a unit load on the axis at x when mode r responds by gain(r) per
+  // unit generalised force (the exact step's ramp coefficients give the step's point compliance).
+  Eigen::Matrix<double, 5, 5> axis_compliance(const Trig& at, const Eigen::ArrayXd& gain) const;
 
  private:
   struct Block {  // one family's contiguous modes

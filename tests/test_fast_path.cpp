@@ -130,6 +130,46 @@ BOOST_AUTO_TEST_CASE(generalised_support_forces_equal_the_dense_products) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(implicit_support_forces_are_the_forces_at_the_end_of_the_step) {
+  // The supports are linear: F_{n+1} from implicit_forces must be the support forces at the state
+  // the ramp from F_n to F_{n+1} reaches, exactly (to round-off).
+  const track::Track t = curved_track(20, 2000.0);
+  track::BlochSupports bloch(t);
+  const double h = 4e-5;  // well beyond the explicit limit of the pads on the rails' high modes
+  std::array<Eigen::ArrayXd, 2> rq, rv;
+  for (track::Side side : track::kSides) {
+    const track::CyclicRail& rail = t.rail(side);
+    Eigen::VectorXd k(rail.mode_count()), c(rail.mode_count());
+    for (int m = 0; m < rail.mode_count(); ++m) {
+      k(m) = std::pow(rail.mode(m).omega_rad_s, 2);
+      c(m) = 2.0 * rail.modal_damping() * rail.mode(m).omega_rad_s;
+    }
+    const simulation::ExactOscillators o(k, c, h);
+    rq[track::index_of(side)] = o.position_ramp();
+    rv[track::index_of(side)] = o.velocity_ramp();
+  }
+  const simulation::ExactOscillators sleeper(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), h);
+  bloch.set_step_response(rq, rv, sleeper.position_ramp()(0), sleeper.velocity_ramp()(0));
+  const track::TrackState s = random_state(t, 5);
+  const Eigen::MatrixXd sh = bloch.to_harmonics(s.sleeper), sv = bloch.to_harmonics(s.sleeper_rate);
+  Eigen::MatrixXd F;
+  bloch.harmonic_forces(s.q, s.qdot, sh, sv, F);
+  const Eigen::MatrixXd F_old = 0.3 * F;
+  bloch.implicit_forces(F_old, F);
+  std::array<Eigen::VectorXd, 2> dQ;
+  for (int j = 0; j < 2; ++j) dQ[j] = Eigen::VectorXd::Zero(s.q[j].size());
+  Eigen::MatrixXd ds;
+  bloch.distribute(F - F_old, dQ, ds);
+  std::array<Eigen::VectorXd, 2> q = s.q, qdot = s.qdot;
+  for (int j = 0; j < 2; ++j) {
+    q[j].array() += rq[j] * dQ[j].array();
+    qdot[j].array() += rv[j] * dQ[j].array();
+  }
+  Eigen::MatrixXd F_end;
+  bloch.harmonic_forces(q, qdot, sh + sleeper.position_ramp()(0) * ds, sv + sleeper.velocity_ramp()(0) * ds, F_end);
+  BOOST_TEST(relative_difference(F, F_end) < 1e-10);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(rail_point_sampler)
@@ -154,6 +194,16 @@ BOOST_AUTO_TEST_CASE(shapes_at_a_moving_point_equal_the_closed_form_shapes) {
       Eigen::VectorXd Q = Eigen::VectorXd::Zero(rail.mode_count());
       sampler.add_generalised_force(at, load, Q);
       BOOST_TEST(relative_difference(Q, phi.value.transpose() * load) < 1e-11);
+      // The point compliance, and its uniformity along the rail (FastIntegrator computes it once).
+      // Any gain that is a function of the frequency (the exact step's are), so cos / sin pairs share it.
+      Eigen::ArrayXd gain(rail.mode_count());
+      for (int m = 0; m < rail.mode_count(); ++m) gain(m) = 1.0 / (1.0 + 1e-8 * std::pow(rail.mode(m).omega_rad_s, 2));
+      sampler.evaluate(0.0, at);
+      const Eigen::Matrix<double, 5, 5> at_zero = sampler.axis_compliance(at, gain);
+      sampler.evaluate(x, at);
+      const Eigen::Matrix<double, 5, 5> G = sampler.axis_compliance(at, gain);
+      BOOST_TEST(relative_difference(G, phi.value * gain.matrix().asDiagonal() * phi.value.transpose()) < 1e-11);
+      BOOST_TEST(relative_difference(G, at_zero) < 1e-11);
     }
   }
 }
@@ -162,7 +212,7 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(exact_oscillators)
 
-BOOST_AUTO_TEST_CASE(free_masses_take_the_central_difference_step) {
+BOOST_AUTO_TEST_CASE(free_masses_take_the_linear_acceleration_step) {
   const double h = 1e-5;
   const simulation::ExactOscillators o(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), h);
   Eigen::VectorXd q(1), v(1), f(1), g(1);
@@ -173,8 +223,10 @@ BOOST_AUTO_TEST_CASE(free_masses_take_the_central_difference_step) {
   o.predict(q, v, f);
   BOOST_TEST(q(0) == 0.3 - 2.0 * h + 0.5 * h * h * 5.0, tt::tolerance(1e-14));
   BOOST_TEST(v(0) == -2.0 + h * 5.0, tt::tolerance(1e-14));
-  o.correct(v, f, g);
+  o.correct(q, v, f, g);
+  // Central differences on v, Newmark's linear acceleration (beta = 1/6) on q.
   BOOST_TEST(v(0) == -2.0 + 0.5 * h * (5.0 + 7.0), tt::tolerance(1e-14));
+  BOOST_TEST(q(0) == 0.3 - 2.0 * h + h * h * (5.0 / 3.0 + 7.0 / 6.0), tt::tolerance(1e-14));
 }
 
 BOOST_AUTO_TEST_CASE(a_damped_oscillator_is_stepped_exactly) {
@@ -185,13 +237,15 @@ BOOST_AUTO_TEST_CASE(a_damped_oscillator_is_stepped_exactly) {
   Eigen::VectorXd q = Eigen::VectorXd::Constant(1, 1.0), v = Eigen::VectorXd::Zero(1);
   const Eigen::VectorXd fa = Eigen::VectorXd::Constant(1, f0), fb = Eigen::VectorXd::Constant(1, f0 + f1);
   o.predict(q, v, fa);
-  o.correct(v, fa, fb);
+  o.correct(q, v, fa, fb);
   const double rate = f1 / h, b = rate / k, a = (f0 - c * b) / k;  // particular: k (a + b t) + c b = f0 + rate t
   const double wd = std::sqrt(k - 0.25 * c * c), sigma = 0.5 * c;
   const double A = 1.0 - a, B = (0.0 - b + sigma * A) / wd;  // homogeneous: e^{-sigma t}(A cos + B sin)
   const double e = std::exp(-sigma * h);
   const double v_exact = b + e * (-sigma * (A * std::cos(wd * h) + B * std::sin(wd * h)) + wd * (-A * std::sin(wd * h) + B * std::cos(wd * h)));
+  const double q_exact = a + b * h + e * (A * std::cos(wd * h) + B * std::sin(wd * h));
   BOOST_TEST(v(0) == v_exact, tt::tolerance(1e-10));
+  BOOST_TEST(q(0) == q_exact, tt::tolerance(1e-10));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -30,8 +30,11 @@ ChannelAgreement agreement(const Signals& reference, const Signals& other, const
   }
   ChannelAgreement r;
   r.channel = channel;
-  r.reference_peak = *std::max_element(a.begin(), a.end());
-  r.other_peak = *std::max_element(b.begin(), b.end());
+  // The peak is the sample of largest magnitude, with its sign: a channel that is negative
+  // throughout (a longitudinal creep force) peaks at its most negative value.
+  const auto by_magnitude = [](double x, double y) { return std::abs(x) < std::abs(y); };
+  r.reference_peak = *std::max_element(a.begin(), a.end(), by_magnitude);
+  r.other_peak = *std::max_element(b.begin(), b.end(), by_magnitude);
   r.peak_relative = std::abs(r.other_peak - r.reference_peak) / std::abs(r.reference_peak);
   double mean = 0.0;
   for (double v : a) mean += v;

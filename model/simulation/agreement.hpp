@@ -15,7 +15,7 @@ namespace railvv::simulation {
 
 struct ChannelAgreement {
   std::string channel;
-  double reference_peak = 0.0, other_peak = 0.0;  // maxima over the run
+  double reference_peak = 0.0, other_peak = 0.0;  // the samples of largest magnitude, signed
   double peak_relative = 0.0;
   double rms_difference = 0.0;   // in the channel's unit
   double reference_dynamic_rms = 0.0;

@@ -33,9 +33,14 @@ void ExactOscillators::predict(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::
   v.array() = vq_ * q0 + vv_ * v.array() + fv_ * f.array();
 }
 
-void ExactOscillators::correct(Eigen::Ref<Eigen::VectorXd> v, const Eigen::Ref<const Eigen::VectorXd>& f_old,
+void ExactOscillators::correct(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
+                               const Eigen::Ref<const Eigen::VectorXd>& f_old,
                                const Eigen::Ref<const Eigen::VectorXd>& f_new) const {
-  v.array() += rv_ * (f_new.array() - f_old.array());
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const double df = f_new(i) - f_old(i);
+    q(i) += rq_(i) * df;
+    v(i) += rv_(i) * df;
+  }
 }
 
 }  // namespace railvv::simulation

@@ -59,7 +59,9 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
       samplers_{track::RailPointSampler(model.track().rail(track::Side::outer)),
                 track::RailPointSampler(model.track().rail(track::Side::inner))},
       supports_(std::make_unique<track::BlochSupports>(model.track())) {
+  // The spin mode's coordinate moves nothing (CoupledModel::configuration): no compliance.
   wheelset_position_ramp_ = wheelset_.position_ramp();
+  wheelset_position_ramp_(model.spin_mode()) = 0.0;
   for (int j = 0; j < 2; ++j) {
     // The free rail's modes come in cos / sin pairs of one frequency (n = 0 alone, uniform):
     // its point compliance is the same at every x.
@@ -67,14 +69,14 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
     rail_compliance_[j] = {samplers_[j].axis_compliance(trig_[j], rails_[j].position_ramp()),
                            samplers_[j].axis_compliance(trig_[j], rails_[j].velocity_ramp())};
   }
-  wheelset_position_ramp_(model.spin_mode()) = 0.0;
-  sleeper_ = supports_->to_harmonics(state_.track.sleeper);
-  sleeper_rate_ = supports_->to_harmonics(state_.track.sleeper_rate);
   supports_->set_step_response({rails_[0].position_ramp(), rails_[1].position_ramp()},
                                {rails_[0].velocity_ramp(), rails_[1].velocity_ramp()}, sleepers_.position_ramp()(0),
                                sleepers_.velocity_ramp()(0));
+  sleeper_ = supports_->to_harmonics(state_.track.sleeper);
+  sleeper_rate_ = supports_->to_harmonics(state_.track.sleeper_rate);
   evaluate();
-  supports_->distribute(support_force_, evaluation_.track.qddot, sleeper_force_);
+  finish_contact(false);
+  finish_supports(false);
   timing_ = {};  // the steps' cost only
 }
 
@@ -82,25 +84,20 @@ void FastIntegrator::evaluate() {
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
-  wheelset_contact_.setZero(s.q.size());
-  for (int j = 0; j < 2; ++j) rail_contact_[j].setZero(s.track.q[j].size());
+  e.qdd = model_.inertial_force();
   for (Wheel w : geometry::kWheels) {
-    const int j = track::index_of(side_of(w));
+    const int k = geometry::index(w), j = track::index_of(side_of(w));
     samplers_[j].evaluate(model_.rail_position_m(w, s.t_s), trig_[j]);
     const track::RailMotion rail = samplers_[j].motion(trig_[j], s.track.q[j], s.track.qdot[j]);
-    const track::AxisVector load = model_.evaluate_contact(w, s, rail, e.wheels[geometry::index(w)], wheelset_contact_,
-                                                           &contact_inputs_[geometry::index(w)]);
-    samplers_[j].add_generalised_force(trig_[j], load, rail_contact_[j]);
+    rail_load_[k] = model_.evaluate_contact(w, s, rail, e.wheels[k], e.qdd, &contact_inputs_[k]);
   }
   s.penetration_started = true;
   const auto t1 = Clock::now();
-  e.qdd = model_.inertial_force() + wheelset_contact_;
   model_.add_seat_forces(s, e, e.qdd);
   wheelset_coordinates_.resize(2 * s.q.size());
   wheelset_coordinates_ << s.q, s.qd;
   e.qdd.noalias() -= coupling_off_ * wheelset_coordinates_;
   const auto t2 = Clock::now();
-  for (int j = 0; j < 2; ++j) e.track.qddot[j] = rail_contact_[j];
   supports_->harmonic_forces(s.track.q, s.track.qdot, sleeper_, sleeper_rate_, support_force_);
   const auto t3 = Clock::now();
   timing_.contact_s += seconds(t0, t1);
@@ -108,111 +105,100 @@ void FastIntegrator::evaluate() {
   timing_.track_s += seconds(t2, t3);
 }
 
-void FastIntegrator::implicit_contact() {
-  CoupledState& s = state_;
-  Evaluation& e = evaluation_;
-  ImplicitContactSystem sys;
-  Eigen::Matrix<double, 6, Eigen::Dynamic> phi(6, s.q.size());
-  for (Wheel w : geometry::kWheels) {
-    const int k = geometry::index(w), j = track::index_of(side_of(w));
-    sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
-    phi.middleRows<3>(3 * k) = contact_inputs_[k].phi;
-    sys.rail_position[k] = rail_compliance_[j][0];
-    sys.rail_velocity[k] = rail_compliance_[j][1];
-    for (int i = 0; i < kPoints; ++i) {
-      const contact::PointForce& f = e.wheels[k].forces.points[i];
-      sys.in_contact[k][i] = f.in_contact;
-      sys.predicted_minus_old[k][i] = f.on_wheel_N - contact_force_old_[k][i];
-      sys.rail_offset_m[k][i] = contact_inputs_[k].rail_offset_m[i];
-    }
-  }
-  sys.wheel_position.noalias() = phi * wheelset_position_ramp_.matrix().asDiagonal() * phi.transpose();
-  sys.wheel_velocity.noalias() = phi * wheelset_.velocity_ramp().matrix().asDiagonal() * phi.transpose();
-  const ContactIncrements d = solve_contact_increments(sys);
-
-  // F_{n+1} - F* into the generalised forces: on the wheel at its primary point, on the rail at
-  // each point's offset.
-  Eigen::Matrix<double, 6, 1> wheel_change = Eigen::Matrix<double, 6, 1>::Zero();
-  for (Wheel w : geometry::kWheels) {
-    const int k = geometry::index(w), j = track::index_of(side_of(w));
-    track::AxisVector load = track::AxisVector::Zero();
-    for (int i = 0; i < kPoints; ++i) {
-      if (!sys.in_contact[k][i]) continue;
-      wheel_change.segment<3>(3 * k) += d.force_change[k][i];
-      load.noalias() -= track::offset_matrix(sys.rail_offset_m[k][i]).transpose() * d.force_change[k][i];
-    }
-    samplers_[j].add_generalised_force(trig_[j], load, rail_contact_[j]);
-    samplers_[j].add_generalised_force(trig_[j], load, e.track.qddot[j]);
-    apply_increments(w, d, e.wheels[k]);
-  }
-  const Eigen::VectorXd dQ = phi.transpose() * wheel_change;
-  wheelset_contact_ += dQ;
-  e.qdd += dQ;
-  // The ramp from f_n to f_{n+1} on the positions (the prediction held f_n).
-  s.q.array() += wheelset_position_ramp_ * (wheelset_contact_ - wheelset_contact_old_).array();
-  for (int j = 0; j < 2; ++j) s.track.q[j].array() += rails_[j].position_ramp() * (rail_contact_[j] - rail_contact_old_[j]).array();
-}
-
-void FastIntegrator::implicit_supports() {
-  CoupledState& s = state_;
+void FastIntegrator::finish_contact(bool implicit) {
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
-  const Eigen::MatrixXd predicted = support_force_;
-  supports_->implicit_forces(predicted, support_force_old_, support_force_);
-  supports_->distribute(support_force_, e.track.qddot, sleeper_force_);
-  // The ramp from f_n to f_{n+1} on the positions (the prediction held f_n).
-  const Eigen::MatrixXd change = support_force_ - support_force_old_;
-  for (int j = 0; j < 2; ++j) rail_support_change_[j].setZero(s.track.q[j].size());
-  Eigen::MatrixXd sleeper_change;
-  supports_->distribute(change, rail_support_change_, sleeper_change);
-  for (int j = 0; j < 2; ++j) s.track.q[j].array() += rails_[j].position_ramp() * rail_support_change_[j].array();
-  flat(sleeper_).array() += sleepers_.position_ramp() * flat(sleeper_change).array();
+  if (implicit) {
+    ImplicitContactSystem sys;
+    Eigen::Matrix<double, 6, Eigen::Dynamic> phi(6, state_.q.size());
+    for (Wheel w : geometry::kWheels) {
+      const int k = geometry::index(w), j = track::index_of(side_of(w));
+      sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
+      phi.middleRows<3>(3 * k) = contact_inputs_[k].phi;
+      sys.rail_position[k] = rail_compliance_[j][0];
+      sys.rail_velocity[k] = rail_compliance_[j][1];
+      for (int i = 0; i < kPoints; ++i) {
+        const contact::PointForce& f = e.wheels[k].forces.points[i];
+        sys.in_contact[k][i] = f.in_contact;
+        sys.predicted_minus_old[k][i] = f.on_wheel_N - contact_force_old_[k][i];
+        sys.rail_offset_m[k][i] = contact_inputs_[k].rail_offset_m[i];
+      }
+    }
+    sys.wheel_position.noalias() = phi * wheelset_position_ramp_.matrix().asDiagonal() * phi.transpose();
+    sys.wheel_velocity.noalias() = phi * wheelset_.velocity_ramp().matrix().asDiagonal() * phi.transpose();
+    const ContactIncrements d = solve_contact_increments(sys);
+    // F_{n+1} - F* into the generalised forces: on the wheel at its primary point, on the rail at
+    // each point's offset.
+    Eigen::Matrix<double, 6, 1> wheel_change = Eigen::Matrix<double, 6, 1>::Zero();
+    for (Wheel w : geometry::kWheels) {
+      const int k = geometry::index(w);
+      for (int i = 0; i < kPoints; ++i) {
+        if (!sys.in_contact[k][i]) continue;
+        wheel_change.segment<3>(3 * k) += d.force_change[k][i];
+        rail_load_[k].noalias() -= track::offset_matrix(sys.rail_offset_m[k][i]).transpose() * d.force_change[k][i];
+      }
+      apply_increments(w, d, e.wheels[k]);
+    }
+    e.qdd.noalias() += phi.transpose() * wheel_change;
+  }
+  for (int j = 0; j < 2; ++j) e.track.qddot[j].setZero(state_.track.q[j].size());
+  for (Wheel w : geometry::kWheels) {
+    const int k = geometry::index(w), j = track::index_of(side_of(w));
+    samplers_[j].add_generalised_force(trig_[j], rail_load_[k], e.track.qddot[j]);
+    for (int i = 0; i < kPoints; ++i) contact_force_old_[k][i] = e.wheels[k].forces.points[i].on_wheel_N;
+  }
+  timing_.contact_s += seconds(t0, Clock::now());
+}
+
+void FastIntegrator::finish_supports(bool implicit) {
+  const auto t0 = Clock::now();
+  if (implicit) supports_->implicit_forces(support_force_old_, support_force_);
+  supports_->distribute(support_force_, evaluation_.track.qddot, sleeper_force_);
   timing_.track_s += seconds(t0, Clock::now());
 }
 
 void FastIntegrator::step() {
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
+  // f_n moves to the *_old_ buffers (swaps: no copies); evaluate() rebuilds f_{n+1}.
   const auto t0 = Clock::now();
-  wheelset_force_old_ = e.qdd;
-  wheelset_contact_old_ = wheelset_contact_;
-  for (int j = 0; j < 2; ++j) rail_contact_old_[j] = rail_contact_[j];
-  for (int k = 0; k < 2; ++k) {
-    for (int i = 0; i < kPoints; ++i) contact_force_old_[k][i] = e.wheels[k].forces.points[i].on_wheel_N;
-  }
-  wheelset_.predict(s.q, s.qd, e.qdd);
+  wheelset_force_old_.swap(e.qdd);
+  wheelset_.predict(s.q, s.qd, wheelset_force_old_);
   const auto t1 = Clock::now();
   for (int j = 0; j < 2; ++j) {
-    rail_force_old_[j] = e.track.qddot[j];
-    rails_[j].predict(s.track.q[j], s.track.qdot[j], e.track.qddot[j]);
+    rail_force_old_[j].swap(e.track.qddot[j]);
+    rails_[j].predict(s.track.q[j], s.track.qdot[j], rail_force_old_[j]);
   }
-  sleeper_force_old_ = sleeper_force_;
-  support_force_old_ = support_force_;
-  sleepers_.predict(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_));
+  sleeper_force_old_.swap(sleeper_force_);
+  support_force_old_.swap(support_force_);
+  sleepers_.predict(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_old_));
   sleepers_current_ = false;
   const auto t2 = Clock::now();
   s.t_s += h_;
   ++steps_;
 
   evaluate();
-  const auto t_implicit = Clock::now();
-  implicit_contact();
-  implicit_supports();
+  finish_contact(true);
+  finish_supports(true);
 
   const auto t3 = Clock::now();
-  wheelset_.correct(s.qd, wheelset_force_old_, e.qdd);
+  wheelset_.correct(s.q, s.qd, wheelset_force_old_, e.qdd);
   const auto t4 = Clock::now();
-  for (int j = 0; j < 2; ++j) rails_[j].correct(s.track.qdot[j], rail_force_old_[j], e.track.qddot[j]);
-  sleepers_.correct(flat(sleeper_rate_), flat(sleeper_force_old_), flat(sleeper_force_));
+  for (int j = 0; j < 2; ++j) rails_[j].correct(s.track.q[j], s.track.qdot[j], rail_force_old_[j], e.track.qddot[j]);
+  sleepers_.correct(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_old_), flat(sleeper_force_));
   const auto t5 = Clock::now();
-  timing_.contact_s += seconds(t_implicit, t3);
   timing_.wheelset_s += seconds(t0, t1) + seconds(t3, t4);
   timing_.track_s += seconds(t1, t2) + seconds(t4, t5);
-  if (!sleeper_.allFinite() || !sleeper_rate_.allFinite()) {
-    throw DivergenceError("the run diverged at step " + std::to_string(steps_) + ", t = " + std::to_string(s.t_s) +
-                          " s (h = " + std::to_string(h_) + " s): sleeper coordinates are not finite");
+  // The whole state now and then (a diverging run leaves the contact table's range first).
+  if (steps_ % kFullCheckEvery == 0) {
+    if (!sleeper_.allFinite() || !sleeper_rate_.allFinite()) {
+      throw DivergenceError("the run diverged at step " + std::to_string(steps_) + ", t = " + std::to_string(s.t_s) +
+                            " s (h = " + std::to_string(h_) + " s): sleeper coordinates are not finite");
+    }
+    check_finite(s, e, steps_, h_);
+  } else if (!e.qdd.allFinite()) {
+    check_finite(s, e, steps_, h_);
   }
-  check_finite(s, e, steps_, h_);
 }
 
 const CoupledState& FastIntegrator::state() const {

@@ -64,14 +64,17 @@ class FastIntegrator {
   const StepTiming& timing() const { return timing_; }
 
  private:
-  // The explicit accelerations at state_ into evaluation_ (qdd, track.qddot, sleeper_acceleration).
+  // Every force at state_ (the predicted state, in a step): the contact and its generalised
+  // forces on the wheelset, the seats and off-diagonal eq. (26), the supports in harmonics.
   void evaluate();
-  // After evaluate() at the predicted state: the contact's force at the end of the step, its
-  // generalised forces into evaluation_ and the ramp's displacement into state_.
-  void implicit_contact();
-  // The same for the sleeper supports, harmonic by harmonic (BlochSupports::implicit_forces).
-  void implicit_supports();
+  // The contact's rail loads into evaluation_.track.qddot; with `implicit`, first the force at the
+  // end of the step (ImplicitContact) in place of the predicted one.
+  void finish_contact(bool implicit);
+  // The supports' generalised forces and the sleepers' accelerations; with `implicit`, first the
+  // forces at the end of the step (BlochSupports::implicit_forces).
+  void finish_supports(bool implicit);
 
+  static constexpr long kFullCheckEvery = 64;
   const CoupledModel& model_;
   double h_;
   mutable CoupledState state_;
@@ -90,13 +93,12 @@ class FastIntegrator {
   std::array<track::RailPointSampler, 2> samplers_;
   std::array<track::RailPointSampler::Trig, 2> trig_;
   std::unique_ptr<track::BlochSupports> supports_;
-  // The contact's share of the generalised forces (wheelset, rails), now and at f_n; the contact
-  // inputs of the last evaluation; each point's force on its wheel at f_n.
-  Eigen::VectorXd wheelset_contact_, wheelset_contact_old_;
-  std::array<Eigen::VectorXd, 2> rail_contact_, rail_contact_old_;
+  // Per wheel: the contact's load on its rail axis, the contact inputs and each point's force on
+  // the wheel at f_n.
+  std::array<track::AxisVector, 2> rail_load_;
   std::array<ContactInputs, 2> contact_inputs_;
   PerPoint<Eigen::Vector3d> contact_force_old_{};
-  // The wheelset's position ramp with the spin mode's entry zero (its coordinate moves nothing).
+  // The wheelset's position ramp with the spin mode's entry zero.
   Eigen::ArrayXd wheelset_position_ramp_;
   // Each rail's axis compliance over the step (position, velocity ramps), uniform along it.
   std::array<std::array<Matrix5d, 2>, 2> rail_compliance_;
@@ -105,9 +107,8 @@ class FastIntegrator {
   std::array<Eigen::VectorXd, 2> rail_force_old_;
   // The sleepers in station harmonics (3 x N): coordinates, rates, explicit accelerations.
   Eigen::MatrixXd sleeper_, sleeper_rate_, sleeper_force_, sleeper_force_old_;
-  // The support forces in harmonics (9 x N) now and at f_n; scratch for their change on the rails.
+  // The support forces in harmonics (9 x N) now and at f_n.
   Eigen::MatrixXd support_force_, support_force_old_;
-  std::array<Eigen::VectorXd, 2> rail_support_change_;
 };
 
 }  // namespace railvv::simulation

@@ -46,12 +46,12 @@ struct SimulationResult {
 // peak is 4 % low; from an eighth to a sixteenth it changes by 0.5 % (verification/simulation/
 // time-step).
 double default_time_step_s(const CoupledModel& model);
-// The fast path's step (FastIntegrator): half the reference's default. Measured on the tangent
-// wheel flat (flexible wheelset, full track): at h/2 the two paths' impact peaks agree within
-// 0.003 %, at the reference's h they differ by 1.1 % (each about 0.5 % from the h/2 value, with
-// opposite signs). At 2 h the lateral and longitudinal contact forces already depart from the
-// reference's and at 8 h the run diverges laterally: the explicit contact, not the linear parts,
-// sets the step.
+// The fast path's step (FastIntegrator): four times the reference's default (about 18.5 us on the
+// paper's model), the largest power of two at which the fast path stays within the 0.5 %
+// on peaks and 1 % RMS of the reference run at a quarter of its default step, on the tangent and
+// the curve wheel flat (vertical, lateral, longitudinal, both wheels). At eight times the lateral
+// force departs (a contact-rail lateral mode near omega h ~ 2, where the linearly implicit step
+// loses its accuracy); the run stays stable to sixteen times.
 double fast_time_step_s(const CoupledModel& model);
 
 // Records one sample of every channel at the integrator's current state.

@@ -157,10 +157,12 @@ void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_
   }
 }
 
-void BlochSupports::implicit_forces(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const {
+void BlochSupports::implicit_forces(const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const {
   if (static_cast<int>(implicit_.size()) != N_) throw std::logic_error("BlochSupports::implicit_forces before set_step_response");
-  F.resize(9, N_);
-  for (int p = 0; p < N_; ++p) F.col(p).noalias() = old.col(p) + implicit_[p] * (predicted.col(p) - old.col(p));
+  for (int p = 0; p < N_; ++p) {
+    const Eigen::Matrix<double, 9, 1> predicted_change = F.col(p) - old.col(p);
+    F.col(p).noalias() = old.col(p) + implicit_[p] * predicted_change;
+  }
 }
 
 void BlochSupports::add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q,

@@ -67,9 +67,9 @@ class BlochSupports {
   // (I + K G_q + C G_v)^-1, G the station coordinates' response to a harmonic force increment.
   void set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_position, const std::array<Eigen::ArrayXd, 2>& rail_velocity,
                          double sleeper_position, double sleeper_velocity);
-  // F_{n+1} = F_n + (I + K G_q + C G_v)^-1 (F* - F_n): the forces at the end of the step, linear
-  // in the state, from those at the predicted state (F*) and at the step's start.
-  void implicit_forces(const Eigen::MatrixXd& predicted, const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const;
+  // F <- F_n + (I + K G_q + C G_v)^-1 (F - F_n): the forces at the end of the step (linear in the
+  // state) from those at the predicted state (F on entry) and at the step's start (F_n).
+  void implicit_forces(const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const;
 
  private:
   struct RowFold {  // one rail's modes that move one axis row (one family)

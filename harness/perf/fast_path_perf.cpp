@@ -1,7 +1,8 @@
 // `railvv perf --only 'fast-path/*'`: the fast integration path ([run] integrator = "fast") and
 // the reference path side by side on the paper's full model (issue 9): real-time factor, time per
-// step split into contact / wheelset / track, the speed-up, and the agreement of the two on the
-// tangent-track wheel flat (validation/cases/tangent-wheel-flat.toml, shortened to the impact).
+// step split into contact / wheelset / track, the speed-up, and the agreement of the two (peaks and
+// RMS of the six contact forces) on the tangent and the curve wheel flat
+// (validation/cases/tangent-wheel-flat.toml, curve-wheel-flat.toml, shortened to the impact).
 //
 // The reference path's split is by subtraction at the run's final state: the track is
 // TrackDynamics::rates, the wheelset the products with eq. (26)'s matrices, the contact the rest of
@@ -10,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <string>
 
 #include "harness/perf.hpp"
 #include "model/deck/scenario_deck.hpp"
@@ -21,8 +23,7 @@ namespace railvv::harness {
 
 namespace {
 
-// The wheel-flat impact is at t ~ 0.036 s; the runs stop shortly after it.
-constexpr double kDuration_s = 0.045;
+constexpr double kTangentDuration_s = 0.045, kCurveDuration_s = 0.07;
 
 struct ReferenceSplit {
   double contact_us = 0.0, wheelset_us = 0.0, track_us = 0.0, update_us = 0.0;
@@ -58,22 +59,29 @@ std::string modes_note(const simulation::CoupledModel& model) {
          std::to_string(model.track().sleepers()) + " sleepers";
 }
 
-PerfResult side_by_side(const PerfContext& ctx, bool rigid) {
-  simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
+// The two paths on a common output time base: a whole number of fast steps.
+double common_output_step_s(double h_fast, double output_step_s) {
+  return h_fast * std::max(1.0, std::round(output_step_s / h_fast));
+}
+
+PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bool rigid, double duration_s) {
+  simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck_name));
   s.wheelset.rigid = rigid;
-  s.run.duration_s = kDuration_s;
+  s.run.duration_s = duration_s;
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState steady = simulation::solve_steady_state(model);
-  // Both at the fast path's step, where they agree to round-off of the schemes (at the
-  // reference's default step, twice as long, each is about 0.5 % from the converged peak).
-  const double h_fast = simulation::fast_time_step_s(model), h_ref = h_fast;
-  // Samples on the common time base of both steps.
+  // The reference runs at a quarter of its default step, where its contact forces have converged
+  // (at the default step its lateral force on tangent track is still ~100 % RMS from the
+  // converged run); its cost per step does not depend on the step, so its real-time factor at
+  // its default step is that step over the measured wall time per step.
+  const double h_default = simulation::default_time_step_s(model), h_ref = 0.25 * h_default;
+  const double h_fast = simulation::fast_time_step_s(model);
   simulation::SimulationOptions ref_options, fast_options;
   ref_options.time_step_s = h_ref;
   ref_options.integrator = simulation::Integrator::reference;
   fast_options.time_step_s = h_fast;
   fast_options.integrator = simulation::Integrator::fast;
-  ref_options.output_step_s = fast_options.output_step_s = std::max(h_fast, s.run.output_step_s);
+  ref_options.output_step_s = fast_options.output_step_s = common_output_step_s(h_fast, s.run.output_step_s);
   const simulation::SimulationResult ref = simulation::simulate(model, steady.state, ref_options);
   const simulation::SimulationResult fast = simulation::simulate(model, steady.state, fast_options);
 
@@ -81,15 +89,16 @@ PerfResult side_by_side(const PerfContext& ctx, bool rigid) {
   const std::string target_rtf = rigid ? ">= 10 (issue 9)" : ">= 1.0 (issue 9)";
   const double rtf_target = rigid ? 10.0 : 1.0;
   const double ref_step_us = 1e6 * ref.wall_s / ref.steps, fast_step_us = 1e6 * fast.wall_s / fast.steps;
+  const double ref_rtf = 1e6 * h_default / ref_step_us;
   const ReferenceSplit split = reference_split(model, steady.state, ref_step_us);
-  out.figures.push_back({"reference: real-time factor", ref.real_time_factor(), "x", "", std::nullopt});
+  out.figures.push_back({"reference: real-time factor", ref_rtf, "x", "", std::nullopt});
   out.figures.push_back({"reference: time per step", ref_step_us, "us", "", std::nullopt});
   out.figures.push_back({"reference: contact per step", split.contact_us, "us", "", std::nullopt});
   out.figures.push_back({"reference: wheelset per step", split.wheelset_us, "us", "", std::nullopt});
   out.figures.push_back({"reference: track per step", split.track_us, "us", "", std::nullopt});
   out.figures.push_back({"reference: state update per step", split.update_us, "us", "", std::nullopt});
-  out.figures.push_back({"reference: time step", 1e6 * h_ref, "us", "", std::nullopt});
-  out.figures.push_back({"reference: steps", static_cast<double>(ref.steps), "-", "", std::nullopt});
+  out.figures.push_back({"reference: time step (default)", 1e6 * h_default, "us", "", std::nullopt});
+  out.figures.push_back({"reference: steps at the default step", std::round(duration_s / h_default), "-", "", std::nullopt});
   const double fast_rtf = fast.real_time_factor();
   out.figures.push_back({"fast: real-time factor", fast_rtf, "x", target_rtf, fast_rtf >= rtf_target});
   out.figures.push_back({"fast: time per step", fast_step_us, "us", "", std::nullopt});
@@ -99,25 +108,35 @@ PerfResult side_by_side(const PerfContext& ctx, bool rigid) {
   out.figures.push_back({"fast: track per step", fast.timing->track_s * per, "us", "", std::nullopt});
   out.figures.push_back({"fast: time step", 1e6 * h_fast, "us", "", std::nullopt});
   out.figures.push_back({"fast: steps", static_cast<double>(fast.steps), "-", "", std::nullopt});
-  const double speed_up = fast_rtf / ref.real_time_factor();
+  const double speed_up = fast_rtf / ref_rtf;
   out.figures.push_back({"speed-up", speed_up, "x", ">= 20 (issue 9)", speed_up >= 20.0});
-  for (const char* ch : {"outer_vertical_N", "inner_vertical_N"}) {
-    const simulation::ChannelAgreement a = simulation::agreement(ref.signals, fast.signals, ch);
-    out.figures.push_back({std::string(ch) + " peak difference", 100.0 * a.peak_relative, "%", "<= 0.5 % (issue 9)", a.peak_relative <= 0.005});
-    out.figures.push_back({std::string(ch) + " RMS difference", 100.0 * a.rms_relative, "%", "<= 1 % (issue 9)", a.rms_relative <= 0.01});
-    out.notes.push_back(a.summary());
+  for (const char* wheel : {"outer", "inner"}) {
+    for (const char* force : {"vertical", "lateral", "longitudinal"}) {
+      const std::string ch = std::string(wheel) + "_" + force + "_N";
+      const simulation::ChannelAgreement a = simulation::agreement(ref.signals, fast.signals, ch);
+      out.figures.push_back({ch + " peak difference", 100.0 * a.peak_relative, "%", "<= 0.5 % (issue 9)", a.peak_relative <= 0.005});
+      out.figures.push_back({ch + " RMS difference", 100.0 * a.rms_relative, "%", "<= 1 % (issue 9)", a.rms_relative <= 0.01});
+      out.notes.push_back(a.summary());
+    }
   }
-  out.notes.push_back(modes_note(model) + "; tangent-track wheel flat, " + std::to_string(kDuration_s) + " s simulated per path");
+  out.notes.push_back(modes_note(model) + "; " + deck_name + ", " + std::to_string(duration_s) +
+                      " s simulated per path; agreement against the reference at a quarter of its default step (" +
+                      std::to_string(1e6 * h_ref) + " us); RMS differences against each channel's dynamic RMS");
   return out;
 }
 
 }  // namespace
 
 void add_fast_path_perf(PerfRegistry& registry) {
+  // The tangent wheel-flat impact is at t ~ 0.036 s, the curve's at ~ 0.05 s: the runs stop after it.
   registry.add({"fast-path/flexible", "Fast vs reference integration, flexible wheelset, full track, tangent wheel flat (one core)",
-                [](const PerfContext& ctx) { return side_by_side(ctx, false); }});
+                [](const PerfContext& ctx) { return side_by_side(ctx, "tangent-wheel-flat.toml", false, kTangentDuration_s); }});
   registry.add({"fast-path/rigid", "Fast vs reference integration, rigid wheelset, full track, tangent wheel flat (one core)",
-                [](const PerfContext& ctx) { return side_by_side(ctx, true); }});
+                [](const PerfContext& ctx) { return side_by_side(ctx, "tangent-wheel-flat.toml", true, kTangentDuration_s); }});
+  registry.add({"fast-path/curve-flexible", "Fast vs reference integration, flexible wheelset, full track, curve wheel flat (one core)",
+                [](const PerfContext& ctx) { return side_by_side(ctx, "curve-wheel-flat.toml", false, kCurveDuration_s); }});
+  registry.add({"fast-path/curve-rigid", "Fast vs reference integration, rigid wheelset, full track, curve wheel flat (one core)",
+                [](const PerfContext& ctx) { return side_by_side(ctx, "curve-wheel-flat.toml", true, kCurveDuration_s); }});
 }
 
 }  // namespace railvv::harness

@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
+#include <vector>
 #include <string>
 
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/agreement.hpp"
+#include "model/simulation/scaling.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
 
@@ -88,12 +91,85 @@ harness::Outcome fast_path_agreement(const harness::CaseContext& ctx) {
   return out;
 }
 
+// d log(cost per step) / d log(size) between the first and last point of one sweep (the rigid
+// wheelset, setting 0, left out: it has no flexible modes to scale).
+double cost_exponent(const std::vector<simulation::ScalingPoint>& pts, const std::string& parameter, double (*size)(const simulation::ScalingPoint&)) {
+  const simulation::ScalingPoint* first = nullptr;
+  const simulation::ScalingPoint* last = nullptr;
+  for (const auto& p : pts) {
+    if (p.parameter != parameter || p.value == 0.0) continue;
+    if (!first) first = &p;
+    last = &p;
+  }
+  return std::log(last->us_per_step / first->us_per_step) / std::log(size(*last) / size(*first));
+}
+
+harness::Outcome fast_path_scaling(const harness::CaseContext& ctx) {
+  const simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
+  const std::vector<simulation::ScalingPoint> pts = simulation::fast_path_scaling(s, ctx.cache_dir, 0.02);
+  ctx.progress(1.0);
+  harness::Outcome out;
+  harness::Table table{"fast_path_scaling", "Fast path: real-time factor against the model's size (one core, wall clock)",
+                       {"sweep", "setting", "wheelset modes", "rail modes", "sleepers", "step [us]", "wall per step [us]",
+                        "contact [us]", "wheelset [us]", "track [us]", "real-time factor"},
+                       {}};
+  const auto fmt = [](double v, int precision) {
+    std::ostringstream o;
+    o.precision(precision);
+    o << v;
+    return o.str();
+  };
+  for (const auto& p : pts) {
+    const double per = 1e6 / p.steps;
+    table.rows.push_back({p.parameter, p.parameter == "wheelset modes" && p.value == 0.0 ? "rigid" : fmt(p.value, 5),
+                          std::to_string(p.wheelset_modes), std::to_string(p.rail_modes), std::to_string(p.sleepers),
+                          fmt(1e6 * p.time_step_s, 3), fmt(p.us_per_step, 3), fmt(p.timing.contact_s * per, 3),
+                          fmt(p.timing.wheelset_s * per, 3), fmt(p.timing.track_s * per, 3), fmt(p.real_time_factor, 3)});
+    out.note(p.summary());
+  }
+  out.add_table(std::move(table));
+  struct Sweep {
+    const char* parameter;
+    const char* name;
+    const char* x_label;
+    double (*x)(const simulation::ScalingPoint&);
+  };
+  const Sweep sweeps[] = {
+      {"wheelset modes", "rtf_vs_wheelset_modes", "wheelset modes", [](const simulation::ScalingPoint& p) { return double(p.wheelset_modes); }},
+      {"rail cut-off", "rtf_vs_rail_cutoff", "rail cut-off frequency [Hz]", [](const simulation::ScalingPoint& p) { return p.value; }},
+      {"sleepers", "rtf_vs_sleepers", "sleepers", [](const simulation::ScalingPoint& p) { return double(p.sleepers); }}};
+  for (const Sweep& sw : sweeps) {
+    harness::Figure fig;
+    fig.name = sw.name;
+    fig.title = std::string("Fast path: real-time factor against ") + sw.x_label;
+    fig.x_label = sw.x_label;
+    fig.y_label = "real-time factor [-]";
+    harness::Series series{"fast path", {}, {}, harness::Series::Style::linespoints};
+    for (const auto& p : pts) {
+      if (p.parameter != sw.parameter) continue;
+      series.x.push_back(sw.x(p));
+      series.y.push_back(p.real_time_factor);
+    }
+    fig.series.push_back(std::move(series));
+    out.add_figure(std::move(fig));
+  }
+  const auto rail_modes = [](const simulation::ScalingPoint& p) { return double(p.rail_modes); };
+  const auto wheelset_modes = [](const simulation::ScalingPoint& p) { return double(p.wheelset_modes); };
+  out.measure("step_cost_exponent_in_rail_modes_cutoff", cost_exponent(pts, "rail cut-off", rail_modes));
+  out.measure("step_cost_exponent_in_rail_modes_sleepers", cost_exponent(pts, "sleepers", rail_modes));
+  out.measure("step_cost_exponent_in_wheelset_modes", cost_exponent(pts, "wheelset modes", wheelset_modes));
+  return out;
+}
+
 }  // namespace
 
 void add_fast_path_cases(harness::CaseRegistry& registry) {
   registry.add({"verification/simulation/fast-path-agreement",
                 "Fast integration path against the reference path on the wheel-flat impact (peaks, RMS difference)",
                 harness::CaseKind::verification, false, fast_path_agreement});
+  registry.add({"verification/simulation/fast-path-scaling",
+                "Fast path's real-time factor against wheelset modes, rail cut-off and sleepers (table and figures)",
+                harness::CaseKind::verification, false, fast_path_scaling});
 }
 
 }  // namespace railvv::verification

@@ -16,6 +16,7 @@
 #include "harness/perf.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/agreement.hpp"
+#include "model/simulation/scaling.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
 
@@ -125,6 +126,23 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   return out;
 }
 
+// The scaling table (issue 9): the fast path's real-time factor and cost per step against
+// wheelset modes, rail cut-off and sleepers (model/simulation/scaling.hpp), 10 ms per point.
+PerfResult scaling(const PerfContext& ctx) {
+  const simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
+  PerfResult out;
+  for (const simulation::ScalingPoint& p : simulation::fast_path_scaling(s, ctx.cache_dir, 0.01)) {
+    std::ostringstream name;
+    name << p.parameter << " " << p.value << " (" << p.wheelset_modes << " wheelset, " << p.rail_modes << " rail modes, " << p.sleepers
+         << " sleepers)";
+    out.figures.push_back({"real-time factor: " + name.str(), p.real_time_factor, "x", "", std::nullopt});
+    out.figures.push_back({"time per step: " + name.str(), p.us_per_step, "us", "", std::nullopt});
+    out.notes.push_back(p.summary());
+  }
+  out.notes.push_back("fast path at fast_time_step_s(); wheelset value 0 = rigid; tangent-wheel-flat.toml otherwise");
+  return out;
+}
+
 }  // namespace
 
 void add_fast_path_perf(PerfRegistry& registry) {
@@ -137,6 +155,7 @@ void add_fast_path_perf(PerfRegistry& registry) {
                 [](const PerfContext& ctx) { return side_by_side(ctx, "curve-wheel-flat.toml", false, kCurveDuration_s); }});
   registry.add({"fast-path/curve-rigid", "Fast vs reference integration, rigid wheelset, full track, curve wheel flat (one core)",
                 [](const PerfContext& ctx) { return side_by_side(ctx, "curve-wheel-flat.toml", true, kCurveDuration_s); }});
+  registry.add({"fast-path/scaling", "Fast path: real-time factor against wheelset modes, rail cut-off and sleepers (one core)", scaling});
 }
 
 }  // namespace railvv::harness

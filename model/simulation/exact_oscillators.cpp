@@ -28,9 +28,11 @@ ExactOscillators::ExactOscillators(const Eigen::VectorXd& k, const Eigen::Vector
 
 void ExactOscillators::predict(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
                                const Eigen::Ref<const Eigen::VectorXd>& f) const {
-  const Eigen::ArrayXd q0 = q.array();
-  q.array() = qq_ * q0 + qv_ * v.array() + fq_ * f.array();
-  v.array() = vq_ * q0 + vv_ * v.array() + fv_ * f.array();
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const double q0 = q(i), v0 = v(i);
+    q(i) = qq_(i) * q0 + qv_(i) * v0 + fq_(i) * f(i);
+    v(i) = vq_(i) * q0 + vv_(i) * v0 + fv_(i) * f(i);
+  }
 }
 
 void ExactOscillators::correct(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,

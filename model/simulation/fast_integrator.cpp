@@ -110,7 +110,8 @@ void FastIntegrator::finish_contact(bool implicit) {
   const auto t0 = Clock::now();
   if (implicit) {
     ImplicitContactSystem sys;
-    Eigen::Matrix<double, 6, Eigen::Dynamic> phi(6, state_.q.size());
+    Eigen::Matrix<double, 6, Eigen::Dynamic>& phi = contact_phi_;
+    phi.resize(6, state_.q.size());
     for (Wheel w : geometry::kWheels) {
       const int k = geometry::index(w), j = track::index_of(side_of(w));
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
@@ -124,8 +125,11 @@ void FastIntegrator::finish_contact(bool implicit) {
         sys.rail_offset_m[k][i] = contact_inputs_[k].rail_offset_m[i];
       }
     }
-    sys.wheel_position.noalias() = phi * wheelset_position_ramp_.matrix().asDiagonal() * phi.transpose();
-    sys.wheel_velocity.noalias() = phi * wheelset_.velocity_ramp().matrix().asDiagonal() * phi.transpose();
+    // 6 x 6 from 6 x modes: coefficient-wise products (a blocked product's packing costs more here).
+    weighted_phi_ = phi * wheelset_position_ramp_.matrix().asDiagonal();
+    sys.wheel_position = weighted_phi_.lazyProduct(phi.transpose());
+    weighted_phi_ = phi * wheelset_.velocity_ramp().matrix().asDiagonal();
+    sys.wheel_velocity = weighted_phi_.lazyProduct(phi.transpose());
     const ContactIncrements d = solve_contact_increments(sys);
     // F_{n+1} - F* into the generalised forces: on the wheel at its primary point, on the rail at
     // each point's offset.
@@ -200,6 +204,8 @@ void FastIntegrator::step() {
     check_finite(s, e, steps_, h_);
   }
 }
+
+const CoupledState& FastIntegrator::state_for_outputs() const { return state_; }
 
 const CoupledState& FastIntegrator::state() const {
   if (!sleepers_current_) {

@@ -58,6 +58,9 @@ class FastIntegrator {
   void step();
   // The sleepers' station coordinates are brought up to date from their harmonics on demand.
   const CoupledState& state() const;
+  // The state without bringing the sleepers' station coordinates up to date (a transform of all
+  // harmonics): what simulate()'s outputs read, which use none of them.
+  const CoupledState& state_for_outputs() const;
   const Evaluation& evaluation() const { return evaluation_; }
   double time_step_s() const { return h_; }
   long steps() const { return steps_; }
@@ -98,6 +101,8 @@ class FastIntegrator {
   std::array<track::AxisVector, 2> rail_load_;
   std::array<ContactInputs, 2> contact_inputs_;
   PerPoint<Eigen::Vector3d> contact_force_old_{};
+  // Scratch: both wheels' primary-point shapes (6 x modes) and the same weighted by a ramp.
+  Eigen::Matrix<double, 6, Eigen::Dynamic> contact_phi_, weighted_phi_;
   // The wheelset's position ramp with the spin mode's entry zero.
   Eigen::ArrayXd wheelset_position_ramp_;
   // Each rail's axis compliance over the step (position, velocity ramps), uniform along it.

@@ -57,6 +57,16 @@ void record(const CoupledModel& model, const CoupledState& state, const Evaluati
 
 namespace {
 
+// The state the outputs read: the fast integrator's without its sleepers' transform.
+template <class Integrator>
+const CoupledState& output_state(const Integrator& integ) {
+  if constexpr (requires { integ.state_for_outputs(); }) {
+    return integ.state_for_outputs();
+  } else {
+    return integ.state();
+  }
+}
+
 template <class Integrator>
 SimulationResult run_with(const CoupledModel& model, double h, double output_step_s, CoupledState initial,
                           const std::function<void(double)>& progress) {
@@ -70,7 +80,7 @@ SimulationResult run_with(const CoupledModel& model, double h, double output_ste
   record(model, integ.state(), integ.evaluation(), result.signals);
   for (long k = 1; k <= steps; ++k) {
     integ.step();
-    if (k % every == 0) record(model, integ.state(), integ.evaluation(), result.signals);
+    if (k % every == 0) record(model, output_state(integ), integ.evaluation(), result.signals);
     if (k % 2000 == 0) progress(static_cast<double>(k) / steps);
   }
   result.steps = integ.steps();

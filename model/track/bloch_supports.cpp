@@ -117,9 +117,11 @@ void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::Vecto
     for (int a = 0; a < 3; ++a) {
       const RowFold& f = folds_[j][a];
       // Station forces F = F^ W^T; their generalised forces w_r (W^T F^T)_col = w_r D_col F^_col.
-      const Eigen::VectorXd g = F.row(3 * j + a).transpose().cwiseProduct(D_);
       double* out = Q[j].data() + f.first;
-      for (int k = 0; k < f.count; ++k) out[k] += f.weight(k) * g(f.column(k));
+      for (int k = 0; k < f.count; ++k) {
+        const int col = f.column(k);
+        out[k] += f.weight(k) * D_(col) * F(3 * j + a, col);
+      }
     }
   }
   sleeper_acceleration = inverse_sleeper_inertia_.asDiagonal() * F.bottomRows(3);

@@ -37,26 +37,40 @@ RailPointSampler::RailPointSampler(const CyclicRail& rail)
     }
   }
   for (Block& b : blocks_) b.first = std::max(b.first, 0);
+  coarse_ = n_ / kBlock;
+  fine_ = n_ - kBlock * coarse_;
   const Eigen::ArrayXd k = two_pi_over_L_ * n_.cast<double>();
   ak_ = a_ * k;
   bk_ = b_ * k;
 }
 
 void RailPointSampler::evaluate(double x, Trig& out) const {
-  // e^{i n theta} for n = 0..max_n by angle addition, re-anchored every kAnchor wavenumbers.
   const double theta = two_pi_over_L_ * x;
-  out.cos_n.resize(max_n_ + 1);
-  out.sin_n.resize(max_n_ + 1);
+  const int coarse_count = max_n_ / kBlock + 1;
+  out.fine_cos.resize(kBlock);
+  out.fine_sin.resize(kBlock);
+  out.coarse_cos.resize(coarse_count);
+  out.coarse_sin.resize(coarse_count);
   const std::complex<double> step(std::cos(theta), std::sin(theta));
-  std::complex<double> e;
-  for (int n = 0; n <= max_n_; ++n) {
-    e = n % kAnchor == 0 ? std::complex<double>(std::cos(n * theta), std::sin(n * theta)) : e * step;
-    out.cos_n(n) = e.real();
-    out.sin_n(n) = e.imag();
+  std::complex<double> e(1.0, 0.0);
+  for (int b = 0; b < kBlock; ++b, e *= step) out.fine_cos(b) = e.real(), out.fine_sin(b) = e.imag();
+  const std::complex<double> block_step = e;  // e^{i kBlock theta}
+  for (int a = 0; a < coarse_count; ++a) {
+    e = a % kBlock == 0 ? std::complex<double>(std::cos(a * kBlock * theta), std::sin(a * kBlock * theta)) : e * block_step;
+    out.coarse_cos(a) = e.real();
+    out.coarse_sin(a) = e.imag();
   }
   // cosine parity: c = cos, s = sin; sine parity: c = sin, s = -cos (CyclicRail's header).
-  out.c = cosine_.select(out.cos_n(n_), out.sin_n(n_));
-  out.s = cosine_.select(out.sin_n(n_), -out.cos_n(n_));
+  const int M = mode_count();
+  out.c.resize(M);
+  out.s.resize(M);
+  for (int r = 0; r < M; ++r) {
+    const double ca = out.coarse_cos(coarse_(r)), sa = out.coarse_sin(coarse_(r));
+    const double cb = out.fine_cos(fine_(r)), sb = out.fine_sin(fine_(r));
+    const double cn = ca * cb - sa * sb, sn = sa * cb + ca * sb;
+    out.c(r) = cosine_(r) ? cn : sn;
+    out.s(r) = cosine_(r) ? sn : -cn;
+  }
 }
 
 RailMotion RailPointSampler::motion(const Trig& at, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {

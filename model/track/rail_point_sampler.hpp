@@ -2,8 +2,10 @@
 // dense (5 x modes) products gives, in O(modes) work with no trigonometric call per mode.
 //
 // Every mode of the cyclic rail is cos or sin(k_n x) with k_n = 2 pi n / L, so all shapes at x
-// follow from e^{i k_1 x} by angle addition (re-anchored on exact cos/sin every kAnchor
-// wavenumbers, so the round-off stays ~1e-14). A mode's axis row and its rotation row are fixed by
+// follow from e^{i k_1 x} by angle addition: e^{i n theta} = e^{i kBlock a theta} e^{i b theta}
+// with n = kBlock a + b, both factors tabulated per evaluation by angle addition (the coarse one
+// re-anchored on exact cos/sin every kBlock entries, so the round-off stays ~1e-14), then one
+// complex product per mode, independent of the others. A mode's axis row and its rotation row are fixed by
 // its family, so the shapes reduce to two numbers per mode, c_r (the displacement's trig factor)
 // and s_r (the rotation's), and the products to a few weighted dot products.
 //
@@ -25,11 +27,12 @@ namespace railvv::track {
 
 class RailPointSampler {
  public:
-  static constexpr int kAnchor = 32;
+  static constexpr int kBlock = 32;
 
   struct Trig {
     Eigen::ArrayXd c, s;  // per mode: displacement and rotation trig factors at x
-    Eigen::ArrayXd cos_n, sin_n;  // cos, sin(n k_1 x), n = 0..max n (scratch)
+    // Scratch: cos, sin(kBlock a k_1 x) (coarse) and cos, sin(b k_1 x), b < kBlock (fine).
+    Eigen::ArrayXd coarse_cos, coarse_sin, fine_cos, fine_sin;
   };
 
   explicit RailPointSampler(const CyclicRail& rail);
@@ -49,7 +52,7 @@ class RailPointSampler {
   };
   double two_pi_over_L_;
   int max_n_ = 0;
-  Eigen::ArrayXi n_;
+  Eigen::ArrayXi n_, coarse_, fine_;  // n = kBlock coarse + fine
   Eigen::Array<bool, Eigen::Dynamic, 1> cosine_;
   // Per mode: displacement amplitude A, signed rotation amplitude (psi_y = -B s, psi_z = +B s),
   // and both times k, for the slopes (dc/dx = -k s_r, ds/dx = k c_r).

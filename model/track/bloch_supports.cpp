@@ -76,14 +76,27 @@ Eigen::MatrixXd BlochSupports::to_stations(const Eigen::MatrixXd& harmonic_rows)
   return harmonic_rows * W_.transpose();
 }
 
-void BlochSupports::fold(const std::array<Eigen::VectorXd, 2>& q, Eigen::MatrixXd& harmonics) const {
+void BlochSupports::fold(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
+                         Eigen::MatrixXd& U, Eigen::MatrixXd& V) const {
+  // Coordinates and rates in one pass (the fold's indices and weights read once); rows of U and V
+  // are accumulated in contiguous scratch, then stored.
+  Eigen::VectorXd& u = fold_u_;
+  Eigen::VectorXd& v = fold_v_;
   for (int j = 0; j < 2; ++j) {
     for (int a = 0; a < 3; ++a) {
       const RowFold& f = folds_[j][a];
-      auto row = harmonics.row(3 * j + a);
-      row.setZero();
+      u.setZero(N_);
+      v.setZero(N_);
       const double* x = q[j].data() + f.first;
-      for (int k = 0; k < f.count; ++k) row(f.column(k)) += f.weight(k) * x[k];
+      const double* xd = qdot[j].data() + f.first;
+      for (int k = 0; k < f.count; ++k) {
+        const int col = f.column(k);
+        const double w = f.weight(k);
+        u(col) += w * x[k];
+        v(col) += w * xd[k];
+      }
+      U.row(3 * j + a) = u.transpose();
+      V.row(3 * j + a) = v.transpose();
     }
   }
 }
@@ -91,8 +104,7 @@ void BlochSupports::fold(const std::array<Eigen::VectorXd, 2>& q, Eigen::MatrixX
 void BlochSupports::station_motion(const TrackState& s, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
   U_.resize(9, N_);
   V_.resize(9, N_);
-  fold(s.q, U_);
-  fold(s.qdot, V_);
+  fold(s.q, s.qdot, U_, V_);
   U = U_ * W_.transpose();
   V = V_ * W_.transpose();
   U.bottomRows(3) = s.sleeper;
@@ -103,13 +115,13 @@ void BlochSupports::harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, con
                                     const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate, Eigen::MatrixXd& F) {
   U_.resize(9, N_);
   V_.resize(9, N_);
-  fold(q, U_);
-  fold(qdot, V_);
+  fold(q, qdot, U_, V_);
   U_.bottomRows(3) = sleeper;
   V_.bottomRows(3) = sleeper_rate;
-  // The elements are the same at every station: they act on each harmonic alone.
-  F.noalias() = -(K_ * U_);
-  F.noalias() -= C_ * V_;
+  // The elements are the same at every station: they act on each harmonic alone. (Coefficient-
+  // wise products: 9 x 9 by 9 x N is too small for a blocked product's packing to pay.)
+  F.resize(9, N_);
+  F.noalias() = -(K_.lazyProduct(U_) + C_.lazyProduct(V_));
 }
 
 void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const {

@@ -86,7 +86,9 @@ class BlochSupports {
   std::vector<Matrix9d> implicit_;  // per harmonic, set_step_response()
   // Scratch: harmonic motion and forces (9 x N).
   Eigen::MatrixXd U_, V_, F_;
-  void fold(const std::array<Eigen::VectorXd, 2>& q, Eigen::MatrixXd& harmonics) const;
+  mutable Eigen::VectorXd fold_u_, fold_v_;
+  void fold(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot, Eigen::MatrixXd& U,
+            Eigen::MatrixXd& V) const;
 };
 
 }  // namespace railvv::track

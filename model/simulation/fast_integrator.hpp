@@ -3,30 +3,33 @@
 // structure:
 //
 //  * the linear, diagonal parts exactly (ExactOscillators): every free-rail mode with its own
-//    omega and damping, the diagonal of the wheelset's eq. (26), the sleepers as free masses;
-//  * the contact implicitly (ImplicitContact): its force ramps from f_n to f_{n+1} over the step
-//    on positions and velocities, f_{n+1} solved, linearised about the prediction, against the
-//    wheel's and rails' point responses over the step - one contact evaluation per step (and six
-//    of the force model alone for its derivatives), and the contact no longer sets the step;
-//  * the sleeper supports implicitly too, harmonic by harmonic (a 9 x 9 matrix per harmonic,
-//    precomputed): the stiff rail pads against the rails' light high modes no longer set the step;
-//  * everything else as forces over the step, held at f_n for the positions and ramped to f_{n+1}
-//    for the velocities (the seats, the off-diagonal part of eq. 26's
-//    gyroscopic and stiffness matrices), the reference's central-difference step where an
-//    oscillator has k = c = 0;
-//  * the support forces through the Bloch structure of the equally spaced sleepers
-//    (track::BlochSupports): the sleepers are integrated in station harmonics, where the supports
-//    act harmonic by harmonic, so no N x modes product and no transform is left per step;
-//  * the rail's modal sums at the moving contact by angle addition (track::RailPointSampler).
+//    omega and damping, the diagonal of the wheelset's eq. (26), the sleepers as free masses,
+//    each under its forces ramped from f_n to f_{n+1} over the step (first-order hold: predict
+//    with f_n held, evaluate f_{n+1} at the prediction, correct positions and rates);
+//  * the contact implicitly (ImplicitContact): f_{n+1} at every contact point solved, linearised
+//    about the prediction, against the wheel's and the rails' point responses over the step -
+//    one contact evaluation per step (and six of the force model alone for its derivatives);
+//  * the sleeper supports implicitly too, through the Bloch structure of the equally spaced
+//    sleepers (track::BlochSupports): the sleepers are stepped in station harmonics, where the
+//    supports act harmonic by harmonic (a 9 x 9 matrix per harmonic, precomputed), so there is
+//    no N x modes product and no transform per step, and the stiff pads against the rails' light
+//    high modes no longer set the step;
+//  * the seats and the off-diagonal part of eq. (26)'s gyroscopic and stiffness matrices
+//    explicitly (forces at the prediction), slow against the step;
+//  * the rail's modal sums at the moving contact from a table of e^{i n theta}
+//    (track::RailPointSampler).
+//
+// The step is then set by accuracy (fast_time_step_s(): four times the reference's default).
 //
 //   FastIntegrator integ(model, h, steady.state);
 //   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference
 //   integ.timing();                                  // wall seconds in contact / wheelset / track
 //
 // evaluation() holds the contact, seat and point outputs as the reference's, the contact's moved to
-// the end of the step along the linearisation (apply_increment); its qdd and rail rates are the
+// the end of the step along the linearisation (apply_increments); its qdd and rail rates are the
 // explicit (non-diagonal) accelerations the step holds, not the total ones, and it has no sleeper
-// accelerations (they are kept in harmonics).
+// accelerations (they are kept in harmonics). The whole state is checked for non-finite values
+// every kFullCheckEvery steps, the wheelset's forces every step.
 #pragma once
 
 #include <array>

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 
@@ -162,6 +163,75 @@ BOOST_AUTO_TEST_CASE(steady_state_carries_the_axle_load_and_starts_without_trans
   for (double v : f) worst = std::max(worst, std::abs(v - outer.vertical_N));
   BOOST_TEST(worst < 0.03 * outer.vertical_N);
   BOOST_TEST(mean_after(r.signals, "outer_vertical_N", 0.0) == outer.vertical_N, tt::tolerance(2e-3));
+}
+
+BOOST_AUTO_TEST_CASE(a_tangent_run_from_the_steady_state_keeps_its_spin) {
+  // The spin mode's coordinate is cyclic (CoupledModel::configuration): with it in the
+  // position-dependent terms the spin angle's growth fed a convective velocity at the contact and a
+  // -Omega^2 stiffness, and the longitudinal creep forces ran into saturation within 0.2 s.
+  auto scenario = small_tangent_scenario();
+  scenario.run.duration_s = 0.2;
+  const auto model = simulation::CoupledModel::build(scenario, cache_dir());
+  const auto r = simulation::simulate(model, simulation::solve_steady_state(model).state);
+  double worst = 0.0;
+  for (double v : r.signals["outer_longitudinal_N"]) worst = std::max(worst, std::abs(v));
+  // Sleeper passing modulates the creep forces by a few hundred newtons; the artefact grew them
+  // to saturation (18 kN).
+  BOOST_TEST(worst < 2000.0, "largest longitudinal force " << worst << " N");
+  const Eigen::VectorXd q = Eigen::VectorXd::Constant(model.wheelset_modes(), 1.0);
+  BOOST_TEST(model.configuration(q)(model.spin_mode()) == 0.0);
+  BOOST_TEST(model.stiffness().row(model.spin_mode()).cwiseAbs().maxCoeff() == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(a_yawed_wheelset_has_the_lateral_creepage_of_its_yaw_once) {
+  // Kinematics of a yawed rolling wheel: lateral creepage -psi cos(gamma), from eq. (35)'s
+  // convective term alone (eq. 41's -sigma cos(gamma) would double it).
+  const auto model = simulation::CoupledModel::build(small_tangent_scenario(), cache_dir());
+  auto ss = simulation::solve_steady_state(model);
+  const double psi = 1e-3;
+  const wheelset::ModalBasis& basis = model.wheelset().basis();
+  simulation::CoupledState s = ss.state;
+  // The yaw mode: the rigid mode that yaws the seats most.
+  int yaw = -1;
+  double best = 0.0;
+  for (int i = 0; i < model.wheelset_modes(); ++i) {
+    if (!basis.modes[i].rigid) continue;
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(model.wheelset_modes());
+    e(i) = 1.0;
+    if (std::abs(model.yaw_rad(e)) > best) best = std::abs(model.yaw_rad(e)), yaw = i;
+  }
+  BOOST_REQUIRE(yaw >= 0);
+  s.q(yaw) += psi / model.yaw_rad(Eigen::VectorXd::Unit(model.wheelset_modes(), yaw));
+  simulation::Evaluation e;
+  model.evaluate(s, e);
+  for (const auto& w : e.wheels) {
+    const auto& p = w.forces.points[w.primary];
+    const double expected = -(w.yaw_rad) * std::cos(w.geometry.points[w.primary].gamma_rad);
+    BOOST_TEST(p.creepage.lateral - ss.evaluation.wheels[0].forces.points[ss.evaluation.wheels[0].primary].creepage.lateral ==
+                   expected, tt::tolerance(0.02));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(seat_forces_that_lift_the_wheelset_have_no_steady_state) {
+  auto scenario = small_tangent_scenario();
+  scenario.boundary.outer_vertical_N = -80e3;  // pulling upwards: more than the wheelset weighs
+  scenario.boundary.inner_vertical_N = -80e3;
+  const auto model = simulation::CoupledModel::build(scenario, cache_dir());
+  const auto m = error_of([&] { simulation::solve_steady_state(model); });
+  BOOST_TEST(m.find("no steady state") != std::string::npos, m);
+}
+
+BOOST_AUTO_TEST_CASE(a_diverging_run_names_step_time_and_state) {
+  const auto model = simulation::CoupledModel::build(small_tangent_scenario(), cache_dir());
+  auto start = simulation::solve_steady_state(model).state;
+  start.track.qdot[0](3) = std::numeric_limits<double>::infinity();
+  const auto m = error_of([&] {
+    simulation::CentralDifference integ(model, simulation::default_time_step_s(model), start);
+    for (int k = 0; k < 3; ++k) integ.step();
+  });
+  BOOST_TEST(m.find("step") != std::string::npos, m);
+  BOOST_TEST(m.find("t = ") != std::string::npos, m);
+  BOOST_TEST(m.find("are not finite") != std::string::npos, m);
 }
 
 BOOST_AUTO_TEST_CASE(a_time_step_above_the_stability_limit_is_refused) {

@@ -74,7 +74,7 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
   const CorrugationRun rigid = run(s, ctx);
   ctx.progress(1.0);
   const double skip = 0.05;
-  const double fs = 1.0 / s.run.output_step_s;
+  const double fs = flexible.signals.sample_rate_Hz();
   const double V = s.run.speed_m_s;
   const double f_corrugation = V / s.excitation.wavelength_m, f_sleeper = V / s.track.sleeper_spacing_m;
   harness::Outcome out;
@@ -112,8 +112,6 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
     }
   }
   out.add_figure(std::move(fig));
-  out.note("Boundary forces are the uncalibrated defaults (validation/coupled/calibration does not converge yet), so the steady "
-           "state is not Table 2's.");
   return out;
 }
 

@@ -111,7 +111,7 @@ std::vector<double> mean_band_levels(const std::vector<RoughnessRun>& runs,
                                      const std::vector<signal::Band>& bands, double reference) {
   std::vector<double> ms(bands.size(), 0.0);
   for (const RoughnessRun& run : runs) {
-    const double fs = (run.signals.samples() - 1) / (run.signals.time_s().back() - run.signals.time_s().front());
+    const double fs = run.signals.sample_rate_Hz();
     const auto m = signal::band_mean_square(settled(run.signals, channel(run)), fs, bands);
     for (std::size_t b = 0; b < bands.size(); ++b) ms[b] += m[b] / runs.size();
   }

@@ -36,7 +36,9 @@ void CentralDifference::step() {
   s.track.sleeper_rate += h * a.track.sleeper_acceleration;
   s.t_s += h;
   ++steps_;
-
+  // Before the contact sees them: a non-finite position would otherwise surface as a contact
+  // table range error instead of a divergence with the step and state named.
+  check_finite(s, a, steps_, h_);
   model_.evaluate(s, next_);
 
   // Velocities corrected with the mean acceleration.

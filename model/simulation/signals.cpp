@@ -55,4 +55,9 @@ void Signals::write_csv(const std::filesystem::path& file) const {
   if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
+double Signals::sample_rate_Hz() const {
+  if (time_s_.size() < 2) throw std::logic_error("Signals::sample_rate_Hz: fewer than two samples");
+  return static_cast<double>(time_s_.size() - 1) / (time_s_.back() - time_s_.front());
+}
+
 }  // namespace railvv::simulation

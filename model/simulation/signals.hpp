@@ -34,6 +34,9 @@ class Signals {
   bool has(const std::string& name) const;
   const std::vector<std::string>& names() const { return order_; }
   std::size_t samples() const { return time_s_.size(); }
+  // Of the uniform time base (what a spectrum needs; the run's output step may have been
+  // rounded to a multiple of its time step). Throws std::logic_error with fewer than 2 samples.
+  double sample_rate_Hz() const;
 
   // Throws std::logic_error when a channel is out of step with time.
   void write_csv(const std::filesystem::path& file) const;

@@ -85,11 +85,12 @@ SimulationResult simulate(const CoupledModel& model, CoupledState initial, const
                           const std::function<void(double)>& progress) {
   const RunOptions& run = model.scenario().run;
   const Integrator integrator = options.integrator.value_or(run.integrator);
-  const double h = options.time_step_s ? *options.time_step_s
-                   : run.time_step_s   ? *run.time_step_s
-                   : integrator == Integrator::fast ? fast_time_step_s(model)
-                                                    : default_time_step_s(model);
   const double output = options.output_step_s.value_or(run.output_step_s);
+  const std::optional<double> given = options.time_step_s ? options.time_step_s : run.time_step_s;
+  // A default step is shortened to divide the output step, so that the signals are sampled at
+  // exactly the rate asked for; a given step is kept and the output lands on its multiples.
+  const double limit = integrator == Integrator::fast ? fast_time_step_s(model) : default_time_step_s(model);
+  const double h = given ? *given : output / std::ceil(output / limit);
   return integrator == Integrator::fast ? run_with<FastIntegrator>(model, h, output, std::move(initial), progress)
                                         : run_with<CentralDifference>(model, h, output, std::move(initial), progress);
 }

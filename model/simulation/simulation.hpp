@@ -24,7 +24,7 @@
 namespace railvv::simulation {
 
 struct SimulationOptions {
-  std::optional<double> time_step_s;  // empty: the run's, else default_time_step_s() / fast_time_step_s()
+  std::optional<double> time_step_s;  // empty: the run's, else default_time_step_s() / fast_time_step_s(), shortened to divide the output step
   std::optional<Integrator> integrator;  // empty: the run's
   std::optional<double> output_step_s;   // empty: the run's
   std::string summary() const;

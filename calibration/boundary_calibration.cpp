@@ -2,6 +2,7 @@
 
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
+#include <ceres/dynamic_numeric_diff_cost_function.h>
 
 #include <algorithm>
 #include <array>
@@ -28,20 +29,6 @@ simulation::BoundaryConditions boundary_of(const double* x) {
   return b;
 }
 
-Vector5 contact_quantities(const simulation::SteadyState& s) {
-  const auto& outer = s.evaluation.wheels[0].forces;
-  const auto& inner = s.evaluation.wheels[1].forces;
-  Vector5 v;
-  v << outer.vertical_N, inner.vertical_N, outer.lateral_N + inner.lateral_N, outer.longitudinal_N, inner.longitudinal_N;
-  return v;
-}
-
-Vector5 target_vector(const BoundaryTargets& t) {
-  Vector5 v;
-  v << t.outer_vertical_N, t.inner_vertical_N, t.lateral_sum_N, t.outer_longitudinal_N, t.inner_longitudinal_N;
-  return v;
-}
-
 // The steady state under the boundary x, started from the last one found: Ceres evaluates
 // nearby boundaries one after the other, so Newton starts next to the answer. Every steady state
 // found is kept by its boundary, so that the one at Ceres's final iterate is the one reported
@@ -52,9 +39,10 @@ struct SteadyStateResidual {
     simulation::SteadyState state;
   };
   const simulation::CoupledModel& model;
-  Vector5 target;
+  const BoundaryTargets& targets;
   std::shared_ptr<std::vector<Found>> found = std::make_shared<std::vector<Found>>();
 
+  bool operator()(double const* const* parameters, double* r) const { return (*this)(parameters[0], r); }
   bool operator()(const double* x, double* r) const {
     const simulation::CoupledModel candidate = model.with_boundary(boundary_of(x));
     simulation::SteadyState s;
@@ -72,8 +60,10 @@ struct SteadyStateResidual {
         return false;
       }
     }
-    const Vector5 d = (contact_quantities(s) - target) * 1e-3;  // kN
-    for (int i = 0; i < 5; ++i) r[i] = d(i);
+    for (std::size_t i = 0; i < targets.targets.size(); ++i) {
+      const auto& [name, value] = targets.targets[i];
+      r[i] = 1e-3 * (BoundaryTargets::measured(name, s) - value);  // kN
+    }
     found->push_back({{x[0], x[1], x[2], x[3], x[4]}, std::move(s)});
     return true;
   }
@@ -88,23 +78,61 @@ struct SteadyStateResidual {
 
 }  // namespace
 
+const std::vector<std::string>& BoundaryTargets::quantities() {
+  static const std::vector<std::string> q{"outer_vertical_N", "inner_vertical_N", "lateral_sum_N", "outer_longitudinal_N",
+                                          "inner_longitudinal_N"};
+  return q;
+}
+
 BoundaryTargets BoundaryTargets::read(const std::filesystem::path& file) {
   const references::CheckTable t = references::read_check_table(file);
-  auto value = [&](const char* q) {
-    const references::CheckRow* row = t.find(q);
-    if (!row || !row->reference) {
-      throw references::ReferenceError(file.string() + ": no numeric row '" + q + "' for a boundary calibration target");
+  BoundaryTargets b;
+  for (const std::string& q : quantities()) {
+    if (const references::CheckRow* row = t.find(q)) {
+      if (!row->reference) throw references::ReferenceError(file.string() + ": row '" + q + "' has no numeric target");
+      b.targets.emplace_back(q, *row->reference);
     }
-    return *row->reference;
-  };
-  return {value("outer_vertical_N"), value("inner_vertical_N"), value("lateral_sum_N"), value("outer_longitudinal_N"),
-          value("inner_longitudinal_N")};
+  }
+  if (b.targets.empty()) {
+    throw references::ReferenceError(file.string() + ": no row names a boundary calibration target (outer_vertical_N, "
+                                     "inner_vertical_N, lateral_sum_N, outer_longitudinal_N, inner_longitudinal_N)");
+  }
+  return b;
+}
+
+BoundaryTargets BoundaryTargets::from(std::vector<std::pair<std::string, double>> chosen) {
+  for (const auto& [name, value] : chosen) {
+    if (std::find(quantities().begin(), quantities().end(), name) == quantities().end()) {
+      throw std::invalid_argument("boundary calibration target '" + name + "' is not one of outer_vertical_N, "
+                                  "inner_vertical_N, lateral_sum_N, outer_longitudinal_N, inner_longitudinal_N");
+    }
+  }
+  if (chosen.empty()) throw std::invalid_argument("boundary calibration: no target chosen");
+  return {std::move(chosen)};
+}
+
+double BoundaryTargets::measured(const std::string& name, const simulation::SteadyState& s) {
+  const auto& outer = s.evaluation.wheels[0].forces;
+  const auto& inner = s.evaluation.wheels[1].forces;
+  if (name == "outer_vertical_N") return outer.vertical_N;
+  if (name == "inner_vertical_N") return inner.vertical_N;
+  if (name == "lateral_sum_N") return outer.lateral_N + inner.lateral_N;
+  if (name == "outer_longitudinal_N") return outer.longitudinal_N;
+  if (name == "inner_longitudinal_N") return inner.longitudinal_N;
+  throw std::invalid_argument("unknown boundary calibration quantity '" + name + "'");
+}
+
+std::optional<double> BoundaryTargets::target(const std::string& name) const {
+  for (const auto& [n, v] : targets) {
+    if (n == name) return v;
+  }
+  return std::nullopt;
 }
 
 std::string BoundaryTargets::summary() const {
   std::ostringstream s;
-  s << "targets: vertical " << outer_vertical_N << " / " << inner_vertical_N << " N, lateral sum " << lateral_sum_N
-    << " N, longitudinal " << outer_longitudinal_N << " / " << inner_longitudinal_N << " N";
+  s << "targets:";
+  for (const auto& [name, value] : targets) s << " " << name << " = " << value;
   return s.str();
 }
 
@@ -132,7 +160,8 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
   // targets less the weight and inertial loads of the canted frame and the roll moment of the
   // lateral loads about the rail heads; the lateral force is the lateral target less the
   // wheelset's own lateral inertial load; the bogie offsets balance the yaw moment of the
-  // longitudinal targets with the longitudinal springs.
+  // longitudinal targets with the longitudinal springs. A quantity without a target takes its
+  // value under the default boundary (half the axle load per wheel, no lateral seat force, no yaw).
   const simulation::Scenario& sc = model.scenario();
   constexpr double g = 9.81;
   const double mass = model.wheelset().section().integrals(sc.wheelset.material.density_kg_per_m3).mass_kg;
@@ -141,11 +170,17 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
   const double s_w = sc.contact.layout.taping_half_distance_m();
   const double lateral_inertial = mass * (centripetal * std::cos(phi) - g * std::sin(phi));
   const double vertical_inertial = mass * (g * std::cos(phi) + centripetal * std::sin(phi));
-  const double lateral_seat = targets.lateral_sum_N - lateral_inertial;
-  const double roll_moment = targets.lateral_sum_N * sc.wheelset.nominal_radius_m;  // lateral loads at the rail heads
-  const double vertical_share = 0.5 * (targets.outer_vertical_N + targets.inner_vertical_N - vertical_inertial);
-  const double vertical_split = 0.5 * (targets.outer_vertical_N - targets.inner_vertical_N) - roll_moment / (2.0 * s_w);
-  const double offset = (targets.outer_longitudinal_N - targets.inner_longitudinal_N) * s_w /
+  const double lateral_sum = targets.target("lateral_sum_N").value_or(lateral_inertial);
+  const double half_load = 0.5 * (sc.wheelset.axle_load_N - mass * g) + 0.5 * vertical_inertial;
+  const double outer_vertical = targets.target("outer_vertical_N").value_or(half_load);
+  const double inner_vertical = targets.target("inner_vertical_N").value_or(half_load);
+  const double outer_longitudinal = targets.target("outer_longitudinal_N").value_or(0.0);
+  const double inner_longitudinal = targets.target("inner_longitudinal_N").value_or(0.0);
+  const double lateral_seat = lateral_sum - lateral_inertial;
+  const double roll_moment = lateral_sum * sc.wheelset.nominal_radius_m;  // lateral loads at the rail heads
+  const double vertical_share = 0.5 * (outer_vertical + inner_vertical - vertical_inertial);
+  const double vertical_split = 0.5 * (outer_vertical - inner_vertical) - roll_moment / (2.0 * s_w);
+  const double offset = (outer_longitudinal - inner_longitudinal) * s_w /
                         (2.0 * sc.suspension.longitudinal_stiffness_N_per_m * sc.wheelset.axle_box_y_m);
   double x[5] = {1e-3 * (vertical_share + vertical_split), 1e-3 * (vertical_share - vertical_split), 1e-3 * lateral_seat,
                  1e3 * offset, -1e3 * offset};
@@ -153,7 +188,7 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
   // The steady state at that start by continuation in the yaw moment: from centred bogie offsets
   // up to the start's, each step warm-started from the last, since a cold Newton start cannot
   // reach the flange-contact branch a large yaw moment puts the wheelset on.
-  auto* functor = new SteadyStateResidual{model, target_vector(targets)};
+  auto* functor = new SteadyStateResidual{model, targets};
   const auto found = functor->found;
   // Where the start's yaw moment exceeds what the creep forces can balance, Ceres starts from the
   // last offsets that have a steady state.
@@ -175,8 +210,9 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
   ceres::Problem problem;
   ceres::NumericDiffOptions diff;
   diff.relative_step_size = o.relative_step;
-  auto* cost = new ceres::NumericDiffCostFunction<SteadyStateResidual, ceres::CENTRAL, 5, 5>(
-      functor, ceres::TAKE_OWNERSHIP, 5, diff);
+  auto* cost = new ceres::DynamicNumericDiffCostFunction<SteadyStateResidual, ceres::CENTRAL>(functor, ceres::TAKE_OWNERSHIP, diff);
+  cost->AddParameterBlock(5);
+  cost->SetNumResiduals(static_cast<int>(targets.targets.size()));
   problem.AddResidualBlock(cost, nullptr, x);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
@@ -198,7 +234,7 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
 
   BoundaryCalibration c;
   c.boundary = boundary_of(x);
-  const SteadyStateResidual finder{model, target_vector(targets), found};
+  const SteadyStateResidual finder{model, targets, found};
   const simulation::SteadyState* at_solution = finder.at(x);
   if (!at_solution) {
     throw simulation::SteadyStateError("boundary calibration: Ceres's solution was never evaluated (" +
@@ -207,10 +243,16 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
   c.steady = *at_solution;
   c.termination = ceres::TerminationTypeToString(summary.termination_type);
   c.converged = summary.termination_type == ceres::CONVERGENCE;
-  c.residual_N = contact_quantities(c.steady) - target_vector(targets);
+  c.residual_N.resize(static_cast<Eigen::Index>(targets.targets.size()));
+  for (std::size_t i = 0; i < targets.targets.size(); ++i) {
+    c.residual_N(static_cast<Eigen::Index>(i)) = BoundaryTargets::measured(targets.targets[i].first, c.steady) - targets.targets[i].second;
+  }
   c.iterations = static_cast<int>(summary.iterations.size());
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
+  // The common bogie offset moves the wheelset along the track and nothing else, and fewer targets
+  // than unknowns leave more such directions: the pseudo-inverse drops them.
+  co.null_space_rank = -1;
   ceres::Covariance covariance(co);
   std::vector<std::pair<const double*, const double*>> blocks{{x, x}};
   Eigen::Matrix<double, 5, 5, Eigen::RowMajor> cov_scaled;

@@ -1,6 +1,7 @@
 // Calibration of the boundary conditions of Section 2.2 with Ceres Solver: the two seat vertical
 // forces, the lateral force and the bogie's two longitudinal displacements at the seats, such that
-// the steady state (steady_state.hpp) reproduces five contact-force targets. This replaces the
+// the steady state (steady_state.hpp) reproduces contact-force targets (by default five, chosen in
+// the deck's [boundary.targets] or a check table). This replaces the
 // paper's low-frequency multi-body run (ADTreS): the default targets are the rigid multi-body
 // column of Table 2 (references/validation/coupled/calibration.csv).
 //
@@ -14,21 +15,29 @@
 
 #include <Eigen/Dense>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "model/simulation/steady_state.hpp"
 
 namespace railvv::calibration {
 
+// The steady-state contact-force quantities to fit, each with its target, in N (forces of the
+// wheel on the rail, DESIGN.md): any of outer_vertical_N, inner_vertical_N, lateral_sum_N,
+// outer_longitudinal_N, inner_longitudinal_N.
 struct BoundaryTargets {
-  double outer_vertical_N = 0.0;
-  double inner_vertical_N = 0.0;
-  double lateral_sum_N = 0.0;
-  double outer_longitudinal_N = 0.0;
-  double inner_longitudinal_N = 0.0;
-  // From a check table with rows outer_vertical_N, inner_vertical_N, lateral_sum_N,
-  // outer_longitudinal_N, inner_longitudinal_N (references/check_table.hpp).
+  std::vector<std::pair<std::string, double>> targets;
+
+  static const std::vector<std::string>& quantities();  // the five, in this order
+  // From a check table: every row named like one of the five quantities (at least one).
   static BoundaryTargets read(const std::filesystem::path& check_table);
+  // Chosen in a deck ([boundary.targets], model/deck/scenario_deck.hpp); unknown names throw.
+  static BoundaryTargets from(std::vector<std::pair<std::string, double>> chosen);
+  // The quantity `name` of a steady state.
+  static double measured(const std::string& name, const simulation::SteadyState& s);
+  std::optional<double> target(const std::string& name) const;
   std::string summary() const;
 };
 
@@ -42,7 +51,7 @@ struct BoundaryCalibrationOptions {
 struct BoundaryCalibration {
   simulation::BoundaryConditions boundary;
   simulation::SteadyState steady;
-  Eigen::Matrix<double, 5, 1> residual_N;    // steady state minus targets, in the targets' order
+  Eigen::VectorXd residual_N;                // steady state minus targets, in the targets' order
   Eigen::Matrix<double, 5, 5> covariance;    // of (outer_vertical_N, inner_vertical_N, lateral_N,
                                              // outer offset m, inner offset m) per N² of residual
   int iterations = 0;

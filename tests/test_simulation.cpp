@@ -86,6 +86,34 @@ BOOST_AUTO_TEST_CASE(csv_has_units_in_the_header) {
   BOOST_TEST(header == "t_s,outer_vertical_N,outer_penetration_m");
 }
 
+BOOST_AUTO_TEST_CASE(targets_chosen_in_the_deck) {
+  // [boundary.targets] picks the residuals: here the two vertical forces only.
+  const auto deck = deck::Deck::parse(R"(
+[run]
+speed_kmh = 100.0
+[wheelset]
+model = "rigid"
+[track]
+sleepers = 20
+max_frequency_Hz = 2000.0
+[boundary.targets]
+outer_vertical_N = 58000.0
+inner_vertical_N = 52000.0
+)", "targets.toml");
+  const auto scenario = deck::read_scenario(deck);
+  const auto chosen = calibration::BoundaryTargets::from(deck::read_boundary_targets(deck.root()));
+  BOOST_TEST(chosen.targets.size() == 2u);
+  const auto c = calibration::calibrate_boundary(simulation::CoupledModel::build(scenario, cache_dir()), chosen);
+  BOOST_TEST_MESSAGE(c.summary());
+  BOOST_TEST(c.residual_N.size() == 2);
+  BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
+  const auto bad = error_of([] {
+    deck::read_scenario(deck::Deck::parse("[boundary.targets]\nouter_lateral_N = 1.0\n", "bad.toml"));
+  });
+  BOOST_TEST(bad.find("outer_lateral_N") != std::string::npos, bad);
+  BOOST_TEST(bad.find("lateral_sum_N") != std::string::npos, bad);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(scenario_deck)
@@ -108,6 +136,34 @@ BOOST_AUTO_TEST_CASE(errors_name_the_key) {
   BOOST_TEST(error_of([] {
                deck::read_scenario(deck::Deck::parse("[wheelset]\nnominal_radius_m = 0.46\n[contact]\nnominal_radius_m = 0.45\n", "c.toml"));
              }).find("contradicts wheelset.nominal_radius_m") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(targets_chosen_in_the_deck) {
+  // [boundary.targets] picks the residuals: here the two vertical forces only.
+  const auto deck = deck::Deck::parse(R"(
+[run]
+speed_kmh = 100.0
+[wheelset]
+model = "rigid"
+[track]
+sleepers = 20
+max_frequency_Hz = 2000.0
+[boundary.targets]
+outer_vertical_N = 58000.0
+inner_vertical_N = 52000.0
+)", "targets.toml");
+  const auto scenario = deck::read_scenario(deck);
+  const auto chosen = calibration::BoundaryTargets::from(deck::read_boundary_targets(deck.root()));
+  BOOST_TEST(chosen.targets.size() == 2u);
+  const auto c = calibration::calibrate_boundary(simulation::CoupledModel::build(scenario, cache_dir()), chosen);
+  BOOST_TEST_MESSAGE(c.summary());
+  BOOST_TEST(c.residual_N.size() == 2);
+  BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
+  const auto bad = error_of([] {
+    deck::read_scenario(deck::Deck::parse("[boundary.targets]\nouter_lateral_N = 1.0\n", "bad.toml"));
+  });
+  BOOST_TEST(bad.find("outer_lateral_N") != std::string::npos, bad);
+  BOOST_TEST(bad.find("lateral_sum_N") != std::string::npos, bad);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -241,6 +297,34 @@ BOOST_AUTO_TEST_CASE(a_time_step_above_the_stability_limit_is_refused) {
   BOOST_TEST(m.find("the explicit integrator needs 0 < h <") != std::string::npos, m);
 }
 
+BOOST_AUTO_TEST_CASE(targets_chosen_in_the_deck) {
+  // [boundary.targets] picks the residuals: here the two vertical forces only.
+  const auto deck = deck::Deck::parse(R"(
+[run]
+speed_kmh = 100.0
+[wheelset]
+model = "rigid"
+[track]
+sleepers = 20
+max_frequency_Hz = 2000.0
+[boundary.targets]
+outer_vertical_N = 58000.0
+inner_vertical_N = 52000.0
+)", "targets.toml");
+  const auto scenario = deck::read_scenario(deck);
+  const auto chosen = calibration::BoundaryTargets::from(deck::read_boundary_targets(deck.root()));
+  BOOST_TEST(chosen.targets.size() == 2u);
+  const auto c = calibration::calibrate_boundary(simulation::CoupledModel::build(scenario, cache_dir()), chosen);
+  BOOST_TEST_MESSAGE(c.summary());
+  BOOST_TEST(c.residual_N.size() == 2);
+  BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
+  const auto bad = error_of([] {
+    deck::read_scenario(deck::Deck::parse("[boundary.targets]\nouter_lateral_N = 1.0\n", "bad.toml"));
+  });
+  BOOST_TEST(bad.find("outer_lateral_N") != std::string::npos, bad);
+  BOOST_TEST(bad.find("lateral_sum_N") != std::string::npos, bad);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(boundary_calibration)
@@ -254,11 +338,9 @@ BOOST_AUTO_TEST_CASE(ceres_finds_the_seat_forces_of_a_reachable_steady_state) {
   const auto model = simulation::CoupledModel::build(scenario, cache_dir());
   const auto truth = simulation::solve_steady_state(model);
   calibration::BoundaryTargets t;
-  t.outer_vertical_N = truth.evaluation.wheels[0].forces.vertical_N;
-  t.inner_vertical_N = truth.evaluation.wheels[1].forces.vertical_N;
-  t.lateral_sum_N = truth.evaluation.wheels[0].forces.lateral_N + truth.evaluation.wheels[1].forces.lateral_N;
-  t.outer_longitudinal_N = truth.evaluation.wheels[0].forces.longitudinal_N;
-  t.inner_longitudinal_N = truth.evaluation.wheels[1].forces.longitudinal_N;
+  for (const std::string& q : calibration::BoundaryTargets::quantities()) {
+    t.targets.emplace_back(q, calibration::BoundaryTargets::measured(q, truth));
+  }
   auto start = scenario;
   start.boundary = simulation::BoundaryConditions{};
   const auto c = calibration::calibrate_boundary(model.with_boundary(start.boundary), t);
@@ -266,6 +348,34 @@ BOOST_AUTO_TEST_CASE(ceres_finds_the_seat_forces_of_a_reachable_steady_state) {
   BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
   BOOST_TEST(*c.boundary.outer_vertical_N == 56e3, tt::tolerance(1e-3));
   BOOST_TEST(*c.boundary.inner_vertical_N == 50e3, tt::tolerance(1e-3));
+}
+
+BOOST_AUTO_TEST_CASE(targets_chosen_in_the_deck) {
+  // [boundary.targets] picks the residuals: here the two vertical forces only.
+  const auto deck = deck::Deck::parse(R"(
+[run]
+speed_kmh = 100.0
+[wheelset]
+model = "rigid"
+[track]
+sleepers = 20
+max_frequency_Hz = 2000.0
+[boundary.targets]
+outer_vertical_N = 58000.0
+inner_vertical_N = 52000.0
+)", "targets.toml");
+  const auto scenario = deck::read_scenario(deck);
+  const auto chosen = calibration::BoundaryTargets::from(deck::read_boundary_targets(deck.root()));
+  BOOST_TEST(chosen.targets.size() == 2u);
+  const auto c = calibration::calibrate_boundary(simulation::CoupledModel::build(scenario, cache_dir()), chosen);
+  BOOST_TEST_MESSAGE(c.summary());
+  BOOST_TEST(c.residual_N.size() == 2);
+  BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
+  const auto bad = error_of([] {
+    deck::read_scenario(deck::Deck::parse("[boundary.targets]\nouter_lateral_N = 1.0\n", "bad.toml"));
+  });
+  BOOST_TEST(bad.find("outer_lateral_N") != std::string::npos, bad);
+  BOOST_TEST(bad.find("lateral_sum_N") != std::string::npos, bad);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -100,17 +100,23 @@ struct BoundaryArgs {
 };
 
 void run_boundary(const BoundaryArgs& a) {
-  const simulation::Scenario scenario = deck::read_scenario(deck::Deck::load(a.deck));
+  // --targets, else the deck's [boundary.targets], else Table 2's rigid multi-body column.
+  const deck::Deck input = deck::Deck::load(a.deck);
+  const simulation::Scenario scenario = deck::read_scenario(input);
+  const auto chosen = deck::read_boundary_targets(input.root());
   const std::filesystem::path targets_file =
       a.targets.empty() ? deck::source_dir() / "references/validation/coupled/calibration.csv" : std::filesystem::path(a.targets);
-  const calibration::BoundaryTargets targets = calibration::BoundaryTargets::read(targets_file);
+  const calibration::BoundaryTargets targets = !a.targets.empty() || chosen.empty()
+                                                   ? calibration::BoundaryTargets::read(targets_file)
+                                                   : calibration::BoundaryTargets::from(chosen);
+  const std::string targets_source = !a.targets.empty() || chosen.empty() ? targets_file.string() : a.deck + " [boundary.targets]";
   const simulation::CoupledModel model = simulation::CoupledModel::build(
       scenario, deck::source_dir() / "build" / "cache", [](const std::string& w) { std::cerr << "railvv: warning: " << w << "\n"; });
   std::cout << targets.summary() << "\n";
   const calibration::BoundaryCalibration c = calibration::calibrate_boundary(model, targets);
   std::cout << c.summary() << "\n";
   std::ostringstream header;
-  header << "# railvv calibrate boundary " << a.deck << " --targets " << targets_file.string() << "\n# residuals [N]: "
+  header << "# railvv calibrate boundary " << a.deck << ", targets from " << targets_source << "\n# residuals [N]: "
          << c.residual_N.transpose() << " (Ceres: " << c.termination << ")\n";
   std::ofstream out(a.out);
   if (!out) throw std::runtime_error("cannot write " + a.out);
@@ -144,7 +150,8 @@ void add_calibrate_command(CLI::App& app) {
   boundary->add_option("--out", bargs->out, "Calibrated deck (TOML) to write")->required();
   boundary->add_option("--targets", bargs->targets,
                        "Check table with rows outer_vertical_N, inner_vertical_N, lateral_sum_N, outer_longitudinal_N, "
-                       "inner_longitudinal_N (default: Table 2, rigid multi-body column)");
+                       "inner_longitudinal_N (any of them; default: the deck's [boundary.targets], else Table 2, rigid "
+                       "multi-body column)");
   boundary->callback([bargs] { run_boundary(*bargs); });
 }
 

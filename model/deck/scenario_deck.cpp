@@ -52,8 +52,20 @@ simulation::BoundaryConditions read_boundary(Table root) {
   o.lateral_N = t.number("lateral_N", o.lateral_N, Range::any("N"));
   o.outer_longitudinal_offset_m = t.number("outer_longitudinal_offset_m", 0.0, Range::between(-0.05, 0.05, "m"));
   o.inner_longitudinal_offset_m = t.number("inner_longitudinal_offset_m", 0.0, Range::between(-0.05, 0.05, "m"));
+  if (t.has("targets")) read_boundary_targets(root);  // validated here, used by `railvv calibrate boundary`
   t.finish();
   return o;
+}
+
+std::vector<std::pair<std::string, double>> read_boundary_targets(Table root) {
+  Table t = root.table("boundary").table("targets");
+  std::vector<std::pair<std::string, double>> targets;
+  for (const char* q : {"outer_vertical_N", "inner_vertical_N", "lateral_sum_N", "outer_longitudinal_N", "inner_longitudinal_N"}) {
+    const Range range = std::string_view(q).find("vertical") != std::string_view::npos ? Range::positive("N") : Range::any("N");
+    if (const std::optional<double> v = t.optional_number(q, range)) targets.emplace_back(q, *v);
+  }
+  t.finish();
+  return targets;
 }
 
 simulation::Scenario read_scenario(const Deck& deck) {

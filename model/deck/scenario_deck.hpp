@@ -10,6 +10,10 @@
 // but must not contradict it.
 #pragma once
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "model/deck/deck.hpp"
 #include "model/simulation/scenario.hpp"
 
@@ -18,6 +22,11 @@ namespace railvv::deck {
 simulation::RunOptions read_run(Table root);
 simulation::PrimarySuspension read_primary_suspension(Table root);
 simulation::BoundaryConditions read_boundary(Table root);
+// [boundary.targets]: the steady-state contact-force quantities that `railvv calibrate boundary`
+// fits, by name (outer_vertical_N, inner_vertical_N, lateral_sum_N, outer_longitudinal_N,
+// inner_longitudinal_N; N, the wheel on the rail), each with its target. Empty when the deck has
+// no such table (the calibration then fits the five of Table 2's rigid column).
+std::vector<std::pair<std::string, double>> read_boundary_targets(Table root);
 simulation::Scenario read_scenario(const Deck& deck);
 
 // The text of `input` (a deck file) with its [boundary] table replaced by `boundary`, every other

@@ -84,8 +84,8 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
     const auto fl = after(flexible.signals, w + "_lateral_N", skip);
     out.measure(w + "_vertical_corrugation_Hz", peak_frequency_Hz(fv, fs, 0.8 * f_corrugation, 1.2 * f_corrugation), f_corrugation);
     out.measure(w + "_vertical_sleeper_passing_Hz", peak_frequency_Hz(fv, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), f_sleeper);
-    out.report(w + "_lateral_corrugation_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_corrugation, 1.2 * f_corrugation), "Hz");
-    out.report(w + "_lateral_sleeper_passing_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), "Hz");
+    out.measure(w + "_lateral_corrugation_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_corrugation, 1.2 * f_corrugation), f_corrugation);
+    out.measure(w + "_lateral_sleeper_passing_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), f_sleeper);
     const double p2p_flexible = peak_to_peak(fv);
     const double p2p_rigid = peak_to_peak(after(rigid.signals, w + "_vertical_N", skip));
     out.measure(w + "_rigid_over_flexible_p2p", p2p_rigid / p2p_flexible);

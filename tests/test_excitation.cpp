@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE excitation
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -25,14 +27,7 @@ fs::path scratch_file(const std::string& name, const std::string& text) {
   return p;
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 std::vector<double> sample(const excitation::CosineProfile& p, double step, std::size_t n) {
   std::vector<double> z(n);

@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE fast_path
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -19,20 +21,9 @@ namespace tt = boost::test_tools;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
-fs::path cache_dir() {
-  const fs::path p = fs::temp_directory_path() / "railvv-test-fast-path-cache";
-  fs::create_directories(p);
-  return p;
-}
+fs::path cache_dir() { return test::cache_dir("fast-path"); }
 
 // A curved track (different bay lengths on the two rails, shared sleeper index).
 track::Track curved_track(int sleepers, double max_frequency_Hz) {

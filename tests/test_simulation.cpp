@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE simulation
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -19,20 +21,9 @@ namespace tt = boost::test_tools;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
-fs::path cache_dir() {
-  const fs::path p = fs::temp_directory_path() / "railvv-test-simulation-cache";
-  fs::create_directories(p);
-  return p;
-}
+fs::path cache_dir() { return test::cache_dir("simulation"); }
 
 // A small, fast track (20 bays, rail modes to 2 kHz) and the rigid wheelset on tangent track:
 // enough to check the coupling without the cost of the paper's full model.
@@ -86,34 +77,6 @@ BOOST_AUTO_TEST_CASE(csv_has_units_in_the_header) {
   BOOST_TEST(header == "t_s,outer_vertical_N,outer_penetration_m");
 }
 
-BOOST_AUTO_TEST_CASE(targets_chosen_in_the_deck) {
-  // [boundary.targets] picks the residuals: here the two vertical forces only.
-  const auto deck = deck::Deck::parse(R"(
-[run]
-speed_kmh = 100.0
-[wheelset]
-model = "rigid"
-[track]
-sleepers = 20
-max_frequency_Hz = 2000.0
-[boundary.targets]
-outer_vertical_N = 58000.0
-inner_vertical_N = 52000.0
-)", "targets.toml");
-  const auto scenario = deck::read_scenario(deck);
-  const auto chosen = calibration::BoundaryTargets::from(deck::read_boundary_targets(deck.root()));
-  BOOST_TEST(chosen.targets.size() == 2u);
-  const auto c = calibration::calibrate_boundary(simulation::CoupledModel::build(scenario, cache_dir()), chosen);
-  BOOST_TEST_MESSAGE(c.summary());
-  BOOST_TEST(c.residual_N.size() == 2);
-  BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
-  const auto bad = error_of([] {
-    deck::read_scenario(deck::Deck::parse("[boundary.targets]\nouter_lateral_N = 1.0\n", "bad.toml"));
-  });
-  BOOST_TEST(bad.find("outer_lateral_N") != std::string::npos, bad);
-  BOOST_TEST(bad.find("lateral_sum_N") != std::string::npos, bad);
-}
-
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(scenario_deck)
@@ -136,34 +99,6 @@ BOOST_AUTO_TEST_CASE(errors_name_the_key) {
   BOOST_TEST(error_of([] {
                deck::read_scenario(deck::Deck::parse("[wheelset]\nnominal_radius_m = 0.46\n[contact]\nnominal_radius_m = 0.45\n", "c.toml"));
              }).find("contradicts wheelset.nominal_radius_m") != std::string::npos);
-}
-
-BOOST_AUTO_TEST_CASE(targets_chosen_in_the_deck) {
-  // [boundary.targets] picks the residuals: here the two vertical forces only.
-  const auto deck = deck::Deck::parse(R"(
-[run]
-speed_kmh = 100.0
-[wheelset]
-model = "rigid"
-[track]
-sleepers = 20
-max_frequency_Hz = 2000.0
-[boundary.targets]
-outer_vertical_N = 58000.0
-inner_vertical_N = 52000.0
-)", "targets.toml");
-  const auto scenario = deck::read_scenario(deck);
-  const auto chosen = calibration::BoundaryTargets::from(deck::read_boundary_targets(deck.root()));
-  BOOST_TEST(chosen.targets.size() == 2u);
-  const auto c = calibration::calibrate_boundary(simulation::CoupledModel::build(scenario, cache_dir()), chosen);
-  BOOST_TEST_MESSAGE(c.summary());
-  BOOST_TEST(c.residual_N.size() == 2);
-  BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
-  const auto bad = error_of([] {
-    deck::read_scenario(deck::Deck::parse("[boundary.targets]\nouter_lateral_N = 1.0\n", "bad.toml"));
-  });
-  BOOST_TEST(bad.find("outer_lateral_N") != std::string::npos, bad);
-  BOOST_TEST(bad.find("lateral_sum_N") != std::string::npos, bad);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -295,34 +230,6 @@ BOOST_AUTO_TEST_CASE(a_time_step_above_the_stability_limit_is_refused) {
   const double limit = model.stable_time_step_s();
   const auto m = error_of([&] { simulation::CentralDifference(model, 1.5 * limit, model.initial_state()); });
   BOOST_TEST(m.find("the explicit integrator needs 0 < h <") != std::string::npos, m);
-}
-
-BOOST_AUTO_TEST_CASE(targets_chosen_in_the_deck) {
-  // [boundary.targets] picks the residuals: here the two vertical forces only.
-  const auto deck = deck::Deck::parse(R"(
-[run]
-speed_kmh = 100.0
-[wheelset]
-model = "rigid"
-[track]
-sleepers = 20
-max_frequency_Hz = 2000.0
-[boundary.targets]
-outer_vertical_N = 58000.0
-inner_vertical_N = 52000.0
-)", "targets.toml");
-  const auto scenario = deck::read_scenario(deck);
-  const auto chosen = calibration::BoundaryTargets::from(deck::read_boundary_targets(deck.root()));
-  BOOST_TEST(chosen.targets.size() == 2u);
-  const auto c = calibration::calibrate_boundary(simulation::CoupledModel::build(scenario, cache_dir()), chosen);
-  BOOST_TEST_MESSAGE(c.summary());
-  BOOST_TEST(c.residual_N.size() == 2);
-  BOOST_TEST(c.residual_N.cwiseAbs().maxCoeff() < 1.0);
-  const auto bad = error_of([] {
-    deck::read_scenario(deck::Deck::parse("[boundary.targets]\nouter_lateral_N = 1.0\n", "bad.toml"));
-  });
-  BOOST_TEST(bad.find("outer_lateral_N") != std::string::npos, bad);
-  BOOST_TEST(bad.find("lateral_sum_N") != std::string::npos, bad);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -23,26 +23,7 @@ fs::path cache_dir() {
 // The small fast scenario of tests/test_simulation.cpp (rigid wheelset, 20 bays, rail modes to
 // 2 kHz), standing, frictionless and undamped: a conservative system.
 simulation::Scenario conservative_scenario(bool rigid = true) {
-  const std::string text = std::string(rigid ? "[wheelset]\nmodel = \"rigid\"\n" : "[wheelset]\nmodal_damping = 0.0\n") + R"(
-[primary_suspension]
-longitudinal_damping_Ns_per_m = 0.0
-lateral_damping_Ns_per_m = 0.0
-vertical_damping_Ns_per_m = 0.0
-[track]
-sleepers = 20
-max_frequency_Hz = 2000.0
-pad_damping_Ns_per_m = 0.0
-ballast_damping_Ns_per_m = 0.0
-rail_modal_damping = 0.0
-[track.lateral]
-pad_damping_Ns_per_m = 0.0
-ballast_damping_Ns_per_m = 0.0
-pad_roll_damping_Nms_per_rad = 0.0
-)";
-  simulation::Scenario s = deck::read_scenario(deck::Deck::parse(text, "conservative.toml"));
-  s.run.speed_m_s = 0.0;
-  s.contact.friction = 0.0;
-  return s;
+  return verification::undamped_standing_scenario(rigid, 20, 2000.0);
 }
 
 struct Fixture {

@@ -3,7 +3,35 @@
 #include <cmath>
 #include <sstream>
 
+#include "model/deck/scenario_deck.hpp"
+
 namespace railvv::verification {
+
+simulation::Scenario undamped_standing_scenario(bool rigid, int sleepers, std::optional<double> max_frequency_Hz) {
+  std::ostringstream deck;
+  deck << (rigid ? "[wheelset]\nmodel = \"rigid\"\n" : "[wheelset]\nmodal_damping = 0.0\n") << R"(
+[primary_suspension]
+longitudinal_damping_Ns_per_m = 0.0
+lateral_damping_Ns_per_m = 0.0
+vertical_damping_Ns_per_m = 0.0
+[track]
+pad_damping_Ns_per_m = 0.0
+ballast_damping_Ns_per_m = 0.0
+rail_modal_damping = 0.0
+)" << "sleepers = " << sleepers << "\n";
+  if (max_frequency_Hz) deck << "max_frequency_Hz = " << *max_frequency_Hz << "\n";
+  deck << R"(
+[track.lateral]
+pad_damping_Ns_per_m = 0.0
+ballast_damping_Ns_per_m = 0.0
+pad_roll_damping_Nms_per_rad = 0.0
+)";
+  simulation::Scenario s = deck::read_scenario(deck::Deck::parse(deck.str(), "verification/simulation/energy"));
+  s.run.speed_m_s = 0.0;
+  s.contact.friction = 0.0;
+  return s;
+}
+
 
 double EnergyBudget::total_J() const {
   return wheelset_kinetic_J + wheelset_strain_J + rail_kinetic_J + rail_strain_J + sleeper_kinetic_J + support_J +

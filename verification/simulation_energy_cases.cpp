@@ -38,35 +38,6 @@ std::string scientific(double v) {
 // ---------------------------------------------------------------------------------------------
 // Energy
 
-// The paper's flexible wheelset (200 modes to 4.3 kHz) and track with every damping of the model
-// zeroed through its deck keys. V = 0 and friction 0 are not admissible in a running deck (the
-// creepages divide by V; a run needs friction > 0), so they are set here: with friction 0 the creep
-// law returns no force whatever the creepage, and V = 0 gives Omega = 0 (no gyroscopic, centrifugal
-// or frame terms in eq. 26).
-simulation::Scenario undamped_standing_scenario(int sleepers) {
-  std::ostringstream deck;
-  deck << R"(
-[wheelset]
-modal_damping = 0.0
-[primary_suspension]
-longitudinal_damping_Ns_per_m = 0.0
-lateral_damping_Ns_per_m = 0.0
-vertical_damping_Ns_per_m = 0.0
-[track]
-sleepers = )" << sleepers << R"(
-pad_damping_Ns_per_m = 0.0
-ballast_damping_Ns_per_m = 0.0
-rail_modal_damping = 0.0
-[track.lateral]
-pad_damping_Ns_per_m = 0.0
-ballast_damping_Ns_per_m = 0.0
-pad_roll_damping_Nms_per_rad = 0.0
-)";
-  simulation::Scenario s = deck::read_scenario(deck::Deck::parse(deck.str(), "verification/simulation/energy"));
-  s.run.speed_m_s = 0.0;
-  s.contact.friction = 0.0;
-  return s;
-}
 
 struct EnergyRun {
   double h_s = 0.0;
@@ -136,7 +107,7 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   // n . dr/ds ds, on which the normal force does no work (and the table's delta and C change with
   // the lateral position). energy_drift_less_eq38_geometry_rel removes exactly those terms
   // (verification/simulation_energy.hpp) and is what the coupling and integrator conserve.
-  const simulation::Scenario s = undamped_standing_scenario(70);
+  const simulation::Scenario s = undamped_standing_scenario(false, 70, std::nullopt);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
   const EnergyBudget steady = energy_budget(model, ss.state, ss.evaluation);

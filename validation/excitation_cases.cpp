@@ -74,7 +74,7 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
   const CorrugationRun rigid = run(s, ctx);
   ctx.progress(1.0);
   const double skip = 0.05;
-  const double fs = 1.0 / s.run.output_step_s;
+  const double fs = flexible.signals.sample_rate_Hz();
   const double V = s.run.speed_m_s;
   const double f_corrugation = V / s.excitation.wavelength_m, f_sleeper = V / s.track.sleeper_spacing_m;
   harness::Outcome out;
@@ -84,8 +84,8 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
     const auto fl = after(flexible.signals, w + "_lateral_N", skip);
     out.measure(w + "_vertical_corrugation_Hz", peak_frequency_Hz(fv, fs, 0.8 * f_corrugation, 1.2 * f_corrugation), f_corrugation);
     out.measure(w + "_vertical_sleeper_passing_Hz", peak_frequency_Hz(fv, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), f_sleeper);
-    out.report(w + "_lateral_corrugation_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_corrugation, 1.2 * f_corrugation), "Hz");
-    out.report(w + "_lateral_sleeper_passing_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), "Hz");
+    out.measure(w + "_lateral_corrugation_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_corrugation, 1.2 * f_corrugation), f_corrugation);
+    out.measure(w + "_lateral_sleeper_passing_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), f_sleeper);
     const double p2p_flexible = peak_to_peak(fv);
     const double p2p_rigid = peak_to_peak(after(rigid.signals, w + "_vertical_N", skip));
     out.measure(w + "_rigid_over_flexible_p2p", p2p_rigid / p2p_flexible);
@@ -112,8 +112,6 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
     }
   }
   out.add_figure(std::move(fig));
-  out.note("Boundary forces are the uncalibrated defaults (validation/coupled/calibration does not converge yet), so the steady "
-           "state is not Table 2's.");
   return out;
 }
 

@@ -22,6 +22,7 @@ ScalingPoint measure(const std::string& parameter, double value, const Scenario&
   const SteadyState steady = solve_steady_state(model);
   SimulationOptions o;
   o.integrator = Integrator::fast;
+  o.time_step_s = fast_time_step_s(model);
   const SimulationResult r = simulate(model, steady.state, o);
   ScalingPoint p;
   p.parameter = parameter;

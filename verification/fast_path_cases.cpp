@@ -19,23 +19,27 @@ namespace {
 
 // One deck by both paths from the same steady state: the reference at a quarter of its default
 // step (where its contact forces have converged; at the default step its tangent-track lateral
-// force is still ~100 % RMS from the converged run), the fast path at its own step (four times the
+// force is still ~100 % RMS from the converged run), the fast path at its own step (three times the
 // reference's default), sampled on a common time base of whole fast steps.
 struct PairOfRuns {
   simulation::SimulationResult reference, fast;
 };
 
 PairOfRuns run_both(const harness::CaseContext& ctx, const std::string& deck_name, double progress_from, double progress_to) {
-  const simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck_name));
+  simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck_name));
+  // The steps do not depend on the run's duration; the duration is cut to a whole number of
+  // output steps so that both runs end on the same sample.
+  const double h_fast = simulation::fast_time_step_s(simulation::CoupledModel::build(s, ctx.cache_dir));
+  const double output_step = h_fast * std::max(1.0, std::round(s.run.output_step_s / h_fast));
+  s.run.duration_s = output_step * std::floor(s.run.duration_s / output_step);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
   simulation::SimulationOptions ref_options, fast_options;
   ref_options.integrator = simulation::Integrator::reference;
   fast_options.integrator = simulation::Integrator::fast;
-  const double h_fast = simulation::fast_time_step_s(model);
   ref_options.time_step_s = 0.25 * simulation::default_time_step_s(model);
   fast_options.time_step_s = h_fast;
-  ref_options.output_step_s = fast_options.output_step_s = h_fast * std::max(1.0, std::round(s.run.output_step_s / h_fast));
+  ref_options.output_step_s = fast_options.output_step_s = output_step;
   PairOfRuns r;
   r.reference = simulation::simulate(model, ss.state, ref_options,
                                      [&](double f) { ctx.progress(progress_from + 0.95 * f * (progress_to - progress_from)); });
@@ -51,7 +55,7 @@ harness::Figure impact_figure(const std::string& name, const std::string& title,
   fig.x_label = "t [s]";
   fig.y_label = "outer vertical contact force [kN]";
   for (const auto* run : {&r.reference, &r.fast}) {
-    harness::Series series{run == &r.reference ? "reference (h/4)" : "fast (4 h)", {}, {}, harness::Series::Style::lines};
+    harness::Series series{run == &r.reference ? "reference (h/4)" : "fast (3 h)", {}, {}, harness::Series::Style::lines};
     for (std::size_t i = 0; i < run->signals.samples(); ++i) {
       if (run->signals.time_s()[i] > from_s && run->signals.time_s()[i] < to_s) {
         series.x.push_back(run->signals.time_s()[i]);

@@ -68,7 +68,11 @@ double common_output_step_s(double h_fast, double output_step_s) {
 PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bool rigid, double duration_s) {
   simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck_name));
   s.wheelset.rigid = rigid;
-  s.run.duration_s = duration_s;
+  // The steps do not depend on the run's duration; the duration is cut to a whole number of
+  // output steps so that both runs end on the same sample.
+  const double output_step = common_output_step_s(simulation::fast_time_step_s(simulation::CoupledModel::build(s, ctx.cache_dir)),
+                                                  s.run.output_step_s);
+  s.run.duration_s = output_step * std::floor(duration_s / output_step);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState steady = simulation::solve_steady_state(model);
   // The reference runs at a quarter of its default step, where its contact forces have converged
@@ -82,7 +86,7 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   ref_options.integrator = simulation::Integrator::reference;
   fast_options.time_step_s = h_fast;
   fast_options.integrator = simulation::Integrator::fast;
-  ref_options.output_step_s = fast_options.output_step_s = common_output_step_s(h_fast, s.run.output_step_s);
+  ref_options.output_step_s = fast_options.output_step_s = output_step;
   const simulation::SimulationResult ref = simulation::simulate(model, steady.state, ref_options);
   const simulation::SimulationResult fast = simulation::simulate(model, steady.state, fast_options);
 
@@ -99,7 +103,7 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   out.figures.push_back({"reference: track per step", split.track_us, "us", "", std::nullopt});
   out.figures.push_back({"reference: state update per step", split.update_us, "us", "", std::nullopt});
   out.figures.push_back({"reference: time step (default)", 1e6 * h_default, "us", "", std::nullopt});
-  out.figures.push_back({"reference: steps at the default step", std::round(duration_s / h_default), "-", "", std::nullopt});
+  out.figures.push_back({"reference: steps at the default step", std::round(s.run.duration_s / h_default), "-", "", std::nullopt});
   const double fast_rtf = fast.real_time_factor();
   out.figures.push_back({"fast: real-time factor", fast_rtf, "x", target_rtf, fast_rtf >= rtf_target});
   out.figures.push_back({"fast: time per step", fast_step_us, "us", "", std::nullopt});
@@ -120,7 +124,7 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
       out.notes.push_back(a.summary());
     }
   }
-  out.notes.push_back(modes_note(model) + "; " + deck_name + ", " + std::to_string(duration_s) +
+  out.notes.push_back(modes_note(model) + "; " + deck_name + ", " + std::to_string(s.run.duration_s) +
                       " s simulated per path; agreement against the reference at a quarter of its default step (" +
                       std::to_string(1e6 * h_ref) + " us); RMS differences against each channel's dynamic RMS");
   return out;

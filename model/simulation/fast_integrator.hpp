@@ -19,7 +19,7 @@
 //  * the rail's modal sums at the moving contact from a table of e^{i n theta}
 //    (track::RailPointSampler).
 //
-// The step is then set by accuracy (fast_time_step_s(): four times the reference's default).
+// The step is then set by accuracy (fast_time_step_s(): three times the reference's default).
 //
 //   FastIntegrator integ(model, h, steady.state);
 //   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference

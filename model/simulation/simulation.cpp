@@ -28,7 +28,7 @@ std::string SimulationResult::summary() const {
 
 double default_time_step_s(const CoupledModel& model) { return model.stable_time_step_s() / 8.0; }
 
-double fast_time_step_s(const CoupledModel& model) { return 4.0 * default_time_step_s(model); }
+double fast_time_step_s(const CoupledModel& model) { return 3.0 * default_time_step_s(model); }
 
 void record(const CoupledModel& model, const CoupledState& state, const Evaluation& e, Signals& signals) {
   signals.append_time(state.t_s);

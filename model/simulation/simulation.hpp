@@ -46,12 +46,14 @@ struct SimulationResult {
 // peak is 4 % low; from an eighth to a sixteenth it changes by 0.5 % (verification/simulation/
 // time-step).
 double default_time_step_s(const CoupledModel& model);
-// The fast path's step (FastIntegrator): four times the reference's default (about 18.5 us on the
-// paper's model), the largest power of two at which the fast path stays within the 0.5 %
-// on peaks and 1 % RMS of the reference run at a quarter of its default step, on the tangent and
-// the curve wheel flat (vertical, lateral, longitudinal, both wheels). At eight times the lateral
-// force departs (a contact-rail lateral mode near omega h ~ 2, where the linearly implicit step
-// loses its accuracy); the run stays stable to sixteen times.
+// The fast path's step (FastIntegrator): three times the reference's default (about 13.9 us on
+// the paper's model, 3/8 of the explicit stability limit), the largest whole multiple at which the
+// fast path stays within the 0.5 % on peaks and 1 % RMS of the reference run at a quarter
+// of its default step on the full tangent wheel flat (0.2 s; longitudinal force RMS 0.95 %) and
+// the curve wheel flat (vertical, lateral, longitudinal, both wheels). At four times the tangent
+// longitudinal force's RMS difference is 1.2-1.7 % (the creep damping on the wheel's spin, stepped
+// by the trapezoid of the linearly implicit contact); at eight times the lateral force departs; the
+// run stays stable to sixteen times.
 double fast_time_step_s(const CoupledModel& model);
 
 // Records one sample of every channel at the integrator's current state.

@@ -62,13 +62,14 @@ lateral_N = 500.0
 
 harness::Outcome time_step_convergence(const harness::CaseContext& ctx) {
   // The tangent-track wheel flat (validation/cases/tangent-wheel-flat.toml) at h, h/2 and h/4
-  // (h: the default step, an eighth of the stability limit): the impact peak must change by less
+  // (h: the step a run of the deck takes, at most an eighth of the stability limit): the impact peak must change by less
   // than 0.5 % from h to h/2; the observed order is log2 of the ratio of successive changes.
   const simulation::Scenario s =
       deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
-  const double h = simulation::default_time_step_s(model);
+  // The step the validation runs of this deck take (the default, divided into the output step).
+  const double h = simulation::run_time_step_s(model);
   std::array<double, 3> peaks{};
   harness::Figure fig;
   fig.name = "flat_impact_time_step";

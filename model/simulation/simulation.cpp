@@ -91,8 +91,7 @@ SimulationResult run_with(const CoupledModel& model, double h, double output_ste
 
 }  // namespace
 
-SimulationResult simulate(const CoupledModel& model, CoupledState initial, const SimulationOptions& options,
-                          const std::function<void(double)>& progress) {
+double run_time_step_s(const CoupledModel& model, const SimulationOptions& options) {
   const RunOptions& run = model.scenario().run;
   const Integrator integrator = options.integrator.value_or(run.integrator);
   const double output = options.output_step_s.value_or(run.output_step_s);
@@ -100,7 +99,14 @@ SimulationResult simulate(const CoupledModel& model, CoupledState initial, const
   // A default step is shortened to divide the output step, so that the signals are sampled at
   // exactly the rate asked for; a given step is kept and the output lands on its multiples.
   const double limit = integrator == Integrator::fast ? fast_time_step_s(model) : default_time_step_s(model);
-  const double h = given ? *given : output / std::ceil(output / limit);
+  return given ? *given : output / std::ceil(output / limit);
+}
+
+SimulationResult simulate(const CoupledModel& model, CoupledState initial, const SimulationOptions& options,
+                          const std::function<void(double)>& progress) {
+  const Integrator integrator = options.integrator.value_or(model.scenario().run.integrator);
+  const double output = options.output_step_s.value_or(model.scenario().run.output_step_s);
+  const double h = run_time_step_s(model, options);
   return integrator == Integrator::fast ? run_with<FastIntegrator>(model, h, output, std::move(initial), progress)
                                         : run_with<CentralDifference>(model, h, output, std::move(initial), progress);
 }

@@ -41,10 +41,10 @@ struct SimulationResult {
 };
 
 // The step that accuracy, not stability, sets: an eighth of the stability limit (about 5 us on the
-// paper's model). The contact's geometry is piecewise (the table's points appear and jump), so
-// the motion is not smooth and the error falls slowly with h: at half the limit the wheel-flat
-// peak is 4 % low; from an eighth to a sixteenth it changes by 0.5 % (verification/simulation/
-// time-step).
+// paper's model). At half the limit the wheel-flat peak is 4 % low; from the deck's step (4 us,
+// this one divided into the 20 us output step) to its half the peak changes by 0.004 %, observed
+// order 2.0 (verification/simulation/time-step; steps that do not divide the output step sample
+// the peak at other instants, which once read as a 0.5 % change).
 double default_time_step_s(const CoupledModel& model);
 // The fast path's step (FastIntegrator): three times the reference's default (about 13.9 us on
 // the paper's model, 3/8 of the explicit stability limit), the largest whole multiple at which the
@@ -55,6 +55,10 @@ double default_time_step_s(const CoupledModel& model);
 // by the trapezoid of the linearly implicit contact); at eight times the lateral force departs; the
 // run stays stable to sixteen times.
 double fast_time_step_s(const CoupledModel& model);
+
+// The step simulate() takes with these options: the given one (options, else the deck's), else the
+// integrator's default shortened to divide the output step.
+double run_time_step_s(const CoupledModel& model, const SimulationOptions& options = {});
 
 // Records one sample of every channel at the integrator's current state.
 void record(const CoupledModel& model, const CoupledState& state, const Evaluation& e, Signals& signals);

@@ -26,23 +26,40 @@ ExactOscillators::ExactOscillators(const Eigen::VectorXd& k, const Eigen::Vector
   }
 }
 
+namespace {
+
+// The loops on raw, non-aliasing pointers (q, v, the forces and the coefficients are distinct
+// arrays): through Eigen::Ref the compiler cannot prove it, and keeps them scalar.
+void predict_loop(Eigen::Index n, double* __restrict q, double* __restrict v, const double* __restrict f, const double* __restrict qq,
+                  const double* __restrict qv, const double* __restrict vq, const double* __restrict vv, const double* __restrict fq,
+                  const double* __restrict fv) {
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double q0 = q[i], v0 = v[i];
+    q[i] = qq[i] * q0 + qv[i] * v0 + fq[i] * f[i];
+    v[i] = vq[i] * q0 + vv[i] * v0 + fv[i] * f[i];
+  }
+}
+
+void correct_loop(Eigen::Index n, double* __restrict q, double* __restrict v, const double* __restrict f_old,
+                  const double* __restrict f_new, const double* __restrict rq, const double* __restrict rv) {
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double df = f_new[i] - f_old[i];
+    q[i] += rq[i] * df;
+    v[i] += rv[i] * df;
+  }
+}
+
+}  // namespace
+
 void ExactOscillators::predict(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
                                const Eigen::Ref<const Eigen::VectorXd>& f) const {
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    const double q0 = q(i), v0 = v(i);
-    q(i) = qq_(i) * q0 + qv_(i) * v0 + fq_(i) * f(i);
-    v(i) = vq_(i) * q0 + vv_(i) * v0 + fv_(i) * f(i);
-  }
+  predict_loop(q.size(), q.data(), v.data(), f.data(), qq_.data(), qv_.data(), vq_.data(), vv_.data(), fq_.data(), fv_.data());
 }
 
 void ExactOscillators::correct(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v,
                                const Eigen::Ref<const Eigen::VectorXd>& f_old,
                                const Eigen::Ref<const Eigen::VectorXd>& f_new) const {
-  for (Eigen::Index i = 0; i < q.size(); ++i) {
-    const double df = f_new(i) - f_old(i);
-    q(i) += rq_(i) * df;
-    v(i) += rv_(i) * df;
-  }
+  correct_loop(q.size(), q.data(), v.data(), f_old.data(), f_new.data(), rq_.data(), rv_.data());
 }
 
 }  // namespace railvv::simulation

@@ -1,8 +1,10 @@
 #include "model/simulation/fast_integrator.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace railvv::simulation {
 
@@ -14,11 +16,27 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
 
-Eigen::MatrixXd off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
-  Eigen::MatrixXd off(stiffness.rows(), 2 * stiffness.cols());
-  off << stiffness, damping;
-  off.leftCols(stiffness.cols()).diagonal().setZero();
-  off.rightCols(damping.cols()).diagonal().setZero();
+// Eq. (26)'s [stiffness damping] less its diagonals, applied to [q; qd], without the entries at
+// round-off of the modal projections: |A_ij| <= kRoundOff sqrt(|A_ii A_jj|) (a mode pair that
+// does not couple - the wheelset's circumferential harmonics are orthogonal - leaves ~1e-16
+// there). Nine in ten of the dense matrix's entries go; where a diagonal is zero (rigid-body
+// modes) every non-zero entry stays.
+Eigen::SparseMatrix<double, Eigen::RowMajor> off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
+  constexpr double kRoundOff = 1e-14;
+  const Eigen::Index n = stiffness.rows();
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int block = 0; block < 2; ++block) {
+    const Eigen::MatrixXd& A = block == 0 ? stiffness : damping;
+    for (Eigen::Index j = 0; j < n; ++j) {
+      for (Eigen::Index i = 0; i < n; ++i) {
+        if (i != j && std::abs(A(i, j)) > kRoundOff * std::sqrt(std::abs(A(i, i) * A(j, j)))) {
+          entries.emplace_back(i, block * n + j, A(i, j));
+        }
+      }
+    }
+  }
+  Eigen::SparseMatrix<double, Eigen::RowMajor> off(n, 2 * n);
+  off.setFromTriplets(entries.begin(), entries.end());
   return off;
 }
 

@@ -32,6 +32,7 @@
 // every kFullCheckEvery steps, the wheelset's forces every step.
 #pragma once
 
+#include <Eigen/SparseCore>
 #include <array>
 #include <memory>
 #include <string>
@@ -92,9 +93,9 @@ class FastIntegrator {
   ExactOscillators wheelset_;
   std::array<ExactOscillators, 2> rails_;
   ExactOscillators sleepers_;
-  // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit; dense: the Eulerian terms
-  // couple most modes), applied to [q; qd].
-  Eigen::MatrixXd coupling_off_;
+  // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd]: sparse,
+  // without the round-off entries of mode pairs that do not couple.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> coupling_off_;
   Eigen::VectorXd wheelset_coordinates_;
   std::array<track::RailPointSampler, 2> samplers_;
   std::array<track::RailPointSampler::Trig, 2> trig_;

@@ -64,6 +64,14 @@ BlochSupports::BlochSupports(const Track& track)
       f.first = std::max(f.first, 0);
       f.column = Eigen::Map<Eigen::ArrayXi>(column.data(), static_cast<Eigen::Index>(column.size()));
       f.weight = Eigen::Map<Eigen::ArrayXd>(weight.data(), static_cast<Eigen::Index>(weight.size()));
+      f.distributed_weight.resize(f.count);
+      for (int k = 0; k < f.count; ++k) f.distributed_weight(k) = f.weight(k) * D_(f.column(k));
+    }
+  }
+  for (int i = 0; i < 9; ++i) {
+    for (int k = 0; k < 9; ++k) {
+      if (K_(i, k) != 0.0) stiffness_rows_[i].push_back({k, K_(i, k)});
+      if (C_(i, k) != 0.0) damping_rows_[i].push_back({k, C_(i, k)});
     }
   }
 }
@@ -118,10 +126,20 @@ void BlochSupports::harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, con
   fold(q, qdot, U_, V_);
   U_.bottomRows(3) = sleeper;
   V_.bottomRows(3) = sleeper_rate;
-  // The elements are the same at every station: they act on each harmonic alone. (Coefficient-
-  // wise products: 9 x 9 by 9 x N is too small for a blocked product's packing to pay.)
+  // The elements are the same at every station: they act on each harmonic alone, through the
+  // non-zero entries of K and C only (each element couples a few coordinates: under half of
+  // the 9 x 9 entries).
   F.resize(9, N_);
-  F.noalias() = -(K_.lazyProduct(U_) + C_.lazyProduct(V_));
+  for (int p = 0; p < N_; ++p) {
+    const double* u = U_.col(p).data();
+    const double* v = V_.col(p).data();
+    for (int i = 0; i < 9; ++i) {
+      double elastic = 0.0, dissipative = 0.0;
+      for (const Entry& e : stiffness_rows_[i]) elastic += e.value * u[e.k];
+      for (const Entry& e : damping_rows_[i]) dissipative += e.value * v[e.k];
+      F(i, p) = -(elastic + dissipative);
+    }
+  }
 }
 
 void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const {
@@ -130,10 +148,8 @@ void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::Vecto
       const RowFold& f = folds_[j][a];
       // Station forces F = F^ W^T; their generalised forces w_r (W^T F^T)_col = w_r D_col F^_col.
       double* out = Q[j].data() + f.first;
-      for (int k = 0; k < f.count; ++k) {
-        const int col = f.column(k);
-        out[k] += f.weight(k) * D_(col) * F(3 * j + a, col);
-      }
+      const double* row = F.data() + 3 * j + a;
+      for (int k = 0; k < f.count; ++k) out[k] += f.distributed_weight(k) * row[9 * f.column(k)];
     }
   }
   sleeper_acceleration = inverse_sleeper_inertia_.asDiagonal() * F.bottomRows(3);

@@ -1,5 +1,6 @@
 #include "model/track/rail_point_sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -37,8 +38,6 @@ RailPointSampler::RailPointSampler(const CyclicRail& rail)
     }
   }
   for (Block& b : blocks_) b.first = std::max(b.first, 0);
-  coarse_ = n_ / kBlock;
-  fine_ = n_ - kBlock * coarse_;
   const Eigen::ArrayXd k = two_pi_over_L_ * n_.cast<double>();
   ak_ = a_ * k;
   bk_ = b_ * k;
@@ -60,14 +59,25 @@ void RailPointSampler::evaluate(double x, Trig& out) const {
     out.coarse_cos(a) = e.real();
     out.coarse_sin(a) = e.imag();
   }
-  // cosine parity: c = cos, s = sin; sine parity: c = sin, s = -cos (CyclicRail's header).
+  // e^{i n theta} for every n once (modes share n: cos / sin pairs, two bending branches), then
+  // per mode a lookup. cosine parity: c = cos, s = sin; sine parity: c = sin, s = -cos
+  // (CyclicRail's header).
+  out.cos_n.resize(max_n_ + 1);
+  out.sin_n.resize(max_n_ + 1);
+  for (int a = 0; a < coarse_count; ++a) {
+    const double ca = out.coarse_cos(a), sa = out.coarse_sin(a);
+    const int first = kBlock * a, count = std::min(kBlock, max_n_ + 1 - first);
+    for (int b = 0; b < count; ++b) {
+      const double cb = out.fine_cos(b), sb = out.fine_sin(b);
+      out.cos_n(first + b) = ca * cb - sa * sb;
+      out.sin_n(first + b) = sa * cb + ca * sb;
+    }
+  }
   const int M = mode_count();
   out.c.resize(M);
   out.s.resize(M);
   for (int r = 0; r < M; ++r) {
-    const double ca = out.coarse_cos(coarse_(r)), sa = out.coarse_sin(coarse_(r));
-    const double cb = out.fine_cos(fine_(r)), sb = out.fine_sin(fine_(r));
-    const double cn = ca * cb - sa * sb, sn = sa * cb + ca * sb;
+    const double cn = out.cos_n(n_(r)), sn = out.sin_n(n_(r));
     out.c(r) = cosine_(r) ? cn : sn;
     out.s(r) = cosine_(r) ? sn : -cn;
   }

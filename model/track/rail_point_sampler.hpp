@@ -5,7 +5,7 @@
 // follow from e^{i k_1 x} by angle addition: e^{i n theta} = e^{i kBlock a theta} e^{i b theta}
 // with n = kBlock a + b, both factors tabulated per evaluation by angle addition (the coarse one
 // re-anchored on exact cos/sin every kBlock entries, so the round-off stays ~1e-14), then one
-// complex product per mode, independent of the others. A mode's axis row and its rotation row are fixed by
+// complex product per wavenumber n, independent of the others, and a lookup per mode. A mode's axis row and its rotation row are fixed by
 // its family, so the shapes reduce to two numbers per mode, c_r (the displacement's trig factor)
 // and s_r (the rotation's), and the products to a few weighted dot products.
 //
@@ -31,8 +31,9 @@ class RailPointSampler {
 
   struct Trig {
     Eigen::ArrayXd c, s;  // per mode: displacement and rotation trig factors at x
-    // Scratch: cos, sin(kBlock a k_1 x) (coarse) and cos, sin(b k_1 x), b < kBlock (fine).
-    Eigen::ArrayXd coarse_cos, coarse_sin, fine_cos, fine_sin;
+    // Scratch: cos, sin(kBlock a k_1 x) (coarse), cos, sin(b k_1 x), b < kBlock (fine), and
+    // their products cos, sin(n k_1 x) for n = 0..max n.
+    Eigen::ArrayXd coarse_cos, coarse_sin, fine_cos, fine_sin, cos_n, sin_n;
   };
 
   explicit RailPointSampler(const CyclicRail& rail);
@@ -52,7 +53,7 @@ class RailPointSampler {
   };
   double two_pi_over_L_;
   int max_n_ = 0;
-  Eigen::ArrayXi n_, coarse_, fine_;  // n = kBlock coarse + fine
+  Eigen::ArrayXi n_;
   Eigen::Array<bool, Eigen::Dynamic, 1> cosine_;
   // Per mode: displacement amplitude A, signed rotation amplitude (psi_y = -B s, psi_z = +B s),
   // and both times k, for the slopes (dc/dx = -k s_r, ds/dx = k c_r).

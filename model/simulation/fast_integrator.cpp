@@ -143,11 +143,17 @@ void FastIntegrator::finish_contact(bool implicit) {
         sys.rail_offset_m[k][i] = contact_inputs_[k].rail_offset_m[i];
       }
     }
-    // 6 x 6 from 6 x modes: coefficient-wise products (a blocked product's packing costs more here).
-    weighted_phi_ = phi * wheelset_position_ramp_.matrix().asDiagonal();
-    sys.wheel_position = weighted_phi_.lazyProduct(phi.transpose());
-    weighted_phi_ = phi * wheelset_.velocity_ramp().matrix().asDiagonal();
-    sys.wheel_velocity = weighted_phi_.lazyProduct(phi.transpose());
+    // 6 x 6 from 6 x modes, both ramps in one pass over the modes: a fixed-size rank-one update
+    // per mode (a blocked product's packing costs more here).
+    sys.wheel_position.setZero();
+    sys.wheel_velocity.setZero();
+    const double* position_ramp = wheelset_position_ramp_.data();
+    const double* velocity_ramp = wheelset_.velocity_ramp().data();
+    for (Eigen::Index m = 0; m < phi.cols(); ++m) {
+      const Eigen::Matrix<double, 6, 1> shape = phi.col(m);
+      sys.wheel_position.noalias() += (position_ramp[m] * shape) * shape.transpose();
+      sys.wheel_velocity.noalias() += (velocity_ramp[m] * shape) * shape.transpose();
+    }
     const ContactIncrements d = solve_contact_increments(sys);
     // F_{n+1} - F* into the generalised forces: on the wheel at its primary point, on the rail at
     // each point's offset.

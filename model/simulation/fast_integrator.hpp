@@ -105,8 +105,8 @@ class FastIntegrator {
   std::array<track::AxisVector, 2> rail_load_;
   std::array<ContactInputs, 2> contact_inputs_;
   PerPoint<Eigen::Vector3d> contact_force_old_{};
-  // Scratch: both wheels' primary-point shapes (6 x modes) and the same weighted by a ramp.
-  Eigen::Matrix<double, 6, Eigen::Dynamic> contact_phi_, weighted_phi_;
+  // Scratch: both wheels' primary-point shapes (6 x modes).
+  Eigen::Matrix<double, 6, Eigen::Dynamic> contact_phi_;
   // The wheelset's position ramp with the spin mode's entry zero.
   Eigen::ArrayXd wheelset_position_ramp_;
   // Each rail's axis compliance over the step (position, velocity ramps), uniform along it.

@@ -32,6 +32,7 @@
 // every kFullCheckEvery steps, the wheelset's forces every step.
 #pragma once
 
+#include <Eigen/SparseCore>
 #include <array>
 #include <memory>
 #include <string>
@@ -92,9 +93,9 @@ class FastIntegrator {
   ExactOscillators wheelset_;
   std::array<ExactOscillators, 2> rails_;
   ExactOscillators sleepers_;
-  // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit; dense: the Eulerian terms
-  // couple most modes), applied to [q; qd].
-  Eigen::MatrixXd coupling_off_;
+  // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd]: sparse,
+  // without the round-off entries of mode pairs that do not couple.
+  Eigen::SparseMatrix<double, Eigen::RowMajor> coupling_off_;
   Eigen::VectorXd wheelset_coordinates_;
   std::array<track::RailPointSampler, 2> samplers_;
   std::array<track::RailPointSampler::Trig, 2> trig_;
@@ -104,8 +105,8 @@ class FastIntegrator {
   std::array<track::AxisVector, 2> rail_load_;
   std::array<ContactInputs, 2> contact_inputs_;
   PerPoint<Eigen::Vector3d> contact_force_old_{};
-  // Scratch: both wheels' primary-point shapes (6 x modes) and the same weighted by a ramp.
-  Eigen::Matrix<double, 6, Eigen::Dynamic> contact_phi_, weighted_phi_;
+  // Scratch: both wheels' primary-point shapes (6 x modes).
+  Eigen::Matrix<double, 6, Eigen::Dynamic> contact_phi_;
   // The wheelset's position ramp with the spin mode's entry zero.
   Eigen::ArrayXd wheelset_position_ramp_;
   // Each rail's axis compliance over the step (position, velocity ramps), uniform along it.

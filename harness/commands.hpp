@@ -18,6 +18,7 @@ void add_perf_command(CLI::App& app);
 void add_contact_table_command(CLI::App& app);
 void add_receptance_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
+void add_spectrum_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
 

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   railvv::harness::add_contact_table_command(app);
   railvv::harness::add_receptance_command(app);
   railvv::harness::add_simulate_command(app);
+  railvv::harness::add_spectrum_command(app);
   railvv::harness::add_modes_command(app);
   railvv::harness::add_calibrate_command(app);
   try {

@@ -77,6 +77,23 @@ BOOST_AUTO_TEST_CASE(csv_has_units_in_the_header) {
   BOOST_TEST(header == "t_s,outer_vertical_N,outer_penetration_m");
 }
 
+BOOST_AUTO_TEST_CASE(csv_reads_back_and_bad_cells_name_file_line_and_column) {
+  simulation::Signals s;
+  for (int i = 0; i < 3; ++i) {
+    s.append_time(i * 1e-3);
+    s.append("outer_vertical_N", 1e3 * i + 0.125);
+  }
+  const fs::path f = fs::temp_directory_path() / "railvv-test-signals-read.csv";
+  s.write_csv(f);
+  const auto r = simulation::Signals::read_csv(f);
+  BOOST_TEST(r.samples() == 3u);
+  BOOST_TEST(r["outer_vertical_N"][2] == 2000.125);
+  BOOST_TEST(r.sample_rate_Hz() == 1000.0, tt::tolerance(1e-9));
+  std::ofstream(f) << "t_s,outer_vertical_N\n0,1\n0.001,nan\n";
+  const auto m = error_of([&] { simulation::Signals::read_csv(f); });
+  BOOST_TEST(m.find(":3: column 'outer_vertical_N'") != std::string::npos, m);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(scenario_deck)

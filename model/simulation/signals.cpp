@@ -4,6 +4,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "model/parsing/parse_number.hpp"
+
 namespace railvv::simulation {
 
 void Signals::append_time(double t_s) {
@@ -53,6 +55,46 @@ void Signals::write_csv(const std::filesystem::path& file) const {
     out << "\n";
   }
   if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+Signals Signals::read_csv(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw SignalsFileError(file.string() + ": cannot open the signals file");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
+    return cells;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> header = split(line);
+  if (header.empty() || header.front() != "t_s") {
+    throw SignalsFileError(file.string() + ":1: the header must start with t_s (a signals.csv of railvv simulate)");
+  }
+  Signals s;
+  for (long number = 2; std::getline(in, line); ++number) {
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size()) {
+      throw SignalsFileError(file.string() + ":" + std::to_string(number) + ": " + std::to_string(cells.size()) +
+                             " cells for the header's " + std::to_string(header.size()));
+    }
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+      const std::optional<double> v = parsing::parse_finite(cells[c]);
+      if (!v) {
+        throw SignalsFileError(file.string() + ":" + std::to_string(number) + ": column '" + header[c] +
+                               "': expected a finite number, got '" + cells[c] + "'");
+      }
+      if (c == 0) {
+        s.append_time(*v);
+      } else {
+        s.append(header[c], *v);
+      }
+    }
+  }
+  if (s.samples() == 0) throw SignalsFileError(file.string() + ": no data rows");
+  return s;
 }
 
 double Signals::sample_rate_Hz() const {

@@ -23,6 +23,11 @@ class NonFiniteSample : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+class SignalsFileError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class Signals {
  public:
   void append_time(double t_s);
@@ -40,6 +45,10 @@ class Signals {
 
   // Throws std::logic_error when a channel is out of step with time.
   void write_csv(const std::filesystem::path& file) const;
+  // A file write_csv wrote (or any CSV with a t_s column first and numeric cells); a missing file,
+  // a short row or a cell that is not a finite number throws SignalsFileError naming file:line and
+  // the column.
+  static Signals read_csv(const std::filesystem::path& file);
 
  private:
   std::vector<double> time_s_;

@@ -3,6 +3,7 @@
 // nothing but the folder's name).
 //
 //   BOOST_TEST(railvv::test::error_of([] { parse(bad); }).find("line 3") != std::string::npos);
+//   railvv::test::error_of<deck::DeckError>([] { ... });   // only that kind
 //   const auto model = CoupledModel::build(scenario, railvv::test::cache_dir("simulation"));
 #pragma once
 
@@ -13,11 +14,13 @@
 
 namespace railvv::test {
 
-// What `f` throws (std::exception::what), or "" when it returns.
-inline std::string error_of(const std::function<void()>& f) {
+// What `f` throws as an Error (its what()), or "" when it returns; any other exception
+// propagates, so a test of one error kind fails on another.
+template <class Error = std::exception>
+std::string error_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::exception& e) {
+  } catch (const Error& e) {
     return e.what();
   }
   return "";

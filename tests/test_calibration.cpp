@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE calibration
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <unistd.h>
 
 #include <cmath>
@@ -41,15 +43,7 @@ std::string data_error(F f) {
   return "";
 }
 
-template <class F>
-std::string deck_error(F f) {
-  try {
-    f();
-  } catch (const deck::DeckError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string deck_error(const std::function<void()>& f) { return test::error_of<deck::DeckError>(f); }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

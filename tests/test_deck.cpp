@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE deck
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <fstream>
 
 #include "model/deck/deck.hpp"
@@ -9,14 +11,7 @@ using namespace railvv;
 
 namespace {
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const deck::DeckError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return test::error_of<deck::DeckError>(f); }
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 

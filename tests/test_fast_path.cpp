@@ -9,6 +9,7 @@
 
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/exact_oscillators.hpp"
+#include "model/simulation/fast_rail.hpp"
 #include "model/simulation/fast_integrator.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
@@ -196,6 +197,72 @@ BOOST_AUTO_TEST_CASE(shapes_at_a_moving_point_equal_the_closed_form_shapes) {
       BOOST_TEST(relative_difference(G, phi.value * gain.matrix().asDiagonal() * phi.value.transpose()) < 1e-11);
       BOOST_TEST(relative_difference(G, at_zero) < 1e-11);
     }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(fast_rail)
+
+// FastRail's two passes against the per-mode parts they fuse: ExactOscillators' predict and
+// correct, RailPointSampler's sums and generalised forces, BlochSupports' fold and distribution.
+BOOST_AUTO_TEST_CASE(the_paired_passes_equal_the_per_mode_step) {
+  const track::Track t = curved_track(70, 8000.0);
+  const track::TrackState s = random_state(t, 5);
+  track::BlochSupports bloch(t);
+  const double h = 1.4e-5;
+  std::mt19937 g(11);
+  std::normal_distribution<double> n(0.0, 1e3);
+  const Eigen::MatrixXd F0 = Eigen::MatrixXd::NullaryExpr(9, t.sleepers(), [&] { return n(g); });
+  const Eigen::MatrixXd F1 = Eigen::MatrixXd::NullaryExpr(9, t.sleepers(), [&] { return n(g); });
+  const track::AxisVector load0 = (track::AxisVector() << 1e3, -7e4, 12.0, -30.0, 5.0).finished();
+  const track::AxisVector load1 = (track::AxisVector() << -2e3, -6e4, -8.0, 20.0, -4.0).finished();
+  Eigen::MatrixXd U_station, V_station;
+  bloch.station_motion(s, U_station, V_station);
+  for (track::Side side : track::kSides) {
+    const int j = track::index_of(side);
+    const track::CyclicRail& rail = t.rail(side);
+    simulation::FastRail fast(rail, side, bloch, h);
+    const track::RailPointSampler sampler(rail);
+    track::RailPointSampler::Trig at;
+    fast.set_state(s.q[j], s.qdot[j]);
+    // The generalised forces the per-mode parts give for a load at x and harmonic forces F.
+    auto forces = [&](double x, const track::AxisVector& load, const Eigen::MatrixXd& F) {
+      std::array<Eigen::VectorXd, 2> Q{Eigen::VectorXd::Zero(t.rail(track::Side::outer).mode_count()),
+                                       Eigen::VectorXd::Zero(t.rail(track::Side::inner).mode_count())};
+      Eigen::MatrixXd sleeper_acceleration;
+      bloch.distribute(F, Q, sleeper_acceleration);
+      sampler.evaluate(x, at);
+      sampler.add_generalised_force(at, load, Q[j]);
+      return Q[j];
+    };
+    Eigen::MatrixXd U(9, t.sleepers()), V(9, t.sleepers());
+    const double x0 = 3.21, x1 = 3.21 + 41.7 * h;
+    const track::RailMotion m0 = fast.sample(x0, false, U, V);
+    sampler.evaluate(x0, at);
+    const track::RailMotion r0 = sampler.motion(at, s.q[j], s.qdot[j]);
+    BOOST_TEST(relative_difference(m0.axis, r0.axis) < 1e-11);
+    BOOST_TEST(relative_difference(m0.slope, r0.slope) < 1e-11);
+    BOOST_TEST(relative_difference(m0.rate, r0.rate) < 1e-11);
+    BOOST_TEST(relative_difference(bloch.to_stations(U.middleRows(3 * j, 3)), U_station.middleRows(3 * j, 3)) < 1e-11);
+    BOOST_TEST(relative_difference(bloch.to_stations(V.middleRows(3 * j, 3)), V_station.middleRows(3 * j, 3)) < 1e-11);
+    fast.load(load0, F0, false);
+    const Eigen::VectorXd Q0 = forces(x0, load0, F0);
+
+    // One step: predict under f_0 held, sample at x1, load and correct.
+    Eigen::VectorXd q = s.q[j], v = s.qdot[j];
+    fast.oscillators().predict(q, v, Q0);
+    const track::RailMotion m1 = fast.sample(x1, true, U, V);
+    sampler.evaluate(x1, at);
+    const track::RailMotion r1 = sampler.motion(at, q, v);
+    BOOST_TEST(relative_difference(m1.axis, r1.axis) < 1e-11);
+    BOOST_TEST(relative_difference(m1.rate, r1.rate) < 1e-11);
+    fast.oscillators().correct(q, v, Q0, forces(x1, load1, F1));
+    fast.load(load1, F1, true);
+    Eigen::VectorXd fq, fv;
+    fast.state(fq, fv);
+    BOOST_TEST(relative_difference(fq, q) < 1e-11);
+    BOOST_TEST(relative_difference(fv, v) < 1e-11);
   }
 }
 

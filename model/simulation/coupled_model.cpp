@@ -166,20 +166,19 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
   const double rail_height = excitation_.rail_height_m(wheel == Wheel::outer ? excitation::Rail::outer : excitation::Rail::inner, x);
   contact::PenetrationState::Displacements rel{};
   std::array<Eigen::Vector3d, contact::kMaxContactPoints> velocity{};
-  std::array<Eigen::Matrix3Xd, contact::kMaxContactPoints> phi;
+  std::array<double, contact::kMaxContactPoints> y_surface{};  // on the wheel's surface table
   std::array<Eigen::Vector2d, contact::kMaxContactPoints> offset{};
   std::array<double, contact::kMaxContactPoints> wheel_z{}, rail_z{};
-  Eigen::Matrix3Xd L_phi(3, n);
   const int primary = contact::primary_point(out.geometry);
   for (int i = 0; i < contact::kMaxContactPoints; ++i) {
     const contact::ContactPoint& p = out.geometry.points[i];
     if (!p.active) continue;
-    phi[i].resize(3, n);
-    surface_[j]->evaluate(sigma * (s_w + p.y_wheel_m), phi[i], L_phi);
+    y_surface[i] = sigma * (s_w + p.y_wheel_m);
+    const wheelset::SurfaceModeTable::Motion surface = surface_[j]->motion(y_surface[i], q, state.qd);
     // eq. (34): the wheel's displacement, with its out-of-roundness along the outward radius
     // (-Z_T at the bottom); eq. (35): its material velocity.
-    const Eigen::Vector3d r_w = phi[i] * q + Eigen::Vector3d(0.0, 0.0, -wheel_deviation);
-    const Eigen::Vector3d v_w = phi[i] * state.qd + spin_rad_s_ * (L_phi * q);
+    const Eigen::Vector3d r_w = surface.displacement + Eigen::Vector3d(0.0, 0.0, -wheel_deviation);
+    const Eigen::Vector3d v_w = surface.rate + spin_rad_s_ * surface.convective;
     // eqs. (33), (36), (37): the rail's, with its irregularity along +Z_T.
     offset[i] = rail_offset_m(wheel, p.eta_m);
     const track::RailPoint rp = track::point(rail, offset[i], v_rail);
@@ -218,14 +217,16 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
   forces_->evaluate(wheel, out.geometry, in, running_, out.forces);
   if (inputs) {
     inputs->input = in;
-    inputs->phi = phi[primary];
+    inputs->phi.resize(3, n);
+    Eigen::Matrix3Xd L_phi(3, n);
+    surface_[j]->evaluate(y_surface[primary], inputs->phi, L_phi);
     inputs->rail_offset_m = offset;
   }
   track::AxisVector rail_load = track::AxisVector::Zero();  // on the rail axis at x (eq. 33's E^T F)
   for (int i = 0; i < contact::kMaxContactPoints; ++i) {
     const contact::PointForce& f = out.forces.points[i];
     if (!out.geometry.points[i].active || !f.in_contact) continue;
-    Q_wheelset.noalias() += phi[i].transpose() * f.on_wheel_N;
+    surface_[j]->add_generalised_force(y_surface[i], f.on_wheel_N, Q_wheelset);
     rail_load.noalias() -= track::offset_matrix(offset[i]).transpose() * f.on_wheel_N;
   }
   return rail_load;

@@ -32,6 +32,13 @@ class ExactOscillators {
                const Eigen::Ref<const Eigen::VectorXd>& f_new) const;
   const Eigen::ArrayXd& position_ramp() const { return rq_; }
   const Eigen::ArrayXd& velocity_ramp() const { return rv_; }
+  // Oscillator i's coefficients, for kernels that lay the step out their own way (FastRail).
+  struct Coefficients {
+    double qq, qv, vq, vv;  // e^{A h}
+    double fq, fv;          // hold of f_n
+    double rq, rv;          // ramp of f_{n+1} - f_n
+  };
+  Coefficients coefficients(Eigen::Index i) const { return {qq_(i), qv_(i), vq_(i), vv_(i), fq_(i), fv_(i), rq_(i), rv_(i)}; }
 
  private:
   // Rows of e^{A h} (qq, qv; vq, vv), the hold of f (fq, fv) and the ramp on q and v (rq, rv).

@@ -21,7 +21,7 @@ track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : t
 // does not couple - the wheelset's circumferential harmonics are orthogonal - leaves ~1e-16
 // there). Nine in ten of the dense matrix's entries go; where a diagonal is zero (rigid-body
 // modes) every non-zero entry stays.
-Eigen::SparseMatrix<double, Eigen::RowMajor> off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
+Eigen::SparseMatrix<double, Eigen::ColMajor> off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
   constexpr double kRoundOff = 1e-14;
   const Eigen::Index n = stiffness.rows();
   std::vector<Eigen::Triplet<double>> entries;
@@ -35,19 +35,9 @@ Eigen::SparseMatrix<double, Eigen::RowMajor> off_diagonal(const Eigen::MatrixXd&
       }
     }
   }
-  Eigen::SparseMatrix<double, Eigen::RowMajor> off(n, 2 * n);
+  Eigen::SparseMatrix<double, Eigen::ColMajor> off(n, 2 * n);
   off.setFromTriplets(entries.begin(), entries.end());
   return off;
-}
-
-ExactOscillators rail_oscillators(const track::CyclicRail& rail, double h) {
-  Eigen::VectorXd k(rail.mode_count()), c(rail.mode_count());
-  for (int r = 0; r < rail.mode_count(); ++r) {
-    const double w = rail.mode(r).omega_rad_s;
-    k(r) = w * w;
-    c(r) = 2.0 * rail.modal_damping() * w;
-  }
-  return ExactOscillators(k, c, h);
 }
 
 double positive_step(double h) {
@@ -71,56 +61,57 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
       h_(positive_step(h)),
       state_(std::move(initial)),
       wheelset_(model.stiffness().diagonal(), model.damping().diagonal(), h),
-      rails_{rail_oscillators(model.track().rail(track::Side::outer), h), rail_oscillators(model.track().rail(track::Side::inner), h)},
+      supports_(std::make_unique<track::BlochSupports>(model.track())),
+      rails_{FastRail(model.track().rail(track::Side::outer), track::Side::outer, *supports_, h),
+             FastRail(model.track().rail(track::Side::inner), track::Side::inner, *supports_, h)},
       sleepers_(Eigen::VectorXd::Zero(3 * model.track().sleepers()), Eigen::VectorXd::Zero(3 * model.track().sleepers()), h),
-      coupling_off_(off_diagonal(model.stiffness(), model.damping())),
-      samplers_{track::RailPointSampler(model.track().rail(track::Side::outer)),
-                track::RailPointSampler(model.track().rail(track::Side::inner))},
-      supports_(std::make_unique<track::BlochSupports>(model.track())) {
+      coupling_off_(off_diagonal(model.stiffness(), model.damping())) {
   // The spin mode's coordinate moves nothing (CoupledModel::configuration): no compliance.
   wheelset_position_ramp_ = wheelset_.position_ramp();
   wheelset_position_ramp_(model.spin_mode()) = 0.0;
-  for (int j = 0; j < 2; ++j) {
-    // The free rail's modes come in cos / sin pairs of one frequency (n = 0 alone, uniform):
-    // its point compliance is the same at every x.
-    samplers_[j].evaluate(0.0, trig_[j]);
-    rail_compliance_[j] = {samplers_[j].axis_compliance(trig_[j], rails_[j].position_ramp()),
-                           samplers_[j].axis_compliance(trig_[j], rails_[j].velocity_ramp())};
-  }
-  supports_->set_step_response({rails_[0].position_ramp(), rails_[1].position_ramp()},
-                               {rails_[0].velocity_ramp(), rails_[1].velocity_ramp()}, sleepers_.position_ramp()(0),
-                               sleepers_.velocity_ramp()(0));
+  supports_->set_step_response({rails_[0].oscillators().position_ramp(), rails_[1].oscillators().position_ramp()},
+                               {rails_[0].oscillators().velocity_ramp(), rails_[1].oscillators().velocity_ramp()},
+                               sleepers_.position_ramp()(0), sleepers_.velocity_ramp()(0));
+  for (int j = 0; j < 2; ++j) rails_[j].set_state(state_.track.q[j], state_.track.qdot[j]);
   sleeper_ = supports_->to_harmonics(state_.track.sleeper);
   sleeper_rate_ = supports_->to_harmonics(state_.track.sleeper_rate);
-  evaluate();
+  station_u_.resize(9, model.track().sleepers());
+  station_v_.resize(9, model.track().sleepers());
+  evaluate(false);
   finish_contact(false);
   finish_supports(false);
   timing_ = {};  // the steps' cost only
 }
 
-void FastIntegrator::evaluate() {
+void FastIntegrator::evaluate(bool advance) {
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
+  std::array<track::RailMotion, 2> rail;
+  for (Wheel w : geometry::kWheels) {
+    const int j = track::index_of(side_of(w));
+    rail[j] = rails_[j].sample(model_.rail_position_m(w, s.t_s), advance, station_u_, station_v_);
+  }
+  const auto t1 = Clock::now();
   e.qdd = model_.inertial_force();
   for (Wheel w : geometry::kWheels) {
     const int k = geometry::index(w), j = track::index_of(side_of(w));
-    samplers_[j].evaluate(model_.rail_position_m(w, s.t_s), trig_[j]);
-    const track::RailMotion rail = samplers_[j].motion(trig_[j], s.track.q[j], s.track.qdot[j]);
-    rail_load_[k] = model_.evaluate_contact(w, s, rail, e.wheels[k], e.qdd, &contact_inputs_[k]);
+    rail_load_[k] = model_.evaluate_contact(w, s, rail[j], e.wheels[k], e.qdd, &contact_inputs_[k]);
   }
   s.penetration_started = true;
-  const auto t1 = Clock::now();
+  const auto t2 = Clock::now();
   model_.add_seat_forces(s, e, e.qdd);
   wheelset_coordinates_.resize(2 * s.q.size());
   wheelset_coordinates_ << s.q, s.qd;
   e.qdd.noalias() -= coupling_off_ * wheelset_coordinates_;
-  const auto t2 = Clock::now();
-  supports_->harmonic_forces(s.track.q, s.track.qdot, sleeper_, sleeper_rate_, support_force_);
   const auto t3 = Clock::now();
-  timing_.contact_s += seconds(t0, t1);
-  timing_.wheelset_s += seconds(t1, t2);
-  timing_.track_s += seconds(t2, t3);
+  station_u_.bottomRows(3) = sleeper_;
+  station_v_.bottomRows(3) = sleeper_rate_;
+  supports_->harmonic_forces(station_u_, station_v_, support_force_);
+  const auto t4 = Clock::now();
+  timing_.track_s += seconds(t0, t1) + seconds(t3, t4);
+  timing_.contact_s += seconds(t1, t2);
+  timing_.wheelset_s += seconds(t2, t3);
 }
 
 void FastIntegrator::finish_contact(bool implicit) {
@@ -134,8 +125,8 @@ void FastIntegrator::finish_contact(bool implicit) {
       const int k = geometry::index(w), j = track::index_of(side_of(w));
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
       phi.middleRows<3>(3 * k) = contact_inputs_[k].phi;
-      sys.rail_position[k] = rail_compliance_[j][0];
-      sys.rail_velocity[k] = rail_compliance_[j][1];
+      sys.rail_position[k] = rails_[j].point_compliance()[0];
+      sys.rail_velocity[k] = rails_[j].point_compliance()[1];
       for (int i = 0; i < kPoints; ++i) {
         const contact::PointForce& f = e.wheels[k].forces.points[i];
         sys.in_contact[k][i] = f.in_contact;
@@ -169,10 +160,8 @@ void FastIntegrator::finish_contact(bool implicit) {
     }
     e.qdd.noalias() += phi.transpose() * wheel_change;
   }
-  for (int j = 0; j < 2; ++j) e.track.qddot[j].setZero(state_.track.q[j].size());
   for (Wheel w : geometry::kWheels) {
-    const int k = geometry::index(w), j = track::index_of(side_of(w));
-    samplers_[j].add_generalised_force(trig_[j], rail_load_[k], e.track.qddot[j]);
+    const int k = geometry::index(w);
     for (int i = 0; i < kPoints; ++i) contact_force_old_[k][i] = e.wheels[k].forces.points[i].on_wheel_N;
   }
   timing_.contact_s += seconds(t0, Clock::now());
@@ -181,49 +170,45 @@ void FastIntegrator::finish_contact(bool implicit) {
 void FastIntegrator::finish_supports(bool implicit) {
   const auto t0 = Clock::now();
   if (implicit) supports_->implicit_forces(support_force_old_, support_force_);
-  supports_->distribute(support_force_, evaluation_.track.qddot, sleeper_force_);
+  supports_->sleeper_accelerations(support_force_, sleeper_force_);
+  for (Wheel w : geometry::kWheels) {
+    const int k = geometry::index(w), j = track::index_of(side_of(w));
+    rails_[j].load(rail_load_[k], support_force_, implicit);
+  }
   timing_.track_s += seconds(t0, Clock::now());
 }
 
 void FastIntegrator::step() {
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
-  // f_n moves to the *_old_ buffers (swaps: no copies); evaluate() rebuilds f_{n+1}.
+  // f_n moves to the *_old_ buffers (swaps: no copies); evaluate() rebuilds f_{n+1}. The rails
+  // predict in evaluate()'s pass over their modes.
   const auto t0 = Clock::now();
   wheelset_force_old_.swap(e.qdd);
   wheelset_.predict(s.q, s.qd, wheelset_force_old_);
   const auto t1 = Clock::now();
-  for (int j = 0; j < 2; ++j) {
-    rail_force_old_[j].swap(e.track.qddot[j]);
-    rails_[j].predict(s.track.q[j], s.track.qdot[j], rail_force_old_[j]);
-  }
   sleeper_force_old_.swap(sleeper_force_);
   support_force_old_.swap(support_force_);
   sleepers_.predict(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_old_));
-  sleepers_current_ = false;
+  track_current_ = false;
   const auto t2 = Clock::now();
   s.t_s += h_;
   ++steps_;
 
-  evaluate();
+  evaluate(true);
   finish_contact(true);
   finish_supports(true);
 
   const auto t3 = Clock::now();
   wheelset_.correct(s.q, s.qd, wheelset_force_old_, e.qdd);
   const auto t4 = Clock::now();
-  for (int j = 0; j < 2; ++j) rails_[j].correct(s.track.q[j], s.track.qdot[j], rail_force_old_[j], e.track.qddot[j]);
   sleepers_.correct(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_old_), flat(sleeper_force_));
   const auto t5 = Clock::now();
   timing_.wheelset_s += seconds(t0, t1) + seconds(t3, t4);
   timing_.track_s += seconds(t1, t2) + seconds(t4, t5);
   // The whole state now and then (a diverging run leaves the contact table's range first).
   if (steps_ % kFullCheckEvery == 0) {
-    if (!sleeper_.allFinite() || !sleeper_rate_.allFinite()) {
-      throw DivergenceError("the run diverged at step " + std::to_string(steps_) + ", t = " + std::to_string(s.t_s) +
-                            " s (h = " + std::to_string(h_) + " s): sleeper coordinates are not finite");
-    }
-    check_finite(s, e, steps_, h_);
+    check_finite(state(), e, steps_, h_);
   } else if (!e.qdd.allFinite()) {
     check_finite(s, e, steps_, h_);
   }
@@ -232,10 +217,11 @@ void FastIntegrator::step() {
 const CoupledState& FastIntegrator::state_for_outputs() const { return state_; }
 
 const CoupledState& FastIntegrator::state() const {
-  if (!sleepers_current_) {
+  if (!track_current_) {
+    for (int j = 0; j < 2; ++j) rails_[j].state(state_.track.q[j], state_.track.qdot[j]);
     state_.track.sleeper = supports_->to_stations(sleeper_);
     state_.track.sleeper_rate = supports_->to_stations(sleeper_rate_);
-    sleepers_current_ = true;
+    track_current_ = true;
   }
   return state_;
 }

@@ -16,8 +16,8 @@
 //    high modes no longer set the step;
 //  * the seats and the off-diagonal part of eq. (26)'s gyroscopic and stiffness matrices
 //    explicitly (forces at the prediction), slow against the step;
-//  * the rail's modal sums at the moving contact from a table of e^{i n theta}
-//    (track::RailPointSampler).
+//  * the rails' modes in cos / sin pairs (FastRail): predicted, sampled at the moving contact and
+//    folded onto the sleepers' harmonics in one pass, loaded and corrected in a second one.
 //
 // The step is then set by accuracy (fast_time_step_s(): three times the reference's default).
 //
@@ -26,10 +26,11 @@
 //   integ.timing();                                  // wall seconds in contact / wheelset / track
 //
 // evaluation() holds the contact, seat and point outputs as the reference's, the contact's moved to
-// the end of the step along the linearisation (apply_increments); its qdd and rail rates are the
-// explicit (non-diagonal) accelerations the step holds, not the total ones, and it has no sleeper
-// accelerations (they are kept in harmonics). The whole state is checked for non-finite values
-// every kFullCheckEvery steps, the wheelset's forces every step.
+// the end of the step along the linearisation (apply_increments); its qdd is the explicit
+// (non-diagonal) acceleration the step holds, not the total one, and it has no rail or sleeper
+// accelerations (FastRail holds the rails' forces, the sleepers are kept in harmonics). The whole
+// state is checked for non-finite values every kFullCheckEvery steps, the wheelset's forces every
+// step.
 #pragma once
 
 #include <Eigen/SparseCore>
@@ -40,17 +41,18 @@
 #include "model/simulation/central_difference.hpp"
 #include "model/simulation/coupled_model.hpp"
 #include "model/simulation/exact_oscillators.hpp"
+#include "model/simulation/fast_rail.hpp"
 #include "model/simulation/implicit_contact.hpp"
 #include "model/track/bloch_supports.hpp"
-#include "model/track/rail_point_sampler.hpp"
 
 namespace railvv::simulation {
 
 // Wall seconds spent per part since the integrator was built.
 struct StepTiming {
-  double contact_s = 0.0;   // rail sums at the contacts, the contact forces and their implicit step
+  double contact_s = 0.0;   // the contact forces and their implicit step
   double wheelset_s = 0.0;  // seats, off-diagonal eq. (26), the wheelset's exact step
-  double track_s = 0.0;     // support forces (Bloch) and the rails' and sleepers' exact step
+  double track_s = 0.0;     // the rails' passes (their step, their sums at the contacts, their
+                            // loads), the support forces (Bloch) and the sleepers' step
   std::string summary(long steps) const;
 };
 
@@ -60,10 +62,11 @@ class FastIntegrator {
   FastIntegrator(const CoupledModel& model, double time_step_s, CoupledState initial);
 
   void step();
-  // The sleepers' station coordinates are brought up to date from their harmonics on demand.
+  // The rails' modal coordinates (FastRail's layout) and the sleepers' station coordinates (their
+  // harmonics) are brought up to date on demand.
   const CoupledState& state() const;
-  // The state without bringing the sleepers' station coordinates up to date (a transform of all
-  // harmonics): what simulate()'s outputs read, which use none of them.
+  // The state without bringing the track's coordinates up to date: what simulate()'s outputs
+  // read, which use none of them.
   const CoupledState& state_for_outputs() const;
   const Evaluation& evaluation() const { return evaluation_; }
   double time_step_s() const { return h_; }
@@ -71,35 +74,35 @@ class FastIntegrator {
   const StepTiming& timing() const { return timing_; }
 
  private:
-  // Every force at state_ (the predicted state, in a step): the contact and its generalised
-  // forces on the wheelset, the seats and off-diagonal eq. (26), the supports in harmonics.
-  void evaluate();
-  // The contact's rail loads into evaluation_.track.qddot; with `implicit`, first the force at the
-  // end of the step (ImplicitContact) in place of the predicted one.
+  // Every force at state_ (the predicted state, in a step; advance: the rails' prediction too):
+  // the contact and its generalised forces on the wheelset, the seats and off-diagonal eq. (26),
+  // the supports in harmonics.
+  void evaluate(bool advance);
+  // The contact's rail loads; with `implicit`, first the force at the end of the step
+  // (ImplicitContact) in place of the predicted one.
   void finish_contact(bool implicit);
-  // The supports' generalised forces and the sleepers' accelerations; with `implicit`, first the
-  // forces at the end of the step (BlochSupports::implicit_forces).
+  // The supports' forces, the sleepers' accelerations and the rails' loads; with `implicit`, first
+  // the support forces at the end of the step (BlochSupports::implicit_forces) and the rails'
+  // correction.
   void finish_supports(bool implicit);
 
   static constexpr long kFullCheckEvery = 64;
   const CoupledModel& model_;
   double h_;
   mutable CoupledState state_;
-  mutable bool sleepers_current_ = true;
+  mutable bool track_current_ = true;
   Evaluation evaluation_;
   long steps_ = 0;
   StepTiming timing_;
 
   ExactOscillators wheelset_;
-  std::array<ExactOscillators, 2> rails_;
+  std::unique_ptr<track::BlochSupports> supports_;
+  std::array<FastRail, 2> rails_;
   ExactOscillators sleepers_;
   // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd]: sparse,
   // without the round-off entries of mode pairs that do not couple.
-  Eigen::SparseMatrix<double, Eigen::RowMajor> coupling_off_;
+  Eigen::SparseMatrix<double, Eigen::ColMajor> coupling_off_;
   Eigen::VectorXd wheelset_coordinates_;
-  std::array<track::RailPointSampler, 2> samplers_;
-  std::array<track::RailPointSampler::Trig, 2> trig_;
-  std::unique_ptr<track::BlochSupports> supports_;
   // Per wheel: the contact's load on its rail axis, the contact inputs and each point's force on
   // the wheel at f_n.
   std::array<track::AxisVector, 2> rail_load_;
@@ -109,14 +112,13 @@ class FastIntegrator {
   Eigen::Matrix<double, 6, Eigen::Dynamic> contact_phi_;
   // The wheelset's position ramp with the spin mode's entry zero.
   Eigen::ArrayXd wheelset_position_ramp_;
-  // Each rail's axis compliance over the step (position, velocity ramps), uniform along it.
-  std::array<std::array<Matrix5d, 2>, 2> rail_compliance_;
   // f_n, kept for the velocity ramp.
   Eigen::VectorXd wheelset_force_old_;
-  std::array<Eigen::VectorXd, 2> rail_force_old_;
   // The sleepers in station harmonics (3 x N): coordinates, rates, explicit accelerations.
   Eigen::MatrixXd sleeper_, sleeper_rate_, sleeper_force_, sleeper_force_old_;
-  // The support forces in harmonics (9 x N) now and at f_n.
+  // The station harmonics' motion (9 x N: the rails' rows folded by FastRail, the sleepers'), and
+  // the support forces in harmonics now and at f_n.
+  Eigen::MatrixXd station_u_, station_v_;
   Eigen::MatrixXd support_force_, support_force_old_;
 };
 

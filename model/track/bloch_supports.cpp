@@ -1,5 +1,6 @@
 #include "model/track/bloch_supports.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -126,13 +127,17 @@ void BlochSupports::harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, con
   fold(q, qdot, U_, V_);
   U_.bottomRows(3) = sleeper;
   V_.bottomRows(3) = sleeper_rate;
+  harmonic_forces(U_, V_, F);
+}
+
+void BlochSupports::harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const {
   // The elements are the same at every station: they act on each harmonic alone, through the
   // non-zero entries of K and C only (each element couples a few coordinates: under half of
   // the 9 x 9 entries).
   F.resize(9, N_);
   for (int p = 0; p < N_; ++p) {
-    const double* u = U_.col(p).data();
-    const double* v = V_.col(p).data();
+    const double* u = U.col(p).data();
+    const double* v = V.col(p).data();
     for (int i = 0; i < 9; ++i) {
       double elastic = 0.0, dissipative = 0.0;
       for (const Entry& e : stiffness_rows_[i]) elastic += e.value * u[e.k];
@@ -152,7 +157,27 @@ void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::Vecto
       for (int k = 0; k < f.count; ++k) out[k] += f.distributed_weight(k) * row[9 * f.column(k)];
     }
   }
+  sleeper_accelerations(F, sleeper_acceleration);
+}
+
+void BlochSupports::sleeper_accelerations(const Eigen::MatrixXd& F, Eigen::MatrixXd& sleeper_acceleration) const {
   sleeper_acceleration = inverse_sleeper_inertia_.asDiagonal() * F.bottomRows(3);
+}
+
+void BlochSupports::fold_row(const double* cosine, const double* sine, int row, Eigen::MatrixXd& U) const {
+  const int half = N_ / 2;
+  for (int p = 0; p <= half; ++p) U(row, p) = cosine[p] + (p > 0 && N_ - p != p ? cosine[N_ - p] : 0.0);
+  for (int p = 1; 2 * p < N_; ++p) U(row, half + p) = sine[p] - sine[N_ - p];
+}
+
+void BlochSupports::unfold_row(const Eigen::MatrixXd& F, int row, double* cosine, double* sine) const {
+  const int half = N_ / 2;
+  for (int p = 0; p < N_; ++p) {
+    const int folded = std::min(p, N_ - p);
+    cosine[p] = D_(folded) * F(row, folded);
+    const bool vanishes = folded == 0 || 2 * folded == N_;
+    sine[p] = vanishes ? 0.0 : (p == folded ? 1.0 : -1.0) * D_(half + folded) * F(row, half + folded);
+  }
 }
 
 void BlochSupports::add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,

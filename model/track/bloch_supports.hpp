@@ -58,6 +58,19 @@ class BlochSupports {
   void harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
                        const Eigen::MatrixXd& sleeper_harmonics, const Eigen::MatrixXd& sleeper_rate_harmonics,
                        Eigen::MatrixXd& F);
+  // The same from the station harmonics' motion U, V (9 x N, rows as station_motion's) folded
+  // already (FastRail folds its rail's rows in its own pass over the modes).
+  void harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const;
+  // The same folding by Bloch index, for kernels that sum the modes by wavenumber (FastRail):
+  // `cosine` and `sine` hold, per Bloch index p = n mod N, the sums of A q over the cosine and
+  // the sine modes; fold_row() writes row `row` of the harmonics from them (p and N - p meet in
+  // one harmonic, the sine ones with opposite signs; sin vanishes at every station for p = 0,
+  // N/2). unfold_row() is its transpose with D: per p, the factor of a mode's A in its generalised
+  // force under the harmonic forces F (so Q_r = A_r factor[p]).
+  void fold_row(const double* cosine, const double* sine, int row, Eigen::MatrixXd& U) const;
+  void unfold_row(const Eigen::MatrixXd& F, int row, double* cosine, double* sine) const;
+  // The sleepers' accelerations (3 x N, harmonics) under harmonic forces F.
+  void sleeper_accelerations(const Eigen::MatrixXd& F, Eigen::MatrixXd& sleeper_acceleration) const;
   // Q[side] += the generalised forces of harmonic forces F, and the sleepers' accelerations (3 x N,
   // harmonics) they give.
   void distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const;

@@ -44,6 +44,20 @@ RailPointSampler::RailPointSampler(const CyclicRail& rail)
 }
 
 void RailPointSampler::evaluate(double x, Trig& out) const {
+  wavenumber_trig(x, out);
+  // Per mode a lookup. cosine parity: c = cos, s = sin; sine parity: c = sin, s = -cos
+  // (CyclicRail's header).
+  const int M = mode_count();
+  out.c.resize(M);
+  out.s.resize(M);
+  for (int r = 0; r < M; ++r) {
+    const double cn = out.cos_n(n_(r)), sn = out.sin_n(n_(r));
+    out.c(r) = cosine_(r) ? cn : sn;
+    out.s(r) = cosine_(r) ? sn : -cn;
+  }
+}
+
+void RailPointSampler::wavenumber_trig(double x, Trig& out) const {
   const double theta = two_pi_over_L_ * x;
   const int coarse_count = max_n_ / kBlock + 1;
   out.fine_cos.resize(kBlock);
@@ -59,9 +73,7 @@ void RailPointSampler::evaluate(double x, Trig& out) const {
     out.coarse_cos(a) = e.real();
     out.coarse_sin(a) = e.imag();
   }
-  // e^{i n theta} for every n once (modes share n: cos / sin pairs, two bending branches), then
-  // per mode a lookup. cosine parity: c = cos, s = sin; sine parity: c = sin, s = -cos
-  // (CyclicRail's header).
+  // e^{i n theta} for every n once (modes share n: cos / sin pairs, two bending branches).
   out.cos_n.resize(max_n_ + 1);
   out.sin_n.resize(max_n_ + 1);
   for (int a = 0; a < coarse_count; ++a) {
@@ -72,14 +84,6 @@ void RailPointSampler::evaluate(double x, Trig& out) const {
       out.cos_n(first + b) = ca * cb - sa * sb;
       out.sin_n(first + b) = sa * cb + ca * sb;
     }
-  }
-  const int M = mode_count();
-  out.c.resize(M);
-  out.s.resize(M);
-  for (int r = 0; r < M; ++r) {
-    const double cn = out.cos_n(n_(r)), sn = out.sin_n(n_(r));
-    out.c(r) = cosine_(r) ? cn : sn;
-    out.s(r) = cosine_(r) ? sn : -cn;
   }
 }
 

@@ -39,7 +39,11 @@ class RailPointSampler {
   explicit RailPointSampler(const CyclicRail& rail);
 
   int mode_count() const { return static_cast<int>(n_.size()); }
+  int max_wavenumber_index() const { return max_n_; }
   void evaluate(double x, Trig& out) const;
+  // The part of evaluate() per wavenumber only: out.cos_n, out.sin_n = cos, sin(2 pi n x / L) for
+  // n = 0..max_wavenumber_index() (for kernels that pair a wavenumber's cos and sin modes).
+  void wavenumber_trig(double x, Trig& out) const;
   RailMotion motion(const Trig& at, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
   void add_generalised_force(const Trig& at, const AxisVector& load, Eigen::VectorXd& Q) const;
   // The axis's response at x to a unit load on the axis at x when mode r responds by gain(r) per

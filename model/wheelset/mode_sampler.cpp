@@ -81,16 +81,44 @@ SurfaceModeTable::SurfaceModeTable(const ModalBasis& basis, const geometry::Whee
   }
 }
 
-void SurfaceModeTable::evaluate(double y, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const {
+std::pair<int, double> SurfaceModeTable::node(double y) const {
   const double x = (y - y0_) / step_;
   const int last = static_cast<int>(phi_.size()) - 1;
   if (!(x >= -1e-9 && x <= last + 1e-9))
     throw std::out_of_range("SurfaceModeTable: y = " + std::to_string(y) + " m outside [" + std::to_string(y_from()) +
                             ", " + std::to_string(y_to()) + "] m");
   const int k = std::clamp(static_cast<int>(std::floor(x)), 0, last - 1);
-  const double t = x - k;
+  return {k, x - k};
+}
+
+void SurfaceModeTable::evaluate(double y, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const {
+  const auto [k, t] = node(y);
   phi = (1.0 - t) * phi_[k] + t * phi_[k + 1];
   L_phi = (1.0 - t) * L_phi_[k] + t * L_phi_[k + 1];
+}
+
+SurfaceModeTable::Motion SurfaceModeTable::motion(double y, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {
+  const auto [k, t] = node(y);
+  // Six independent 3-vector sums (both rows, three products): Eigen's 3 x n product carries one
+  // chain through a stack temporary and is bound by its latency.
+  const double *a = phi_[k].data(), *b = phi_[k + 1].data(), *la = L_phi_[k].data(), *lb = L_phi_[k + 1].data();
+  Eigen::Vector3d da = Eigen::Vector3d::Zero(), db = da, va = da, vb = da, ca = da, cb = da;
+  for (Eigen::Index m = 0; m < q.size(); ++m) {
+    const Eigen::Map<const Eigen::Vector3d> pa(a + 3 * m), pb(b + 3 * m), pla(la + 3 * m), plb(lb + 3 * m);
+    da += pa * q(m);
+    db += pb * q(m);
+    va += pa * qdot(m);
+    vb += pb * qdot(m);
+    ca += pla * q(m);
+    cb += plb * q(m);
+  }
+  return {(1.0 - t) * da + t * db, (1.0 - t) * va + t * vb, (1.0 - t) * ca + t * cb};
+}
+
+void SurfaceModeTable::add_generalised_force(double y, const Eigen::Vector3d& f, Eigen::VectorXd& Q) const {
+  const auto [k, t] = node(y);
+  const Eigen::Vector3d fa = (1.0 - t) * f, fb = t * f;
+  Q.noalias() += phi_[k].transpose() * fa + phi_[k + 1].transpose() * fb;
 }
 
 }  // namespace railvv::wheelset

@@ -9,10 +9,13 @@
 // `at` locates the point in the meridian mesh (a scan: set-up use). The coupled simulation's inner
 // loop uses SurfaceModeTable: Phi and L Phi on a wheel's running surface, tabulated against the
 // lateral position y at a fixed angle theta (the contact at the bottom, theta = pi), interpolated
-// linearly: a few hundred multiply-adds per call.
+// linearly: a few hundred multiply-adds per call. Its motion() and add_generalised_force() give
+// the products of eqs. (34)-(35) and the contact's generalised force without forming Phi at y
+// (one pass over the modes through the two table rows either side, independent accumulators).
 #pragma once
 
 #include <Eigen/Core>
+#include <utility>
 #include <vector>
 
 #include "model/geometry/wheelset_section.hpp"
@@ -49,11 +52,20 @@ class SurfaceModeTable {
                    double y_to_m, double step_m, double theta_rad);
   // Linear interpolation in y; throws std::out_of_range outside [y_from, y_to].
   void evaluate(double y_m, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const;
+  // Phi(y) q, Phi(y) qdot and L Phi(y) q, as evaluate() and the products give.
+  struct Motion {
+    Eigen::Vector3d displacement, rate, convective;
+  };
+  Motion motion(double y_m, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
+  // Q += Phi(y)^T f.
+  void add_generalised_force(double y_m, const Eigen::Vector3d& f, Eigen::VectorXd& Q) const;
   double y_from() const { return y0_; }
   double y_to() const { return y0_ + step_ * (static_cast<double>(phi_.size()) - 1); }
   double theta() const { return theta_; }
 
  private:
+  // The table row below y and the weight of the one above it.
+  std::pair<int, double> node(double y_m) const;
   double y0_, step_, theta_;
   std::vector<Eigen::Matrix3Xd> phi_, L_phi_;
 };

@@ -9,8 +9,8 @@
 
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/exact_oscillators.hpp"
-#include "model/simulation/fast_rail.hpp"
 #include "model/simulation/fast_integrator.hpp"
+#include "model/simulation/fast_rail.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
 #include "model/track/bloch_supports.hpp"

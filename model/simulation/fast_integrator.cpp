@@ -21,7 +21,7 @@ track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : t
 // does not couple - the wheelset's circumferential harmonics are orthogonal - leaves ~1e-16
 // there). Nine in ten of the dense matrix's entries go; where a diagonal is zero (rigid-body
 // modes) every non-zero entry stays.
-Eigen::SparseMatrix<double, Eigen::ColMajor> off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
+Eigen::SparseMatrix<double, Eigen::RowMajor> off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
   constexpr double kRoundOff = 1e-14;
   const Eigen::Index n = stiffness.rows();
   std::vector<Eigen::Triplet<double>> entries;
@@ -35,7 +35,7 @@ Eigen::SparseMatrix<double, Eigen::ColMajor> off_diagonal(const Eigen::MatrixXd&
       }
     }
   }
-  Eigen::SparseMatrix<double, Eigen::ColMajor> off(n, 2 * n);
+  Eigen::SparseMatrix<double, Eigen::RowMajor> off(n, 2 * n);
   off.setFromTriplets(entries.begin(), entries.end());
   return off;
 }

@@ -97,11 +97,12 @@ class FastIntegrator {
 
   ExactOscillators wheelset_;
   std::unique_ptr<track::BlochSupports> supports_;
-  std::array<FastRail, 2> rails_;
+  // Mutable: state() applies their pending loads (FastRail::state) on demand.
+  mutable std::array<FastRail, 2> rails_;
   ExactOscillators sleepers_;
   // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd]: sparse,
   // without the round-off entries of mode pairs that do not couple.
-  Eigen::SparseMatrix<double, Eigen::ColMajor> coupling_off_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> coupling_off_;
   Eigen::VectorXd wheelset_coordinates_;
   // Per wheel: the contact's load on its rail axis, the contact inputs and each point's force on
   // the wheel at f_n.

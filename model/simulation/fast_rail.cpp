@@ -10,7 +10,7 @@ namespace railvv::simulation {
 
 namespace {
 
-ExactOscillators rail_oscillators(const track::CyclicRail& rail, double h) {
+ExactOscillators rail_oscillators(const track::CyclicRail &rail, double h) {
   Eigen::VectorXd k(rail.mode_count()), c(rail.mode_count());
   for (int r = 0; r < rail.mode_count(); ++r) {
     const double w = rail.mode(r).omega_rad_s;
@@ -20,117 +20,109 @@ ExactOscillators rail_oscillators(const track::CyclicRail& rail, double h) {
   return ExactOscillators(k, c, h);
 }
 
-bool pairs_with(const track::RailMode& cosine, const track::RailMode& sine) {
+bool pairs_with(const track::RailMode &cosine, const track::RailMode &sine) {
   return cosine.parity == track::Parity::cosine && sine.parity == track::Parity::sine && cosine.family == sine.family &&
          cosine.n == sine.n && cosine.branch == sine.branch;
 }
 
-// The rotation row's signed amplitude, as RailPointSampler's: psi_y = -theta, psi_z = +theta.
-double signed_rotation(const track::RailMode& m) {
+// The rotation row's signed amplitude, as RailPointSampler's: psi_y = -theta,
+// psi_z = +theta.
+double signed_rotation(const track::RailMode &m) {
   return m.family == track::Family::vertical ? -m.rotation_amplitude : m.rotation_amplitude;
 }
 
-// The per-pair arrays, by pointer (distinct arrays: the packets below need no alias checks).
-struct Pairs {
-  const double *qq, *qv, *vq, *vv, *fq, *fv, *rq, *rv, *ac, *as, *bc, *bs, *k;
-  double *qc, *qs, *vc, *vs, *fc, *fs;
-};
+// One segment of a family's pairs (e^{i n theta} and the Bloch index contiguous
+// with the pairs: every pointer is at the segment's first pair, its wavenumber
+// n and its p): the last load and its correction, the step with f_n held, the
+// motion's sums at the sampled x and the fold, pair by pair. Plain loops on
+// restricted pointers in packets of kLanes (the sums in kLanes partial sums),
+// so that the compiler vectorises them for each target clone. A pair (q_c, q_s)
+// moves the displacement row by A_c cos q_c + A_s sin q_s and the rotation row
+// by B_c sin q_c - B_s cos q_s (RailPointSampler's c_r, s_r of a cosine and a
+// sine mode), the slopes follow with k; its members' generalised forces are A_c
+// (l_d cos + G_c) + B_c l_r sin and A_s (l_d sin + G_s) - B_s l_r cos, G the
+// unfolded support force factors.
+constexpr int kLanes = 8;
 
-template <int W>
-using Lanes = Eigen::Array<double, W, 1>;
-template <int W>
-Eigen::Map<const Lanes<W>> in(const double* p) {
-  return Eigen::Map<const Lanes<W>>(p);
-}
-template <int W>
-Eigen::Map<Lanes<W>> out(double* p) {
-  return Eigen::Map<Lanes<W>>(p);
-}
-
-template <int W>
-struct Sums {  // displacement row: axis, rate, slope; rotation row: the same
-  Lanes<W> dq = Lanes<W>::Zero(), dv = Lanes<W>::Zero(), ds = Lanes<W>::Zero();
-  Lanes<W> rq = Lanes<W>::Zero(), rv = Lanes<W>::Zero(), rs = Lanes<W>::Zero();
-};
-
-// Pass 1 on W pairs from i, with cos, sin(n theta) at c, s and the fold's Bloch-index sums at
-// fold[0..3] (columns N apart). A pair (q_c, q_s) moves the displacement row by
-// A_c cos q_c + A_s sin q_s and the rotation row by B_c sin q_c - B_s cos q_s (RailPointSampler's
-// c_r, s_r of a cosine and a sine mode); the slopes follow with k.
-template <int W, bool kRotation, bool kAdvance>
-void sample_lanes(const Pairs& a, int i, const double* cn, const double* sn, double* fold, int N, Sums<W>& sum) {
-  Lanes<W> qc = in<W>(a.qc + i), qs = in<W>(a.qs + i), vc = in<W>(a.vc + i), vs = in<W>(a.vs + i);
-  if constexpr (kAdvance) {
-    const auto qq = in<W>(a.qq + i), qv = in<W>(a.qv + i), vq = in<W>(a.vq + i), vv = in<W>(a.vv + i);
-    const auto fq = in<W>(a.fq + i), fv = in<W>(a.fv + i), fc = in<W>(a.fc + i), fs = in<W>(a.fs + i);
-    const Lanes<W> nqc = qq * qc + qv * vc + fq * fc, nqs = qq * qs + qv * vs + fq * fs;
-    vc = vq * qc + vv * vc + fv * fc;
-    vs = vq * qs + vv * vs + fv * fs;
-    qc = nqc;
-    qs = nqs;
-    out<W>(a.qc + i) = qc;
-    out<W>(a.qs + i) = qs;
-    out<W>(a.vc + i) = vc;
-    out<W>(a.vs + i) = vs;
+template <bool kRotation, bool kLoad, bool kCorrect, bool kAdvance, bool kSample>
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void segment(
+    int len, const double *__restrict qq, const double *__restrict qv, const double *__restrict vq, const double *__restrict vv,
+    const double *__restrict fq, const double *__restrict fv, const double *__restrict rq, const double *__restrict rv,
+    const double *__restrict ac, const double *__restrict as, const double *__restrict bc, const double *__restrict bs,
+    const double *__restrict k, double *__restrict qc, double *__restrict qs, double *__restrict vc, double *__restrict vs,
+    double *__restrict fc, double *__restrict fs, const double *__restrict cos_now, const double *__restrict sin_now,
+    const double *__restrict cos_load, const double *__restrict sin_load, const double *__restrict gc, const double *__restrict gs,
+    double *__restrict fold_qc, double *__restrict fold_qs, double *__restrict fold_vc, double *__restrict fold_vs, double ld, double lr,
+    double *__restrict sums) {
+  for (int j0 = 0; j0 < len; j0 += kLanes) {
+    const int width = std::min(kLanes, len - j0);
+    for (int l = 0; l < width; ++l) {
+      const int j = j0 + l;
+      double q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
+      if constexpr (kLoad) {
+        const double c = cos_load[j], s = sin_load[j];
+        double nf_c = ac[j] * (ld * c + gc[j]), nf_s = as[j] * (ld * s + gs[j]);
+        if constexpr (kRotation) {
+          nf_c += lr * bc[j] * s;
+          nf_s -= lr * bs[j] * c;
+        }
+        if constexpr (kCorrect) {
+          const double df_c = nf_c - f_c, df_s = nf_s - f_s;
+          q_c += rq[j] * df_c;
+          q_s += rq[j] * df_s;
+          v_c += rv[j] * df_c;
+          v_s += rv[j] * df_s;
+        }
+        f_c = nf_c;
+        f_s = nf_s;
+        fc[j] = f_c;
+        fs[j] = f_s;
+      }
+      if constexpr (kAdvance) {
+        const double nq_c = qq[j] * q_c + qv[j] * v_c + fq[j] * f_c, nq_s = qq[j] * q_s + qv[j] * v_s + fq[j] * f_s;
+        v_c = vq[j] * q_c + vv[j] * v_c + fv[j] * f_c;
+        v_s = vq[j] * q_s + vv[j] * v_s + fv[j] * f_s;
+        q_c = nq_c;
+        q_s = nq_s;
+      }
+      if constexpr (kLoad || kAdvance) {
+        qc[j] = q_c;
+        qs[j] = q_s;
+        vc[j] = v_c;
+        vs[j] = v_s;
+      }
+      if constexpr (kSample) {
+        const double c = cos_now[j], s = sin_now[j];
+        const double aq_c = ac[j] * q_c, aq_s = as[j] * q_s, av_c = ac[j] * v_c, av_s = as[j] * v_s;
+        sums[0 * kLanes + l] += c * aq_c + s * aq_s;
+        sums[1 * kLanes + l] += c * av_c + s * av_s;
+        sums[2 * kLanes + l] += k[j] * (c * aq_s - s * aq_c);
+        if constexpr (kRotation) {
+          const double bq_c = bc[j] * q_c, bq_s = bs[j] * q_s;
+          sums[3 * kLanes + l] += s * bq_c - c * bq_s;
+          sums[4 * kLanes + l] += s * (bc[j] * v_c) - c * (bs[j] * v_s);
+          sums[5 * kLanes + l] += k[j] * (c * bq_c + s * bq_s);
+        }
+        fold_qc[j] += aq_c;
+        fold_qs[j] += aq_s;
+        fold_vc[j] += av_c;
+        fold_vs[j] += av_s;
+      }
+    }
   }
-  const auto c = in<W>(cn), s = in<W>(sn), k = in<W>(a.k + i);
-  const auto ac = in<W>(a.ac + i), as = in<W>(a.as + i);
-  const Lanes<W> aqc = ac * qc, aqs = as * qs, avc = ac * vc, avs = as * vs;
-  sum.dq += c * aqc + s * aqs;
-  sum.dv += c * avc + s * avs;
-  sum.ds += k * (c * aqs - s * aqc);
-  if constexpr (kRotation) {
-    const auto bc = in<W>(a.bc + i), bs = in<W>(a.bs + i);
-    const Lanes<W> bqc = bc * qc, bqs = bs * qs;
-    sum.rq += s * bqc - c * bqs;
-    sum.rv += s * (bc * vc) - c * (bs * vs);
-    sum.rs += k * (c * bqc + s * bqs);
-  }
-  out<W>(fold) += aqc;
-  out<W>(fold + N) += aqs;
-  out<W>(fold + 2 * N) += avc;
-  out<W>(fold + 3 * N) += avs;
-}
-
-// Pass 2 on W pairs from i: a cos member's generalised force A_c (l_d cos + G_c) + B_c l_r sin, a
-// sine member's A_s (l_d sin + G_s) - B_s l_r cos, G the unfolded support force factors at
-// unfold[0] (cos) and unfold[N] (sin); with kCorrect the ramp (f_{n+1} - f_n) on q and v.
-template <int W, bool kRotation, bool kCorrect>
-void load_lanes(const Pairs& a, int i, const double* cn, const double* sn, const double* unfold, int N, double ld, double lr) {
-  const auto c = in<W>(cn), s = in<W>(sn);
-  Lanes<W> fc = in<W>(a.ac + i) * (ld * c + in<W>(unfold)), fs = in<W>(a.as + i) * (ld * s + in<W>(unfold + N));
-  if constexpr (kRotation) {
-    fc += lr * in<W>(a.bc + i) * s;
-    fs -= lr * in<W>(a.bs + i) * c;
-  }
-  if constexpr (kCorrect) {
-    const Lanes<W> dfc = fc - in<W>(a.fc + i), dfs = fs - in<W>(a.fs + i);
-    const auto rq = in<W>(a.rq + i), rv = in<W>(a.rv + i);
-    out<W>(a.qc + i) += rq * dfc;
-    out<W>(a.qs + i) += rq * dfs;
-    out<W>(a.vc + i) += rv * dfc;
-    out<W>(a.vs + i) += rv * dfs;
-  }
-  out<W>(a.fc + i) = fc;
-  out<W>(a.fs + i) = fs;
 }
 
-// The pairs [first, first + count) of a run starting at wavenumber n0, in segments along which
-// p = n mod N does not wrap, each in packets of four and a scalar tail: lanes(W, i, n, p).
-template <class Lanes4, class Lanes1>
-void for_segments(int first, int count, int n0, int N, Lanes4 lanes4, Lanes1 lanes1) {
-  for (int i = first; i < first + count;) {
-    const int n = n0 + (i - first), p = n % N, len = std::min(first + count - i, N - p);
-    int j = 0;
-    for (; j + 4 <= len; j += 4) lanes4(i + j, n + j, p + j);
-    for (; j < len; ++j) lanes1(i + j, n + j, p + j);
-    i += len;
-  }
+using Segment = decltype(&segment<true, true, true, true, true>);
+using Grid = std::array<std::array<Segment, 2>, 2>;  // [advance][sample]
+template <bool kRotation, bool kLoad, bool kCorrect>
+constexpr Grid grid() {
+  return {std::array<Segment, 2>{segment<kRotation, kLoad, kCorrect, false, false>, segment<kRotation, kLoad, kCorrect, false, true>},
+          std::array<Segment, 2>{segment<kRotation, kLoad, kCorrect, true, false>, segment<kRotation, kLoad, kCorrect, true, true>}};
 }
 
 }  // namespace
 
-FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track::BlochSupports& supports, double h)
+FastRail::FastRail(const track::CyclicRail &rail, track::Side side, const track::BlochSupports &supports, double h)
     : modes_(rail.mode_count()),
       sleepers_(supports.sleepers()),
       supports_(&supports),
@@ -140,15 +132,17 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   compliance_ = {sampler_.axis_compliance(trig_, oscillators_.position_ramp()),
                  sampler_.axis_compliance(trig_, oscillators_.velocity_ramp())};
   for (track::Family f : track::kFamilies) {
-    Block& b = blocks_[track::index_of(f)];
-    b.displacement_row = f == track::Family::lateral ? track::RailAxis::wy : f == track::Family::vertical ? track::RailAxis::wz : track::RailAxis::psix;
+    Block &b = blocks_[track::index_of(f)];
+    b.displacement_row = f == track::Family::lateral    ? track::RailAxis::wy
+                         : f == track::Family::vertical ? track::RailAxis::wz
+                                                        : track::RailAxis::psix;
     b.rotation_row = f == track::Family::lateral ? track::RailAxis::psiz : f == track::Family::vertical ? track::RailAxis::psiy : -1;
     b.fold_row = 3 * track::index_of(side) + track::index_of(f);  // BlochSupports' rows
   }
   // The pairs, then ordered by family, branch and n.
   std::vector<Members> pairs;
   for (int r = 0; r < modes_;) {
-    const track::RailMode& m = rail.mode(r);
+    const track::RailMode &m = rail.mode(r);
     if (r + 1 < modes_ && pairs_with(m, rail.mode(r + 1))) {
       if (rail.mode(r + 1).omega_rad_s != m.omega_rad_s) throw std::logic_error("FastRail: a cos / sin pair differs in frequency");
       pairs.push_back({r, r + 1});
@@ -158,39 +152,40 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
       r += 1;
     }
   }
-  auto mode_of = [&](const Members& p) -> const track::RailMode& { return rail.mode(p.cosine >= 0 ? p.cosine : p.sine); };
-  std::stable_sort(pairs.begin(), pairs.end(), [&](const Members& x, const Members& y) {
+  auto mode_of = [&](const Members &p) -> const track::RailMode & { return rail.mode(p.cosine >= 0 ? p.cosine : p.sine); };
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const Members &x, const Members &y) {
     const track::RailMode &a = mode_of(x), &b = mode_of(y);
     return std::tie(a.family, a.branch, a.n) < std::tie(b.family, b.branch, b.n);
   });
   const int P = static_cast<int>(pairs.size());
-  for (Eigen::ArrayXd* x : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_, &ac_, &as_, &bc_, &bs_, &k_}) x->setZero(P);
+  for (Eigen::ArrayXd *x : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_, &ac_, &as_, &bc_, &bs_, &k_}) x->setZero(P);
   for (int i = 0; i < P; ++i) {
-    const track::RailMode& m = mode_of(pairs[i]);
-    std::vector<Run>& family_runs = runs_[track::index_of(m.family)];
+    const track::RailMode &m = mode_of(pairs[i]);
+    std::vector<Run> &family_runs = runs_[track::index_of(m.family)];
     if (family_runs.empty() || mode_of(pairs[i - 1]).branch != m.branch) family_runs.push_back({i, 0, m.n});
-    Run& run = family_runs.back();
+    Run &run = family_runs.back();
     if (m.n != run.n0 + run.count) throw std::logic_error("FastRail: a family branch of the rail skips a wavenumber");
     ++run.count;
     const ExactOscillators::Coefficients e = oscillators_.coefficients(pairs[i].cosine >= 0 ? pairs[i].cosine : pairs[i].sine);
     qq_(i) = e.qq, qv_(i) = e.qv, vq_(i) = e.vq, vv_(i) = e.vv, fq_(i) = e.fq, fv_(i) = e.fv, rq_(i) = e.rq, rv_(i) = e.rv;
-    if (pairs[i].cosine >= 0) ac_(i) = rail.mode(pairs[i].cosine).displacement_amplitude, bc_(i) = signed_rotation(rail.mode(pairs[i].cosine));
+    if (pairs[i].cosine >= 0)
+      ac_(i) = rail.mode(pairs[i].cosine).displacement_amplitude, bc_(i) = signed_rotation(rail.mode(pairs[i].cosine));
     if (pairs[i].sine >= 0) as_(i) = rail.mode(pairs[i].sine).displacement_amplitude, bs_(i) = signed_rotation(rail.mode(pairs[i].sine));
     k_(i) = m.wavenumber_per_m;
   }
   members_ = std::move(pairs);
-  for (Eigen::ArrayXd* x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
+  for (Eigen::ArrayXd *x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
   fold_.resize(sleepers_, 4);
-  unfold_.resize(sleepers_, 2);
+  for (Eigen::ArrayXXd &u : unfold_) u.setZero(sleepers_, 2);
 }
 
-void FastRail::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
+void FastRail::set_state(const Eigen::VectorXd &q, const Eigen::VectorXd &qdot) {
   if (q.size() != modes_ || qdot.size() != modes_) {
     throw std::invalid_argument("FastRail::set_state: " + std::to_string(q.size()) + " coordinates for " + std::to_string(modes_) +
                                 " modes");
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
-    const Members& m = members_[i];
+    const Members &m = members_[i];
     qc_(i) = m.cosine >= 0 ? q(m.cosine) : 0.0;
     vc_(i) = m.cosine >= 0 ? qdot(m.cosine) : 0.0;
     qs_(i) = m.sine >= 0 ? q(m.sine) : 0.0;
@@ -198,89 +193,83 @@ void FastRail::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) 
   }
 }
 
-void FastRail::state(Eigen::VectorXd& q, Eigen::VectorXd& qdot) const {
-  q.resize(modes_);
-  qdot.resize(modes_);
-  for (std::size_t i = 0; i < members_.size(); ++i) {
-    const Members& m = members_[i];
-    if (m.cosine >= 0) q(m.cosine) = qc_(i), qdot(m.cosine) = vc_(i);
-    if (m.sine >= 0) q(m.sine) = qs_(i), qdot(m.sine) = vs_(i);
-  }
-}
-
-namespace {
-
-template <bool kRotation, bool kAdvance, class Runs>
-std::array<double, 6> sample_family(const Pairs& a, const Runs& runs, const double* cos_n,
-                                    const double* sin_n, double* fold, int N) {
-  Sums<4> s4;
-  Sums<1> s1;
-  for (const auto& r : runs) {
-    for_segments(
-        r.first, r.count, r.n0, N,
-        [&](int i, int n, int p) { sample_lanes<4, kRotation, kAdvance>(a, i, cos_n + n, sin_n + n, fold + p, N, s4); },
-        [&](int i, int n, int p) { sample_lanes<1, kRotation, kAdvance>(a, i, cos_n + n, sin_n + n, fold + p, N, s1); });
-  }
-  return {s4.dq.sum() + s1.dq(0), s4.dv.sum() + s1.dv(0), s4.ds.sum() + s1.ds(0),
-          s4.rq.sum() + s1.rq(0), s4.rv.sum() + s1.rv(0), s4.rs.sum() + s1.rs(0)};
-}
-
-template <bool kRotation, bool kCorrect, class Runs>
-void load_family(const Pairs& a, const Runs& runs, const double* cos_n, const double* sin_n,
-                 const double* unfold, int N, double ld, double lr) {
-  for (const auto& r : runs) {
-    for_segments(
-        r.first, r.count, r.n0, N,
-        [&](int i, int n, int p) { load_lanes<4, kRotation, kCorrect>(a, i, cos_n + n, sin_n + n, unfold + p, N, ld, lr); },
-        [&](int i, int n, int p) { load_lanes<1, kRotation, kCorrect>(a, i, cos_n + n, sin_n + n, unfold + p, N, ld, lr); });
-  }
-}
-
-}  // namespace
-
-track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
-  sampler_.wavenumber_trig(x_m, trig_);
-  const Pairs a{qq_.data(), qv_.data(), vq_.data(), vv_.data(), fq_.data(), fv_.data(), rq_.data(),
-                rv_.data(), ac_.data(), as_.data(), bc_.data(), bs_.data(), k_.data(), qc_.data(),
-                qs_.data(), vc_.data(), vs_.data(), fc_.data(), fs_.data()};
+track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd *U, Eigen::MatrixXd *V) {
+  // The pass's kernel for a family: [rotation][pending: none, load, load and
+  // correct][advance][sample].
+  static constexpr std::array<std::array<Grid, 3>, 2> kSegments = {
+      std::array<Grid, 3>{grid<false, false, false>(), grid<false, true, false>(), grid<false, true, true>()},
+      std::array<Grid, 3>{grid<true, false, false>(), grid<true, true, false>(), grid<true, true, true>()}};
+  const int pending = pending_ == Pending::none ? 0 : pending_ == Pending::load ? 1 : 2;
+  const int N = sleepers_;
   track::RailMotion m;
   for (int f = 0; f < 3; ++f) {
-    const Block& b = blocks_[f];
-    const std::vector<Run>& runs = runs_[f];
-    fold_.setZero();
+    const Block &b = blocks_[f];
     const bool rotation = b.rotation_row >= 0;
-    using Kernel = std::array<double, 6> (*)(const Pairs&, const std::vector<Run>&, const double*, const double*, double*, int);
-    const Kernel kernel = rotation ? (advance ? sample_family<true, true, std::vector<Run>> : sample_family<true, false, std::vector<Run>>)
-                                   : (advance ? sample_family<false, true, std::vector<Run>> : sample_family<false, false, std::vector<Run>>);
-    const std::array<double, 6> sums = kernel(a, runs, trig_.cos_n.data(), trig_.sin_n.data(), fold_.data(), sleepers_);
-    supports_->fold_row(fold_.col(0).data(), fold_.col(1).data(), b.fold_row, U);
-    supports_->fold_row(fold_.col(2).data(), fold_.col(3).data(), b.fold_row, V);
-    m.axis(b.displacement_row) = sums[0];
-    m.rate(b.displacement_row) = sums[1];
-    m.slope(b.displacement_row) = sums[2];
+    const Segment kernel = kSegments[rotation][pending][advance][sample];
+    // Arrays a kernel does not read point at valid ones (an empty table has no
+    // data).
+    const double *cos_now = sample ? trig_.cos_n.data() : load_trig_.cos_n.data();
+    const double *sin_now = sample ? trig_.sin_n.data() : load_trig_.sin_n.data();
+    const double *cos_load = pending > 0 ? load_trig_.cos_n.data() : cos_now;
+    const double *sin_load = pending > 0 ? load_trig_.sin_n.data() : sin_now;
+    const double ld = load_(b.displacement_row), lr = rotation ? load_(b.rotation_row) : 0.0;
+    if (sample) fold_.setZero();
+    double sums[6 * kLanes] = {};
+    for (const Run &r : runs_[f]) {
+      for (int i = r.first; i < r.first + r.count;) {
+        const int n = r.n0 + (i - r.first), p = n % N, len = std::min(r.first + r.count - i, N - p);
+        kernel(len, qq_.data() + i, qv_.data() + i, vq_.data() + i, vv_.data() + i, fq_.data() + i, fv_.data() + i, rq_.data() + i,
+               rv_.data() + i, ac_.data() + i, as_.data() + i, bc_.data() + i, bs_.data() + i, k_.data() + i, qc_.data() + i,
+               qs_.data() + i, vc_.data() + i, vs_.data() + i, fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n,
+               sin_load + n, unfold_[f].data() + p, unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p,
+               fold_.data() + 2 * N + p, fold_.data() + 3 * N + p, ld, lr, sums);
+        i += len;
+      }
+    }
+    if (!sample) continue;
+    supports_->fold_row(fold_.col(0).data(), fold_.col(1).data(), b.fold_row, *U);
+    supports_->fold_row(fold_.col(2).data(), fold_.col(3).data(), b.fold_row, *V);
+    std::array<double, 6> total{};
+    for (int a = 0; a < 6; ++a) {
+      for (int l = 0; l < kLanes; ++l) total[a] += sums[a * kLanes + l];
+    }
+    m.axis(b.displacement_row) = total[0];
+    m.rate(b.displacement_row) = total[1];
+    m.slope(b.displacement_row) = total[2];
     if (rotation) {
-      m.axis(b.rotation_row) = sums[3];
-      m.rate(b.rotation_row) = sums[4];
-      m.slope(b.rotation_row) = sums[5];
+      m.axis(b.rotation_row) = total[3];
+      m.rate(b.rotation_row) = total[4];
+      m.slope(b.rotation_row) = total[5];
     }
   }
+  pending_ = Pending::none;
   return m;
 }
 
-void FastRail::load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F, bool correct) {
-  const Pairs a{qq_.data(), qv_.data(), vq_.data(), vv_.data(), fq_.data(), fv_.data(), rq_.data(),
-                rv_.data(), ac_.data(), as_.data(), bc_.data(), bs_.data(), k_.data(), qc_.data(),
-                qs_.data(), vc_.data(), vs_.data(), fc_.data(), fs_.data()};
-  for (int f = 0; f < 3; ++f) {
-    const Block& b = blocks_[f];
-    const std::vector<Run>& runs = runs_[f];
-    supports_->unfold_row(F, b.fold_row, unfold_.col(0).data(), unfold_.col(1).data());
-    const bool rotation = b.rotation_row >= 0;
-    const double lr = rotation ? rail_load(b.rotation_row) : 0.0;
-    using Kernel = void (*)(const Pairs&, const std::vector<Run>&, const double*, const double*, const double*, int, double, double);
-    const Kernel kernel = rotation ? (correct ? load_family<true, true, std::vector<Run>> : load_family<true, false, std::vector<Run>>)
-                                   : (correct ? load_family<false, true, std::vector<Run>> : load_family<false, false, std::vector<Run>>);
-    kernel(a, runs, trig_.cos_n.data(), trig_.sin_n.data(), unfold_.data(), sleepers_, rail_load(b.displacement_row), lr);
+track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd &U, Eigen::MatrixXd &V) {
+  if (!advance && pending_ != Pending::none) throw std::logic_error("FastRail::sample: a load is pending and the step is not advanced");
+  sampler_.wavenumber_trig(x_m, trig_);
+  return pass(advance, true, &U, &V);
+}
+
+void FastRail::load(const track::AxisVector &rail_load, const Eigen::MatrixXd &F, bool correct) {
+  if (pending_ != Pending::none) throw std::logic_error("FastRail::load: the previous load was not applied");
+  load_ = rail_load;
+  for (int f = 0; f < 3; ++f) supports_->unfold_row(F, blocks_[f].fold_row, unfold_[f].col(0).data(), unfold_[f].col(1).data());
+  pending_ = correct ? Pending::load_and_correct : Pending::load;
+  // The load is at the last sample's x: its trig becomes the load's (the next
+  // sample refills trig_).
+  std::swap(trig_, load_trig_);
+}
+
+void FastRail::state(Eigen::VectorXd &q, Eigen::VectorXd &qdot) {
+  if (pending_ != Pending::none) pass(false, false, nullptr, nullptr);
+  q.resize(modes_);
+  qdot.resize(modes_);
+  for (std::size_t i = 0; i < members_.size(); ++i) {
+    const Members &m = members_[i];
+    if (m.cosine >= 0) q(m.cosine) = qc_(i), qdot(m.cosine) = vc_(i);
+    if (m.sine >= 0) q(m.sine) = qs_(i), qdot(m.sine) = vs_(i);
   }
 }
 

@@ -1,23 +1,25 @@
 // One free rail of the fast integrator (FastIntegrator), laid out for its step: the rail's modes
-// stepped exactly (ExactOscillators' coefficients), sampled at the moving contact and folded onto
-// the sleepers' station harmonics (track::BlochSupports) in one pass over the modes, and loaded
-// by the contact and the supports and corrected in a second one.
+// loaded and corrected for the last step, stepped exactly over the next (ExactOscillators'
+// coefficients), sampled at the moving contact and folded onto the sleepers' station harmonics
+// (track::BlochSupports), all in one pass over the modes per step.
 //
 // Why its own layout: a step's cost on the full track is the passes over the rails' modes (1660
-// per rail, most of them torsion), and it is bound by memory, not arithmetic. The modes of one
-// wavenumber come in cos / sin pairs of one frequency and one amplitude (CyclicRail's header),
-// so a pair shares its step coefficients, its amplitudes and its e^{i n theta}; each pass reads
-// a pair's coefficients as one record and its state as another, and the step's passes go from
-// seven separate sweeps (predict, trig lookup, modal sums, fold; load, distribute, correct) to
-// two, over about half the bytes. The arithmetic is that of ExactOscillators, RailPointSampler
-// and BlochSupports, mode by mode (tests/test_fast_path.cpp checks it against them).
+// per rail, most of them torsion). The modes of one wavenumber come in cos / sin pairs of one
+// frequency and one amplitude (CyclicRail's header), so a pair shares its step coefficients, its
+// amplitudes and its e^{i n theta}; ordered by family branch and n, a pair's e^{i n theta} and its
+// Bloch index p = n mod N run contiguously with it, so the pass is a plain vector loop (no
+// gather), compiled for the machine's widest vectors (target clones: AVX-512, AVX2, baseline).
+// The step's seven sweeps of the per-mode parts (predict, trig lookup, modal sums, fold; load,
+// distribute, correct) become one. The arithmetic is that of ExactOscillators, RailPointSampler
+// and BlochSupports mode by mode (tests/test_fast_path.cpp checks it against them).
 //
 //   FastRail rail(track.rail(side), side, supports, h);
 //   rail.set_state(q, qdot);                                  // CyclicRail's mode order
-//   RailMotion m = rail.sample(x, /*advance=*/true, U, V);      // predict with f_n held; motion at x,
+//   RailMotion m = rail.sample(x, /*advance=*/true, U, V);      // the last load's correction, then
+//                                                             // predict with f_n held; motion at x,
 //                                                             // this rail's rows of U, V folded
 //   ...contact and supports solved at the step's end...
-//   rail.load(rail_load, F, /*correct=*/true);                // f_{n+1}; ramp (f_{n+1} - f_n) in
+//   rail.load(rail_load, F, /*correct=*/true);                // f_{n+1}: applied by the next pass
 //   rail.state(q, qdot);                                      // back in CyclicRail's order
 #pragma once
 
@@ -47,15 +49,17 @@ class FastRail {
   const std::array<Eigen::Matrix<double, 5, 5>, 2>& point_compliance() const { return compliance_; }
 
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot);
-  void state(Eigen::VectorXd& q, Eigen::VectorXd& qdot) const;
+  // The coordinates and rates after the last load() (its correction applied first).
+  void state(Eigen::VectorXd& q, Eigen::VectorXd& qdot);
 
-  // Pass 1. With `advance`, steps the modes over h with f_n held (ExactOscillators::predict);
-  // then returns the axis's motion at x and writes this rail's three rows of the station
-  // harmonics' motion U, V (9 x N, BlochSupports' rows; the rows are overwritten).
+  // With `advance`: the last load()'s f_{n+1} and correction, then the step over h with f_n held
+  // (ExactOscillators::correct, ::predict). Then the axis's motion at x, and this rail's three
+  // rows of the station harmonics' motion U, V (9 x N, BlochSupports' rows; overwritten).
   track::RailMotion sample(double x_m, bool advance, Eigen::MatrixXd& U, Eigen::MatrixXd& V);
-  // Pass 2, at the x of the last sample(): f_{n+1} = shapes(x)^T rail_load + the generalised
-  // forces of the harmonic support forces F (9 x N); with `correct`, the ramp's correction
-  // (ExactOscillators::correct); f_{n+1} becomes the next step's f_n.
+  // At the x of the last sample(): f_{n+1} = shapes(x)^T rail_load + the generalised forces of
+  // the harmonic support forces F (9 x N); with `correct`, the ramp's correction
+  // (ExactOscillators::correct). Kept until the next pass over the modes applies it; f_{n+1}
+  // becomes the next step's f_n.
   void load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F, bool correct);
 
  private:
@@ -87,9 +91,17 @@ class FastRail {
   Eigen::ArrayXd qq_, qv_, vq_, vv_, fq_, fv_, rq_, rv_, ac_, as_, bc_, bs_, k_;
   // Per pair: coordinates, rates and generalised forces f_n of the cos and the sin member.
   Eigen::ArrayXd qc_, qs_, vc_, vs_, fc_, fs_;
-  // Scratch by Bloch index (N rows): the fold's sums (A q_c, A q_s, A v_c, A v_s) and the
-  // unfolded support force factors (cos, sin).
-  Eigen::ArrayXXd fold_, unfold_;
+  // By Bloch index (N rows): the fold's sums (A q_c, A q_s, A v_c, A v_s) of the pass, and per
+  // family the last load's unfolded support force factors (cos, sin).
+  Eigen::ArrayXXd fold_;
+  std::array<Eigen::ArrayXXd, 3> unfold_;
+  // The last load, until a pass applies it: its point's trig, its axis load, whether it corrects.
+  enum class Pending { none, load, load_and_correct };
+  Pending pending_ = Pending::none;
+  track::RailPointSampler::Trig load_trig_;
+  track::AxisVector load_ = track::AxisVector::Zero();
+  // One pass over every family; returns the sums of the motion at trig_ when sampling.
+  track::RailMotion pass(bool advance, bool sample, Eigen::MatrixXd* U, Eigen::MatrixXd* V);
 };
 
 }  // namespace railvv::simulation

@@ -69,12 +69,6 @@ BlochSupports::BlochSupports(const Track& track)
       for (int k = 0; k < f.count; ++k) f.distributed_weight(k) = f.weight(k) * D_(f.column(k));
     }
   }
-  for (int i = 0; i < 9; ++i) {
-    for (int k = 0; k < 9; ++k) {
-      if (K_(i, k) != 0.0) stiffness_rows_[i].push_back({k, K_(i, k)});
-      if (C_(i, k) != 0.0) damping_rows_[i].push_back({k, C_(i, k)});
-    }
-  }
 }
 
 Eigen::MatrixXd BlochSupports::to_harmonics(const Eigen::MatrixXd& station_rows) const {
@@ -131,20 +125,9 @@ void BlochSupports::harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, con
 }
 
 void BlochSupports::harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const {
-  // The elements are the same at every station: they act on each harmonic alone, through the
-  // non-zero entries of K and C only (each element couples a few coordinates: under half of
-  // the 9 x 9 entries).
-  F.resize(9, N_);
-  for (int p = 0; p < N_; ++p) {
-    const double* u = U.col(p).data();
-    const double* v = V.col(p).data();
-    for (int i = 0; i < 9; ++i) {
-      double elastic = 0.0, dissipative = 0.0;
-      for (const Entry& e : stiffness_rows_[i]) elastic += e.value * u[e.k];
-      for (const Entry& e : damping_rows_[i]) dissipative += e.value * v[e.k];
-      F(i, p) = -(elastic + dissipative);
-    }
-  }
+  // The elements are the same at every station: they act on each harmonic (column) alone.
+  F.noalias() = -(K_.lazyProduct(U));
+  F.noalias() -= C_.lazyProduct(V);
 }
 
 void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const {

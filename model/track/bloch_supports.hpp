@@ -91,16 +91,11 @@ class BlochSupports {
     Eigen::ArrayXd weight;  // +-A, or 0 where the harmonic vanishes at every station
     Eigen::ArrayXd distributed_weight;  // weight D_col: a harmonic force's generalised force
   };
-  struct Entry {  // a non-zero entry of K or C in its row
-    int k;
-    double value;
-  };
   int N_;
   std::array<std::array<RowFold, 3>, 2> folds_;  // [rail][axis row]
   Eigen::MatrixXd W_;  // N x N: W(i, col) = harmonic col at station i
   Eigen::VectorXd D_;  // W^T W (diagonal)
   Matrix9d K_, C_;
-  std::array<std::vector<Entry>, 9> stiffness_rows_, damping_rows_;  // K_'s and C_'s non-zeros by row
   Eigen::Vector3d inverse_sleeper_inertia_;
   std::vector<Matrix9d> implicit_;  // per harmonic, set_step_response()
   // Scratch: harmonic motion and forces (9 x N).

@@ -144,10 +144,15 @@ BOOST_AUTO_TEST_CASE(implicit_support_forces_are_the_forces_at_the_end_of_the_st
   bloch.set_step_response(rq, rv, sleeper.position_ramp()(0), sleeper.velocity_ramp()(0));
   const track::TrackState s = random_state(t, 5);
   const Eigen::MatrixXd sh = bloch.to_harmonics(s.sleeper), sv = bloch.to_harmonics(s.sleeper_rate);
-  Eigen::MatrixXd F;
-  bloch.harmonic_forces(s.q, s.qdot, sh, sv, F);
+  Eigen::MatrixXd U, V, F;
+  bloch.station_motion(s, U, V);
+  U.topRows(6) = bloch.to_harmonics(U.topRows(6));
+  V.topRows(6) = bloch.to_harmonics(V.topRows(6));
+  U.bottomRows(3) = sh;
+  V.bottomRows(3) = sv;
+  bloch.harmonic_forces(U, V, F);
   const Eigen::MatrixXd F_old = 0.3 * F;
-  bloch.implicit_forces(F_old, F);
+  bloch.implicit_forces(F_old, U, V, F);
   std::array<Eigen::VectorXd, 2> dQ;
   for (int j = 0; j < 2; ++j) dQ[j] = Eigen::VectorXd::Zero(s.q[j].size());
   Eigen::MatrixXd ds;

@@ -105,11 +105,7 @@ void FastIntegrator::evaluate(bool advance) {
   wheelset_coordinates_ << s.q, s.qd;
   e.qdd.noalias() -= coupling_off_ * wheelset_coordinates_;
   const auto t3 = Clock::now();
-  station_u_.bottomRows(3) = sleeper_;
-  station_v_.bottomRows(3) = sleeper_rate_;
-  supports_->harmonic_forces(station_u_, station_v_, support_force_);
-  const auto t4 = Clock::now();
-  timing_.track_s += seconds(t0, t1) + seconds(t3, t4);
+  timing_.track_s += seconds(t0, t1);
   timing_.contact_s += seconds(t1, t2);
   timing_.wheelset_s += seconds(t2, t3);
 }
@@ -169,7 +165,13 @@ void FastIntegrator::finish_contact(bool implicit) {
 
 void FastIntegrator::finish_supports(bool implicit) {
   const auto t0 = Clock::now();
-  if (implicit) supports_->implicit_forces(support_force_old_, support_force_);
+  station_u_.bottomRows(3) = sleeper_;
+  station_v_.bottomRows(3) = sleeper_rate_;
+  if (implicit) {
+    supports_->implicit_forces(support_force_old_, station_u_, station_v_, support_force_);
+  } else {
+    supports_->harmonic_forces(station_u_, station_v_, support_force_);
+  }
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
   for (Wheel w : geometry::kWheels) {
     const int k = geometry::index(w), j = track::index_of(side_of(w));

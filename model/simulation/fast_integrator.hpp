@@ -74,16 +74,16 @@ class FastIntegrator {
   const StepTiming& timing() const { return timing_; }
 
  private:
-  // Every force at state_ (the predicted state, in a step; advance: the rails' prediction too):
-  // the contact and its generalised forces on the wheelset, the seats and off-diagonal eq. (26),
-  // the supports in harmonics.
+  // Every force at state_ (the predicted state, in a step; advance: the rails' prediction too)
+  // but the supports': the contact and its generalised forces on the wheelset, the seats and
+  // off-diagonal eq. (26); the rails' station motion folded into station_u_, station_v_.
   void evaluate(bool advance);
   // The contact's rail loads; with `implicit`, first the force at the end of the step
   // (ImplicitContact) in place of the predicted one.
   void finish_contact(bool implicit);
-  // The supports' forces, the sleepers' accelerations and the rails' loads; with `implicit`, first
-  // the support forces at the end of the step (BlochSupports::implicit_forces) and the rails'
-  // correction.
+  // The supports' forces, the sleepers' accelerations and the rails' loads; with `implicit`, the
+  // support forces at the end of the step (BlochSupports::implicit_forces) in place of those at
+  // the predicted state, and the rails' correction.
   void finish_supports(bool implicit);
 
   static constexpr long kFullCheckEvery = 64;

@@ -125,9 +125,14 @@ void BlochSupports::harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, con
 }
 
 void BlochSupports::harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const {
-  // The elements are the same at every station: they act on each harmonic (column) alone.
-  F.noalias() = -(K_.lazyProduct(U));
-  F.noalias() -= C_.lazyProduct(V);
+  // The elements are the same at every station: they act on each harmonic (column) alone, a
+  // fixed-size 9 x 9 product each (a product of the whole 9 x N blocks goes through Eigen's
+  // dynamic kernels, several times slower at this size).
+  F.resize(9, N_);
+  for (int p = 0; p < N_; ++p) {
+    const Eigen::Map<const Eigen::Matrix<double, 9, 1>> u(U.col(p).data()), v(V.col(p).data());
+    Eigen::Map<Eigen::Matrix<double, 9, 1>>(F.col(p).data()).noalias() = -(K_ * u + C_ * v);
+  }
 }
 
 void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const {
@@ -188,19 +193,46 @@ void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_
   }
   gq.bottomRows(3).colwise() = sleeper_position * inverse_sleeper_inertia_;
   gv.bottomRows(3).colwise() = sleeper_velocity * inverse_sleeper_inertia_;
-  implicit_.resize(N_);
+  implicit_.resize(static_cast<std::size_t>(kImplicitSize) * N_);
   for (int p = 0; p < N_; ++p) {
     const Matrix9d A = Matrix9d::Identity() + K_ * gq.col(p).asDiagonal() + C_ * gv.col(p).asDiagonal();
-    implicit_[p] = A.inverse();
+    const Matrix9d M = A.inverse();
+    Eigen::Map<Eigen::Matrix<double, 9, 27>> T(implicit_.data() + static_cast<std::size_t>(kImplicitSize) * p);
+    T << Matrix9d::Identity() - M, -M * K_, -M * C_;
   }
 }
 
-void BlochSupports::implicit_forces(const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const {
-  if (static_cast<int>(implicit_.size()) != N_) throw std::logic_error("BlochSupports::implicit_forces before set_step_response");
-  for (int p = 0; p < N_; ++p) {
-    const Eigen::Matrix<double, 9, 1> predicted_change = F.col(p) - old.col(p);
-    F.col(p).noalias() = old.col(p) + implicit_[p] * predicted_change;
+namespace {
+
+// F(:, p) = T_p [F_n(:, p); U(:, p); V(:, p)] for every harmonic p, 27 column updates of 9 rows
+// each, compiled for the machine's widest vectors.
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void implicit_kernel(
+    int N, const double* __restrict T, const double* __restrict old, const double* __restrict U, const double* __restrict V,
+    double* __restrict F) {
+  for (int p = 0; p < N; ++p) {
+    const double* __restrict t = T + 9 * 27 * p;
+    double out[9] = {};
+    for (int block = 0; block < 3; ++block) {
+      const double* __restrict x = (block == 0 ? old : block == 1 ? U : V) + 9 * p;
+      for (int k = 0; k < 9; ++k) {
+        const double xk = x[k];
+        const double* __restrict column = t + 9 * (9 * block + k);
+        for (int i = 0; i < 9; ++i) out[i] += column[i] * xk;
+      }
+    }
+    for (int i = 0; i < 9; ++i) F[9 * p + i] = out[i];
   }
+}
+
+}  // namespace
+
+void BlochSupports::implicit_forces(const Eigen::MatrixXd& old, const Eigen::MatrixXd& U, const Eigen::MatrixXd& V,
+                                    Eigen::MatrixXd& F) const {
+  if (static_cast<int>(implicit_.size()) != kImplicitSize * N_) {
+    throw std::logic_error("BlochSupports::implicit_forces before set_step_response");
+  }
+  F.resize(9, N_);
+  implicit_kernel(N_, implicit_.data(), old.data(), U.data(), V.data(), F.data());
 }
 
 void BlochSupports::add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q,

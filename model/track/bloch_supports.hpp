@@ -80,9 +80,11 @@ class BlochSupports {
   // (I + K G_q + C G_v)^-1, G the station coordinates' response to a harmonic force increment.
   void set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_position, const std::array<Eigen::ArrayXd, 2>& rail_velocity,
                          double sleeper_position, double sleeper_velocity);
-  // F <- F_n + (I + K G_q + C G_v)^-1 (F - F_n): the forces at the end of the step (linear in the
-  // state) from those at the predicted state (F on entry) and at the step's start (F_n).
-  void implicit_forces(const Eigen::MatrixXd& old, Eigen::MatrixXd& F) const;
+  // F = F_n + M (F* - F_n), M = (I + K G_q + C G_v)^-1, F* = -(K U + C V): the forces at the end
+  // of the step (linear in the state) from the station harmonics' predicted motion U, V (9 x N)
+  // and the forces at the step's start F_n, as one 9 x 27 product per harmonic
+  // [I - M, -M K, -M C] [F_n; U; V].
+  void implicit_forces(const Eigen::MatrixXd& old, const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const;
 
  private:
   struct RowFold {  // one rail's modes that move one axis row (one family)
@@ -97,7 +99,10 @@ class BlochSupports {
   Eigen::VectorXd D_;  // W^T W (diagonal)
   Matrix9d K_, C_;
   Eigen::Vector3d inverse_sleeper_inertia_;
-  std::vector<Matrix9d> implicit_;  // per harmonic, set_step_response()
+  // Per harmonic, set_step_response(): [I - M, -M K, -M C] (9 x 27, column-major, harmonic after
+  // harmonic).
+  static constexpr int kImplicitSize = 9 * 27;
+  std::vector<double> implicit_;
   // Scratch: harmonic motion and forces (9 x N).
   Eigen::MatrixXd U_, V_, F_;
   mutable Eigen::VectorXd fold_u_, fold_v_;

@@ -1,6 +1,8 @@
 #include "model/simulation/fast_integrator.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cstddef>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -16,28 +18,59 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
 
-// Eq. (26)'s [stiffness damping] less its diagonals, applied to [q; qd], without the entries at
-// round-off of the modal projections: |A_ij| <= kRoundOff sqrt(|A_ii A_jj|) (a mode pair that
-// does not couple - the wheelset's circumferential harmonics are orthogonal - leaves ~1e-16
-// there). Nine in ten of the dense matrix's entries go; where a diagonal is zero (rigid-body
-// modes) every non-zero entry stays.
-Eigen::SparseMatrix<double, Eigen::RowMajor> off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
-  constexpr double kRoundOff = 1e-14;
-  const Eigen::Index n = stiffness.rows();
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int block = 0; block < 2; ++block) {
-    const Eigen::MatrixXd& A = block == 0 ? stiffness : damping;
-    for (Eigen::Index j = 0; j < n; ++j) {
-      for (Eigen::Index i = 0; i < n; ++i) {
-        if (i != j && std::abs(A(i, j)) > kRoundOff * std::sqrt(std::abs(A(i, i) * A(j, j)))) {
-          entries.emplace_back(i, block * n + j, A(i, j));
+// Eq. (26)'s [stiffness damping] less its diagonals, applied to [q; qd] (n x 2n, column-major):
+// dense, as the reference path's matrices (a sparse product of its non-negligible entries, about
+// one in four for the flexible wheelset, is slower than the vectorised dense one).
+Eigen::MatrixXd off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
+  Eigen::MatrixXd off(stiffness.rows(), 2 * stiffness.cols());
+  off << stiffness, damping;
+  for (Eigen::Index i = 0; i < stiffness.rows(); ++i) off(i, i) = off(i, stiffness.cols() + i) = 0.0;
+  return off;
+}
+
+// y -= A x, A rows x cols column-major, four columns at a time; compiled for the machine's widest
+// vectors.
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void subtract_product(
+    int rows, int cols, const double* __restrict A, const double* __restrict x, double* __restrict y) {
+  int j = 0;
+  for (; j + 4 <= cols; j += 4) {
+    const double* __restrict a0 = A + static_cast<std::ptrdiff_t>(rows) * j;
+    const double *__restrict a1 = a0 + rows, *__restrict a2 = a1 + rows, *__restrict a3 = a2 + rows;
+    const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
+    for (int i = 0; i < rows; ++i) y[i] -= (a0[i] * x0 + a1[i] * x1) + (a2[i] * x2 + a3[i] * x3);
+  }
+  for (; j < cols; ++j) {
+    const double* __restrict a = A + static_cast<std::ptrdiff_t>(rows) * j;
+    for (int i = 0; i < rows; ++i) y[i] -= a[i] * x[j];
+  }
+}
+
+// The wheel's step compliance at the two primary points, G = P^T diag(r) P for the position and
+// the velocity ramps (P modes x 6, column-major: a point's shape component per mode), the 21
+// entries of each symmetric 6 x 6 as weighted dot products over the modes in kLanes partial
+// sums; compiled for the machine's widest vectors.
+constexpr int kLanes = 8;
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void weighted_grams(
+    int modes, const double* __restrict P, const double* __restrict rq, const double* __restrict rv, double* __restrict Gq,
+    double* __restrict Gv) {
+  for (int a = 0; a < 6; ++a) {
+    for (int b = a; b < 6; ++b) {
+      const double *__restrict pa = P + static_cast<std::ptrdiff_t>(modes) * a, *__restrict pb = P + static_cast<std::ptrdiff_t>(modes) * b;
+      double sq[kLanes] = {}, sv[kLanes] = {};
+      for (int m0 = 0; m0 < modes; m0 += kLanes) {
+        const int width = std::min(kLanes, modes - m0);
+        for (int l = 0; l < width; ++l) {
+          const double ab = pa[m0 + l] * pb[m0 + l];
+          sq[l] += rq[m0 + l] * ab;
+          sv[l] += rv[m0 + l] * ab;
         }
       }
+      double q = 0.0, v = 0.0;
+      for (int l = 0; l < kLanes; ++l) q += sq[l], v += sv[l];
+      Gq[6 * b + a] = Gq[6 * a + b] = q;
+      Gv[6 * b + a] = Gv[6 * a + b] = v;
     }
   }
-  Eigen::SparseMatrix<double, Eigen::RowMajor> off(n, 2 * n);
-  off.setFromTriplets(entries.begin(), entries.end());
-  return off;
 }
 
 double positive_step(double h) {
@@ -103,7 +136,8 @@ void FastIntegrator::evaluate(bool advance) {
   model_.add_seat_forces(s, e, e.qdd);
   wheelset_coordinates_.resize(2 * s.q.size());
   wheelset_coordinates_ << s.q, s.qd;
-  e.qdd.noalias() -= coupling_off_ * wheelset_coordinates_;
+  subtract_product(static_cast<int>(coupling_off_.rows()), static_cast<int>(coupling_off_.cols()), coupling_off_.data(),
+                   wheelset_coordinates_.data(), e.qdd.data());
   const auto t3 = Clock::now();
   timing_.track_s += seconds(t0, t1);
   timing_.contact_s += seconds(t1, t2);
@@ -115,12 +149,13 @@ void FastIntegrator::finish_contact(bool implicit) {
   const auto t0 = Clock::now();
   if (implicit) {
     ImplicitContactSystem sys;
-    Eigen::Matrix<double, 6, Eigen::Dynamic>& phi = contact_phi_;
-    phi.resize(6, state_.q.size());
+    // Both wheels' primary-point shapes, modes x 6 (P^T of the 6 x modes shapes).
+    Eigen::Matrix<double, Eigen::Dynamic, 6>& phi = contact_phi_;
+    phi.resize(state_.q.size(), 6);
     for (Wheel w : geometry::kWheels) {
       const int k = geometry::index(w), j = track::index_of(side_of(w));
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
-      phi.middleRows<3>(3 * k) = contact_inputs_[k].phi;
+      phi.middleCols<3>(3 * k) = contact_inputs_[k].phi.transpose();
       sys.rail_position[k] = rails_[j].point_compliance()[0];
       sys.rail_velocity[k] = rails_[j].point_compliance()[1];
       for (int i = 0; i < kPoints; ++i) {
@@ -130,17 +165,8 @@ void FastIntegrator::finish_contact(bool implicit) {
         sys.rail_offset_m[k][i] = contact_inputs_[k].rail_offset_m[i];
       }
     }
-    // 6 x 6 from 6 x modes, both ramps in one pass over the modes: a fixed-size rank-one update
-    // per mode (a blocked product's packing costs more here).
-    sys.wheel_position.setZero();
-    sys.wheel_velocity.setZero();
-    const double* position_ramp = wheelset_position_ramp_.data();
-    const double* velocity_ramp = wheelset_.velocity_ramp().data();
-    for (Eigen::Index m = 0; m < phi.cols(); ++m) {
-      const Eigen::Matrix<double, 6, 1> shape = phi.col(m);
-      sys.wheel_position.noalias() += (position_ramp[m] * shape) * shape.transpose();
-      sys.wheel_velocity.noalias() += (velocity_ramp[m] * shape) * shape.transpose();
-    }
+    weighted_grams(static_cast<int>(phi.rows()), phi.data(), wheelset_position_ramp_.data(), wheelset_.velocity_ramp().data(),
+                   sys.wheel_position.data(), sys.wheel_velocity.data());
     const ContactIncrements d = solve_contact_increments(sys);
     // F_{n+1} - F* into the generalised forces: on the wheel at its primary point, on the rail at
     // each point's offset.
@@ -154,7 +180,7 @@ void FastIntegrator::finish_contact(bool implicit) {
       }
       apply_increments(w, d, e.wheels[k]);
     }
-    e.qdd.noalias() += phi.transpose() * wheel_change;
+    e.qdd.noalias() += phi * wheel_change;
   }
   for (Wheel w : geometry::kWheels) {
     const int k = geometry::index(w);

@@ -33,7 +33,7 @@
 // step.
 #pragma once
 
-#include <Eigen/SparseCore>
+#include <Eigen/Dense>
 #include <array>
 #include <memory>
 #include <string>
@@ -100,17 +100,16 @@ class FastIntegrator {
   // Mutable: state() applies their pending loads (FastRail::state) on demand.
   mutable std::array<FastRail, 2> rails_;
   ExactOscillators sleepers_;
-  // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd]: sparse,
-  // without the round-off entries of mode pairs that do not couple.
-  Eigen::SparseMatrix<double, Eigen::RowMajor> coupling_off_;
+  // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd].
+  Eigen::MatrixXd coupling_off_;
   Eigen::VectorXd wheelset_coordinates_;
   // Per wheel: the contact's load on its rail axis, the contact inputs and each point's force on
   // the wheel at f_n.
   std::array<track::AxisVector, 2> rail_load_;
   std::array<ContactInputs, 2> contact_inputs_;
   PerPoint<Eigen::Vector3d> contact_force_old_{};
-  // Scratch: both wheels' primary-point shapes (6 x modes).
-  Eigen::Matrix<double, 6, Eigen::Dynamic> contact_phi_;
+  // Scratch: both wheels' primary-point shapes (modes x 6).
+  Eigen::Matrix<double, Eigen::Dynamic, 6> contact_phi_;
   // The wheelset's position ramp with the spin mode's entry zero.
   Eigen::ArrayXd wheelset_position_ramp_;
   // f_n, kept for the velocity ramp.

@@ -1,6 +1,7 @@
 #include "model/simulation/fast_rail.hpp"
 
 #include <algorithm>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -10,7 +11,7 @@ namespace railvv::simulation {
 
 namespace {
 
-ExactOscillators rail_oscillators(const track::CyclicRail &rail, double h) {
+ExactOscillators rail_oscillators(const track::CyclicRail& rail, double h) {
   Eigen::VectorXd k(rail.mode_count()), c(rail.mode_count());
   for (int r = 0; r < rail.mode_count(); ++r) {
     const double w = rail.mode(r).omega_rad_s;
@@ -20,40 +21,37 @@ ExactOscillators rail_oscillators(const track::CyclicRail &rail, double h) {
   return ExactOscillators(k, c, h);
 }
 
-bool pairs_with(const track::RailMode &cosine, const track::RailMode &sine) {
+bool pairs_with(const track::RailMode& cosine, const track::RailMode& sine) {
   return cosine.parity == track::Parity::cosine && sine.parity == track::Parity::sine && cosine.family == sine.family &&
          cosine.n == sine.n && cosine.branch == sine.branch;
 }
 
 // The rotation row's signed amplitude, as RailPointSampler's: psi_y = -theta,
 // psi_z = +theta.
-double signed_rotation(const track::RailMode &m) {
+double signed_rotation(const track::RailMode& m) {
   return m.family == track::Family::vertical ? -m.rotation_amplitude : m.rotation_amplitude;
 }
 
-// One segment of a family's pairs (e^{i n theta} and the Bloch index contiguous
-// with the pairs: every pointer is at the segment's first pair, its wavenumber
-// n and its p): the last load and its correction, the step with f_n held, the
-// motion's sums at the sampled x and the fold, pair by pair. Plain loops on
-// restricted pointers in packets of kLanes (the sums in kLanes partial sums),
-// so that the compiler vectorises them for each target clone. A pair (q_c, q_s)
-// moves the displacement row by A_c cos q_c + A_s sin q_s and the rotation row
-// by B_c sin q_c - B_s cos q_s (RailPointSampler's c_r, s_r of a cosine and a
-// sine mode), the slopes follow with k; its members' generalised forces are A_c
-// (l_d cos + G_c) + B_c l_r sin and A_s (l_d sin + G_s) - B_s l_r cos, G the
-// unfolded support force factors.
+// One segment of a family's pairs (e^{i n theta} and the Bloch index contiguous with the pairs:
+// every pointer is at the segment's first pair, its wavenumber n and its p; k_n = k_first +
+// k_step j): the last load and its correction, the step with f_n held, the motion's sums at the
+// sampled x and the fold, pair by pair. Plain loops on restricted pointers in packets of kLanes
+// (the sums in kLanes partial sums), so that the compiler vectorises them for each target clone.
+// A pair (q_c, q_s) moves the displacement row by A (cos q_c + sin q_s) and the rotation row by
+// B (sin q_c - cos q_s) (RailPointSampler's c_r, s_r of a cosine and a sine mode), the slopes
+// follow with k; its members' generalised forces are A (l_d cos + G_c) + B l_r sin and
+// A (l_d sin + G_s) - B l_r cos, G the unfolded support force factors.
 constexpr int kLanes = 8;
 
 template <bool kRotation, bool kLoad, bool kCorrect, bool kAdvance, bool kSample>
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void segment(
-    int len, const double *__restrict qq, const double *__restrict qv, const double *__restrict vq, const double *__restrict vv,
-    const double *__restrict fq, const double *__restrict fv, const double *__restrict rq, const double *__restrict rv,
-    const double *__restrict ac, const double *__restrict as, const double *__restrict bc, const double *__restrict bs,
-    const double *__restrict k, double *__restrict qc, double *__restrict qs, double *__restrict vc, double *__restrict vs,
-    double *__restrict fc, double *__restrict fs, const double *__restrict cos_now, const double *__restrict sin_now,
-    const double *__restrict cos_load, const double *__restrict sin_load, const double *__restrict gc, const double *__restrict gs,
-    double *__restrict fold_qc, double *__restrict fold_qs, double *__restrict fold_vc, double *__restrict fold_vs, double ld, double lr,
-    double *__restrict sums) {
+    int len, const double* __restrict qq, const double* __restrict qv, const double* __restrict vq, const double* __restrict vv,
+    const double* __restrict fq, const double* __restrict fv, const double* __restrict rq, const double* __restrict rv,
+    const double* __restrict a_amp, const double* __restrict b_amp, double k_first, double k_step, double* __restrict qc,
+    double* __restrict qs, double* __restrict vc, double* __restrict vs, double* __restrict fc, double* __restrict fs,
+    const double* __restrict cos_now, const double* __restrict sin_now, const double* __restrict cos_load,
+    const double* __restrict sin_load, const double* __restrict gc, const double* __restrict gs, double* __restrict fold_qc,
+    double* __restrict fold_qs, double* __restrict fold_vc, double* __restrict fold_vs, double ld, double lr, double* __restrict sums) {
   for (int j0 = 0; j0 < len; j0 += kLanes) {
     const int width = std::min(kLanes, len - j0);
     for (int l = 0; l < width; ++l) {
@@ -61,10 +59,10 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
       double q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
       if constexpr (kLoad) {
         const double c = cos_load[j], s = sin_load[j];
-        double nf_c = ac[j] * (ld * c + gc[j]), nf_s = as[j] * (ld * s + gs[j]);
+        double nf_c = a_amp[j] * (ld * c + gc[j]), nf_s = a_amp[j] * (ld * s + gs[j]);
         if constexpr (kRotation) {
-          nf_c += lr * bc[j] * s;
-          nf_s -= lr * bs[j] * c;
+          nf_c += lr * b_amp[j] * s;
+          nf_s -= lr * b_amp[j] * c;
         }
         if constexpr (kCorrect) {
           const double df_c = nf_c - f_c, df_s = nf_s - f_s;
@@ -92,16 +90,17 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
         vs[j] = v_s;
       }
       if constexpr (kSample) {
+        const double k_j = k_first + k_step * j;
         const double c = cos_now[j], s = sin_now[j];
-        const double aq_c = ac[j] * q_c, aq_s = as[j] * q_s, av_c = ac[j] * v_c, av_s = as[j] * v_s;
+        const double aq_c = a_amp[j] * q_c, aq_s = a_amp[j] * q_s, av_c = a_amp[j] * v_c, av_s = a_amp[j] * v_s;
         sums[0 * kLanes + l] += c * aq_c + s * aq_s;
         sums[1 * kLanes + l] += c * av_c + s * av_s;
-        sums[2 * kLanes + l] += k[j] * (c * aq_s - s * aq_c);
+        sums[2 * kLanes + l] += k_j * (c * aq_s - s * aq_c);
         if constexpr (kRotation) {
-          const double bq_c = bc[j] * q_c, bq_s = bs[j] * q_s;
+          const double bq_c = b_amp[j] * q_c, bq_s = b_amp[j] * q_s;
           sums[3 * kLanes + l] += s * bq_c - c * bq_s;
-          sums[4 * kLanes + l] += s * (bc[j] * v_c) - c * (bs[j] * v_s);
-          sums[5 * kLanes + l] += k[j] * (c * bq_c + s * bq_s);
+          sums[4 * kLanes + l] += s * (b_amp[j] * v_c) - c * (b_amp[j] * v_s);
+          sums[5 * kLanes + l] += k_j * (c * bq_c + s * bq_s);
         }
         fold_qc[j] += aq_c;
         fold_qs[j] += aq_s;
@@ -122,8 +121,9 @@ constexpr Grid grid() {
 
 }  // namespace
 
-FastRail::FastRail(const track::CyclicRail &rail, track::Side side, const track::BlochSupports &supports, double h)
+FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track::BlochSupports& supports, double h)
     : modes_(rail.mode_count()),
+      k1_(2.0 * std::numbers::pi / rail.length_m()),
       sleepers_(supports.sleepers()),
       supports_(&supports),
       oscillators_(rail_oscillators(rail, h)),
@@ -132,7 +132,7 @@ FastRail::FastRail(const track::CyclicRail &rail, track::Side side, const track:
   compliance_ = {sampler_.axis_compliance(trig_, oscillators_.position_ramp()),
                  sampler_.axis_compliance(trig_, oscillators_.velocity_ramp())};
   for (track::Family f : track::kFamilies) {
-    Block &b = blocks_[track::index_of(f)];
+    Block& b = blocks_[track::index_of(f)];
     b.displacement_row = f == track::Family::lateral    ? track::RailAxis::wy
                          : f == track::Family::vertical ? track::RailAxis::wz
                                                         : track::RailAxis::psix;
@@ -142,7 +142,7 @@ FastRail::FastRail(const track::CyclicRail &rail, track::Side side, const track:
   // The pairs, then ordered by family, branch and n.
   std::vector<Members> pairs;
   for (int r = 0; r < modes_;) {
-    const track::RailMode &m = rail.mode(r);
+    const track::RailMode& m = rail.mode(r);
     if (r + 1 < modes_ && pairs_with(m, rail.mode(r + 1))) {
       if (rail.mode(r + 1).omega_rad_s != m.omega_rad_s) throw std::logic_error("FastRail: a cos / sin pair differs in frequency");
       pairs.push_back({r, r + 1});
@@ -152,40 +152,47 @@ FastRail::FastRail(const track::CyclicRail &rail, track::Side side, const track:
       r += 1;
     }
   }
-  auto mode_of = [&](const Members &p) -> const track::RailMode & { return rail.mode(p.cosine >= 0 ? p.cosine : p.sine); };
-  std::stable_sort(pairs.begin(), pairs.end(), [&](const Members &x, const Members &y) {
+  auto mode_of = [&](const Members& p) -> const track::RailMode& { return rail.mode(p.cosine >= 0 ? p.cosine : p.sine); };
+  std::stable_sort(pairs.begin(), pairs.end(), [&](const Members& x, const Members& y) {
     const track::RailMode &a = mode_of(x), &b = mode_of(y);
     return std::tie(a.family, a.branch, a.n) < std::tie(b.family, b.branch, b.n);
   });
   const int P = static_cast<int>(pairs.size());
-  for (Eigen::ArrayXd *x : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_, &ac_, &as_, &bc_, &bs_, &k_}) x->setZero(P);
+  for (Eigen::ArrayXd* x : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_, &a_, &b_}) x->setZero(P);
   for (int i = 0; i < P; ++i) {
-    const track::RailMode &m = mode_of(pairs[i]);
-    std::vector<Run> &family_runs = runs_[track::index_of(m.family)];
+    const track::RailMode& m = mode_of(pairs[i]);
+    std::vector<Run>& family_runs = runs_[track::index_of(m.family)];
     if (family_runs.empty() || mode_of(pairs[i - 1]).branch != m.branch) family_runs.push_back({i, 0, m.n});
-    Run &run = family_runs.back();
+    Run& run = family_runs.back();
     if (m.n != run.n0 + run.count) throw std::logic_error("FastRail: a family branch of the rail skips a wavenumber");
     ++run.count;
     const ExactOscillators::Coefficients e = oscillators_.coefficients(pairs[i].cosine >= 0 ? pairs[i].cosine : pairs[i].sine);
     qq_(i) = e.qq, qv_(i) = e.qv, vq_(i) = e.vq, vv_(i) = e.vv, fq_(i) = e.fq, fv_(i) = e.fv, rq_(i) = e.rq, rv_(i) = e.rv;
-    if (pairs[i].cosine >= 0)
-      ac_(i) = rail.mode(pairs[i].cosine).displacement_amplitude, bc_(i) = signed_rotation(rail.mode(pairs[i].cosine));
-    if (pairs[i].sine >= 0) as_(i) = rail.mode(pairs[i].sine).displacement_amplitude, bs_(i) = signed_rotation(rail.mode(pairs[i].sine));
-    k_(i) = m.wavenumber_per_m;
+    // A pair's members share A and B. An absent member (n = 0 has one) must then move nothing and
+    // take no load: the translation (cosine) has B = 0, the rotation (sine) A = 0, and sin(0) = 0.
+    a_(i) = m.displacement_amplitude;
+    b_(i) = signed_rotation(m);
+    if (pairs[i].cosine < 0 || pairs[i].sine < 0) {
+      if (m.n != 0 || (pairs[i].sine < 0 ? b_(i) : a_(i)) != 0.0) {
+        throw std::logic_error("FastRail: a mode without its cos / sin partner would move the partner's coordinate");
+      }
+    } else if (rail.mode(pairs[i].sine).displacement_amplitude != a_(i) || signed_rotation(rail.mode(pairs[i].sine)) != b_(i)) {
+      throw std::logic_error("FastRail: a cos / sin pair differs in amplitude");
+    }
   }
   members_ = std::move(pairs);
-  for (Eigen::ArrayXd *x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
+  for (Eigen::ArrayXd* x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
   fold_.resize(sleepers_, 4);
-  for (Eigen::ArrayXXd &u : unfold_) u.setZero(sleepers_, 2);
+  for (Eigen::ArrayXXd& u : unfold_) u.setZero(sleepers_, 2);
 }
 
-void FastRail::set_state(const Eigen::VectorXd &q, const Eigen::VectorXd &qdot) {
+void FastRail::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
   if (q.size() != modes_ || qdot.size() != modes_) {
     throw std::invalid_argument("FastRail::set_state: " + std::to_string(q.size()) + " coordinates for " + std::to_string(modes_) +
                                 " modes");
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
-    const Members &m = members_[i];
+    const Members& m = members_[i];
     qc_(i) = m.cosine >= 0 ? q(m.cosine) : 0.0;
     vc_(i) = m.cosine >= 0 ? qdot(m.cosine) : 0.0;
     qs_(i) = m.sine >= 0 ? q(m.sine) : 0.0;
@@ -193,7 +200,7 @@ void FastRail::set_state(const Eigen::VectorXd &q, const Eigen::VectorXd &qdot) 
   }
 }
 
-track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd *U, Eigen::MatrixXd *V) {
+track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, Eigen::MatrixXd* V) {
   // The pass's kernel for a family: [rotation][pending: none, load, load and
   // correct][advance][sample].
   static constexpr std::array<std::array<Grid, 3>, 2> kSegments = {
@@ -203,26 +210,26 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd *U, 
   const int N = sleepers_;
   track::RailMotion m;
   for (int f = 0; f < 3; ++f) {
-    const Block &b = blocks_[f];
+    const Block& b = blocks_[f];
     const bool rotation = b.rotation_row >= 0;
     const Segment kernel = kSegments[rotation][pending][advance][sample];
     // Arrays a kernel does not read point at valid ones (an empty table has no
     // data).
-    const double *cos_now = sample ? trig_.cos_n.data() : load_trig_.cos_n.data();
-    const double *sin_now = sample ? trig_.sin_n.data() : load_trig_.sin_n.data();
-    const double *cos_load = pending > 0 ? load_trig_.cos_n.data() : cos_now;
-    const double *sin_load = pending > 0 ? load_trig_.sin_n.data() : sin_now;
+    const double* cos_now = sample ? trig_.cos_n.data() : load_trig_.cos_n.data();
+    const double* sin_now = sample ? trig_.sin_n.data() : load_trig_.sin_n.data();
+    const double* cos_load = pending > 0 ? load_trig_.cos_n.data() : cos_now;
+    const double* sin_load = pending > 0 ? load_trig_.sin_n.data() : sin_now;
     const double ld = load_(b.displacement_row), lr = rotation ? load_(b.rotation_row) : 0.0;
     if (sample) fold_.setZero();
     double sums[6 * kLanes] = {};
-    for (const Run &r : runs_[f]) {
+    for (const Run& r : runs_[f]) {
       for (int i = r.first; i < r.first + r.count;) {
         const int n = r.n0 + (i - r.first), p = n % N, len = std::min(r.first + r.count - i, N - p);
         kernel(len, qq_.data() + i, qv_.data() + i, vq_.data() + i, vv_.data() + i, fq_.data() + i, fv_.data() + i, rq_.data() + i,
-               rv_.data() + i, ac_.data() + i, as_.data() + i, bc_.data() + i, bs_.data() + i, k_.data() + i, qc_.data() + i,
-               qs_.data() + i, vc_.data() + i, vs_.data() + i, fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n,
-               sin_load + n, unfold_[f].data() + p, unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p,
-               fold_.data() + 2 * N + p, fold_.data() + 3 * N + p, ld, lr, sums);
+               rv_.data() + i, a_.data() + i, b_.data() + i, k1_ * n, k1_, qc_.data() + i, qs_.data() + i, vc_.data() + i, vs_.data() + i,
+               fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n, sin_load + n, unfold_[f].data() + p,
+               unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p, fold_.data() + 2 * N + p, fold_.data() + 3 * N + p, ld,
+               lr, sums);
         i += len;
       }
     }
@@ -246,13 +253,13 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd *U, 
   return m;
 }
 
-track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd &U, Eigen::MatrixXd &V) {
+track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
   if (!advance && pending_ != Pending::none) throw std::logic_error("FastRail::sample: a load is pending and the step is not advanced");
   sampler_.wavenumber_trig(x_m, trig_);
   return pass(advance, true, &U, &V);
 }
 
-void FastRail::load(const track::AxisVector &rail_load, const Eigen::MatrixXd &F, bool correct) {
+void FastRail::load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F, bool correct) {
   if (pending_ != Pending::none) throw std::logic_error("FastRail::load: the previous load was not applied");
   load_ = rail_load;
   for (int f = 0; f < 3; ++f) supports_->unfold_row(F, blocks_[f].fold_row, unfold_[f].col(0).data(), unfold_[f].col(1).data());
@@ -262,12 +269,12 @@ void FastRail::load(const track::AxisVector &rail_load, const Eigen::MatrixXd &F
   std::swap(trig_, load_trig_);
 }
 
-void FastRail::state(Eigen::VectorXd &q, Eigen::VectorXd &qdot) {
+void FastRail::state(Eigen::VectorXd& q, Eigen::VectorXd& qdot) {
   if (pending_ != Pending::none) pass(false, false, nullptr, nullptr);
   q.resize(modes_);
   qdot.resize(modes_);
   for (std::size_t i = 0; i < members_.size(); ++i) {
-    const Members &m = members_[i];
+    const Members& m = members_[i];
     if (m.cosine >= 0) q(m.cosine) = qc_(i), qdot(m.cosine) = vc_(i);
     if (m.sine >= 0) q(m.sine) = qs_(i), qdot(m.sine) = vs_(i);
   }

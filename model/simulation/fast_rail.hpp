@@ -77,6 +77,7 @@ class FastRail {
   };
 
   int modes_;
+  double k1_;  // k of n = 1: k_n = n k1
   int sleepers_;
   const track::BlochSupports* supports_;
   ExactOscillators oscillators_;
@@ -86,9 +87,9 @@ class FastRail {
   std::array<Block, 3> blocks_;
   std::array<std::vector<Run>, 3> runs_;  // by family
   std::vector<Members> members_;
-  // Per pair, structure of arrays in run order: the step (ExactOscillators' coefficients), both
-  // members' amplitudes A (displacement, also the fold's weight) and signed B (rotation), k.
-  Eigen::ArrayXd qq_, qv_, vq_, vv_, fq_, fv_, rq_, rv_, ac_, as_, bc_, bs_, k_;
+  // Per pair, structure of arrays in run order: the step (ExactOscillators' coefficients), the
+  // members' amplitude A (displacement, also the fold's weight) and signed B (rotation).
+  Eigen::ArrayXd qq_, qv_, vq_, vv_, fq_, fv_, rq_, rv_, a_, b_;
   // Per pair: coordinates, rates and generalised forces f_n of the cos and the sin member.
   Eigen::ArrayXd qc_, qs_, vc_, vs_, fc_, fs_;
   // By Bloch index (N rows): the fold's sums (A q_c, A q_s, A v_c, A v_s) of the pass, and per

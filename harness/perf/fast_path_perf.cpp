@@ -11,7 +11,9 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "harness/perf.hpp"
 #include "model/deck/scenario_deck.hpp"
@@ -60,35 +62,51 @@ std::string modes_note(const simulation::CoupledModel& model) {
          std::to_string(model.track().sleepers()) + " sleepers";
 }
 
-// The two paths on a common output time base: a whole number of fast steps.
-double common_output_step_s(double h_fast, double output_step_s) {
-  return h_fast * std::max(1.0, std::round(output_step_s / h_fast));
+// The fast path's step as a multiple of the reference's default: the default (fast_time_step_s)
+// and the larger ones whose real-time factor and agreement the trade-off figures show.
+constexpr int kDefaultMultiple = 3;
+constexpr int kLargerMultiples[] = {4, 5, 6};
+constexpr int kCommonMultiple = 60;  // of all of them: every run ends on the same sample
+
+// The worst peak and RMS differences over the six contact forces.
+std::pair<double, double> worst_agreement(const simulation::Signals& reference, const simulation::Signals& fast) {
+  double peak = 0.0, rms = 0.0;
+  for (const char* wheel : {"outer", "inner"}) {
+    for (const char* force : {"vertical", "lateral", "longitudinal"}) {
+      const simulation::ChannelAgreement a = simulation::agreement(reference, fast, std::string(wheel) + "_" + force + "_N");
+      peak = std::max(peak, a.peak_relative);
+      rms = std::max(rms, a.rms_relative);
+    }
+  }
+  return {peak, rms};
 }
 
 PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bool rigid, double duration_s) {
   simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck_name));
   s.wheelset.rigid = rigid;
-  // The steps do not depend on the run's duration; the duration is cut to a whole number of
-  // output steps so that both runs end on the same sample.
-  const double output_step = common_output_step_s(simulation::fast_time_step_s(simulation::CoupledModel::build(s, ctx.cache_dir)),
-                                                  s.run.output_step_s);
-  s.run.duration_s = output_step * std::floor(duration_s / output_step);
+  // The steps do not depend on the run's duration; the duration is cut to a whole number of every
+  // fast step tried, so that all runs end on the same sample.
+  const double h_default = simulation::default_time_step_s(simulation::CoupledModel::build(s, ctx.cache_dir));
+  s.run.duration_s = kCommonMultiple * h_default * std::floor(duration_s / (kCommonMultiple * h_default));
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState steady = simulation::solve_steady_state(model);
   // The reference runs at a quarter of its default step, where its contact forces have converged
   // (at the default step its lateral force on tangent track is still ~100 % RMS from the
   // converged run); its cost per step does not depend on the step, so its real-time factor at
-  // its default step is that step over the measured wall time per step.
-  const double h_default = simulation::default_time_step_s(model), h_ref = 0.25 * h_default;
-  const double h_fast = simulation::fast_time_step_s(model);
-  simulation::SimulationOptions ref_options, fast_options;
-  ref_options.time_step_s = h_ref;
-  ref_options.integrator = simulation::Integrator::reference;
-  fast_options.time_step_s = h_fast;
-  fast_options.integrator = simulation::Integrator::fast;
-  ref_options.output_step_s = fast_options.output_step_s = output_step;
-  const simulation::SimulationResult ref = simulation::simulate(model, steady.state, ref_options);
-  const simulation::SimulationResult fast = simulation::simulate(model, steady.state, fast_options);
+  // its default step is that step over the measured wall time per step. It records every
+  // default step; each fast run is compared with its samples at the fast run's own output step.
+  const double h_ref = 0.25 * h_default, h_fast = simulation::fast_time_step_s(model);
+  if (std::abs(h_fast - kDefaultMultiple * h_default) > 1e-12 * h_fast) throw std::logic_error("fast-path perf: the fast step moved");
+  auto run = [&](simulation::Integrator integrator, double h, double output_step) {
+    simulation::SimulationOptions o;
+    o.time_step_s = h;
+    o.integrator = integrator;
+    o.output_step_s = output_step;
+    return simulation::simulate(model, steady.state, o);
+  };
+  const simulation::SimulationResult ref = run(simulation::Integrator::reference, h_ref, h_default);
+  const simulation::SimulationResult fast = run(simulation::Integrator::fast, h_fast, h_fast);
+  const simulation::Signals ref_at_fast = ref.signals.every(kDefaultMultiple);
 
   PerfResult out;
   const std::string target_rtf = rigid ? ">= 10 (issue 9)" : ">= 1.0 (issue 9)";
@@ -118,11 +136,22 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   for (const char* wheel : {"outer", "inner"}) {
     for (const char* force : {"vertical", "lateral", "longitudinal"}) {
       const std::string ch = std::string(wheel) + "_" + force + "_N";
-      const simulation::ChannelAgreement a = simulation::agreement(ref.signals, fast.signals, ch);
+      const simulation::ChannelAgreement a = simulation::agreement(ref_at_fast, fast.signals, ch);
       out.figures.push_back({ch + " peak difference", 100.0 * a.peak_relative, "%", "<= 0.5 % (issue 9)", a.peak_relative <= 0.005});
       out.figures.push_back({ch + " RMS difference", 100.0 * a.rms_relative, "%", "<= 1 % (issue 9)", a.rms_relative <= 0.01});
       out.notes.push_back(a.summary());
     }
+  }
+  // The step's trade-off: larger fast steps, their real-time factor and their agreement.
+  for (int m : kLargerMultiples) {
+    const double h = m * h_default;
+    const simulation::SimulationResult larger = run(simulation::Integrator::fast, h, h);
+    const auto [peak, rms] = worst_agreement(ref.signals.every(m), larger.signals);
+    std::ostringstream name;
+    name << "fast at " << m << "x the reference's default step (" << 1e6 * h << " us): ";
+    out.figures.push_back({name.str() + "real-time factor", larger.real_time_factor(), "x", "", std::nullopt});
+    out.figures.push_back({name.str() + "worst peak difference", 100.0 * peak, "%", "<= 0.5 % (issue 9)", peak <= 0.005});
+    out.figures.push_back({name.str() + "worst RMS difference", 100.0 * rms, "%", "<= 1 % (issue 9)", rms <= 0.01});
   }
   out.notes.push_back(modes_note(model) + "; " + deck_name + ", " + std::to_string(s.run.duration_s) +
                       " s simulated per path; agreement against the reference at a quarter of its default step (" +

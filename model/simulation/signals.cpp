@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "model/parsing/parse_number.hpp"
 
@@ -100,6 +102,16 @@ Signals Signals::read_csv(const std::filesystem::path& file) {
 double Signals::sample_rate_Hz() const {
   if (time_s_.size() < 2) throw std::logic_error("Signals::sample_rate_Hz: fewer than two samples");
   return static_cast<double>(time_s_.size() - 1) / (time_s_.back() - time_s_.front());
+}
+
+Signals Signals::every(int k) const {
+  if (k < 1) throw std::invalid_argument("Signals::every: k = " + std::to_string(k) + ", expected >= 1");
+  Signals out;
+  for (std::size_t i = 0; i < time_s_.size(); i += k) {
+    out.append_time(time_s_[i]);
+    for (const std::string& name : order_) out.append(name, (*this)[name][i]);
+  }
+  return out;
 }
 
 }  // namespace railvv::simulation

@@ -42,6 +42,8 @@ class Signals {
   // Of the uniform time base (what a spectrum needs; the run's output step may have been
   // rounded to a multiple of its time step). Throws std::logic_error with fewer than 2 samples.
   double sample_rate_Hz() const;
+  // Every k-th sample from the first (a coarser output of the same run); k >= 1.
+  Signals every(int k) const;
 
   // Throws std::logic_error when a channel is out of step with time.
   void write_csv(const std::filesystem::path& file) const;

@@ -76,8 +76,8 @@ SurfaceModeTable::SurfaceModeTable(const ModalBasis& basis, const geometry::Whee
   for (int k = 0; k < n; ++k) {
     const double y = y_from + k * step_;
     const PointModes p = sampler.at_meridian(y, section.outer_radius_at(y), theta);
-    phi_.push_back(p.phi);
-    L_phi_.push_back(p.L_phi);
+    phi_.push_back(p.phi.transpose());
+    L_phi_.push_back(p.L_phi.transpose());
   }
 }
 
@@ -93,32 +93,64 @@ std::pair<int, double> SurfaceModeTable::node(double y) const {
 
 void SurfaceModeTable::evaluate(double y, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const {
   const auto [k, t] = node(y);
-  phi = (1.0 - t) * phi_[k] + t * phi_[k + 1];
-  L_phi = (1.0 - t) * L_phi_[k] + t * L_phi_[k + 1];
+  phi = ((1.0 - t) * phi_[k] + t * phi_[k + 1]).transpose();
+  L_phi = ((1.0 - t) * L_phi_[k] + t * L_phi_[k + 1]).transpose();
 }
+
+namespace {
+
+// The 18 sums of motion(): for each component c and both table rows a, b either side of y,
+// sum_m Phi(m, c) q_m, sum_m Phi(m, c) qdot_m and sum_m L Phi(m, c) q_m (out[6 c + 0..5]: a q,
+// b q, a qdot, b qdot, L a q, L b q), each in kLanes partial sums over the modes; compiled for the
+// machine's widest vectors.
+constexpr int kLanes = 8;
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void surface_sums(
+    int n, const double* __restrict a, const double* __restrict b, const double* __restrict la, const double* __restrict lb,
+    const double* __restrict q, const double* __restrict v, double* __restrict out) {
+  for (int c = 0; c < 3; ++c) {
+    const double *__restrict ac = a + n * c, *__restrict bc = b + n * c, *__restrict lac = la + n * c, *__restrict lbc = lb + n * c;
+    double s[6][kLanes] = {};
+    for (int m0 = 0; m0 < n; m0 += kLanes) {
+      const int width = std::min(kLanes, n - m0);
+      for (int l = 0; l < width; ++l) {
+        const int m = m0 + l;
+        s[0][l] += ac[m] * q[m];
+        s[1][l] += bc[m] * q[m];
+        s[2][l] += ac[m] * v[m];
+        s[3][l] += bc[m] * v[m];
+        s[4][l] += lac[m] * q[m];
+        s[5][l] += lbc[m] * q[m];
+      }
+    }
+    for (int j = 0; j < 6; ++j) {
+      double sum = 0.0;
+      for (int l = 0; l < kLanes; ++l) sum += s[j][l];
+      out[6 * c + j] = sum;
+    }
+  }
+}
+
+}  // namespace
 
 SurfaceModeTable::Motion SurfaceModeTable::motion(double y, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {
   const auto [k, t] = node(y);
-  // Six independent 3-vector sums (both rows, three products): Eigen's 3 x n product carries one
-  // chain through a stack temporary and is bound by its latency.
-  const double *a = phi_[k].data(), *b = phi_[k + 1].data(), *la = L_phi_[k].data(), *lb = L_phi_[k + 1].data();
-  Eigen::Vector3d da = Eigen::Vector3d::Zero(), db = da, va = da, vb = da, ca = da, cb = da;
-  for (Eigen::Index m = 0; m < q.size(); ++m) {
-    const Eigen::Map<const Eigen::Vector3d> pa(a + 3 * m), pb(b + 3 * m), pla(la + 3 * m), plb(lb + 3 * m);
-    da += pa * q(m);
-    db += pb * q(m);
-    va += pa * qdot(m);
-    vb += pb * qdot(m);
-    ca += pla * q(m);
-    cb += plb * q(m);
+  double s[18];
+  surface_sums(static_cast<int>(q.size()), phi_[k].data(), phi_[k + 1].data(), L_phi_[k].data(), L_phi_[k + 1].data(), q.data(),
+               qdot.data(), s);
+  Motion m;
+  for (int c = 0; c < 3; ++c) {
+    const double* x = s + 6 * c;
+    m.displacement(c) = (1.0 - t) * x[0] + t * x[1];
+    m.rate(c) = (1.0 - t) * x[2] + t * x[3];
+    m.convective(c) = (1.0 - t) * x[4] + t * x[5];
   }
-  return {(1.0 - t) * da + t * db, (1.0 - t) * va + t * vb, (1.0 - t) * ca + t * cb};
+  return m;
 }
 
 void SurfaceModeTable::add_generalised_force(double y, const Eigen::Vector3d& f, Eigen::VectorXd& Q) const {
   const auto [k, t] = node(y);
   const Eigen::Vector3d fa = (1.0 - t) * f, fb = t * f;
-  Q.noalias() += phi_[k].transpose() * fa + phi_[k + 1].transpose() * fb;
+  Q.noalias() += phi_[k] * fa + phi_[k + 1] * fb;
 }
 
 }  // namespace railvv::wheelset

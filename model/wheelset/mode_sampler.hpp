@@ -11,7 +11,7 @@
 // lateral position y at a fixed angle theta (the contact at the bottom, theta = pi), interpolated
 // linearly: a few hundred multiply-adds per call. Its motion() and add_generalised_force() give
 // the products of eqs. (34)-(35) and the contact's generalised force without forming Phi at y
-// (one pass over the modes through the two table rows either side, independent accumulators).
+// (one pass over the modes through the two table rows either side, vectorised over the modes).
 #pragma once
 
 #include <Eigen/Core>
@@ -67,7 +67,8 @@ class SurfaceModeTable {
   // The table row below y and the weight of the one above it.
   std::pair<int, double> node(double y_m) const;
   double y0_, step_, theta_;
-  std::vector<Eigen::Matrix3Xd> phi_, L_phi_;
+  // Per table row, modes x 3 (a component's shapes contiguous, for the sums over the modes).
+  std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> phi_, L_phi_;
 };
 
 }  // namespace railvv::wheelset

@@ -78,6 +78,41 @@ flat_angle_rad = 3.14159265358979
 
 }  // namespace
 
+// The rails' station harmonics of a state, folded by FastRail (its sample() without a step), and
+// the sleepers' rows: the motion BlochSupports' forces act on.
+struct StationHarmonics {
+  Eigen::MatrixXd U, V;
+};
+StationHarmonics station_harmonics(const track::Track& t, const track::BlochSupports& bloch, const track::TrackState& s) {
+  StationHarmonics h{Eigen::MatrixXd(9, t.sleepers()), Eigen::MatrixXd(9, t.sleepers())};
+  for (track::Side side : track::kSides) {
+    const int j = track::index_of(side);
+    simulation::FastRail rail(t.rail(side), side, bloch, 1e-5);
+    rail.set_state(s.q[j], s.qdot[j]);
+    rail.sample(1.234, false, h.U, h.V);
+  }
+  h.U.bottomRows(3) = bloch.to_harmonics(s.sleeper);
+  h.V.bottomRows(3) = bloch.to_harmonics(s.sleeper_rate);
+  return h;
+}
+
+// The generalised forces on one rail's modes of a load on its axis at x and of the harmonic
+// support forces F, from the closed-form shapes (the dense products BlochSupports and FastRail
+// replace): sleeper i at i L / N takes the station force of rows (w_y, w_z, psi_x).
+Eigen::VectorXd dense_generalised_forces(const track::Track& t, track::Side side, const track::BlochSupports& bloch, double x,
+                                         const track::AxisVector& load, const Eigen::MatrixXd& F) {
+  const track::CyclicRail& rail = t.rail(side);
+  track::ModeShapes phi(rail.mode_count());
+  rail.shapes(x, phi);
+  Eigen::VectorXd Q = phi.value.transpose() * load;
+  const Eigen::MatrixXd f = bloch.to_stations(F.middleRows(3 * track::index_of(side), 3));
+  for (int i = 0; i < t.sleepers(); ++i) {
+    rail.shapes(i * rail.length_m() / t.sleepers(), phi);
+    Q += phi.value.topRows(3).transpose() * f.col(i);
+  }
+  return Q;
+}
+
 BOOST_AUTO_TEST_SUITE(bloch_supports)
 
 BOOST_AUTO_TEST_CASE(support_displacements_equal_the_dense_products) {
@@ -86,26 +121,27 @@ BOOST_AUTO_TEST_CASE(support_displacements_equal_the_dense_products) {
     const track::TrackDynamics dense(t);
     track::BlochSupports bloch(t);
     const track::TrackState s = random_state(t, 7);
-    Eigen::MatrixXd U, V;
-    bloch.station_motion(s, U, V);
+    const StationHarmonics h = station_harmonics(t, bloch, s);
     for (track::Side side : track::kSides) {
       const int j = track::index_of(side);
-      BOOST_TEST(relative_difference(U.middleRows(3 * j, 3), dense.support_displacements(side, s.q[j])) < 1e-12);
-      BOOST_TEST(relative_difference(V.middleRows(3 * j, 3), dense.support_displacements(side, s.qdot[j])) < 1e-12);
+      BOOST_TEST(relative_difference(bloch.to_stations(h.U.middleRows(3 * j, 3)), dense.support_displacements(side, s.q[j])) < 1e-12);
+      BOOST_TEST(relative_difference(bloch.to_stations(h.V.middleRows(3 * j, 3)), dense.support_displacements(side, s.qdot[j])) < 1e-12);
     }
   }
 }
 
-BOOST_AUTO_TEST_CASE(generalised_support_forces_equal_the_dense_products) {
+BOOST_AUTO_TEST_CASE(support_forces_equal_the_dense_products) {
   for (int N : {20, 70}) {
     const track::Track t = curved_track(N, N == 20 ? 2000.0 : 8000.0);
     const track::TrackDynamics dense(t);
     track::BlochSupports bloch(t);
     const track::TrackState s = random_state(t, 11);
-    std::array<Eigen::VectorXd, 2> zero, Q;
-    for (int j = 0; j < 2; ++j) zero[j] = Q[j] = Eigen::VectorXd::Zero(s.q[j].size());
-    Eigen::MatrixXd sleeper_acceleration;
-    bloch.add_support_forces(s, Q, sleeper_acceleration);
+    const StationHarmonics h = station_harmonics(t, bloch, s);
+    Eigen::MatrixXd F, sleeper_acceleration;
+    bloch.harmonic_forces(h.U, h.V, F);
+    bloch.sleeper_accelerations(F, sleeper_acceleration);
+    std::array<Eigen::VectorXd, 2> zero;
+    for (int j = 0; j < 2; ++j) zero[j] = Eigen::VectorXd::Zero(s.q[j].size());
     const track::TrackRates r = dense.rates(s, zero);
     for (track::Side side : track::kSides) {
       const int j = track::index_of(side);
@@ -116,9 +152,9 @@ BOOST_AUTO_TEST_CASE(generalised_support_forces_equal_the_dense_products) {
         const double w = rail.mode(m).omega_rad_s;
         support(m) += 2.0 * rail.modal_damping() * w * s.qdot[j](m) + w * w * s.q[j](m);
       }
-      BOOST_TEST(relative_difference(Q[j], support) < 1e-10);
+      BOOST_TEST(relative_difference(dense_generalised_forces(t, side, bloch, 0.0, track::AxisVector::Zero(), F), support) < 1e-10);
     }
-    BOOST_TEST(relative_difference(sleeper_acceleration, r.sleeper_acceleration) < 1e-12);
+    BOOST_TEST(relative_difference(bloch.to_stations(sleeper_acceleration), r.sleeper_acceleration) < 1e-12);
   }
 }
 
@@ -128,42 +164,36 @@ BOOST_AUTO_TEST_CASE(implicit_support_forces_are_the_forces_at_the_end_of_the_st
   const track::Track t = curved_track(20, 2000.0);
   track::BlochSupports bloch(t);
   const double h = 4e-5;  // well beyond the explicit limit of the pads on the rails' high modes
-  std::array<Eigen::ArrayXd, 2> rq, rv;
-  for (track::Side side : track::kSides) {
-    const track::CyclicRail& rail = t.rail(side);
-    Eigen::VectorXd k(rail.mode_count()), c(rail.mode_count());
-    for (int m = 0; m < rail.mode_count(); ++m) {
-      k(m) = std::pow(rail.mode(m).omega_rad_s, 2);
-      c(m) = 2.0 * rail.modal_damping() * rail.mode(m).omega_rad_s;
-    }
-    const simulation::ExactOscillators o(k, c, h);
-    rq[track::index_of(side)] = o.position_ramp();
-    rv[track::index_of(side)] = o.velocity_ramp();
-  }
+  std::array<simulation::FastRail, 2> rails{simulation::FastRail(t.rail(track::Side::outer), track::Side::outer, bloch, h),
+                                            simulation::FastRail(t.rail(track::Side::inner), track::Side::inner, bloch, h)};
   const simulation::ExactOscillators sleeper(Eigen::VectorXd::Zero(1), Eigen::VectorXd::Zero(1), h);
-  bloch.set_step_response(rq, rv, sleeper.position_ramp()(0), sleeper.velocity_ramp()(0));
+  bloch.set_step_response({rails[0].oscillators().position_ramp(), rails[1].oscillators().position_ramp()},
+                          {rails[0].oscillators().velocity_ramp(), rails[1].oscillators().velocity_ramp()}, sleeper.position_ramp()(0),
+                          sleeper.velocity_ramp()(0));
   const track::TrackState s = random_state(t, 5);
-  const Eigen::MatrixXd sh = bloch.to_harmonics(s.sleeper), sv = bloch.to_harmonics(s.sleeper_rate);
-  Eigen::MatrixXd U, V, F;
-  bloch.station_motion(s, U, V);
-  U.topRows(6) = bloch.to_harmonics(U.topRows(6));
-  V.topRows(6) = bloch.to_harmonics(V.topRows(6));
-  U.bottomRows(3) = sh;
-  V.bottomRows(3) = sv;
-  bloch.harmonic_forces(U, V, F);
-  const Eigen::MatrixXd F_old = 0.3 * F;
-  bloch.implicit_forces(F_old, U, V, F);
-  std::array<Eigen::VectorXd, 2> dQ;
-  for (int j = 0; j < 2; ++j) dQ[j] = Eigen::VectorXd::Zero(s.q[j].size());
-  Eigen::MatrixXd ds;
-  bloch.distribute(F - F_old, dQ, ds);
-  std::array<Eigen::VectorXd, 2> q = s.q, qdot = s.qdot;
+  const StationHarmonics start = station_harmonics(t, bloch, s);
+  Eigen::MatrixXd F_predicted, F;
+  bloch.harmonic_forces(start.U, start.V, F_predicted);
+  const Eigen::MatrixXd F_old = 0.3 * F_predicted;
+  bloch.implicit_forces(F_old, start.U, start.V, F);
+  // The ramp of F - F_old over the step on the rails (FastRail's correction) and on the sleepers.
+  Eigen::MatrixXd U_end(9, t.sleepers()), V_end(9, t.sleepers());
   for (int j = 0; j < 2; ++j) {
-    q[j].array() += rq[j] * dQ[j].array();
-    qdot[j].array() += rv[j] * dQ[j].array();
+    rails[j].set_state(s.q[j], s.qdot[j]);
+    rails[j].sample(1.234, false, U_end, V_end);
+    rails[j].load(track::AxisVector::Zero(), F_old, false);
+    Eigen::VectorXd q, qdot;
+    rails[j].state(q, qdot);
+    rails[j].load(track::AxisVector::Zero(), F, true);
+    rails[j].state(q, qdot);
+    rails[j].sample(1.234, false, U_end, V_end);
   }
+  Eigen::MatrixXd ds;
+  bloch.sleeper_accelerations(F - F_old, ds);
+  U_end.bottomRows(3) = start.U.bottomRows(3) + sleeper.position_ramp()(0) * ds;
+  V_end.bottomRows(3) = start.V.bottomRows(3) + sleeper.velocity_ramp()(0) * ds;
   Eigen::MatrixXd F_end;
-  bloch.harmonic_forces(q, qdot, sh + sleeper.position_ramp()(0) * ds, sv + sleeper.velocity_ramp()(0) * ds, F_end);
+  bloch.harmonic_forces(U_end, V_end, F_end);
   BOOST_TEST(relative_difference(F, F_end) < 1e-10);
 }
 
@@ -171,35 +201,24 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(rail_point_sampler)
 
-BOOST_AUTO_TEST_CASE(shapes_at_a_moving_point_equal_the_closed_form_shapes) {
+BOOST_AUTO_TEST_CASE(the_point_compliance_equals_the_closed_form_and_is_uniform_along_the_rail) {
   const track::Track t = curved_track(70, 8000.0);
-  const track::TrackState s = random_state(t, 3);
   for (track::Side side : track::kSides) {
-    const int j = track::index_of(side);
     const track::CyclicRail& rail = t.rail(side);
     const track::RailPointSampler sampler(rail);
     track::RailPointSampler::Trig at;
+    // Any gain that is a function of the frequency (the exact step's are), so cos / sin pairs share it.
+    Eigen::ArrayXd gain(rail.mode_count());
+    for (int m = 0; m < rail.mode_count(); ++m) gain(m) = 1.0 / (1.0 + 1e-8 * std::pow(rail.mode(m).omega_rad_s, 2));
+    sampler.evaluate(0.0, at);
+    const Eigen::Matrix<double, 5, 5> at_zero = sampler.axis_compliance(at, gain);
     for (double x : {0.0, 0.1234, 17.5, 41.99, 250.3}) {
       track::ModeShapes phi(rail.mode_count());
       rail.shapes(x, phi);
       sampler.evaluate(x, at);
-      const track::RailMotion a = sampler.motion(at, s.q[j], s.qdot[j]), b = track::motion(phi, s.q[j], s.qdot[j]);
-      BOOST_TEST(relative_difference(a.axis, b.axis) < 1e-11);
-      BOOST_TEST(relative_difference(a.slope, b.slope) < 1e-11);
-      BOOST_TEST(relative_difference(a.rate, b.rate) < 1e-11);
-      const track::AxisVector load = (track::AxisVector() << 1e3, -7e4, 12.0, -30.0, 5.0).finished();
-      Eigen::VectorXd Q = Eigen::VectorXd::Zero(rail.mode_count());
-      sampler.add_generalised_force(at, load, Q);
-      BOOST_TEST(relative_difference(Q, phi.value.transpose() * load) < 1e-11);
-      // The point compliance, and its uniformity along the rail (FastIntegrator computes it once).
-      // Any gain that is a function of the frequency (the exact step's are), so cos / sin pairs share it.
-      Eigen::ArrayXd gain(rail.mode_count());
-      for (int m = 0; m < rail.mode_count(); ++m) gain(m) = 1.0 / (1.0 + 1e-8 * std::pow(rail.mode(m).omega_rad_s, 2));
-      sampler.evaluate(0.0, at);
-      const Eigen::Matrix<double, 5, 5> at_zero = sampler.axis_compliance(at, gain);
-      sampler.evaluate(x, at);
       const Eigen::Matrix<double, 5, 5> G = sampler.axis_compliance(at, gain);
       BOOST_TEST(relative_difference(G, phi.value * gain.matrix().asDiagonal() * phi.value.transpose()) < 1e-11);
+      // FastIntegrator computes it once.
       BOOST_TEST(relative_difference(G, at_zero) < 1e-11);
     }
   }
@@ -209,11 +228,13 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(fast_rail)
 
-// FastRail's two passes against the per-mode parts they fuse: ExactOscillators' predict and
-// correct, RailPointSampler's sums and generalised forces, BlochSupports' fold and distribution.
-BOOST_AUTO_TEST_CASE(the_paired_passes_equal_the_per_mode_step) {
+// FastRail's pass against the closed-form shapes and the per-mode exact step: the motion at a
+// moving point, the fold onto the stations, and one step (the load's generalised forces, the
+// prediction and the correction).
+BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_the_dense_shapes) {
   const track::Track t = curved_track(70, 8000.0);
   const track::TrackState s = random_state(t, 5);
+  const track::TrackDynamics dense(t);
   track::BlochSupports bloch(t);
   const double h = 1.4e-5;
   std::mt19937 g(11);
@@ -222,47 +243,34 @@ BOOST_AUTO_TEST_CASE(the_paired_passes_equal_the_per_mode_step) {
   const Eigen::MatrixXd F1 = Eigen::MatrixXd::NullaryExpr(9, t.sleepers(), [&] { return n(g); });
   const track::AxisVector load0 = (track::AxisVector() << 1e3, -7e4, 12.0, -30.0, 5.0).finished();
   const track::AxisVector load1 = (track::AxisVector() << -2e3, -6e4, -8.0, 20.0, -4.0).finished();
-  Eigen::MatrixXd U_station, V_station;
-  bloch.station_motion(s, U_station, V_station);
   for (track::Side side : track::kSides) {
     const int j = track::index_of(side);
     const track::CyclicRail& rail = t.rail(side);
     simulation::FastRail fast(rail, side, bloch, h);
-    const track::RailPointSampler sampler(rail);
-    track::RailPointSampler::Trig at;
     fast.set_state(s.q[j], s.qdot[j]);
-    // The generalised forces the per-mode parts give for a load at x and harmonic forces F.
-    auto forces = [&](double x, const track::AxisVector& load, const Eigen::MatrixXd& F) {
-      std::array<Eigen::VectorXd, 2> Q{Eigen::VectorXd::Zero(t.rail(track::Side::outer).mode_count()),
-                                       Eigen::VectorXd::Zero(t.rail(track::Side::inner).mode_count())};
-      Eigen::MatrixXd sleeper_acceleration;
-      bloch.distribute(F, Q, sleeper_acceleration);
-      sampler.evaluate(x, at);
-      sampler.add_generalised_force(at, load, Q[j]);
-      return Q[j];
+    auto dense_motion = [&](double x, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
+      track::ModeShapes phi(rail.mode_count());
+      rail.shapes(x, phi);
+      return track::motion(phi, q, qdot);
     };
     Eigen::MatrixXd U(9, t.sleepers()), V(9, t.sleepers());
     const double x0 = 3.21, x1 = 3.21 + 41.7 * h;
-    const track::RailMotion m0 = fast.sample(x0, false, U, V);
-    sampler.evaluate(x0, at);
-    const track::RailMotion r0 = sampler.motion(at, s.q[j], s.qdot[j]);
+    const track::RailMotion m0 = fast.sample(x0, false, U, V), r0 = dense_motion(x0, s.q[j], s.qdot[j]);
     BOOST_TEST(relative_difference(m0.axis, r0.axis) < 1e-11);
     BOOST_TEST(relative_difference(m0.slope, r0.slope) < 1e-11);
     BOOST_TEST(relative_difference(m0.rate, r0.rate) < 1e-11);
-    BOOST_TEST(relative_difference(bloch.to_stations(U.middleRows(3 * j, 3)), U_station.middleRows(3 * j, 3)) < 1e-11);
-    BOOST_TEST(relative_difference(bloch.to_stations(V.middleRows(3 * j, 3)), V_station.middleRows(3 * j, 3)) < 1e-11);
+    BOOST_TEST(relative_difference(bloch.to_stations(U.middleRows(3 * j, 3)), dense.support_displacements(side, s.q[j])) < 1e-11);
+    BOOST_TEST(relative_difference(bloch.to_stations(V.middleRows(3 * j, 3)), dense.support_displacements(side, s.qdot[j])) < 1e-11);
     fast.load(load0, F0, false);
-    const Eigen::VectorXd Q0 = forces(x0, load0, F0);
+    const Eigen::VectorXd Q0 = dense_generalised_forces(t, side, bloch, x0, load0, F0);
 
     // One step: predict under f_0 held, sample at x1, load and correct.
     Eigen::VectorXd q = s.q[j], v = s.qdot[j];
     fast.oscillators().predict(q, v, Q0);
-    const track::RailMotion m1 = fast.sample(x1, true, U, V);
-    sampler.evaluate(x1, at);
-    const track::RailMotion r1 = sampler.motion(at, q, v);
+    const track::RailMotion m1 = fast.sample(x1, true, U, V), r1 = dense_motion(x1, q, v);
     BOOST_TEST(relative_difference(m1.axis, r1.axis) < 1e-11);
     BOOST_TEST(relative_difference(m1.rate, r1.rate) < 1e-11);
-    fast.oscillators().correct(q, v, Q0, forces(x1, load1, F1));
+    fast.oscillators().correct(q, v, Q0, dense_generalised_forces(t, side, bloch, x1, load1, F1));
     fast.load(load1, F1, true);
     Eigen::VectorXd fq, fv;
     fast.state(fq, fv);

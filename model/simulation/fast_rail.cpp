@@ -128,9 +128,10 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
       supports_(&supports),
       oscillators_(rail_oscillators(rail, h)),
       sampler_(rail) {
-  sampler_.evaluate(0.0, trig_);
-  compliance_ = {sampler_.axis_compliance(trig_, oscillators_.position_ramp()),
-                 sampler_.axis_compliance(trig_, oscillators_.velocity_ramp())};
+  track::RailPointSampler::Trig at_zero;
+  sampler_.evaluate(0.0, at_zero);
+  compliance_ = {sampler_.axis_compliance(at_zero, oscillators_.position_ramp()),
+                 sampler_.axis_compliance(at_zero, oscillators_.velocity_ramp())};
   for (track::Family f : track::kFamilies) {
     Block& b = blocks_[track::index_of(f)];
     b.displacement_row = f == track::Family::lateral    ? track::RailAxis::wy
@@ -215,10 +216,10 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
     const Segment kernel = kSegments[rotation][pending][advance][sample];
     // Arrays a kernel does not read point at valid ones (an empty table has no
     // data).
-    const double* cos_now = sample ? trig_.cos_n.data() : load_trig_.cos_n.data();
-    const double* sin_now = sample ? trig_.sin_n.data() : load_trig_.sin_n.data();
-    const double* cos_load = pending > 0 ? load_trig_.cos_n.data() : cos_now;
-    const double* sin_load = pending > 0 ? load_trig_.sin_n.data() : sin_now;
+    const track::RailPointSampler::Trig& now = trig_[sample ? sampled_ : loaded_];
+    const track::RailPointSampler::Trig& at_load = trig_[pending > 0 ? loaded_ : sampled_];
+    const double *cos_now = now.cos_n.data(), *sin_now = now.sin_n.data();
+    const double *cos_load = at_load.cos_n.data(), *sin_load = at_load.sin_n.data();
     const double ld = load_(b.displacement_row), lr = rotation ? load_(b.rotation_row) : 0.0;
     if (sample) fold_.setZero();
     double sums[6 * kLanes] = {};
@@ -255,18 +256,19 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
 
 track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
   if (!advance && pending_ != Pending::none) throw std::logic_error("FastRail::sample: a load is pending and the step is not advanced");
-  sampler_.wavenumber_trig(x_m, trig_);
+  // Into the buffer the pending load does not use.
+  sampled_ = pending_ != Pending::none ? 1 - loaded_ : 0;
+  sampler_.wavenumber_trig(x_m, trig_[sampled_]);
   return pass(advance, true, &U, &V);
 }
 
 void FastRail::load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F, bool correct) {
   if (pending_ != Pending::none) throw std::logic_error("FastRail::load: the previous load was not applied");
+  if (sampled_ < 0) throw std::logic_error("FastRail::load: no sample() gave the load's point");
   load_ = rail_load;
   for (int f = 0; f < 3; ++f) supports_->unfold_row(F, blocks_[f].fold_row, unfold_[f].col(0).data(), unfold_[f].col(1).data());
   pending_ = correct ? Pending::load_and_correct : Pending::load;
-  // The load is at the last sample's x: its trig becomes the load's (the next
-  // sample refills trig_).
-  std::swap(trig_, load_trig_);
+  loaded_ = sampled_;  // the load is at the last sample's x
 }
 
 void FastRail::state(Eigen::VectorXd& q, Eigen::VectorXd& qdot) {

@@ -82,7 +82,10 @@ class FastRail {
   const track::BlochSupports* supports_;
   ExactOscillators oscillators_;
   track::RailPointSampler sampler_;
-  track::RailPointSampler::Trig trig_;
+  // e^{i n theta} at the last sample's x (trig_[sampled_]) and at the pending load's
+  // (trig_[loaded_]); -1: none yet.
+  std::array<track::RailPointSampler::Trig, 2> trig_;
+  int sampled_ = -1, loaded_ = -1;
   std::array<Eigen::Matrix<double, 5, 5>, 2> compliance_;
   std::array<Block, 3> blocks_;
   std::array<std::vector<Run>, 3> runs_;  // by family
@@ -96,12 +99,11 @@ class FastRail {
   // family the last load's unfolded support force factors (cos, sin).
   Eigen::ArrayXXd fold_;
   std::array<Eigen::ArrayXXd, 3> unfold_;
-  // The last load, until a pass applies it: its point's trig, its axis load, whether it corrects.
+  // The last load, until a pass applies it: its axis load, whether it corrects.
   enum class Pending { none, load, load_and_correct };
   Pending pending_ = Pending::none;
-  track::RailPointSampler::Trig load_trig_;
   track::AxisVector load_ = track::AxisVector::Zero();
-  // One pass over every family; returns the sums of the motion at trig_ when sampling.
+  // One pass over every family; returns the motion at the sampled x when sampling.
   track::RailMotion pass(bool advance, bool sample, Eigen::MatrixXd* U, Eigen::MatrixXd* V);
 };
 

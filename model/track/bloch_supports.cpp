@@ -65,8 +65,6 @@ BlochSupports::BlochSupports(const Track& track)
       f.first = std::max(f.first, 0);
       f.column = Eigen::Map<Eigen::ArrayXi>(column.data(), static_cast<Eigen::Index>(column.size()));
       f.weight = Eigen::Map<Eigen::ArrayXd>(weight.data(), static_cast<Eigen::Index>(weight.size()));
-      f.distributed_weight.resize(f.count);
-      for (int k = 0; k < f.count; ++k) f.distributed_weight(k) = f.weight(k) * D_(f.column(k));
     }
   }
 }
@@ -79,51 +77,6 @@ Eigen::MatrixXd BlochSupports::to_stations(const Eigen::MatrixXd& harmonic_rows)
   return harmonic_rows * W_.transpose();
 }
 
-void BlochSupports::fold(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
-                         Eigen::MatrixXd& U, Eigen::MatrixXd& V) const {
-  // Coordinates and rates in one pass (the fold's indices and weights read once); rows of U and V
-  // are accumulated in contiguous scratch, then stored.
-  Eigen::VectorXd& u = fold_u_;
-  Eigen::VectorXd& v = fold_v_;
-  for (int j = 0; j < 2; ++j) {
-    for (int a = 0; a < 3; ++a) {
-      const RowFold& f = folds_[j][a];
-      u.setZero(N_);
-      v.setZero(N_);
-      const double* x = q[j].data() + f.first;
-      const double* xd = qdot[j].data() + f.first;
-      for (int k = 0; k < f.count; ++k) {
-        const int col = f.column(k);
-        const double w = f.weight(k);
-        u(col) += w * x[k];
-        v(col) += w * xd[k];
-      }
-      U.row(3 * j + a) = u.transpose();
-      V.row(3 * j + a) = v.transpose();
-    }
-  }
-}
-
-void BlochSupports::station_motion(const TrackState& s, Eigen::MatrixXd& U, Eigen::MatrixXd& V) {
-  U_.resize(9, N_);
-  V_.resize(9, N_);
-  fold(s.q, s.qdot, U_, V_);
-  U = U_ * W_.transpose();
-  V = V_ * W_.transpose();
-  U.bottomRows(3) = s.sleeper;
-  V.bottomRows(3) = s.sleeper_rate;
-}
-
-void BlochSupports::harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
-                                    const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate, Eigen::MatrixXd& F) {
-  U_.resize(9, N_);
-  V_.resize(9, N_);
-  fold(q, qdot, U_, V_);
-  U_.bottomRows(3) = sleeper;
-  V_.bottomRows(3) = sleeper_rate;
-  harmonic_forces(U_, V_, F);
-}
-
 void BlochSupports::harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const {
   // The elements are the same at every station: they act on each harmonic (column) alone, a
   // fixed-size 9 x 9 product each (a product of the whole 9 x N blocks goes through Eigen's
@@ -133,19 +86,6 @@ void BlochSupports::harmonic_forces(const Eigen::MatrixXd& U, const Eigen::Matri
     const Eigen::Map<const Eigen::Matrix<double, 9, 1>> u(U.col(p).data()), v(V.col(p).data());
     Eigen::Map<Eigen::Matrix<double, 9, 1>>(F.col(p).data()).noalias() = -(K_ * u + C_ * v);
   }
-}
-
-void BlochSupports::distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const {
-  for (int j = 0; j < 2; ++j) {
-    for (int a = 0; a < 3; ++a) {
-      const RowFold& f = folds_[j][a];
-      // Station forces F = F^ W^T; their generalised forces w_r (W^T F^T)_col = w_r D_col F^_col.
-      double* out = Q[j].data() + f.first;
-      const double* row = F.data() + 3 * j + a;
-      for (int k = 0; k < f.count; ++k) out[k] += f.distributed_weight(k) * row[9 * f.column(k)];
-    }
-  }
-  sleeper_accelerations(F, sleeper_acceleration);
 }
 
 void BlochSupports::sleeper_accelerations(const Eigen::MatrixXd& F, Eigen::MatrixXd& sleeper_acceleration) const {
@@ -166,13 +106,6 @@ void BlochSupports::unfold_row(const Eigen::MatrixXd& F, int row, double* cosine
     const bool vanishes = folded == 0 || 2 * folded == N_;
     sine[p] = vanishes ? 0.0 : (p == folded ? 1.0 : -1.0) * D_(half + folded) * F(row, half + folded);
   }
-}
-
-void BlochSupports::add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
-                                       const Eigen::MatrixXd& sleeper, const Eigen::MatrixXd& sleeper_rate,
-                                       std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) {
-  harmonic_forces(q, qdot, sleeper, sleeper_rate, F_);
-  distribute(F_, Q, sleeper_acceleration);
 }
 
 void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_position,
@@ -233,13 +166,6 @@ void BlochSupports::implicit_forces(const Eigen::MatrixXd& old, const Eigen::Mat
   }
   F.resize(9, N_);
   implicit_kernel(N_, implicit_.data(), old.data(), U.data(), V.data(), F.data());
-}
-
-void BlochSupports::add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q,
-                                       Eigen::MatrixXd& sleeper_acceleration) {
-  Eigen::MatrixXd harmonic_acceleration;
-  add_support_forces(s.q, s.qdot, to_harmonics(s.sleeper), to_harmonics(s.sleeper_rate), Q, harmonic_acceleration);
-  sleeper_acceleration = to_stations(harmonic_acceleration);
 }
 
 }  // namespace railvv::track

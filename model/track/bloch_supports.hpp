@@ -1,6 +1,6 @@
-// The support forces of the cyclic track in O(N log N + modes) per evaluation instead of the
-// O(N x modes) dense products of TrackDynamics::rates: the same equations, summed through the
-// Bloch structure of the equally spaced sleepers.
+// The support forces of the cyclic track in O(81 N) per step instead of the O(N x modes) dense
+// products of TrackDynamics::rates: the same equations, summed through the Bloch structure of the
+// equally spaced sleepers (the fast path, FastIntegrator with FastRail).
 //
 // Sleeper i sits at x_i = i L / N on each rail and every free-rail mode is A cos or A sin(2 pi n
 // x / L), so at the sleepers a mode only sees the Bloch index p = n mod N, and p and N - p give the
@@ -10,20 +10,19 @@
 //     u = W Z,     Z = sum over modes of w_r q_r e_{col(r)},
 // and with the sleepers in the same harmonics (s = W s^) every support element, being the same at
 // every station, acts harmonic by harmonic: F^ = -(K U^ + C V^), and the generalised forces are
-// Q_r = w_r D_col(r) F^_col(r). No transform at all per evaluation: O(modes + 81 N) instead of the
-// O(N x modes) dense products of TrackDynamics::rates.
+// Q_r = w_r D_col(r) F^_col(r). No transform at all per step.
 //
 //   track::BlochSupports supports(track);
-//   track::BlochSupports::Harmonics h = supports.to_harmonics(state.sleeper);   // 3 x N
-//   supports.add_support_forces(q, qdot, h_s, h_sd, Q, h_acceleration);   // all in harmonics
-//   supports.add_support_forces(state, Q, sleeper_acceleration);          // the same, at stations
+//   Eigen::MatrixXd s_h = supports.to_harmonics(state.sleeper);   // 3 x N
+//   supports.fold_row(cos_sums, sin_sums, row, U);    // a rail row of U from its modes' sums by p
+//   supports.harmonic_forces(U, V, F);                // 9 x N harmonic support forces
+//   supports.unfold_row(F, row, cos_factor, sin_factor);   // their generalised forces, by p
 //
-// For an implicit step (FastIntegrator) the parts: harmonic_forces() at a state, implicit_forces()
-// the forces at the end of a step solved harmonic by harmonic against the rails' and sleepers'
-// responses over the step (set_step_response), and distribute() into generalised forces.
+// For an implicit step, implicit_forces() gives the forces at the end of a step, solved harmonic
+// by harmonic against the rails' and sleepers' responses over the step (set_step_response).
 //
-// Equal, to round-off, to the support terms of TrackDynamics::rates (tests/test_fast_path.cpp).
-// Holds scratch: one object per integrator, not shared between threads.
+// Equal, to round-off, to the support terms of TrackDynamics::rates (tests/test_fast_path.cpp,
+// through FastRail).
 #pragma once
 
 #include <Eigen/Dense>
@@ -31,7 +30,7 @@
 #include <vector>
 
 #include "model/track/track.hpp"
-#include "model/track/track_dynamics.hpp"
+#include "model/track/track_dynamics.hpp"  // Matrix9d
 
 namespace railvv::track {
 
@@ -43,25 +42,10 @@ class BlochSupports {
   // Rows of 3 x N station values to their station harmonics (s^ = s W D^-1) and back (s = s^ W^T).
   Eigen::MatrixXd to_harmonics(const Eigen::MatrixXd& station_rows) const;
   Eigen::MatrixXd to_stations(const Eigen::MatrixXd& harmonic_rows) const;
-  // Station coordinates (rows 0..2 outer rail w_y, w_z, psi_x at each sleeper, 3..5 inner, 6..8
-  // sleeper y, z, phi) of the state and their rates: 9 x N each.
-  void station_motion(const TrackState& s, Eigen::MatrixXd& U, Eigen::MatrixXd& V);
-  // Q[side] += the generalised support forces on the rail modes, and the sleepers' accelerations,
-  // with the sleepers' coordinates, rates and accelerations in station harmonics (3 x N).
-  void add_support_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
-                          const Eigen::MatrixXd& sleeper_harmonics, const Eigen::MatrixXd& sleeper_rate_harmonics,
-                          std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration_harmonics);
-  // The same with the sleepers at the stations (TrackState's form).
-  void add_support_forces(const TrackState& s, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration);
-
-  // The support forces in harmonics (9 x N: rows as station_motion's) at a state.
-  void harmonic_forces(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot,
-                       const Eigen::MatrixXd& sleeper_harmonics, const Eigen::MatrixXd& sleeper_rate_harmonics,
-                       Eigen::MatrixXd& F);
-  // The same from the station harmonics' motion U, V (9 x N, rows as station_motion's) folded
-  // already (FastRail folds its rail's rows in its own pass over the modes).
+  // The support forces in harmonics F (9 x N) from the station harmonics' motion U, V (9 x N:
+  // rows 0..2 outer rail w_y, w_z, psi_x, 3..5 inner, 6..8 sleeper y, z, phi).
   void harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const;
-  // The same folding by Bloch index, for kernels that sum the modes by wavenumber (FastRail):
+  // The folding by Bloch index, for kernels that sum the modes by wavenumber (FastRail):
   // `cosine` and `sine` hold, per Bloch index p = n mod N, the sums of A q over the cosine and
   // the sine modes; fold_row() writes row `row` of the harmonics from them (p and N - p meet in
   // one harmonic, the sine ones with opposite signs; sin vanishes at every station for p = 0,
@@ -71,9 +55,6 @@ class BlochSupports {
   void unfold_row(const Eigen::MatrixXd& F, int row, double* cosine, double* sine) const;
   // The sleepers' accelerations (3 x N, harmonics) under harmonic forces F.
   void sleeper_accelerations(const Eigen::MatrixXd& F, Eigen::MatrixXd& sleeper_acceleration) const;
-  // Q[side] += the generalised forces of harmonic forces F, and the sleepers' accelerations (3 x N,
-  // harmonics) they give.
-  void distribute(const Eigen::MatrixXd& F, std::array<Eigen::VectorXd, 2>& Q, Eigen::MatrixXd& sleeper_acceleration) const;
   // The step's responses: displacement and rate of each rail mode per unit generalised force
   // ramped in over the step, and of a free sleeper per unit acceleration (ExactOscillators'
   // position_ramp() and velocity_ramp()). Precomputes, per harmonic, the implicit step's matrix
@@ -91,7 +72,6 @@ class BlochSupports {
     int first = 0, count = 0;
     Eigen::ArrayXi column;  // the station harmonic of each mode
     Eigen::ArrayXd weight;  // +-A, or 0 where the harmonic vanishes at every station
-    Eigen::ArrayXd distributed_weight;  // weight D_col: a harmonic force's generalised force
   };
   int N_;
   std::array<std::array<RowFold, 3>, 2> folds_;  // [rail][axis row]
@@ -103,11 +83,6 @@ class BlochSupports {
   // harmonic).
   static constexpr int kImplicitSize = 9 * 27;
   std::vector<double> implicit_;
-  // Scratch: harmonic motion and forces (9 x N).
-  Eigen::MatrixXd U_, V_, F_;
-  mutable Eigen::VectorXd fold_u_, fold_v_;
-  void fold(const std::array<Eigen::VectorXd, 2>& q, const std::array<Eigen::VectorXd, 2>& qdot, Eigen::MatrixXd& U,
-            Eigen::MatrixXd& V) const;
 };
 
 }  // namespace railvv::track

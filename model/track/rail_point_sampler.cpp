@@ -38,9 +38,6 @@ RailPointSampler::RailPointSampler(const CyclicRail& rail)
     }
   }
   for (Block& b : blocks_) b.first = std::max(b.first, 0);
-  const Eigen::ArrayXd k = two_pi_over_L_ * n_.cast<double>();
-  ak_ = a_ * k;
-  bk_ = b_ * k;
 }
 
 void RailPointSampler::evaluate(double x, Trig& out) const {
@@ -83,89 +80,6 @@ void RailPointSampler::wavenumber_trig(double x, Trig& out) const {
       const double cb = out.fine_cos(b), sb = out.fine_sin(b);
       out.cos_n(first + b) = ca * cb - sa * sb;
       out.sin_n(first + b) = sa * cb + ca * sb;
-    }
-  }
-}
-
-namespace {
-
-// The six modal sums of one family's modes in one pass, in kLanes interleaved partial sums:
-//   sum[0..2] = sum A c (q, qdot) and -sum A k s q     (displacement row: axis, rate, slope)
-//   sum[3..5] = sum B s (q, qdot) and  sum B k c q     (rotation row, when the family has one)
-template <bool kRotation>
-std::array<double, 6> family_sums(int count, const double* a, const double* ak, const double* b, const double* bk, const double* c,
-                                  const double* s, const double* q, const double* v) {
-  // Eigen's fixed-size packets: the compiler's own vectoriser keeps these sums scalar.
-  constexpr int kLanes = 4;
-  using Lanes = Eigen::Array<double, kLanes, 1>;
-  using In = Eigen::Map<const Lanes>;
-  std::array<Lanes, 6> acc;
-  for (Lanes& x : acc) x.setZero();
-  int r = 0;
-  for (; r + kLanes <= count; r += kLanes) {
-    const In cr(c + r), sr(s + r), qr(q + r), vr(v + r);
-    const Lanes ac = In(a + r) * cr;
-    acc[0] += ac * qr;
-    acc[1] += ac * vr;
-    acc[2] += In(ak + r) * sr * qr;
-    if constexpr (kRotation) {
-      const Lanes bs = In(b + r) * sr;
-      acc[3] += bs * qr;
-      acc[4] += bs * vr;
-      acc[5] += In(bk + r) * cr * qr;
-    }
-  }
-  std::array<double, 6> sum;
-  for (int k = 0; k < 6; ++k) sum[k] = acc[k].sum();
-  for (; r < count; ++r) {
-    const double ac = a[r] * c[r];
-    sum[0] += ac * q[r];
-    sum[1] += ac * v[r];
-    sum[2] += ak[r] * s[r] * q[r];
-    if constexpr (kRotation) {
-      const double bs = b[r] * s[r];
-      sum[3] += bs * q[r];
-      sum[4] += bs * v[r];
-      sum[5] += bk[r] * c[r] * q[r];
-    }
-  }
-  return sum;
-}
-
-}  // namespace
-
-RailMotion RailPointSampler::motion(const Trig& at, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {
-  RailMotion m;
-  for (const Block& b : blocks_) {
-    const int f = b.first;
-    const auto sums = b.rotation_row >= 0
-                          ? family_sums<true>(b.count, a_.data() + f, ak_.data() + f, b_.data() + f, bk_.data() + f, at.c.data() + f,
-                                              at.s.data() + f, q.data() + f, qdot.data() + f)
-                          : family_sums<false>(b.count, a_.data() + f, ak_.data() + f, b_.data() + f, bk_.data() + f, at.c.data() + f,
-                                               at.s.data() + f, q.data() + f, qdot.data() + f);
-    m.axis(b.displacement_row) = sums[0];
-    m.rate(b.displacement_row) = sums[1];
-    m.slope(b.displacement_row) = -sums[2];
-    if (b.rotation_row >= 0) {
-      m.axis(b.rotation_row) = sums[3];
-      m.rate(b.rotation_row) = sums[4];
-      m.slope(b.rotation_row) = sums[5];
-    }
-  }
-  return m;
-}
-
-void RailPointSampler::add_generalised_force(const Trig& at, const AxisVector& load, Eigen::VectorXd& Q) const {
-  for (const Block& b : blocks_) {
-    const int f = b.first;
-    const double ld = load(b.displacement_row), lr = b.rotation_row >= 0 ? load(b.rotation_row) : 0.0;
-    const double *__restrict a = a_.data() + f, *__restrict bb = b_.data() + f, *__restrict c = at.c.data() + f,
-                             *__restrict s = at.s.data() + f;
-    double* __restrict out = Q.data() + f;
-    if (b.rotation_row >= 0) {
-      for (int r = 0; r < b.count; ++r) out[r] += ld * a[r] * c[r] + lr * bb[r] * s[r];
-    } else {
-      for (int r = 0; r < b.count; ++r) out[r] += ld * a[r] * c[r];
     }
   }
 }

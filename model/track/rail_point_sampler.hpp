@@ -1,27 +1,26 @@
-// The cyclic rail's modal sums at one moving point, cheaply: what CyclicRail::shapes followed by
-// dense (5 x modes) products gives, in O(modes) work with no trigonometric call per mode.
+// The cyclic rail's mode shapes at one moving point, cheaply: what CyclicRail::shapes gives, in
+// O(modes) work with no trigonometric call per mode.
 //
 // Every mode of the cyclic rail is cos or sin(k_n x) with k_n = 2 pi n / L, so all shapes at x
 // follow from e^{i k_1 x} by angle addition: e^{i n theta} = e^{i kBlock a theta} e^{i b theta}
 // with n = kBlock a + b, both factors tabulated per evaluation by angle addition (the coarse one
 // re-anchored on exact cos/sin every kBlock entries, so the round-off stays ~1e-14), then one
-// complex product per wavenumber n, independent of the others, and a lookup per mode. A mode's axis row and its rotation row are fixed by
-// its family, so the shapes reduce to two numbers per mode, c_r (the displacement's trig factor)
-// and s_r (the rotation's), and the products to a few weighted dot products.
+// complex product per wavenumber n, independent of the others (wavenumber_trig(); FastRail sums
+// its modes with these), and a lookup per mode (evaluate()). A mode's axis row and its rotation
+// row are fixed by its family, so the shapes reduce to two numbers per mode, c_r (the
+// displacement's trig factor) and s_r (the rotation's).
 //
 //   track::RailPointSampler sampler(track.rail(track::Side::outer));
 //   track::RailPointSampler::Trig at;
-//   sampler.evaluate(x, at);                                   // c_r, s_r of every mode at x
-//   track::RailMotion m = sampler.motion(at, q, qdot);          // == motion(shapes(x), q, qdot)
-//   sampler.add_generalised_force(at, load, Q);                 // Q += shapes(x).value^T load
-//   sampler.axis_compliance(at, g);                             // shapes(x).value diag(g) value^T
+//   sampler.wavenumber_trig(x, at);                            // cos, sin(k_n x) of every n
+//   sampler.evaluate(x, at);                                   // and c_r, s_r of every mode at x
+//   sampler.axis_compliance(at, g);                            // shapes(x).value diag(g) value^T
 #pragma once
 
 #include <Eigen/Dense>
 #include <array>
 
 #include "model/track/cyclic_rail.hpp"
-#include "model/track/rail_motion.hpp"
 
 namespace railvv::track {
 
@@ -39,13 +38,10 @@ class RailPointSampler {
   explicit RailPointSampler(const CyclicRail& rail);
 
   int mode_count() const { return static_cast<int>(n_.size()); }
-  int max_wavenumber_index() const { return max_n_; }
   void evaluate(double x, Trig& out) const;
   // The part of evaluate() per wavenumber only: out.cos_n, out.sin_n = cos, sin(2 pi n x / L) for
-  // n = 0..max_wavenumber_index() (for kernels that pair a wavenumber's cos and sin modes).
+  // n = 0 up to the rail's highest (for kernels that pair a wavenumber's cos and sin modes).
   void wavenumber_trig(double x, Trig& out) const;
-  RailMotion motion(const Trig& at, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const;
-  void add_generalised_force(const Trig& at, const AxisVector& load, Eigen::VectorXd& Q) const;
   // The axis's response at x to a unit load on the axis at x when mode r responds by gain(r) per
   // unit generalised force (the exact step's ramp coefficients give the step's point compliance).
   Eigen::Matrix<double, 5, 5> axis_compliance(const Trig& at, const Eigen::ArrayXd& gain) const;
@@ -59,9 +55,8 @@ class RailPointSampler {
   int max_n_ = 0;
   Eigen::ArrayXi n_;
   Eigen::Array<bool, Eigen::Dynamic, 1> cosine_;
-  // Per mode: displacement amplitude A, signed rotation amplitude (psi_y = -B s, psi_z = +B s),
-  // and both times k, for the slopes (dc/dx = -k s_r, ds/dx = k c_r).
-  Eigen::ArrayXd a_, b_, ak_, bk_;
+  // Per mode: displacement amplitude A, signed rotation amplitude (psi_y = -B s, psi_z = +B s).
+  Eigen::ArrayXd a_, b_;
   std::array<Block, 3> blocks_;
 };
 

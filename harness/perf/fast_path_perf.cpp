@@ -4,6 +4,9 @@
 // RMS of the six contact forces) on the tangent and the curve wheel flat
 // (validation/cases/tangent-wheel-flat.toml, curve-wheel-flat.toml, shortened to the impact).
 //
+// Real-time factors and times per step are of the stepping (SimulationResult::wall_s); the
+// integrator's set-up is reported with the precomputation.
+//
 // The reference path's split is by subtraction at the run's final state: the track is
 // TrackDynamics::rates, the wheelset the products with eq. (26)'s matrices, the contact the rest of
 // CoupledModel::evaluate; the integrator's own update is what the step costs beyond evaluate.
@@ -88,8 +91,12 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   // fast step tried, so that all runs end on the same sample.
   const double h_default = simulation::default_time_step_s(simulation::CoupledModel::build(s, ctx.cache_dir));
   s.run.duration_s = kCommonMultiple * h_default * std::floor(duration_s / (kCommonMultiple * h_default));
+  // The precomputation from a warm cache: the model (wheelset modes, track, contact table read
+  // back), the steady state, and below the fast integrator's set-up.
+  const auto t_build = std::chrono::steady_clock::now();
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState steady = simulation::solve_steady_state(model);
+  const double model_and_steady_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_build).count();
   // The reference runs at a quarter of its default step, where its contact forces have converged
   // (at the default step its lateral force on tangent track is still ~100 % RMS from the
   // converged run); its cost per step does not depend on the step, so its real-time factor at
@@ -129,6 +136,9 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   out.figures.push_back({"fast: contact per step", fast.timing->contact_s * per, "us", "", std::nullopt});
   out.figures.push_back({"fast: wheelset per step", fast.timing->wheelset_s * per, "us", "", std::nullopt});
   out.figures.push_back({"fast: track per step", fast.timing->track_s * per, "us", "", std::nullopt});
+  out.figures.push_back({"fast: integrator set-up", 1e3 * fast.setup_s, "ms", "", std::nullopt});
+  const double cached_s = model_and_steady_s + fast.setup_s;
+  out.figures.push_back({"fast: precomputation, cached (model, steady state, set-up)", cached_s, "s", "<= 1 s (issue 9)", cached_s <= 1.0});
   out.figures.push_back({"fast: time step", 1e6 * h_fast, "us", "", std::nullopt});
   out.figures.push_back({"fast: steps", static_cast<double>(fast.steps), "-", "", std::nullopt});
   const double speed_up = fast_rtf / ref_rtf;

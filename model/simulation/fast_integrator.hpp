@@ -16,8 +16,12 @@
 //    high modes no longer set the step;
 //  * the seats and the off-diagonal part of eq. (26)'s gyroscopic and stiffness matrices
 //    explicitly (forces at the prediction), slow against the step;
-//  * the rails' modes in cos / sin pairs (FastRail): predicted, sampled at the moving contact and
-//    folded onto the sleepers' harmonics in one pass, loaded and corrected in a second one.
+//  * the rails' modes in cos / sin pairs (FastRail): the last step's load and correction, the next
+//    step's prediction, the sums at the moving contact and the fold onto the sleepers' harmonics
+//    in one vectorised pass per step;
+//  * the dense products left (eq. 26's off-diagonal coupling, the wheel's step compliance, the
+//    supports' implicit step, the wheel's surface sums) as plain loops compiled as target clones
+//    (AVX-512, AVX2, baseline: the machine's widest vectors, picked at load time).
 //
 // The step is then set by accuracy (fast_time_step_s(): three times the reference's default).
 //

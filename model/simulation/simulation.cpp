@@ -21,7 +21,7 @@ double SimulationResult::real_time_factor() const {
 
 std::string SimulationResult::summary() const {
   std::ostringstream s;
-  s << steps << " steps of " << time_step_s << " s in " << wall_s << " s wall (real-time factor "
+  s << steps << " steps of " << time_step_s << " s in " << wall_s << " s wall after " << setup_s << " s of set-up (real-time factor "
     << real_time_factor() << "), " << signals.samples() << " output samples";
   return s.str();
 }
@@ -71,9 +71,11 @@ template <class Integrator>
 SimulationResult run_with(const CoupledModel& model, double h, double output_step_s, CoupledState initial,
                           const std::function<void(double)>& progress) {
   const RunOptions& run = model.scenario().run;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t_setup = std::chrono::steady_clock::now();
   Integrator integ(model, h, std::move(initial));
+  const auto t0 = std::chrono::steady_clock::now();
   SimulationResult result;
+  result.setup_s = std::chrono::duration<double>(t0 - t_setup).count();
   result.time_step_s = h;
   const long steps = std::lround(run.duration_s / h);
   const long every = std::max(1L, std::lround(output_step_s / h));

@@ -34,9 +34,10 @@ struct SimulationResult {
   Signals signals;
   double time_step_s = 0.0;
   long steps = 0;
-  double wall_s = 0.0;
-  std::optional<StepTiming> timing;  // the fast path's split of the wall time
-  double real_time_factor() const;  // simulated seconds per wall second
+  double setup_s = 0.0;  // wall seconds building the integrator (the fast path's exact steps)
+  double wall_s = 0.0;   // wall seconds stepping (and recording the outputs), after the set-up
+  std::optional<StepTiming> timing;  // the fast path's split of the stepping wall time
+  double real_time_factor() const;  // simulated seconds per stepping wall second
   std::string summary() const;
 };
 
@@ -49,11 +50,13 @@ double default_time_step_s(const CoupledModel& model);
 // The fast path's step (FastIntegrator): three times the reference's default (about 13.9 us on
 // the paper's model, 3/8 of the explicit stability limit), the largest whole multiple at which the
 // fast path stays within the 0.5 % on peaks and 1 % RMS of the reference run at a quarter
-// of its default step on the full tangent wheel flat (0.2 s; longitudinal force RMS 0.95 %) and
-// the curve wheel flat (vertical, lateral, longitudinal, both wheels). At four times the tangent
-// longitudinal force's RMS difference is 1.2-1.7 % (the creep damping on the wheel's spin, stepped
-// by the trapezoid of the linearly implicit contact); at eight times the lateral force departs; the
-// run stays stable to sixteen times.
+// of its default step on the full tangent wheel flat (0.2 s; longitudinal force RMS 0.69 %) and
+// the curve wheel flat (vertical, lateral, longitudinal, both wheels). The error is second order
+// in the step: on the curve wheel flat's impact (0.07 s) the worst RMS difference is 0.33 / 0.59 /
+// 0.98 / 1.64 % at 3 / 4 / 5 / 6 times (`railvv perf --only 'fast-path/*'` prints the trade-off);
+// over the whole tangent run four times exceeds 1 % on the longitudinal force (the creep damping
+// on the wheel's spin, stepped by the trapezoid of the linearly implicit contact); at eight times
+// the lateral force departs; the run stays stable to sixteen times.
 double fast_time_step_s(const CoupledModel& model);
 
 // The step simulate() takes with these options: the given one (options, else the deck's), else the

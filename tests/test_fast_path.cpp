@@ -11,6 +11,7 @@
 #include "model/simulation/exact_oscillators.hpp"
 #include "model/simulation/fast_integrator.hpp"
 #include "model/simulation/fast_rail.hpp"
+#include "model/simulation/implicit_contact.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
 #include "model/track/bloch_supports.hpp"
@@ -276,6 +277,76 @@ BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_th
     fast.state(fq, fv);
     BOOST_TEST(relative_difference(fq, q) < 1e-11);
     BOOST_TEST(relative_difference(fv, v) < 1e-11);
+  }
+}
+
+// What the contact's implicit step sees of the supports' step: the ramp's correction under a
+// change of the support forces, at the sampled point, from the pass's sums by Bloch index.
+BOOST_AUTO_TEST_CASE(the_support_response_is_the_ramp_correction_at_the_sampled_point) {
+  const track::Track t = curved_track(70, 8000.0);
+  const track::TrackState s = random_state(t, 9);
+  track::BlochSupports bloch(t);
+  std::mt19937 g(13);
+  std::normal_distribution<double> n(0.0, 1e3);
+  const Eigen::MatrixXd dF = Eigen::MatrixXd::NullaryExpr(9, t.sleepers(), [&] { return n(g); });
+  for (track::Side side : track::kSides) {
+    const int j = track::index_of(side);
+    const track::CyclicRail& rail = t.rail(side);
+    simulation::FastRail fast(rail, side, bloch, 1.4e-5);
+    fast.set_state(s.q[j], s.qdot[j]);
+    Eigen::MatrixXd U(9, t.sleepers()), V(9, t.sleepers());
+    const double x = 2.468;
+    fast.sample(x, false, U, V);
+    track::AxisVector du, dv;
+    fast.support_response(dF, du, dv);
+    const Eigen::VectorXd Q = dense_generalised_forces(t, side, bloch, x, track::AxisVector::Zero(), dF);
+    track::ModeShapes phi(rail.mode_count());
+    rail.shapes(x, phi);
+    const Eigen::VectorXd dq = fast.oscillators().position_ramp().matrix().cwiseProduct(Q);
+    const Eigen::VectorXd dqdot = fast.oscillators().velocity_ramp().matrix().cwiseProduct(Q);
+    BOOST_TEST(relative_difference(du, phi.value * dq) < 1e-11);
+    BOOST_TEST(relative_difference(dv, phi.value * dqdot) < 1e-11);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(implicit_contact)
+
+// The linearised end-of-step force with motion the other forces' ramps add (k): F_{n+1} = F* +
+// J (G D + k), D = F_{n+1} - F_n, for one point of each wheel.
+BOOST_AUTO_TEST_CASE(known_increments_enter_the_linearisation) {
+  simulation::ImplicitContactSystem sys;
+  std::mt19937 g(17);
+  std::normal_distribution<double> n(0.0, 1.0);
+  auto random = [&](auto m, double scale) { return decltype(m)(m.NullaryExpr([&] { return scale * n(g); })); };
+  for (int w = 0; w < 2; ++w) {
+    sys.in_contact[w][0] = true;
+    sys.rail_offset_m[w][0] = Eigen::Vector2d(0.01, 0.07);
+    sys.rail_position[w] = 1e-12 * simulation::Matrix5d::Identity();
+    sys.rail_velocity[w] = 1e-7 * simulation::Matrix5d::Identity();
+    sys.jacobian[w].point[0].leftCols<3>() = random(Eigen::Matrix3d(), 1e9);
+    sys.jacobian[w].point[0].rightCols<3>() = random(Eigen::Matrix3d(), 1e5);
+    sys.predicted_minus_old[w][0] = random(Eigen::Vector3d(), 1e3);
+    sys.known_displacement[w][0] = random(Eigen::Vector3d(), 1e-7);
+    sys.known_velocity[w][0] = random(Eigen::Vector3d(), 1e-3);
+  }
+  const simulation::Matrix6d A = random(simulation::Matrix6d(), 1.0);
+  sys.wheel_position = 1e-11 * A * A.transpose();
+  sys.wheel_velocity = 1e-6 * A * A.transpose();
+  const simulation::ContactIncrements d = simulation::solve_contact_increments(sys);
+  Eigen::Matrix<double, 6, 1> D;
+  for (int w = 0; w < 2; ++w) D.segment<3>(3 * w) = sys.predicted_minus_old[w][0] + d.force_change[w][0];
+  for (int w = 0; w < 2; ++w) {
+    // The rail moves against the wheel: its compliance through the point's offset adds.
+    const auto E = track::offset_matrix(sys.rail_offset_m[w][0]);
+    const Eigen::Vector3d Dw = D.segment<3>(3 * w);
+    const Eigen::Vector3d q = (sys.wheel_position * D).segment<3>(3 * w) + E * sys.rail_position[w] * E.transpose() * Dw + sys.known_displacement[w][0];
+    const Eigen::Vector3d v = (sys.wheel_velocity * D).segment<3>(3 * w) + E * sys.rail_velocity[w] * E.transpose() * Dw + sys.known_velocity[w][0];
+    const Eigen::Vector3d expected = sys.jacobian[w].point[0].leftCols<3>() * q + sys.jacobian[w].point[0].rightCols<3>() * v;
+    BOOST_TEST(relative_difference(d.force_change[w][0], expected) < 1e-9);
+    BOOST_TEST(relative_difference(d.displacement[w][0], q) < 1e-12);
+    BOOST_TEST(relative_difference(d.velocity[w][0], v) < 1e-12);
   }
 }
 

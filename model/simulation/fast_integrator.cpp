@@ -111,6 +111,7 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
   station_u_.resize(9, model.track().sleepers());
   station_v_.resize(9, model.track().sleepers());
   evaluate(false);
+  solve_supports(false);
   finish_contact(false);
   finish_supports(false);
   timing_ = {};  // the steps' cost only
@@ -158,11 +159,17 @@ void FastIntegrator::finish_contact(bool implicit) {
       phi.middleCols<3>(3 * k) = contact_inputs_[k].phi.transpose();
       sys.rail_position[k] = rails_[j].point_compliance()[0];
       sys.rail_velocity[k] = rails_[j].point_compliance()[1];
+      // The supports' step moves the rail at the contact too (solved first, solve_supports).
+      track::AxisVector du, dv;
+      rails_[j].support_response(support_change_, du, dv);
       for (int i = 0; i < kPoints; ++i) {
         const contact::PointForce& f = e.wheels[k].forces.points[i];
         sys.in_contact[k][i] = f.in_contact;
         sys.predicted_minus_old[k][i] = f.on_wheel_N - contact_force_old_[k][i];
         sys.rail_offset_m[k][i] = contact_inputs_[k].rail_offset_m[i];
+        const auto E = track::offset_matrix(sys.rail_offset_m[k][i]);
+        sys.known_displacement[k][i] = -(E * du);
+        sys.known_velocity[k][i] = -(E * dv);
       }
     }
     weighted_grams(static_cast<int>(phi.rows()), phi.data(), wheelset_position_ramp_.data(), wheelset_.velocity_ramp().data(),
@@ -189,19 +196,26 @@ void FastIntegrator::finish_contact(bool implicit) {
   timing_.contact_s += seconds(t0, Clock::now());
 }
 
-void FastIntegrator::finish_supports(bool implicit) {
+void FastIntegrator::solve_supports(bool implicit) {
   const auto t0 = Clock::now();
   station_u_.bottomRows(3) = sleeper_;
   station_v_.bottomRows(3) = sleeper_rate_;
   if (implicit) {
     supports_->implicit_forces(support_force_old_, station_u_, station_v_, support_force_);
+    support_change_ = support_force_ - support_force_old_;
   } else {
     supports_->harmonic_forces(station_u_, station_v_, support_force_);
+    support_change_.setZero(support_force_.rows(), support_force_.cols());
   }
+  timing_.track_s += seconds(t0, Clock::now());
+}
+
+void FastIntegrator::finish_supports(bool correct) {
+  const auto t0 = Clock::now();
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
   for (Wheel w : geometry::kWheels) {
     const int k = geometry::index(w), j = track::index_of(side_of(w));
-    rails_[j].load(rail_load_[k], support_force_, implicit);
+    rails_[j].load(rail_load_[k], support_force_, correct);
   }
   timing_.track_s += seconds(t0, Clock::now());
 }
@@ -224,6 +238,7 @@ void FastIntegrator::step() {
   ++steps_;
 
   evaluate(true);
+  solve_supports(true);
   finish_contact(true);
   finish_supports(true);
 

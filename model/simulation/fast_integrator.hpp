@@ -13,7 +13,10 @@
 //    sleepers (track::BlochSupports): the sleepers are stepped in station harmonics, where the
 //    supports act harmonic by harmonic (a 9 x 9 matrix per harmonic, precomputed), so there is
 //    no N x modes product and no transform per step, and the stiff pads against the rails' light
-//    high modes no longer set the step;
+//    high modes no longer set the step. They are solved before the contact, whose implicit step
+//    sees their change through the rails (FastRail::support_response): the truncated modes couple
+//    a contact to the nearest sleepers within a step, and without it the contact's linearisation
+//    misses a quarter of the rail's motion there at 4x the reference step and rings at period two;
 //  * the seats and the off-diagonal part of eq. (26)'s gyroscopic and stiffness matrices
 //    explicitly (forces at the prediction), slow against the step;
 //  * the rails' modes in cos / sin pairs (FastRail): the last step's load and correction, the next
@@ -85,10 +88,12 @@ class FastIntegrator {
   // The contact's rail loads; with `implicit`, first the force at the end of the step
   // (ImplicitContact) in place of the predicted one.
   void finish_contact(bool implicit);
-  // The supports' forces, the sleepers' accelerations and the rails' loads; with `implicit`, the
-  // support forces at the end of the step (BlochSupports::implicit_forces) in place of those at
-  // the predicted state, and the rails' correction.
-  void finish_supports(bool implicit);
+  // The supports' forces; with `implicit`, those at the end of the step
+  // (BlochSupports::implicit_forces) in place of those at the predicted state, and their change
+  // over the step, which the contact's implicit step sees through the rails.
+  void solve_supports(bool implicit);
+  // The sleepers' accelerations and the rails' loads; with `correct`, the ramp's correction.
+  void finish_supports(bool correct);
 
   static constexpr long kFullCheckEvery = 64;
   const CoupledModel& model_;
@@ -123,7 +128,7 @@ class FastIntegrator {
   // The station harmonics' motion (9 x N: the rails' rows folded by FastRail, the sleepers'), and
   // the support forces in harmonics now and at f_n.
   Eigen::MatrixXd station_u_, station_v_;
-  Eigen::MatrixXd support_force_, support_force_old_;
+  Eigen::MatrixXd support_force_, support_force_old_, support_change_;
 };
 
 }  // namespace railvv::simulation

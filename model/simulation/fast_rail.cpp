@@ -51,7 +51,9 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
     double* __restrict qs, double* __restrict vc, double* __restrict vs, double* __restrict fc, double* __restrict fs,
     const double* __restrict cos_now, const double* __restrict sin_now, const double* __restrict cos_load,
     const double* __restrict sin_load, const double* __restrict gc, const double* __restrict gs, double* __restrict fold_qc,
-    double* __restrict fold_qs, double* __restrict fold_vc, double* __restrict fold_vs, double ld, double lr, double* __restrict sums) {
+    double* __restrict fold_qs, double* __restrict fold_vc, double* __restrict fold_vs, double* __restrict tq_c, double* __restrict tq_s,
+    double* __restrict tv_c, double* __restrict tv_s, double* __restrict uq_s, double* __restrict uq_c, double* __restrict uv_s,
+    double* __restrict uv_c, double ld, double lr, double* __restrict sums) {
   for (int j0 = 0; j0 < len; j0 += kLanes) {
     const int width = std::min(kLanes, len - j0);
     for (int l = 0; l < width; ++l) {
@@ -106,6 +108,19 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
         fold_qs[j] += aq_s;
         fold_vc[j] += av_c;
         fold_vs[j] += av_s;
+        // The transfer: this p's support force factors' ramp response at x (support_response()).
+        const double aaq = rq[j] * a_amp[j] * a_amp[j], aav = rv[j] * a_amp[j] * a_amp[j];
+        tq_c[j] += aaq * c;
+        tq_s[j] += aaq * s;
+        tv_c[j] += aav * c;
+        tv_s[j] += aav * s;
+        if constexpr (kRotation) {
+          const double abq = rq[j] * a_amp[j] * b_amp[j], abv = rv[j] * a_amp[j] * b_amp[j];
+          uq_s[j] += abq * s;
+          uq_c[j] -= abq * c;
+          uv_s[j] += abv * s;
+          uv_c[j] -= abv * c;
+        }
       }
     }
   }
@@ -185,6 +200,26 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   for (Eigen::ArrayXd* x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
   fold_.resize(sleepers_, 4);
   for (Eigen::ArrayXXd& u : unfold_) u.setZero(sleepers_, 2);
+  for (Eigen::ArrayXXd& t : transfer_) t.setZero(sleepers_, 8);
+  response_factors_.setZero(sleepers_, 2);
+}
+
+void FastRail::support_response(const Eigen::MatrixXd& dF, track::AxisVector& displacement, track::AxisVector& rate) {
+  if (sampled_ < 0) throw std::logic_error("FastRail::support_response: no sample() gave the point");
+  displacement.setZero();
+  rate.setZero();
+  for (int f = 0; f < 3; ++f) {
+    const Block& b = blocks_[f];
+    supports_->unfold_row(dF, b.fold_row, response_factors_.col(0).data(), response_factors_.col(1).data());
+    const Eigen::ArrayXXd& t = transfer_[f];
+    const auto gc = response_factors_.col(0), gs = response_factors_.col(1);
+    displacement(b.displacement_row) = (t.col(0) * gc + t.col(1) * gs).sum();
+    rate(b.displacement_row) = (t.col(2) * gc + t.col(3) * gs).sum();
+    if (b.rotation_row >= 0) {
+      displacement(b.rotation_row) = (t.col(4) * gc + t.col(5) * gs).sum();
+      rate(b.rotation_row) = (t.col(6) * gc + t.col(7) * gs).sum();
+    }
+  }
 }
 
 void FastRail::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) {
@@ -221,16 +256,17 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
     const double *cos_now = now.cos_n.data(), *sin_now = now.sin_n.data();
     const double *cos_load = at_load.cos_n.data(), *sin_load = at_load.sin_n.data();
     const double ld = load_(b.displacement_row), lr = rotation ? load_(b.rotation_row) : 0.0;
-    if (sample) fold_.setZero();
+    if (sample) fold_.setZero(), transfer_[f].setZero();
     double sums[6 * kLanes] = {};
+    double* t = transfer_[f].data();
     for (const Run& r : runs_[f]) {
       for (int i = r.first; i < r.first + r.count;) {
         const int n = r.n0 + (i - r.first), p = n % N, len = std::min(r.first + r.count - i, N - p);
         kernel(len, qq_.data() + i, qv_.data() + i, vq_.data() + i, vv_.data() + i, fq_.data() + i, fv_.data() + i, rq_.data() + i,
                rv_.data() + i, a_.data() + i, b_.data() + i, k1_ * n, k1_, qc_.data() + i, qs_.data() + i, vc_.data() + i, vs_.data() + i,
                fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n, sin_load + n, unfold_[f].data() + p,
-               unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p, fold_.data() + 2 * N + p, fold_.data() + 3 * N + p, ld,
-               lr, sums);
+               unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p, fold_.data() + 2 * N + p, fold_.data() + 3 * N + p,
+               t + p, t + N + p, t + 2 * N + p, t + 3 * N + p, t + 4 * N + p, t + 5 * N + p, t + 6 * N + p, t + 7 * N + p, ld, lr, sums);
         i += len;
       }
     }

@@ -61,6 +61,11 @@ class FastRail {
   // (ExactOscillators::correct). Kept until the next pass over the modes applies it; f_{n+1}
   // becomes the next step's f_n.
   void load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F, bool correct);
+  // The axis's displacement and rate at the last sample's x that a change dF (9 x N harmonics) of
+  // the support forces ramped in over the step adds (the ramp's correction through the modes):
+  // what the contact's implicit step must see of the supports' step (FastIntegrator). From sums the
+  // sample's pass keeps per Bloch index, so no pass over the modes.
+  void support_response(const Eigen::MatrixXd& dF, track::AxisVector& displacement, track::AxisVector& rate);
 
  private:
   // One family branch's pairs, n = n0, n0 + 1, ... contiguous, so that e^{i n theta} and the Bloch
@@ -99,6 +104,11 @@ class FastRail {
   // family the last load's unfolded support force factors (cos, sin).
   Eigen::ArrayXXd fold_;
   std::array<Eigen::ArrayXXd, 3> unfold_;
+  // Per family, by Bloch index (N x 8): the sample's transfer sums, sum over the p's pairs of
+  // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row); and the
+  // scratch of support_response()'s unfolded factors.
+  std::array<Eigen::ArrayXXd, 3> transfer_;
+  Eigen::ArrayXXd response_factors_;
   // The last load, until a pass applies it: its axis load, whether it corrects.
   enum class Pending { none, load, load_and_correct };
   Pending pending_ = Pending::none;

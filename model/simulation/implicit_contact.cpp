@@ -66,16 +66,20 @@ ContactIncrements solve_contact_increments(const ImplicitContactSystem& sys) {
     }
   }
   Square JG(3 * m, 3 * m);
-  Column rhs(3 * m);
+  Column rhs(3 * m), Jk(3 * m), kq(3 * m), kv(3 * m);
   for (int a = 0; a < m; ++a) {
-    const Eigen::Matrix<double, 3, 6>& J = sys.jacobian[wheel_of[a]].point[point_of[a]];
+    const int w = wheel_of[a], i = point_of[a];
+    const Eigen::Matrix<double, 3, 6>& J = sys.jacobian[w].point[i];
     JG.middleRows(3 * a, 3).noalias() = J.leftCols<3>() * Gq.middleRows(3 * a, 3) + J.rightCols<3>() * Gv.middleRows(3 * a, 3);
-    rhs.segment<3>(3 * a) = sys.predicted_minus_old[wheel_of[a]][point_of[a]];
+    kq.segment<3>(3 * a) = sys.known_displacement[w][i];
+    kv.segment<3>(3 * a) = sys.known_velocity[w][i];
+    Jk.segment<3>(3 * a) = J.leftCols<3>() * sys.known_displacement[w][i] + J.rightCols<3>() * sys.known_velocity[w][i];
+    rhs.segment<3>(3 * a) = sys.predicted_minus_old[w][i] + Jk.segment<3>(3 * a);
   }
   const Square A = Square::Identity(3 * m, 3 * m) - JG;
   const Column D = A.partialPivLu().solve(rhs);
   if (!D.allFinite()) throw std::runtime_error("implicit contact: the linearised contact system is singular");
-  const Column dq = Gq * D, dv = Gv * D, dF = JG * D;
+  const Column dq = Gq * D + kq, dv = Gv * D + kv, dF = JG * D + Jk;
   for (int a = 0; a < m; ++a) {
     const int w = wheel_of[a], i = point_of[a];
     r.force_change[w][i] = dF.segment<3>(3 * a);

@@ -9,8 +9,12 @@
 // unit increment of the forces on the wheels (every mode's ramp coefficient through the points'
 // shapes), one Newton step on F_{n+1} = F(x* + G_q D, v* + G_v D), D = F_{n+1} - F_n:
 //
-//   (I - J_x G_q - J_v G_v) D = F* - F_n,
+//   (I - J_x G_q - J_v G_v) D = F* - F_n + J_x k_q + J_v k_v,
 //
+// k_q, k_v the relative displacement and velocity the other forces' ramps add over the step,
+// known before the contact's (the supports', solved first: left out, they would make the
+// linearisation miss the rail's motion at the contact by a quarter at 4x the reference step and
+// the contact ring at period two steps).
 // J_x, J_v each point's force derivatives in its relative displacement and velocity
 // (contact_jacobian, finite differences of the force model, so Hertz, the ellipse's growth and
 // the creep law's saturation are all in). Unknowns per point, not per wheel: two points on one
@@ -50,14 +54,17 @@ struct ImplicitContactSystem {
   PerPoint<bool> in_contact{};
   PerPoint<Eigen::Vector3d> predicted_minus_old{};     // F* - F_n
   PerPoint<Eigen::Vector2d> rail_offset_m{};
+  // The relative displacement and velocity that other forces' ramps add over the step (the
+  // supports' through the rail), known before the contact's: in the linearisation, not unknowns.
+  PerPoint<Eigen::Vector3d> known_displacement{}, known_velocity{};
   std::array<Matrix5d, 2> rail_position{}, rail_velocity{};  // each wheel's rail, axis compliance at x
   Matrix6d wheel_position = Matrix6d::Zero(), wheel_velocity = Matrix6d::Zero();  // primary points
 };
 
 struct ContactIncrements {
   PerPoint<Eigen::Vector3d> force_change{};  // F_{n+1} - F*
-  PerPoint<Eigen::Vector3d> displacement{};  // G_q D: the relative displacement the ramp adds
-  PerPoint<Eigen::Vector3d> velocity{};      // G_v D
+  PerPoint<Eigen::Vector3d> displacement{};  // G_q D + k_q: the relative displacement the ramps add
+  PerPoint<Eigen::Vector3d> velocity{};      // G_v D + k_v
 };
 
 // Throws std::runtime_error when the system is singular (a non-physical linearisation).

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "model/deck/scenario_deck.hpp"
+#include "model/simulation/central_difference.hpp"
 #include "model/simulation/exact_oscillators.hpp"
 #include "model/simulation/fast_integrator.hpp"
 #include "model/simulation/fast_rail.hpp"
@@ -411,6 +412,49 @@ BOOST_AUTO_TEST_CASE(fast_path_follows_the_reference_path_through_a_wheel_flat_i
     BOOST_TEST(peak_b == peak_a, tt::tolerance(0.005));
     BOOST_TEST(std::sqrt(d2 / a2) < 0.01);
   }
+}
+
+// A static start is taken in substeps (FastIntegratorOptions): the first steps are those of the
+// fast path at the substep, to round-off, and the run then goes on at its own step. On this
+// model the lateral force leaves the steady state's value for a new one within the first step;
+// with the substeps the force at its end follows the reference path (central differences at a
+// quarter of their default step, converged: the fast path at the substep differs from it by the
+// substep's second-order error), without them it overshoots.
+BOOST_AUTO_TEST_CASE(a_static_start_is_taken_in_substeps) {
+  const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
+  const simulation::CoupledState start = simulation::solve_steady_state(model).state;
+  const double h = simulation::fast_time_step_s(model);
+  simulation::FastIntegrator with_start(model, h, start, {.start_steps = 2, .start_substeps = 3});
+  simulation::FastIntegrator at_substep(model, h / 3, start, {.start_steps = 0});
+  auto lateral_N = [](const simulation::Evaluation& e) { return e.wheels[0].forces.lateral_N; };
+  const double static_N = lateral_N(with_start.evaluation());
+  double first_N = 0.0;
+  for (int k = 1; k <= 2; ++k) {
+    with_start.step();
+    for (int i = 0; i < 3; ++i) at_substep.step();
+    if (k == 1) first_N = lateral_N(with_start.evaluation());
+    BOOST_TEST(with_start.state().t_s == k * h, tt::tolerance(1e-12));
+    BOOST_TEST(relative_difference(with_start.state().q, at_substep.state().q) < 1e-12);
+    BOOST_TEST(relative_difference(with_start.state().qd, at_substep.state().qd) < 1e-12);
+    // At the hand-over the contact is evaluated afresh at the state, not moved there along the
+    // step's linearisation: they differ by the linearisation's remainder.
+    BOOST_TEST(lateral_N(with_start.evaluation()) == lateral_N(at_substep.evaluation()), tt::tolerance(k == 1 ? 1e-12 : 1e-5));
+  }
+  with_start.step();  // at h from here
+  BOOST_TEST(with_start.state().t_s == 3 * h, tt::tolerance(1e-12));
+  BOOST_TEST(with_start.steps() == 3);
+
+  simulation::FastIntegrator without_start(model, h, start, {.start_steps = 0});
+  without_start.step();
+  simulation::CentralDifference reference(model, 0.25 * simulation::default_time_step_s(model), start);
+  while (reference.state().t_s < h - 1e-12) reference.step();
+  BOOST_TEST_REQUIRE(reference.state().t_s == h, tt::tolerance(1e-9));
+  const double change_N = lateral_N(reference.evaluation()) - static_N;
+  BOOST_TEST_MESSAGE("lateral force over the first step: static " << static_N << " N; at its end reference " << static_N + change_N
+                                                                   << " N, with the substeps " << first_N << " N, without "
+                                                                   << lateral_N(without_start.evaluation()) << " N");
+  // 2 % of the change: the substep's own error is 0.6 % of it here; a full step's is 7 %.
+  BOOST_TEST(std::abs(first_N - (static_N + change_N)) < 0.02 * std::abs(change_N));
 }
 
 BOOST_AUTO_TEST_CASE(the_deck_selects_the_integrator) {

@@ -89,10 +89,24 @@ std::string StepTiming::summary(long steps) const {
   return s.str();
 }
 
-FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState initial)
+namespace {
+
+FastIntegratorOptions checked(const FastIntegratorOptions& o) {
+  if (o.start_steps < 0 || o.start_substeps < 0) {
+    throw std::invalid_argument("FastIntegratorOptions: start_steps " + std::to_string(o.start_steps) + ", start_substeps " +
+                                std::to_string(o.start_substeps) + ": expected both >= 0");
+  }
+  return o;
+}
+
+}  // namespace
+
+FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState initial, const FastIntegratorOptions& options)
     : model_(model),
       h_(positive_step(h)),
       state_(std::move(initial)),
+      start_steps_(checked(options).start_steps),
+      start_substeps_(options.start_substeps),
       wheelset_(model.stiffness().diagonal(), model.damping().diagonal(), h),
       supports_(std::make_unique<track::BlochSupports>(model.track())),
       rails_{FastRail(model.track().rail(track::Side::outer), track::Side::outer, *supports_, h),
@@ -105,16 +119,26 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
   supports_->set_step_response({rails_[0].oscillators().position_ramp(), rails_[1].oscillators().position_ramp()},
                                {rails_[0].oscillators().velocity_ramp(), rails_[1].oscillators().velocity_ramp()},
                                sleepers_.position_ramp()(0), sleepers_.velocity_ramp()(0));
+  station_u_.resize(9, model.track().sleepers());
+  station_v_.resize(9, model.track().sleepers());
+  start_from_state();
+  if (start_steps_ > 0 && start_substeps_ > 1) {
+    start_ = std::make_unique<FastIntegrator>(model, h / start_substeps_, state_, FastIntegratorOptions{.start_steps = 0});
+  }
+  timing_ = {};  // the steps' cost only
+}
+
+FastIntegrator::~FastIntegrator() = default;
+
+void FastIntegrator::start_from_state() {
   for (int j = 0; j < 2; ++j) rails_[j].set_state(state_.track.q[j], state_.track.qdot[j]);
   sleeper_ = supports_->to_harmonics(state_.track.sleeper);
   sleeper_rate_ = supports_->to_harmonics(state_.track.sleeper_rate);
-  station_u_.resize(9, model.track().sleepers());
-  station_v_.resize(9, model.track().sleepers());
+  track_current_ = true;
   evaluate(false);
   solve_supports(false);
   finish_contact(false);
   finish_supports(false);
-  timing_ = {};  // the steps' cost only
 }
 
 void FastIntegrator::evaluate(bool advance) {
@@ -221,6 +245,21 @@ void FastIntegrator::finish_supports(bool correct) {
 }
 
 void FastIntegrator::step() {
+  if (start_) {
+    for (int k = 0; k < start_substeps_; ++k) start_->step();
+    ++steps_;
+    state_ = start_->state();
+    evaluation_ = start_->evaluation();
+    if (steps_ == start_steps_) {
+      // The substeps' cost is the steps' (start_from_state() times itself).
+      timing_.contact_s += start_->timing().contact_s;
+      timing_.wheelset_s += start_->timing().wheelset_s;
+      timing_.track_s += start_->timing().track_s;
+      start_.reset();
+      start_from_state();
+    }
+    return;
+  }
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
   // f_n moves to the *_old_ buffers (swaps: no copies); evaluate() rebuilds f_{n+1}. The rails

@@ -27,6 +27,10 @@
 //    (AVX-512, AVX2, baseline: the machine's widest vectors, picked at load time).
 //
 // The step is then set by accuracy (fast_time_step_s(): three times the reference's default).
+// A run's first steps are taken in substeps (FastIntegratorOptions): a static steady state is not
+// at rest in the dynamic model (the rigid tangent's lateral force leaves its 607 N for 1.9 kN
+// within 14 us), and the first-order hold of a full step misses that start by 18 %, where the
+// substeps follow the converged reference.
 //
 //   FastIntegrator integ(model, h, steady.state);
 //   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference
@@ -63,10 +67,20 @@ struct StepTiming {
   std::string summary(long steps) const;
 };
 
+struct FastIntegratorOptions {
+  // The first start_steps steps are each taken as start_substeps steps of h / start_substeps (by
+  // a second FastIntegrator), after which the integrator restarts from their state. The default,
+  // three steps of the default fast step in thirds (the reference's default step), covers the
+  // start's transient (~40 us); 0 or 1 turns it off.
+  int start_steps = 3;
+  int start_substeps = 3;
+};
+
 class FastIntegrator {
  public:
-  // Throws std::invalid_argument when h is not positive.
-  FastIntegrator(const CoupledModel& model, double time_step_s, CoupledState initial);
+  // Throws std::invalid_argument when h is not positive or an option is negative.
+  FastIntegrator(const CoupledModel& model, double time_step_s, CoupledState initial, const FastIntegratorOptions& options = {});
+  ~FastIntegrator();
 
   void step();
   // The rails' modal coordinates (FastRail's layout) and the sleepers' station coordinates (their
@@ -88,6 +102,8 @@ class FastIntegrator {
   // The contact's rail loads; with `implicit`, first the force at the end of the step
   // (ImplicitContact) in place of the predicted one.
   void finish_contact(bool implicit);
+  // The forces at state_ for a step to start from (the set-up, the end of the start's substeps).
+  void start_from_state();
   // The supports' forces; with `implicit`, those at the end of the step
   // (BlochSupports::implicit_forces) in place of those at the predicted state, and their change
   // over the step, which the contact's implicit step sees through the rails.
@@ -104,6 +120,9 @@ class FastIntegrator {
   long steps_ = 0;
   StepTiming timing_;
 
+  // While the start's substeps run (FastIntegratorOptions), the integrator that takes them.
+  std::unique_ptr<FastIntegrator> start_;
+  int start_steps_ = 0, start_substeps_ = 1;
   ExactOscillators wheelset_;
   std::unique_ptr<track::BlochSupports> supports_;
   // Mutable: state() applies their pending loads (FastRail::state) on demand.

@@ -234,6 +234,7 @@ void FastRail::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) 
     qs_(i) = m.sine >= 0 ? q(m.sine) : 0.0;
     vs_(i) = m.sine >= 0 ? qdot(m.sine) : 0.0;
   }
+  pending_ = Pending::none;  // a load pending for the old state is not this one's
 }
 
 track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, Eigen::MatrixXd* V) {

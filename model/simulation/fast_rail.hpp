@@ -48,6 +48,7 @@ class FastRail {
   // and the velocity ramps: uniform along the rail (a pair's cos^2 + sin^2 = 1).
   const std::array<Eigen::Matrix<double, 5, 5>, 2>& point_compliance() const { return compliance_; }
 
+  // Discards a pending load (load()): a (re)start from the state.
   void set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot);
   // The coordinates and rates after the last load() (its correction applied first).
   void state(Eigen::VectorXd& q, Eigen::VectorXd& qdot);

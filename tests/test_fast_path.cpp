@@ -8,6 +8,7 @@
 #include <random>
 
 #include "model/deck/scenario_deck.hpp"
+#include "model/simulation/block_sparse_matrix.hpp"
 #include "model/simulation/central_difference.hpp"
 #include "model/simulation/exact_oscillators.hpp"
 #include "model/simulation/fast_integrator.hpp"
@@ -349,6 +350,46 @@ BOOST_AUTO_TEST_CASE(known_increments_enter_the_linearisation) {
     BOOST_TEST(relative_difference(d.displacement[w][0], q) < 1e-12);
     BOOST_TEST(relative_difference(d.velocity[w][0], v) < 1e-12);
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(block_sparse_matrix)
+
+// Groups interleaved in the matrix's order (as the wheelset's modes, sorted by frequency, not by
+// harmonic); blocks of zeros and of round-off are dropped, a small but real block is kept.
+BOOST_AUTO_TEST_CASE(the_product_is_the_dense_one_without_round_off_blocks) {
+  const int rows = 23, cols = 31;
+  std::vector<int> row_group(rows), col_group(cols);
+  for (int i = 0; i < rows; ++i) row_group[i] = (7 * i) % 4;
+  for (int j = 0; j < cols; ++j) col_group[j] = (5 * j) % 6;
+  std::mt19937 g(5);
+  std::normal_distribution<double> n(0.0, 1.0);
+  Eigen::MatrixXd A(rows, cols), kept(rows, cols);
+  for (int i = 0; i < rows; ++i) {
+    for (int j = 0; j < cols; ++j) {
+      const int rg = row_group[i], cg = col_group[j];
+      // Blocks: dense O(1) where rg + cg is even, 1e-9 (kept) for (1, 2), round-off 1e-15
+      // (dropped) for (3, 0), zero otherwise.
+      const double scale = (rg + cg) % 2 == 0 ? 1.0 : rg == 1 && cg == 2 ? 1e-9 : rg == 3 && cg == 0 ? 1e-15 : 0.0;
+      A(i, j) = scale * n(g);
+      kept(i, j) = scale > 1e-12 ? A(i, j) : 0.0;
+    }
+  }
+  const simulation::BlockSparseMatrix B(A, row_group, col_group);
+  BOOST_TEST_MESSAGE(B.summary());
+  const Eigen::VectorXd x = Eigen::VectorXd::NullaryExpr(cols, [&] { return n(g); });
+  Eigen::VectorXd y = Eigen::VectorXd::NullaryExpr(rows, [&] { return n(g); });
+  const Eigen::VectorXd expected = y - kept * x;
+  B.subtract_product(x, y);
+  BOOST_TEST(relative_difference(y, expected) < 1e-14);
+  // 12 of the 24 blocks carry O(1) values, one 1e-9.
+  BOOST_TEST(B.summary().find("13 blocks kept") != std::string::npos, B.summary());
+}
+
+BOOST_AUTO_TEST_CASE(groups_of_the_wrong_size_are_refused) {
+  const auto m = error_of([] { simulation::BlockSparseMatrix(Eigen::MatrixXd::Zero(3, 4), {0, 1, 2}, {0, 1}); });
+  BOOST_TEST(m.find("2 column groups for a 3 x 4 matrix") != std::string::npos, m);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

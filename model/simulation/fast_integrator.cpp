@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "model/wheelset/wheelset_model.hpp"
+
 namespace railvv::simulation {
 
 namespace {
@@ -18,31 +20,25 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 
 track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
 
-// Eq. (26)'s [stiffness damping] less its diagonals, applied to [q; qd] (n x 2n, column-major):
-// dense, as the reference path's matrices (a sparse product of its non-negligible entries, about
-// one in four for the flexible wheelset, is slower than the vectorised dense one).
-Eigen::MatrixXd off_diagonal(const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
-  Eigen::MatrixXd off(stiffness.rows(), 2 * stiffness.cols());
+// Eq. (26)'s [stiffness damping] less its diagonals, applied to [q; qd] (n x 2n), kept as its
+// blocks between the modes' (harmonic, set) groups (BlockSparseMatrix), the stiffness and the
+// damping columns apart.
+BlockSparseMatrix off_diagonal(const CoupledModel& model) {
+  const Eigen::MatrixXd &stiffness = model.stiffness(), &damping = model.damping();
+  const Eigen::Index n = stiffness.rows();
+  Eigen::MatrixXd off(n, 2 * n);
   off << stiffness, damping;
-  for (Eigen::Index i = 0; i < stiffness.rows(); ++i) off(i, i) = off(i, stiffness.cols() + i) = 0.0;
-  return off;
-}
-
-// y -= A x, A rows x cols column-major, four columns at a time; compiled for the machine's widest
-// vectors.
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void subtract_product(
-    int rows, int cols, const double* __restrict A, const double* __restrict x, double* __restrict y) {
-  int j = 0;
-  for (; j + 4 <= cols; j += 4) {
-    const double* __restrict a0 = A + static_cast<std::ptrdiff_t>(rows) * j;
-    const double *__restrict a1 = a0 + rows, *__restrict a2 = a1 + rows, *__restrict a3 = a2 + rows;
-    const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
-    for (int i = 0; i < rows; ++i) y[i] -= (a0[i] * x0 + a1[i] * x1) + (a2[i] * x2 + a3[i] * x3);
+  for (Eigen::Index i = 0; i < n; ++i) off(i, i) = off(i, n + i) = 0.0;
+  const std::vector<wheelset::Mode>& modes = model.wheelset().basis().modes;
+  if (static_cast<Eigen::Index>(modes.size()) != n) throw std::logic_error("FastIntegrator: the wheelset's modes and eq. (26) differ in size");
+  std::vector<int> row_group(n), col_group(2 * n);
+  int groups = 0;
+  for (Eigen::Index i = 0; i < n; ++i) groups = std::max(groups, 2 * modes[i].n + modes[i].s + 1);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    row_group[i] = col_group[i] = 2 * modes[i].n + modes[i].s;
+    col_group[n + i] = groups + row_group[i];
   }
-  for (; j < cols; ++j) {
-    const double* __restrict a = A + static_cast<std::ptrdiff_t>(rows) * j;
-    for (int i = 0; i < rows; ++i) y[i] -= a[i] * x[j];
-  }
+  return BlockSparseMatrix(off, row_group, col_group);
 }
 
 // The wheel's step compliance at the two primary points, G = P^T diag(r) P for the position and
@@ -112,7 +108,7 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
       rails_{FastRail(model.track().rail(track::Side::outer), track::Side::outer, *supports_, h),
              FastRail(model.track().rail(track::Side::inner), track::Side::inner, *supports_, h)},
       sleepers_(Eigen::VectorXd::Zero(3 * model.track().sleepers()), Eigen::VectorXd::Zero(3 * model.track().sleepers()), h),
-      coupling_off_(off_diagonal(model.stiffness(), model.damping())) {
+      coupling_off_(off_diagonal(model)) {
   // The spin mode's coordinate moves nothing (CoupledModel::configuration): no compliance.
   wheelset_position_ramp_ = wheelset_.position_ramp();
   wheelset_position_ramp_(model.spin_mode()) = 0.0;
@@ -161,8 +157,7 @@ void FastIntegrator::evaluate(bool advance) {
   model_.add_seat_forces(s, e, e.qdd);
   wheelset_coordinates_.resize(2 * s.q.size());
   wheelset_coordinates_ << s.q, s.qd;
-  subtract_product(static_cast<int>(coupling_off_.rows()), static_cast<int>(coupling_off_.cols()), coupling_off_.data(),
-                   wheelset_coordinates_.data(), e.qdd.data());
+  coupling_off_.subtract_product(wheelset_coordinates_, e.qdd);
   const auto t3 = Clock::now();
   timing_.track_s += seconds(t0, t1);
   timing_.contact_s += seconds(t1, t2);

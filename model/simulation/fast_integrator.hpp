@@ -22,9 +22,10 @@
 //  * the rails' modes in cos / sin pairs (FastRail): the last step's load and correction, the next
 //    step's prediction, the sums at the moving contact and the fold onto the sleepers' harmonics
 //    in one vectorised pass per step;
-//  * the dense products left (eq. 26's off-diagonal coupling, the wheel's step compliance, the
-//    supports' implicit step, the wheel's surface sums) as plain loops compiled as target clones
-//    (AVX-512, AVX2, baseline: the machine's widest vectors, picked at load time).
+//  * eq. (26)'s off-diagonal coupling by its blocks between harmonics (BlockSparseMatrix);
+//  * the dense products left (those blocks, the wheel's step compliance, the supports' implicit
+//    step, the wheel's surface sums) as plain loops compiled as target clones (AVX-512, AVX2,
+//    baseline: the machine's widest vectors, picked at load time).
 //
 // The step is then set by accuracy (fast_time_step_s(): three times the reference's default).
 // A run's first steps are taken in substeps (FastIntegratorOptions): a static steady state is not
@@ -49,6 +50,7 @@
 #include <memory>
 #include <string>
 
+#include "model/simulation/block_sparse_matrix.hpp"
 #include "model/simulation/central_difference.hpp"
 #include "model/simulation/coupled_model.hpp"
 #include "model/simulation/exact_oscillators.hpp"
@@ -129,7 +131,7 @@ class FastIntegrator {
   mutable std::array<FastRail, 2> rails_;
   ExactOscillators sleepers_;
   // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd].
-  Eigen::MatrixXd coupling_off_;
+  BlockSparseMatrix coupling_off_;
   Eigen::VectorXd wheelset_coordinates_;
   // Per wheel: the contact's load on its rail axis, the contact inputs and each point's force on
   // the wheel at f_n.

@@ -1,8 +1,8 @@
 #include "model/simulation/block_sparse_matrix.hpp"
 
 #include <algorithm>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -31,12 +31,14 @@ Grouping group(const std::vector<int>& ids) {
 
 // y -= A x, A rows x cols column-major, four columns at a time; compiled for the machine's widest
 // vectors.
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void subtract_dense(
-    int rows, int cols, const double* __restrict A, const double* __restrict x, double* __restrict y) {
+__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void subtract_dense(int rows, int cols,
+                                                                                                  const double* __restrict A,
+                                                                                                  const double* __restrict x,
+                                                                                                  double* __restrict y) {
   int j = 0;
   for (; j + 4 <= cols; j += 4) {
     const double* __restrict a0 = A + static_cast<std::ptrdiff_t>(rows) * j;
-    const double *__restrict a1 = a0 + rows, *__restrict a2 = a1 + rows, *__restrict a3 = a2 + rows;
+    const double* __restrict a1 = a0 + rows, * __restrict a2 = a1 + rows, * __restrict a3 = a2 + rows;
     const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
     for (int i = 0; i < rows; ++i) y[i] -= (a0[i] * x0 + a1[i] * x1) + (a2[i] * x2 + a3[i] * x3);
   }
@@ -48,13 +50,12 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
 
 }  // namespace
 
-BlockSparseMatrix::BlockSparseMatrix(const Eigen::MatrixXd& dense, const std::vector<int>& row_group,
-                                     const std::vector<int>& col_group, const BlockSparseOptions& options)
+BlockSparseMatrix::BlockSparseMatrix(const Eigen::MatrixXd& dense, const std::vector<int>& row_group, const std::vector<int>& col_group,
+                                     const BlockSparseOptions& options)
     : rows_(dense.rows()), cols_(dense.cols()) {
   if (static_cast<Eigen::Index>(row_group.size()) != rows_ || static_cast<Eigen::Index>(col_group.size()) != cols_) {
-    throw std::invalid_argument("BlockSparseMatrix: " + std::to_string(row_group.size()) + " row and " +
-                                std::to_string(col_group.size()) + " column groups for a " + std::to_string(rows_) + " x " +
-                                std::to_string(cols_) + " matrix");
+    throw std::invalid_argument("BlockSparseMatrix: " + std::to_string(row_group.size()) + " row and " + std::to_string(col_group.size()) +
+                                " column groups for a " + std::to_string(rows_) + " x " + std::to_string(cols_) + " matrix");
   }
   const Grouping r = group(row_group), c = group(col_group);
   const double threshold = options.zero_tolerance * (dense.size() > 0 ? dense.cwiseAbs().maxCoeff() : 0.0);
@@ -97,8 +98,8 @@ void BlockSparseMatrix::subtract_product(const Eigen::Ref<const Eigen::VectorXd>
 
 std::string BlockSparseMatrix::summary() const {
   std::ostringstream s;
-  s << kept_blocks_ << " blocks kept in " << panels_.size() << " row panels, " << 100.0 * kept_entries_ / std::max<Eigen::Index>(1, rows_ * cols_)
-    << " % of the " << rows_ << " x " << cols_ << " entries";
+  s << kept_blocks_ << " blocks kept in " << panels_.size() << " row panels, "
+    << 100.0 * kept_entries_ / std::max<Eigen::Index>(1, rows_ * cols_) << " % of the " << rows_ << " x " << cols_ << " entries";
   return s.str();
 }
 

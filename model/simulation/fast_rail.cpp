@@ -54,76 +54,79 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
     double* __restrict fold_qs, double* __restrict fold_vc, double* __restrict fold_vs, double* __restrict tq_c, double* __restrict tq_s,
     double* __restrict tv_c, double* __restrict tv_s, double* __restrict uq_s, double* __restrict uq_c, double* __restrict uv_s,
     double* __restrict uv_c, double ld, double lr, double* __restrict sums) {
-  for (int j0 = 0; j0 < len; j0 += kLanes) {
-    const int width = std::min(kLanes, len - j0);
-    for (int l = 0; l < width; ++l) {
-      const int j = j0 + l;
-      double q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
-      if constexpr (kLoad) {
-        const double c = cos_load[j], s = sin_load[j];
-        double nf_c = a_amp[j] * (ld * c + gc[j]), nf_s = a_amp[j] * (ld * s + gs[j]);
-        if constexpr (kRotation) {
-          nf_c += lr * b_amp[j] * s;
-          nf_s -= lr * b_amp[j] * c;
-        }
-        if constexpr (kCorrect) {
-          const double df_c = nf_c - f_c, df_s = nf_s - f_s;
-          q_c += rq[j] * df_c;
-          q_s += rq[j] * df_s;
-          v_c += rv[j] * df_c;
-          v_s += rv[j] * df_s;
-        }
-        f_c = nf_c;
-        f_s = nf_s;
-        fc[j] = f_c;
-        fs[j] = f_s;
+  // One pair j in lane l; the full packets with a constant width, then the rest (a packet
+  // loop of variable width vectorised worse: 5-10 % of the pass in a microbenchmark).
+  auto pair = [&](int j, int l) __attribute__((always_inline)) {
+    double q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
+    if constexpr (kLoad) {
+      const double c = cos_load[j], s = sin_load[j];
+      double nf_c = a_amp[j] * (ld * c + gc[j]), nf_s = a_amp[j] * (ld * s + gs[j]);
+      if constexpr (kRotation) {
+        nf_c += lr * b_amp[j] * s;
+        nf_s -= lr * b_amp[j] * c;
       }
-      if constexpr (kAdvance) {
-        const double nq_c = qq[j] * q_c + qv[j] * v_c + fq[j] * f_c, nq_s = qq[j] * q_s + qv[j] * v_s + fq[j] * f_s;
-        v_c = vq[j] * q_c + vv[j] * v_c + fv[j] * f_c;
-        v_s = vq[j] * q_s + vv[j] * v_s + fv[j] * f_s;
-        q_c = nq_c;
-        q_s = nq_s;
+      if constexpr (kCorrect) {
+        const double df_c = nf_c - f_c, df_s = nf_s - f_s;
+        q_c += rq[j] * df_c;
+        q_s += rq[j] * df_s;
+        v_c += rv[j] * df_c;
+        v_s += rv[j] * df_s;
       }
-      if constexpr (kLoad || kAdvance) {
-        qc[j] = q_c;
-        qs[j] = q_s;
-        vc[j] = v_c;
-        vs[j] = v_s;
+      f_c = nf_c;
+      f_s = nf_s;
+      fc[j] = f_c;
+      fs[j] = f_s;
+    }
+    if constexpr (kAdvance) {
+      const double nq_c = qq[j] * q_c + qv[j] * v_c + fq[j] * f_c, nq_s = qq[j] * q_s + qv[j] * v_s + fq[j] * f_s;
+      v_c = vq[j] * q_c + vv[j] * v_c + fv[j] * f_c;
+      v_s = vq[j] * q_s + vv[j] * v_s + fv[j] * f_s;
+      q_c = nq_c;
+      q_s = nq_s;
+    }
+    if constexpr (kLoad || kAdvance) {
+      qc[j] = q_c;
+      qs[j] = q_s;
+      vc[j] = v_c;
+      vs[j] = v_s;
+    }
+    if constexpr (kSample) {
+      const double k_j = k_first + k_step * j;
+      const double c = cos_now[j], s = sin_now[j];
+      const double aq_c = a_amp[j] * q_c, aq_s = a_amp[j] * q_s, av_c = a_amp[j] * v_c, av_s = a_amp[j] * v_s;
+      sums[0 * kLanes + l] += c * aq_c + s * aq_s;
+      sums[1 * kLanes + l] += c * av_c + s * av_s;
+      sums[2 * kLanes + l] += k_j * (c * aq_s - s * aq_c);
+      if constexpr (kRotation) {
+        const double bq_c = b_amp[j] * q_c, bq_s = b_amp[j] * q_s;
+        sums[3 * kLanes + l] += s * bq_c - c * bq_s;
+        sums[4 * kLanes + l] += s * (b_amp[j] * v_c) - c * (b_amp[j] * v_s);
+        sums[5 * kLanes + l] += k_j * (c * bq_c + s * bq_s);
       }
-      if constexpr (kSample) {
-        const double k_j = k_first + k_step * j;
-        const double c = cos_now[j], s = sin_now[j];
-        const double aq_c = a_amp[j] * q_c, aq_s = a_amp[j] * q_s, av_c = a_amp[j] * v_c, av_s = a_amp[j] * v_s;
-        sums[0 * kLanes + l] += c * aq_c + s * aq_s;
-        sums[1 * kLanes + l] += c * av_c + s * av_s;
-        sums[2 * kLanes + l] += k_j * (c * aq_s - s * aq_c);
-        if constexpr (kRotation) {
-          const double bq_c = b_amp[j] * q_c, bq_s = b_amp[j] * q_s;
-          sums[3 * kLanes + l] += s * bq_c - c * bq_s;
-          sums[4 * kLanes + l] += s * (b_amp[j] * v_c) - c * (b_amp[j] * v_s);
-          sums[5 * kLanes + l] += k_j * (c * bq_c + s * bq_s);
-        }
-        fold_qc[j] += aq_c;
-        fold_qs[j] += aq_s;
-        fold_vc[j] += av_c;
-        fold_vs[j] += av_s;
-        // The transfer: this p's support force factors' ramp response at x (support_response()).
-        const double aaq = rq[j] * a_amp[j] * a_amp[j], aav = rv[j] * a_amp[j] * a_amp[j];
-        tq_c[j] += aaq * c;
-        tq_s[j] += aaq * s;
-        tv_c[j] += aav * c;
-        tv_s[j] += aav * s;
-        if constexpr (kRotation) {
-          const double abq = rq[j] * a_amp[j] * b_amp[j], abv = rv[j] * a_amp[j] * b_amp[j];
-          uq_s[j] += abq * s;
-          uq_c[j] -= abq * c;
-          uv_s[j] += abv * s;
-          uv_c[j] -= abv * c;
-        }
+      fold_qc[j] += aq_c;
+      fold_qs[j] += aq_s;
+      fold_vc[j] += av_c;
+      fold_vs[j] += av_s;
+      // The transfer: this p's support force factors' ramp response at x (support_response()).
+      const double aaq = rq[j] * a_amp[j] * a_amp[j], aav = rv[j] * a_amp[j] * a_amp[j];
+      tq_c[j] += aaq * c;
+      tq_s[j] += aaq * s;
+      tv_c[j] += aav * c;
+      tv_s[j] += aav * s;
+      if constexpr (kRotation) {
+        const double abq = rq[j] * a_amp[j] * b_amp[j], abv = rv[j] * a_amp[j] * b_amp[j];
+        uq_s[j] += abq * s;
+        uq_c[j] -= abq * c;
+        uv_s[j] += abv * s;
+        uv_c[j] -= abv * c;
       }
     }
+  };
+  int j0 = 0;
+  for (; j0 + kLanes <= len; j0 += kLanes) {
+    for (int l = 0; l < kLanes; ++l) pair(j0 + l, l);
   }
+  for (int l = 0; j0 + l < len; ++l) pair(j0 + l, l);
 }
 
 using Segment = decltype(&segment<true, true, true, true, true>);
@@ -266,8 +269,8 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
         kernel(len, qq_.data() + i, qv_.data() + i, vq_.data() + i, vv_.data() + i, fq_.data() + i, fv_.data() + i, rq_.data() + i,
                rv_.data() + i, a_.data() + i, b_.data() + i, k1_ * n, k1_, qc_.data() + i, qs_.data() + i, vc_.data() + i, vs_.data() + i,
                fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n, sin_load + n, unfold_[f].data() + p,
-               unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p, fold_.data() + 2 * N + p, fold_.data() + 3 * N + p,
-               t + p, t + N + p, t + 2 * N + p, t + 3 * N + p, t + 4 * N + p, t + 5 * N + p, t + 6 * N + p, t + 7 * N + p, ld, lr, sums);
+               unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p, fold_.data() + 2 * N + p, fold_.data() + 3 * N + p, t + p,
+               t + N + p, t + 2 * N + p, t + 3 * N + p, t + 4 * N + p, t + 5 * N + p, t + 6 * N + p, t + 7 * N + p, ld, lr, sums);
         i += len;
       }
     }

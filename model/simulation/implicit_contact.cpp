@@ -1,5 +1,6 @@
 #include "model/simulation/implicit_contact.hpp"
 
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -12,9 +13,60 @@ namespace {
 constexpr double kDisplacementStep_m = 1e-8;
 constexpr double kVelocityStep_m_s = 1e-5;
 
-constexpr int kMaxUnknowns = 3 * 2 * kPoints;
-using Square = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxUnknowns, kMaxUnknowns>;
-using Column = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxUnknowns, 1>;
+// The points in contact (wheel, point), in order; each has 3 unknowns.
+struct Unknowns {
+  std::array<int, 2 * kPoints> wheel_of{}, point_of{};
+  int points = 0;
+};
+
+// The linearised system for M points in contact, in fixed-size matrices: with Eigen's
+// dynamic-size ones (at most 18 x 18) the solve took 1.2 us of a 23 us fast step, most of it in
+// the dynamic LU's overhead at these sizes.
+template <int M>
+ContactIncrements solve_fixed(const ImplicitContactSystem& sys, const Unknowns& u) {
+  using Square = Eigen::Matrix<double, 3 * M, 3 * M>;
+  using Column = Eigen::Matrix<double, 3 * M, 1>;
+  const auto& wheel_of = u.wheel_of;
+  const auto& point_of = u.point_of;
+  ContactIncrements r;
+  Square Gq, Gv;
+  for (int a = 0; a < M; ++a) {
+    for (int b = 0; b < M; ++b) {
+      const int wa = wheel_of[a], wb = wheel_of[b];
+      Gq.template block<3, 3>(3 * a, 3 * b) = sys.wheel_position.block<3, 3>(3 * wa, 3 * wb);
+      Gv.template block<3, 3>(3 * a, 3 * b) = sys.wheel_velocity.block<3, 3>(3 * wa, 3 * wb);
+      if (wa != wb) continue;
+      // The rail moves against the wheel (its load is -F): its compliance adds.
+      const auto Ea = track::offset_matrix(sys.rail_offset_m[wa][point_of[a]]);
+      const auto Eb = track::offset_matrix(sys.rail_offset_m[wb][point_of[b]]);
+      Gq.template block<3, 3>(3 * a, 3 * b) += Ea * sys.rail_position[wa] * Eb.transpose();
+      Gv.template block<3, 3>(3 * a, 3 * b) += Ea * sys.rail_velocity[wa] * Eb.transpose();
+    }
+  }
+  Square JG;
+  Column rhs, Jk, kq, kv;
+  for (int a = 0; a < M; ++a) {
+    const int w = wheel_of[a], i = point_of[a];
+    const Eigen::Matrix<double, 3, 6>& J = sys.jacobian[w].point[i];
+    JG.template middleRows<3>(3 * a).noalias() =
+        J.leftCols<3>() * Gq.template middleRows<3>(3 * a) + J.rightCols<3>() * Gv.template middleRows<3>(3 * a);
+    kq.template segment<3>(3 * a) = sys.known_displacement[w][i];
+    kv.template segment<3>(3 * a) = sys.known_velocity[w][i];
+    Jk.template segment<3>(3 * a) = J.leftCols<3>() * sys.known_displacement[w][i] + J.rightCols<3>() * sys.known_velocity[w][i];
+    rhs.template segment<3>(3 * a) = sys.predicted_minus_old[w][i] + Jk.template segment<3>(3 * a);
+  }
+  const Square A = Square::Identity() - JG;
+  const Column D = A.partialPivLu().solve(rhs);
+  if (!D.allFinite()) throw std::runtime_error("implicit contact: the linearised contact system is singular");
+  const Column dq = Gq * D + kq, dv = Gv * D + kv, dF = JG * D + Jk;
+  for (int a = 0; a < M; ++a) {
+    const int w = wheel_of[a], i = point_of[a];
+    r.force_change[w][i] = dF.template segment<3>(3 * a);
+    r.displacement[w][i] = dq.template segment<3>(3 * a);
+    r.velocity[w][i] = dv.template segment<3>(3 * a);
+  }
+  return r;
+}
 
 }  // namespace
 
@@ -41,52 +93,29 @@ ContactJacobian contact_jacobian(const CoupledModel& model, Wheel wheel, const W
 }
 
 ContactIncrements solve_contact_increments(const ImplicitContactSystem& sys) {
-  // The points in contact, in order; each has 3 unknowns.
-  std::array<int, 2 * kPoints> wheel_of{}, point_of{};
-  int m = 0;
+  Unknowns u;
   for (int w = 0; w < 2; ++w) {
     for (int i = 0; i < kPoints; ++i) {
-      if (sys.in_contact[w][i]) wheel_of[m] = w, point_of[m] = i, ++m;
+      if (sys.in_contact[w][i]) u.wheel_of[u.points] = w, u.point_of[u.points] = i, ++u.points;
     }
   }
-  ContactIncrements r;
-  if (m == 0) return r;
-  Square Gq(3 * m, 3 * m), Gv(3 * m, 3 * m);
-  for (int a = 0; a < m; ++a) {
-    for (int b = 0; b < m; ++b) {
-      const int wa = wheel_of[a], wb = wheel_of[b];
-      Gq.block<3, 3>(3 * a, 3 * b) = sys.wheel_position.block<3, 3>(3 * wa, 3 * wb);
-      Gv.block<3, 3>(3 * a, 3 * b) = sys.wheel_velocity.block<3, 3>(3 * wa, 3 * wb);
-      if (wa != wb) continue;
-      // The rail moves against the wheel (its load is -F): its compliance adds.
-      const auto Ea = track::offset_matrix(sys.rail_offset_m[wa][point_of[a]]);
-      const auto Eb = track::offset_matrix(sys.rail_offset_m[wb][point_of[b]]);
-      Gq.block<3, 3>(3 * a, 3 * b) += Ea * sys.rail_position[wa] * Eb.transpose();
-      Gv.block<3, 3>(3 * a, 3 * b) += Ea * sys.rail_velocity[wa] * Eb.transpose();
-    }
+  static_assert(2 * kPoints == 6, "solve_contact_increments dispatches up to six points in contact");
+  switch (u.points) {
+    case 0:
+      return {};
+    case 1:
+      return solve_fixed<1>(sys, u);
+    case 2:
+      return solve_fixed<2>(sys, u);
+    case 3:
+      return solve_fixed<3>(sys, u);
+    case 4:
+      return solve_fixed<4>(sys, u);
+    case 5:
+      return solve_fixed<5>(sys, u);
+    default:
+      return solve_fixed<6>(sys, u);
   }
-  Square JG(3 * m, 3 * m);
-  Column rhs(3 * m), Jk(3 * m), kq(3 * m), kv(3 * m);
-  for (int a = 0; a < m; ++a) {
-    const int w = wheel_of[a], i = point_of[a];
-    const Eigen::Matrix<double, 3, 6>& J = sys.jacobian[w].point[i];
-    JG.middleRows(3 * a, 3).noalias() = J.leftCols<3>() * Gq.middleRows(3 * a, 3) + J.rightCols<3>() * Gv.middleRows(3 * a, 3);
-    kq.segment<3>(3 * a) = sys.known_displacement[w][i];
-    kv.segment<3>(3 * a) = sys.known_velocity[w][i];
-    Jk.segment<3>(3 * a) = J.leftCols<3>() * sys.known_displacement[w][i] + J.rightCols<3>() * sys.known_velocity[w][i];
-    rhs.segment<3>(3 * a) = sys.predicted_minus_old[w][i] + Jk.segment<3>(3 * a);
-  }
-  const Square A = Square::Identity(3 * m, 3 * m) - JG;
-  const Column D = A.partialPivLu().solve(rhs);
-  if (!D.allFinite()) throw std::runtime_error("implicit contact: the linearised contact system is singular");
-  const Column dq = Gq * D + kq, dv = Gv * D + kv, dF = JG * D + Jk;
-  for (int a = 0; a < m; ++a) {
-    const int w = wheel_of[a], i = point_of[a];
-    r.force_change[w][i] = dF.segment<3>(3 * a);
-    r.displacement[w][i] = dq.segment<3>(3 * a);
-    r.velocity[w][i] = dv.segment<3>(3 * a);
-  }
-  return r;
 }
 
 void apply_increments(Wheel wheel, const ContactIncrements& d, WheelRail& out) {

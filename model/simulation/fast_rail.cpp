@@ -7,6 +7,8 @@
 #include <tuple>
 #include <vector>
 
+#include "model/simd/packets.hpp"
+
 namespace railvv::simulation {
 
 namespace {
@@ -54,9 +56,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
     double* __restrict fold_qs, double* __restrict fold_vc, double* __restrict fold_vs, double* __restrict tq_c, double* __restrict tq_s,
     double* __restrict tv_c, double* __restrict tv_s, double* __restrict uq_s, double* __restrict uq_c, double* __restrict uv_s,
     double* __restrict uv_c, double ld, double lr, double* __restrict sums) {
-  // One pair j in lane l; the full packets with a constant width, then the rest (a packet
-  // loop of variable width vectorised worse: 5-10 % of the pass in a microbenchmark).
-  auto pair = [&](int j, int l) __attribute__((always_inline)) {
+  simd::for_each_in_packets<kLanes>(len, [&](int j, int l) RAILVV_ALWAYS_INLINE {
     double q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
     if constexpr (kLoad) {
       const double c = cos_load[j], s = sin_load[j];
@@ -121,12 +121,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
         uv_c[j] -= abv * c;
       }
     }
-  };
-  int j0 = 0;
-  for (; j0 + kLanes <= len; j0 += kLanes) {
-    for (int l = 0; l < kLanes; ++l) pair(j0 + l, l);
-  }
-  for (int l = 0; j0 + l < len; ++l) pair(j0 + l, l);
+  });
 }
 
 using Segment = decltype(&segment<true, true, true, true, true>);

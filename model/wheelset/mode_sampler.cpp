@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/simd/packets.hpp"
 #include "model/wheelset/fe_assembly.hpp"
 #include "model/wheelset/harmonic_field.hpp"
 
@@ -110,18 +111,14 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
   for (int c = 0; c < 3; ++c) {
     const double *__restrict ac = a + n * c, *__restrict bc = b + n * c, *__restrict lac = la + n * c, *__restrict lbc = lb + n * c;
     double s[6][kLanes] = {};
-    for (int m0 = 0; m0 < n; m0 += kLanes) {
-      const int width = std::min(kLanes, n - m0);
-      for (int l = 0; l < width; ++l) {
-        const int m = m0 + l;
-        s[0][l] += ac[m] * q[m];
-        s[1][l] += bc[m] * q[m];
-        s[2][l] += ac[m] * v[m];
-        s[3][l] += bc[m] * v[m];
-        s[4][l] += lac[m] * q[m];
-        s[5][l] += lbc[m] * q[m];
-      }
-    }
+    simd::for_each_in_packets<kLanes>(n, [&](int m, int l) RAILVV_ALWAYS_INLINE {
+      s[0][l] += ac[m] * q[m];
+      s[1][l] += bc[m] * q[m];
+      s[2][l] += ac[m] * v[m];
+      s[3][l] += bc[m] * v[m];
+      s[4][l] += lac[m] * q[m];
+      s[5][l] += lbc[m] * q[m];
+    });
     for (int j = 0; j < 6; ++j) {
       double sum = 0.0;
       for (int l = 0; l < kLanes; ++l) sum += s[j][l];

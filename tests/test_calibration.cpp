@@ -26,8 +26,12 @@ using namespace railvv::calibration;
 
 namespace {
 
+constexpr char kModule[] = "calibration";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
+
 fs::path temp_file(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("railvv-calib-" + std::to_string(::getpid()) + "-" + name);
+  const fs::path p = test::scratch_dir(kModule) / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -412,7 +416,7 @@ BOOST_AUTO_TEST_SUITE(command)
 BOOST_AUTO_TEST_CASE(bad_data_exits_2_with_file_and_row) {
   const auto deck_file = temp_file("cmd.toml", "[calibration.global]\nmax_evaluations = 5\n");
   const auto data = temp_file("cmd.csv", "f_Hz,receptance_m_per_N\n100,1e-9\n90,1e-9\n");
-  const auto log = fs::temp_directory_path() / ("railvv-calib-" + std::to_string(::getpid()) + "-cmd.log");
+  const auto log = test::scratch_dir(kModule) / "cmd.log";
   const std::string cmd = std::string(RAILVV_BINARY) + " calibrate track " + deck_file.string() +
                           " --data " + data.string() + " --out /dev/null >" + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());

@@ -21,8 +21,12 @@ namespace {
 
 const fs::path kIso = deck::source_dir() / "references/excitation/iso3095_rail_roughness_limit.csv";
 
+constexpr char kModule[] = "excitation";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
+
 fs::path scratch_file(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("railvv-exc-" + std::to_string(::getpid()) + "-" + name);
+  const fs::path p = test::scratch_dir(kModule) / name;
   std::ofstream(p) << text;
   return p;
 }

@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE wheelset
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdlib>
@@ -22,11 +24,11 @@ namespace {
 const std::filesystem::path kRoot = deck::source_dir();
 const std::filesystem::path kSection = kRoot / deck::kDefaultWheelsetSection;
 
-std::filesystem::path temp_dir() {
-  auto d = std::filesystem::temp_directory_path() / ("railvv_test_wheelset_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d);
-  return d;
-}
+constexpr char kModule[] = "wheelset";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
+
+std::filesystem::path temp_dir() { return test::scratch_dir(kModule); }
 
 std::filesystem::path write_csv(const std::string& name, const std::string& body) {
   const auto p = temp_dir() / name;

@@ -217,9 +217,8 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
   forces_->evaluate(wheel, out.geometry, in, running_, out.forces);
   if (inputs) {
     inputs->input = in;
-    inputs->phi.resize(3, n);
-    Eigen::Matrix3Xd L_phi(3, n);
-    surface_[j]->evaluate(y_surface[primary], inputs->phi, L_phi);
+    inputs->phi.resize(n, 3);
+    surface_[j]->shapes(y_surface[primary], inputs->phi);
     inputs->rail_offset_m = offset;
   }
   track::AxisVector rail_load = track::AxisVector::Zero();  // on the rail axis at x (eq. 33's E^T F)

@@ -67,11 +67,11 @@ struct WheelRail {
 
 // The contact's inputs at one evaluation, for integrators that step the contact implicitly
 // (FastIntegrator): the force model's input, the wheel's mode shapes at the primary point
-// (3 x modes; its spin-mode column acts through the rates only, see configuration()) and every
+// (modes x 3; its spin-mode row acts through the rates only, see configuration()) and every
 // point's rail offset of eq. (33).
 struct ContactInputs {
   contact::WheelInput input;
-  Eigen::Matrix3Xd phi;
+  Eigen::Matrix<double, Eigen::Dynamic, 3> phi;
   std::array<Eigen::Vector2d, contact::kMaxContactPoints> rail_offset_m{};
 };
 

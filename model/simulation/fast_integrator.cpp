@@ -175,7 +175,7 @@ void FastIntegrator::finish_contact(bool implicit) {
     for (Wheel w : geometry::kWheels) {
       const int k = geometry::index(w), j = track::index_of(side_of(w));
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
-      phi.middleCols<3>(3 * k) = contact_inputs_[k].phi.transpose();
+      phi.middleCols<3>(3 * k) = contact_inputs_[k].phi;
       sys.rail_position[k] = rails_[j].point_compliance()[0];
       sys.rail_velocity[k] = rails_[j].point_compliance()[1];
       // The supports' step moves the rail at the contact too (solved first, solve_supports).

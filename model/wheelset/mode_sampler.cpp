@@ -92,6 +92,11 @@ std::pair<int, double> SurfaceModeTable::node(double y) const {
   return {k, x - k};
 }
 
+void SurfaceModeTable::shapes(double y, Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3>> phi) const {
+  const auto [k, t] = node(y);
+  phi = (1.0 - t) * phi_[k] + t * phi_[k + 1];
+}
+
 void SurfaceModeTable::evaluate(double y, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const {
   const auto [k, t] = node(y);
   phi = ((1.0 - t) * phi_[k] + t * phi_[k + 1]).transpose();

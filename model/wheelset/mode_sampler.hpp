@@ -52,6 +52,8 @@ class SurfaceModeTable {
                    double y_to_m, double step_m, double theta_rad);
   // Linear interpolation in y; throws std::out_of_range outside [y_from, y_to].
   void evaluate(double y_m, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const;
+  // Phi(y) alone, modes x 3 (the table's own layout: no transpose), for a step's implicit contact.
+  void shapes(double y_m, Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3>> phi) const;
   // Phi(y) q, Phi(y) qdot and L Phi(y) q, as evaluate() and the products give.
   struct Motion {
     Eigen::Vector3d displacement, rate, convective;

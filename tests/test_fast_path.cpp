@@ -315,6 +315,55 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(implicit_contact)
 
+// The contact's Jacobian against central differences of the force model at the steady state:
+// the displacement columns through the penetration, p + n . dr (dF/dp n^T), and the velocity
+// columns. Tolerance 1e-3 of the column: the Jacobian's forward differences (steps 1e-8 m, 1e-5
+// m/s) against central ones of the same steps differ by the force's curvature over half a step,
+// up to 1.1e-4 here (the creep force's saturation in the velocity columns).
+BOOST_AUTO_TEST_CASE(the_jacobian_is_the_force_models_derivative) {
+  const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
+  simulation::CoupledState s = simulation::solve_steady_state(model).state;
+  for (geometry::Wheel w : geometry::kWheels) {
+    const track::Side side = w == geometry::Wheel::outer ? track::Side::outer : track::Side::inner;
+    const track::CyclicRail& rail = model.track().rail(side);
+    track::ModeShapes shapes(rail.mode_count());
+    rail.shapes(model.rail_position_m(w, s.t_s), shapes);
+    const int j = track::index_of(side);
+    const track::RailMotion motion = track::motion(shapes, s.track.q[j], s.track.qdot[j]);
+    simulation::WheelRail at;
+    simulation::ContactInputs inputs;
+    Eigen::VectorXd Q = Eigen::VectorXd::Zero(model.wheelset_modes());
+    model.evaluate_contact(w, s, motion, at, Q, &inputs);
+    const simulation::ContactJacobian J = simulation::contact_jacobian(model, w, at, inputs.input);
+    int checked = 0;
+    for (int i = 0; i < simulation::kPoints; ++i) {
+      if (!at.geometry.points[i].active || !at.forces.points[i].in_contact) continue;
+      const Eigen::Vector3d n = contact::normal_into_rail(w, at.geometry.points[i].gamma_rad);
+      for (int k = 0; k < 6; ++k) {
+        const double step = k < 3 ? 1e-8 : 1e-5;
+        std::array<contact::WheelForces, 2> f;
+        for (int sign = 0; sign < 2; ++sign) {
+          contact::WheelInput p = inputs.input;
+          const double d = sign == 0 ? step : -step;
+          if (k < 3) {
+            p.points[i].penetration_m += d * n(k);
+          } else {
+            p.points[i].relative_velocity_m_s(k - 3) += d;
+          }
+          model.contact_forces().evaluate(w, at.geometry, p, model.running_conditions(), f[sign]);
+        }
+        const Eigen::Vector3d central = (f[0].points[i].on_wheel_N - f[1].points[i].on_wheel_N) / (2.0 * step);
+        const double scale = std::max(J.point[i].col(k).norm(), central.norm());
+        BOOST_TEST_MESSAGE(geometry::name(w) << " point " << i << " column " << k << ": " << J.point[i].col(k).transpose() << " vs "
+                                             << central.transpose());
+        BOOST_TEST((J.point[i].col(k) - central).norm() <= 1e-3 * scale + 1e-6);
+      }
+      ++checked;
+    }
+    BOOST_TEST(checked >= 1);
+  }
+}
+
 // The linearised end-of-step force with motion the other forces' ramps add (k): F_{n+1} = F* +
 // J (G D + k), D = F_{n+1} - F_n, for one point of each wheel.
 BOOST_AUTO_TEST_CASE(known_increments_enter_the_linearisation) {

@@ -72,22 +72,31 @@ ContactIncrements solve_fixed(const ImplicitContactSystem& sys, const Unknowns& 
 
 ContactJacobian contact_jacobian(const CoupledModel& model, Wheel wheel, const WheelRail& at, const contact::WheelInput& in) {
   // Each point's force depends on its own input alone: one perturbation of all points at once
-  // gives every point's derivative.
+  // gives every point's derivative. Its displacement enters only as the penetration, the
+  // relative displacement along the normal into the rail n, so the displacement columns are
+  // dF/dp n^T from one perturbation of p (not three of the displacement along x, y, z).
   ContactJacobian J;
   contact::WheelForces perturbed;
-  for (int k = 0; k < 6; ++k) {
+  for (int k = 0; k < 4; ++k) {
     contact::WheelInput p = in;
-    const double step = k < 3 ? kDisplacementStep_m : kVelocityStep_m_s;
+    const double step = k == 0 ? kDisplacementStep_m : kVelocityStep_m_s;
     for (int i = 0; i < kPoints; ++i) {
       if (!at.geometry.points[i].active) continue;
-      if (k < 3) {
-        p.points[i].penetration_m += step * contact::normal_into_rail(wheel, at.geometry.points[i].gamma_rad)(k);
+      if (k == 0) {
+        p.points[i].penetration_m += step;
       } else {
-        p.points[i].relative_velocity_m_s(k - 3) += step;
+        p.points[i].relative_velocity_m_s(k - 1) += step;
       }
     }
     model.contact_forces().evaluate(wheel, at.geometry, p, model.running_conditions(), perturbed);
-    for (int i = 0; i < kPoints; ++i) J.point[i].col(k) = (perturbed.points[i].on_wheel_N - at.forces.points[i].on_wheel_N) / step;
+    for (int i = 0; i < kPoints; ++i) {
+      const Eigen::Vector3d derivative = (perturbed.points[i].on_wheel_N - at.forces.points[i].on_wheel_N) / step;
+      if (k == 0) {
+        J.point[i].leftCols<3>() = derivative * contact::normal_into_rail(wheel, at.geometry.points[i].gamma_rad).transpose();
+      } else {
+        J.point[i].col(2 + k) = derivative;
+      }
+    }
   }
   return J;
 }

@@ -72,20 +72,30 @@ ContactIncrements solve_fixed(const ImplicitContactSystem& sys, const Unknowns& 
 
 ContactJacobian contact_jacobian(const CoupledModel& model, Wheel wheel, const WheelRail& at, const contact::WheelInput& in) {
   // Each point's force depends on its own input alone: one perturbation of all points at once
-  // gives every point's derivative. Its displacement enters only as the penetration, the
-  // relative displacement along the normal into the rail n, so the displacement columns are
-  // dF/dp n^T from one perturbation of p (not three of the displacement along x, y, z).
+  // gives every point's derivative. And its motion enters the force model (ContactForceModel::
+  // evaluate) through three numbers only: the penetration, the relative displacement along the
+  // normal into the rail n; the relative velocity along x; and along the contact plane's lateral
+  // direction t (the creepages). So J = [dF/dp n^T, dF/dv_x e_x^T + dF/dv_t t^T] from three
+  // perturbations, not six (tests/test_fast_path.cpp checks all six columns against central
+  // differences, which a force model with another input would fail).
   ContactJacobian J;
   contact::WheelForces perturbed;
-  for (int k = 0; k < 4; ++k) {
+  const double sigma = geometry::side_sign(wheel);
+  auto lateral = [&](int i) {
+    const double gamma = at.geometry.points[i].gamma_rad;
+    return Eigen::Vector3d(0.0, std::cos(gamma), sigma * std::sin(gamma));
+  };
+  for (int k = 0; k < 3; ++k) {
     contact::WheelInput p = in;
     const double step = k == 0 ? kDisplacementStep_m : kVelocityStep_m_s;
     for (int i = 0; i < kPoints; ++i) {
       if (!at.geometry.points[i].active) continue;
       if (k == 0) {
         p.points[i].penetration_m += step;
+      } else if (k == 1) {
+        p.points[i].relative_velocity_m_s.x() += step;
       } else {
-        p.points[i].relative_velocity_m_s(k - 1) += step;
+        p.points[i].relative_velocity_m_s += step * lateral(i);
       }
     }
     model.contact_forces().evaluate(wheel, at.geometry, p, model.running_conditions(), perturbed);
@@ -93,8 +103,10 @@ ContactJacobian contact_jacobian(const CoupledModel& model, Wheel wheel, const W
       const Eigen::Vector3d derivative = (perturbed.points[i].on_wheel_N - at.forces.points[i].on_wheel_N) / step;
       if (k == 0) {
         J.point[i].leftCols<3>() = derivative * contact::normal_into_rail(wheel, at.geometry.points[i].gamma_rad).transpose();
+      } else if (k == 1) {
+        J.point[i].rightCols<3>() = derivative * Eigen::RowVector3d::UnitX();
       } else {
-        J.point[i].col(2 + k) = derivative;
+        J.point[i].rightCols<3>() += derivative * lateral(i).transpose();
       }
     }
   }

@@ -80,11 +80,7 @@ ContactJacobian contact_jacobian(const CoupledModel& model, Wheel wheel, const W
   // differences, which a force model with another input would fail).
   ContactJacobian J;
   contact::WheelForces perturbed;
-  const double sigma = geometry::side_sign(wheel);
-  auto lateral = [&](int i) {
-    const double gamma = at.geometry.points[i].gamma_rad;
-    return Eigen::Vector3d(0.0, std::cos(gamma), sigma * std::sin(gamma));
-  };
+  auto lateral = [&](int i) { return contact::lateral_tangent(wheel, at.geometry.points[i].gamma_rad); };
   for (int k = 0; k < 3; ++k) {
     contact::WheelInput p = in;
     const double step = k == 0 ? kDisplacementStep_m : kVelocityStep_m_s;

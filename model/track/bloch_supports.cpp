@@ -32,7 +32,21 @@ BlochSupports::BlochSupports(const Track& track)
       C_(track.station().damping()),
       inverse_sleeper_inertia_(track.station().sleeper_inertia().cwiseInverse()) {
   constexpr Family row_family[3] = {Family::lateral, Family::vertical, Family::torsion};
+  // Where each Bloch index p lands among the harmonics: p and N - p meet in one, the sine's with
+  // opposite signs (sin(2 pi (N - p) i / N) = -sin(2 pi p i / N)); the sine vanishes at every
+  // station for p = 0, N/2 (harmonic 0 with sign 0).
   const int half = N_ / 2;
+  for (std::vector<int>* v : {&folding_.cos_column, &folding_.sin_column}) v->resize(N_);
+  for (std::vector<double>* v : {&folding_.sin_sign, &folding_.cos_factor, &folding_.sin_factor}) v->resize(N_);
+  for (int p = 0; p < N_; ++p) {
+    const int folded = std::min(p, N_ - p);
+    const bool vanishes = folded == 0 || 2 * folded == N_;
+    folding_.cos_column[p] = folded;
+    folding_.sin_column[p] = vanishes ? 0 : half + folded;
+    folding_.sin_sign[p] = vanishes ? 0.0 : p == folded ? 1.0 : -1.0;
+    folding_.cos_factor[p] = D_(folding_.cos_column[p]);
+    folding_.sin_factor[p] = folding_.sin_sign[p] * D_(folding_.sin_column[p]);
+  }
   for (Side side : kSides) {
     const CyclicRail& rail = track.rail(side);
     // The Bloch folding needs sleeper i at exactly i L / N.
@@ -51,33 +65,15 @@ BlochSupports::BlochSupports(const Track& track)
         if (f.first < 0) f.first = r;
         if (r != f.first + f.count) throw std::logic_error("BlochSupports: the rail's mode families are not contiguous");
         ++f.count;
-        const int p = m.n % N_, folded = std::min(p, N_ - p);
-        if (m.parity == Parity::cosine) {
-          column.push_back(folded);
-          weight.push_back(m.displacement_amplitude);
-        } else {
-          // sin(2 pi (N - p) i / N) = -sin(2 pi p i / N); sin vanishes at every station for p = 0, N/2.
-          const bool vanishes = folded == 0 || 2 * folded == N_;
-          column.push_back(vanishes ? 0 : half + folded);
-          weight.push_back(vanishes ? 0.0 : (p == folded ? 1.0 : -1.0) * m.displacement_amplitude);
-        }
+        const int p = m.n % N_;
+        const bool cosine = m.parity == Parity::cosine;
+        column.push_back(cosine ? folding_.cos_column[p] : folding_.sin_column[p]);
+        weight.push_back((cosine ? 1.0 : folding_.sin_sign[p]) * m.displacement_amplitude);
       }
       f.first = std::max(f.first, 0);
       f.column = Eigen::Map<Eigen::ArrayXi>(column.data(), static_cast<Eigen::Index>(column.size()));
       f.weight = Eigen::Map<Eigen::ArrayXd>(weight.data(), static_cast<Eigen::Index>(weight.size()));
     }
-  }
-  // unfold_row()'s gather: p and N - p meet in one harmonic, the sine's with opposite signs; a
-  // sine that vanishes at every station (p = 0, N/2) reads harmonic 0 with factor 0.
-  for (std::vector<int>* v : {&unfold_.cos_column, &unfold_.sin_column}) v->resize(N_);
-  for (std::vector<double>* v : {&unfold_.cos_factor, &unfold_.sin_factor}) v->resize(N_);
-  for (int p = 0; p < N_; ++p) {
-    const int folded = std::min(p, N_ - p);
-    const bool vanishes = folded == 0 || 2 * folded == N_;
-    unfold_.cos_column[p] = folded;
-    unfold_.cos_factor[p] = D_(folded);
-    unfold_.sin_column[p] = vanishes ? 0 : half + folded;
-    unfold_.sin_factor[p] = vanishes ? 0.0 : (p == folded ? 1.0 : -1.0) * D_(half + folded);
   }
 }
 
@@ -105,19 +101,21 @@ void BlochSupports::sleeper_accelerations(const Eigen::MatrixXd& F, Eigen::Matri
 }
 
 void BlochSupports::fold_row(const double* cosine, const double* sine, int row, Eigen::MatrixXd& U) const {
+  // folding_'s transpose written out by harmonic: as a scatter through folding_ it took 1 us more
+  // per fast step (12 calls).
   const int half = N_ / 2;
   for (int p = 0; p <= half; ++p) U(row, p) = cosine[p] + (p > 0 && N_ - p != p ? cosine[N_ - p] : 0.0);
   for (int p = 1; 2 * p < N_; ++p) U(row, half + p) = sine[p] - sine[N_ - p];
 }
 
 void BlochSupports::unfold_row(const Eigen::MatrixXd& F, int row, double* cosine, double* sine) const {
-  // A gather through each p's harmonic and factor (unfold_): branch-free, 2.5 times the speed of
+  // A gather through each p's harmonic and factor (folding_): branch-free, 2.5 times the speed of
   // working them out per p (12 calls per step on the fast path).
   if (F.rows() != 9 || F.cols() != N_) throw std::logic_error("BlochSupports::unfold_row: the harmonic forces are not 9 x N");
   const double* f = F.data() + row;
   for (int p = 0; p < N_; ++p) {
-    cosine[p] = unfold_.cos_factor[p] * f[9 * unfold_.cos_column[p]];
-    sine[p] = unfold_.sin_factor[p] * f[9 * unfold_.sin_column[p]];
+    cosine[p] = folding_.cos_factor[p] * f[9 * folding_.cos_column[p]];
+    sine[p] = folding_.sin_factor[p] * f[9 * folding_.sin_column[p]];
   }
 }
 

@@ -75,11 +75,12 @@ class BlochSupports {
   };
   int N_;
   std::array<std::array<RowFold, 3>, 2> folds_;  // [rail][axis row]
-  struct Unfold {  // per Bloch index p: the harmonics of its cos and sin and their factors (D, signed)
+  struct Folding {  // per Bloch index p: the harmonics of its cos and sin, the sin's sign, and
+                    // unfold_row()'s factors (D, signed)
     std::vector<int> cos_column, sin_column;
-    std::vector<double> cos_factor, sin_factor;
+    std::vector<double> sin_sign, cos_factor, sin_factor;
   };
-  Unfold unfold_;
+  Folding folding_;
   Eigen::MatrixXd W_;  // N x N: W(i, col) = harmonic col at station i
   Eigen::VectorXd D_;  // W^T W (diagonal)
   Matrix9d K_, C_;

@@ -41,10 +41,13 @@ inline std::filesystem::path cache_dir(const std::string& module) {
 }
 
 // The process's own folder (ctest runs a module's suites as concurrent processes, so the pid is in
-// the name), created on first use.
+// the name); scratch_dir() creates it on first use.
+inline std::filesystem::path scratch_path(const std::string& module) {
+  return std::filesystem::temp_directory_path() / ("railvv-test-" + module + "-scratch-" + std::to_string(::getpid()));
+}
+
 inline std::filesystem::path scratch_dir(const std::string& module) {
-  const std::filesystem::path p =
-      std::filesystem::temp_directory_path() / ("railvv-test-" + module + "-scratch-" + std::to_string(::getpid()));
+  const std::filesystem::path p = scratch_path(module);
   std::filesystem::create_directories(p);
   return p;
 }
@@ -54,7 +57,7 @@ template <const char* kModule>
 struct RemoveScratchAtEnd {
   ~RemoveScratchAtEnd() {
     std::error_code ignored;  // nothing to report at exit: a left folder is only untidy
-    std::filesystem::remove_all(scratch_dir(kModule), ignored);
+    std::filesystem::remove_all(scratch_path(kModule), ignored);
   }
 };
 

@@ -136,6 +136,10 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   out.figures.push_back({"fast: contact per step", fast.timing->contact_s * per, "us", "", std::nullopt});
   out.figures.push_back({"fast: wheelset per step", fast.timing->wheelset_s * per, "us", "", std::nullopt});
   out.figures.push_back({"fast: track per step", fast.timing->track_s * per, "us", "", std::nullopt});
+  out.figures.push_back({"fast: of the track, the rails' passes over their modes", fast.timing->rails_s * per, "us", "", std::nullopt});
+  // What a step may cost for the target (the time step over the target real-time factor), against
+  // which the parts above read directly.
+  out.figures.push_back({"fast: step budget of the target real-time factor", 1e6 * h_fast / rtf_target, "us", "", std::nullopt});
   out.figures.push_back({"fast: integrator set-up", 1e3 * fast.setup_s, "ms", "", std::nullopt});
   const double cached_s = model_and_steady_s + fast.setup_s;
   out.figures.push_back({"fast: precomputation, cached (model, steady state, set-up)", cached_s, "s", "<= 1 s (issue 9)", cached_s <= 1.0});

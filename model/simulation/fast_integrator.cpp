@@ -81,7 +81,8 @@ Eigen::Map<Eigen::VectorXd> flat(Eigen::MatrixXd& m) { return {m.data(), m.size(
 std::string StepTiming::summary(long steps) const {
   std::ostringstream s;
   const double per = steps > 0 ? 1e6 / steps : 0.0;
-  s << "per step: contact " << contact_s * per << " us, wheelset " << wheelset_s * per << " us, track " << track_s * per << " us";
+  s << "per step: contact " << contact_s * per << " us, wheelset " << wheelset_s * per << " us, track " << track_s * per
+    << " us (the rails' passes " << rails_s * per << " us)";
   return s.str();
 }
 
@@ -160,6 +161,7 @@ void FastIntegrator::evaluate(bool advance) {
   coupling_off_.subtract_product(wheelset_coordinates_, e.qdd);
   const auto t3 = Clock::now();
   timing_.track_s += seconds(t0, t1);
+  timing_.rails_s += seconds(t0, t1);
   timing_.contact_s += seconds(t1, t2);
   timing_.wheelset_s += seconds(t2, t3);
 }
@@ -250,6 +252,7 @@ void FastIntegrator::step() {
       timing_.contact_s += start_->timing().contact_s;
       timing_.wheelset_s += start_->timing().wheelset_s;
       timing_.track_s += start_->timing().track_s;
+      timing_.rails_s += start_->timing().rails_s;
       start_.reset();
       start_from_state();
     }

@@ -66,6 +66,8 @@ struct StepTiming {
   double wheelset_s = 0.0;  // seats, off-diagonal eq. (26), the wheelset's exact step
   double track_s = 0.0;     // the rails' passes (their step, their sums at the contacts, their
                             // loads), the support forces (Bloch) and the sleepers' step
+  double rails_s = 0.0;     // of track_s, the rails' passes over their modes alone (FastRail::sample):
+                            // the part of a step that no choice of support or contact solve removes
   std::string summary(long steps) const;
 };
 

@@ -81,22 +81,40 @@ flat_angle_rad = 3.14159265358979
 
 }  // namespace
 
-// The rails' station harmonics of a state, folded by FastRail (its sample() without a step), and
-// the sleepers' rows: the motion BlochSupports' forces act on.
+// The rails' station harmonics of a state, folded mode by mode in double (each family's sums of
+// A q by Bloch index through BlochSupports::fold_row, as FastRail folds them in its pass), and the
+// sleepers' rows: the motion BlochSupports' forces act on, apart from FastRail's single precision.
 struct StationHarmonics {
   Eigen::MatrixXd U, V;
 };
-StationHarmonics station_harmonics(const track::Track& t, const track::BlochSupports& bloch, const track::TrackState& s) {
-  StationHarmonics h{Eigen::MatrixXd(9, t.sleepers()), Eigen::MatrixXd(9, t.sleepers())};
+StationHarmonics station_harmonics(const track::Track& t, const track::BlochSupports& bloch, const std::array<Eigen::VectorXd, 2>& q,
+                                   const std::array<Eigen::VectorXd, 2>& qdot, const Eigen::MatrixXd& sleeper,
+                                   const Eigen::MatrixXd& sleeper_rate) {
+  const int N = t.sleepers();
+  StationHarmonics h{Eigen::MatrixXd(9, N), Eigen::MatrixXd(9, N)};
   for (track::Side side : track::kSides) {
     const int j = track::index_of(side);
-    simulation::FastRail rail(t.rail(side), side, bloch, 1e-5);
-    rail.set_state(s.q[j], s.qdot[j]);
-    rail.sample(1.234, false, h.U, h.V);
+    const track::CyclicRail& rail = t.rail(side);
+    for (track::Family f : track::kFamilies) {
+      Eigen::ArrayXXd sums = Eigen::ArrayXXd::Zero(N, 4);  // A q (cos, sin), A qdot (cos, sin)
+      for (int r = 0; r < rail.mode_count(); ++r) {
+        const track::RailMode& m = rail.mode(r);
+        if (m.family != f) continue;
+        const int column = m.parity == track::Parity::cosine ? 0 : 1;
+        sums(m.n % N, column) += m.displacement_amplitude * q[j](r);
+        sums(m.n % N, 2 + column) += m.displacement_amplitude * qdot[j](r);
+      }
+      const int row = 3 * j + track::index_of(f);
+      bloch.fold_row(sums.col(0).data(), sums.col(1).data(), row, h.U);
+      bloch.fold_row(sums.col(2).data(), sums.col(3).data(), row, h.V);
+    }
   }
-  h.U.bottomRows(3) = bloch.to_harmonics(s.sleeper);
-  h.V.bottomRows(3) = bloch.to_harmonics(s.sleeper_rate);
+  h.U.bottomRows(3) = bloch.to_harmonics(sleeper);
+  h.V.bottomRows(3) = bloch.to_harmonics(sleeper_rate);
   return h;
+}
+StationHarmonics station_harmonics(const track::Track& t, const track::BlochSupports& bloch, const track::TrackState& s) {
+  return station_harmonics(t, bloch, s.q, s.qdot, s.sleeper, s.sleeper_rate);
 }
 
 // The generalised forces on one rail's modes of a load on its axis at x and of the harmonic
@@ -179,24 +197,22 @@ BOOST_AUTO_TEST_CASE(implicit_support_forces_are_the_forces_at_the_end_of_the_st
   bloch.harmonic_forces(start.U, start.V, F_predicted);
   const Eigen::MatrixXd F_old = 0.3 * F_predicted;
   bloch.implicit_forces(F_old, start.U, start.V, F);
-  // The ramp of F - F_old over the step on the rails (FastRail's correction) and on the sleepers.
-  Eigen::MatrixXd U_end(9, t.sleepers()), V_end(9, t.sleepers());
-  for (int j = 0; j < 2; ++j) {
-    rails[j].set_state(s.q[j], s.qdot[j]);
-    rails[j].sample(1.234, false, U_end, V_end);
-    rails[j].load(track::AxisVector::Zero(), F_old, false);
-    Eigen::VectorXd q, qdot;
-    rails[j].state(q, qdot);
-    rails[j].load(track::AxisVector::Zero(), F, true);
-    rails[j].state(q, qdot);
-    rails[j].sample(1.234, false, U_end, V_end);
+  // The ramp of F - F_old over the step on the rails (the modes' ramp responses to its generalised
+  // forces) and on the sleepers.
+  std::array<Eigen::VectorXd, 2> q_end, qdot_end;
+  for (track::Side side : track::kSides) {
+    const int j = track::index_of(side);
+    const Eigen::VectorXd Q = dense_generalised_forces(t, side, bloch, 0.0, track::AxisVector::Zero(), F - F_old);
+    q_end[j] = s.q[j] + rails[j].oscillators().position_ramp().matrix().cwiseProduct(Q);
+    qdot_end[j] = s.qdot[j] + rails[j].oscillators().velocity_ramp().matrix().cwiseProduct(Q);
   }
   Eigen::MatrixXd ds;
   bloch.sleeper_accelerations(F - F_old, ds);
-  U_end.bottomRows(3) = start.U.bottomRows(3) + sleeper.position_ramp()(0) * ds;
-  V_end.bottomRows(3) = start.V.bottomRows(3) + sleeper.velocity_ramp()(0) * ds;
+  StationHarmonics end = station_harmonics(t, bloch, q_end, qdot_end, s.sleeper, s.sleeper_rate);
+  end.U.bottomRows(3) += sleeper.position_ramp()(0) * ds;
+  end.V.bottomRows(3) += sleeper.velocity_ramp()(0) * ds;
   Eigen::MatrixXd F_end;
-  bloch.harmonic_forces(U_end, V_end, F_end);
+  bloch.harmonic_forces(end.U, end.V, F_end);
   BOOST_TEST(relative_difference(F, F_end) < 1e-10);
 }
 
@@ -231,6 +247,12 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(fast_rail)
 
+// FastRail's pass is in single precision (its header says why): its sums and steps agree with the
+// per-mode double arithmetic to float's 6e-8 times the cancellation of the sums over ~400-800
+// pairs of mixed sign and the coefficients' rounding (measured up to 7e-7 on these random
+// states). A wrong term, sign or index gives differences of 1e-3 to 1.
+constexpr double kSinglePrecision = 1e-5;
+
 // FastRail's pass against the closed-form shapes and the per-mode exact step: the motion at a
 // moving point, the fold onto the stations, and one step (the load's generalised forces, the
 // prediction and the correction).
@@ -259,11 +281,13 @@ BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_th
     Eigen::MatrixXd U(9, t.sleepers()), V(9, t.sleepers());
     const double x0 = 3.21, x1 = 3.21 + 41.7 * h;
     const track::RailMotion m0 = fast.sample(x0, false, U, V), r0 = dense_motion(x0, s.q[j], s.qdot[j]);
-    BOOST_TEST(relative_difference(m0.axis, r0.axis) < 1e-11);
-    BOOST_TEST(relative_difference(m0.slope, r0.slope) < 1e-11);
-    BOOST_TEST(relative_difference(m0.rate, r0.rate) < 1e-11);
-    BOOST_TEST(relative_difference(bloch.to_stations(U.middleRows(3 * j, 3)), dense.support_displacements(side, s.q[j])) < 1e-11);
-    BOOST_TEST(relative_difference(bloch.to_stations(V.middleRows(3 * j, 3)), dense.support_displacements(side, s.qdot[j])) < 1e-11);
+    BOOST_TEST(relative_difference(m0.axis, r0.axis) < kSinglePrecision);
+    BOOST_TEST(relative_difference(m0.slope, r0.slope) < kSinglePrecision);
+    BOOST_TEST(relative_difference(m0.rate, r0.rate) < kSinglePrecision);
+    BOOST_TEST(relative_difference(bloch.to_stations(U.middleRows(3 * j, 3)), dense.support_displacements(side, s.q[j])) <
+               kSinglePrecision);
+    BOOST_TEST(relative_difference(bloch.to_stations(V.middleRows(3 * j, 3)), dense.support_displacements(side, s.qdot[j])) <
+               kSinglePrecision);
     fast.load(load0, F0, false);
     const Eigen::VectorXd Q0 = dense_generalised_forces(t, side, bloch, x0, load0, F0);
 
@@ -271,14 +295,14 @@ BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_th
     Eigen::VectorXd q = s.q[j], v = s.qdot[j];
     fast.oscillators().predict(q, v, Q0);
     const track::RailMotion m1 = fast.sample(x1, true, U, V), r1 = dense_motion(x1, q, v);
-    BOOST_TEST(relative_difference(m1.axis, r1.axis) < 1e-11);
-    BOOST_TEST(relative_difference(m1.rate, r1.rate) < 1e-11);
+    BOOST_TEST(relative_difference(m1.axis, r1.axis) < kSinglePrecision);
+    BOOST_TEST(relative_difference(m1.rate, r1.rate) < kSinglePrecision);
     fast.oscillators().correct(q, v, Q0, dense_generalised_forces(t, side, bloch, x1, load1, F1));
     fast.load(load1, F1, true);
     Eigen::VectorXd fq, fv;
     fast.state(fq, fv);
-    BOOST_TEST(relative_difference(fq, q) < 1e-11);
-    BOOST_TEST(relative_difference(fv, v) < 1e-11);
+    BOOST_TEST(relative_difference(fq, q) < kSinglePrecision);
+    BOOST_TEST(relative_difference(fv, v) < kSinglePrecision);
   }
 }
 
@@ -306,8 +330,8 @@ BOOST_AUTO_TEST_CASE(the_support_response_is_the_ramp_correction_at_the_sampled_
     rail.shapes(x, phi);
     const Eigen::VectorXd dq = fast.oscillators().position_ramp().matrix().cwiseProduct(Q);
     const Eigen::VectorXd dqdot = fast.oscillators().velocity_ramp().matrix().cwiseProduct(Q);
-    BOOST_TEST(relative_difference(du, phi.value * dq) < 1e-11);
-    BOOST_TEST(relative_difference(dv, phi.value * dqdot) < 1e-11);
+    BOOST_TEST(relative_difference(du, phi.value * dq) < kSinglePrecision);
+    BOOST_TEST(relative_difference(dv, phi.value * dqdot) < kSinglePrecision);
   }
 }
 
@@ -392,8 +416,10 @@ BOOST_AUTO_TEST_CASE(known_increments_enter_the_linearisation) {
     // The rail moves against the wheel: its compliance through the point's offset adds.
     const auto E = track::offset_matrix(sys.rail_offset_m[w][0]);
     const Eigen::Vector3d Dw = D.segment<3>(3 * w);
-    const Eigen::Vector3d q = (sys.wheel_position * D).segment<3>(3 * w) + E * sys.rail_position[w] * E.transpose() * Dw + sys.known_displacement[w][0];
-    const Eigen::Vector3d v = (sys.wheel_velocity * D).segment<3>(3 * w) + E * sys.rail_velocity[w] * E.transpose() * Dw + sys.known_velocity[w][0];
+    const Eigen::Vector3d q =
+        (sys.wheel_position * D).segment<3>(3 * w) + E * sys.rail_position[w] * E.transpose() * Dw + sys.known_displacement[w][0];
+    const Eigen::Vector3d v =
+        (sys.wheel_velocity * D).segment<3>(3 * w) + E * sys.rail_velocity[w] * E.transpose() * Dw + sys.known_velocity[w][0];
     const Eigen::Vector3d expected = sys.jacobian[w].point[0].leftCols<3>() * q + sys.jacobian[w].point[0].rightCols<3>() * v;
     BOOST_TEST(relative_difference(d.force_change[w][0], expected) < 1e-9);
     BOOST_TEST(relative_difference(d.displacement[w][0], q) < 1e-12);
@@ -475,7 +501,8 @@ BOOST_AUTO_TEST_CASE(a_damped_oscillator_is_stepped_exactly) {
   const double wd = std::sqrt(k - 0.25 * c * c), sigma = 0.5 * c;
   const double A = 1.0 - a, B = (0.0 - b + sigma * A) / wd;  // homogeneous: e^{-sigma t}(A cos + B sin)
   const double e = std::exp(-sigma * h);
-  const double v_exact = b + e * (-sigma * (A * std::cos(wd * h) + B * std::sin(wd * h)) + wd * (-A * std::sin(wd * h) + B * std::cos(wd * h)));
+  const double v_exact =
+      b + e * (-sigma * (A * std::cos(wd * h) + B * std::sin(wd * h)) + wd * (-A * std::sin(wd * h) + B * std::cos(wd * h)));
   const double q_exact = a + b * h + e * (A * std::cos(wd * h) + B * std::sin(wd * h));
   BOOST_TEST(v(0) == v_exact, tt::tolerance(1e-10));
   BOOST_TEST(q(0) == q_exact, tt::tolerance(1e-10));
@@ -541,16 +568,16 @@ BOOST_AUTO_TEST_CASE(a_static_start_is_taken_in_substeps) {
   BOOST_TEST_REQUIRE(reference.state().t_s == h, tt::tolerance(1e-9));
   const double change_N = lateral_N(reference.evaluation()) - static_N;
   BOOST_TEST_MESSAGE("lateral force over the first step: static " << static_N << " N; at its end reference " << static_N + change_N
-                                                                   << " N, with the substeps " << first_N << " N, without "
-                                                                   << lateral_N(without_start.evaluation()) << " N");
+                                                                  << " N, with the substeps " << first_N << " N, without "
+                                                                  << lateral_N(without_start.evaluation()) << " N");
   // 2 % of the change: the substep's own error is 0.6 % of it here; a full step's is 7 %.
   BOOST_TEST(std::abs(first_N - (static_N + change_N)) < 0.02 * std::abs(change_N));
 }
 
 BOOST_AUTO_TEST_CASE(the_deck_selects_the_integrator) {
   BOOST_TEST((small_flat_scenario("fast").run.integrator == simulation::Integrator::fast));
-  BOOST_TEST((deck::read_scenario(deck::Deck::parse("[run]\nduration_s = 0.1\n", "d.toml")).run.integrator ==
-              simulation::Integrator::reference));
+  BOOST_TEST(
+      (deck::read_scenario(deck::Deck::parse("[run]\nduration_s = 0.1\n", "d.toml")).run.integrator == simulation::Integrator::reference));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -39,34 +39,35 @@ double signed_rotation(const track::RailMode& m) {
 // k_step j): the last load and its correction, the step with f_n held, the motion's sums at the
 // sampled x and the fold, pair by pair. Plain loops on restricted pointers in packets of kLanes
 // (the sums in kLanes partial sums), so that the compiler vectorises them for each target clone.
+// In FastRail::Real (single precision; the header says why), the sums' partial sums too.
 // A pair (q_c, q_s) moves the displacement row by A (cos q_c + sin q_s) and the rotation row by
 // B (sin q_c - cos q_s) (RailPointSampler's c_r, s_r of a cosine and a sine mode), the slopes
 // follow with k; its members' generalised forces are A (l_d cos + G_c) + B l_r sin and
 // A (l_d sin + G_s) - B l_r cos, G the unfolded support force factors.
 constexpr int kLanes = 8;
+using Real = FastRail::Real;
 
 template <bool kRotation, bool kLoad, bool kCorrect, bool kAdvance, bool kSample>
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void segment(
-    int len, const double* __restrict qq, const double* __restrict qv, const double* __restrict vq, const double* __restrict vv,
-    const double* __restrict fq, const double* __restrict fv, const double* __restrict rq, const double* __restrict rv,
-    const double* __restrict a_amp, const double* __restrict b_amp, double k_first, double k_step, double* __restrict qc,
-    double* __restrict qs, double* __restrict vc, double* __restrict vs, double* __restrict fc, double* __restrict fs,
-    const double* __restrict cos_now, const double* __restrict sin_now, const double* __restrict cos_load,
-    const double* __restrict sin_load, const double* __restrict gc, const double* __restrict gs, double* __restrict fold_qc,
-    double* __restrict fold_qs, double* __restrict fold_vc, double* __restrict fold_vs, double* __restrict tq_c, double* __restrict tq_s,
-    double* __restrict tv_c, double* __restrict tv_s, double* __restrict uq_s, double* __restrict uq_c, double* __restrict uv_s,
-    double* __restrict uv_c, double ld, double lr, double* __restrict sums) {
+    int len, const Real* __restrict qq, const Real* __restrict qv, const Real* __restrict vq, const Real* __restrict vv,
+    const Real* __restrict fq, const Real* __restrict fv, const Real* __restrict rq, const Real* __restrict rv,
+    const Real* __restrict a_amp, const Real* __restrict b_amp, Real k_first, Real k_step, Real* __restrict qc, Real* __restrict qs,
+    Real* __restrict vc, Real* __restrict vs, Real* __restrict fc, Real* __restrict fs, const Real* __restrict cos_now,
+    const Real* __restrict sin_now, const Real* __restrict cos_load, const Real* __restrict sin_load, const Real* __restrict gc,
+    const Real* __restrict gs, Real* __restrict fold_qc, Real* __restrict fold_qs, Real* __restrict fold_vc, Real* __restrict fold_vs,
+    Real* __restrict tq_c, Real* __restrict tq_s, Real* __restrict tv_c, Real* __restrict tv_s, Real* __restrict uq_s,
+    Real* __restrict uq_c, Real* __restrict uv_s, Real* __restrict uv_c, Real ld, Real lr, Real* __restrict sums) {
   simd::for_each_in_packets<kLanes>(len, [&](int j, int l) RAILVV_ALWAYS_INLINE {
-    double q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
+    Real q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
     if constexpr (kLoad) {
-      const double c = cos_load[j], s = sin_load[j];
-      double nf_c = a_amp[j] * (ld * c + gc[j]), nf_s = a_amp[j] * (ld * s + gs[j]);
+      const Real c = cos_load[j], s = sin_load[j];
+      Real nf_c = a_amp[j] * (ld * c + gc[j]), nf_s = a_amp[j] * (ld * s + gs[j]);
       if constexpr (kRotation) {
         nf_c += lr * b_amp[j] * s;
         nf_s -= lr * b_amp[j] * c;
       }
       if constexpr (kCorrect) {
-        const double df_c = nf_c - f_c, df_s = nf_s - f_s;
+        const Real df_c = nf_c - f_c, df_s = nf_s - f_s;
         q_c += rq[j] * df_c;
         q_s += rq[j] * df_s;
         v_c += rv[j] * df_c;
@@ -78,7 +79,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
       fs[j] = f_s;
     }
     if constexpr (kAdvance) {
-      const double nq_c = qq[j] * q_c + qv[j] * v_c + fq[j] * f_c, nq_s = qq[j] * q_s + qv[j] * v_s + fq[j] * f_s;
+      const Real nq_c = qq[j] * q_c + qv[j] * v_c + fq[j] * f_c, nq_s = qq[j] * q_s + qv[j] * v_s + fq[j] * f_s;
       v_c = vq[j] * q_c + vv[j] * v_c + fv[j] * f_c;
       v_s = vq[j] * q_s + vv[j] * v_s + fv[j] * f_s;
       q_c = nq_c;
@@ -91,14 +92,14 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
       vs[j] = v_s;
     }
     if constexpr (kSample) {
-      const double k_j = k_first + k_step * j;
-      const double c = cos_now[j], s = sin_now[j];
-      const double aq_c = a_amp[j] * q_c, aq_s = a_amp[j] * q_s, av_c = a_amp[j] * v_c, av_s = a_amp[j] * v_s;
+      const Real k_j = k_first + k_step * j;
+      const Real c = cos_now[j], s = sin_now[j];
+      const Real aq_c = a_amp[j] * q_c, aq_s = a_amp[j] * q_s, av_c = a_amp[j] * v_c, av_s = a_amp[j] * v_s;
       sums[0 * kLanes + l] += c * aq_c + s * aq_s;
       sums[1 * kLanes + l] += c * av_c + s * av_s;
       sums[2 * kLanes + l] += k_j * (c * aq_s - s * aq_c);
       if constexpr (kRotation) {
-        const double bq_c = b_amp[j] * q_c, bq_s = b_amp[j] * q_s;
+        const Real bq_c = b_amp[j] * q_c, bq_s = b_amp[j] * q_s;
         sums[3 * kLanes + l] += s * bq_c - c * bq_s;
         sums[4 * kLanes + l] += s * (b_amp[j] * v_c) - c * (b_amp[j] * v_s);
         sums[5 * kLanes + l] += k_j * (c * bq_c + s * bq_s);
@@ -108,13 +109,13 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
       fold_vc[j] += av_c;
       fold_vs[j] += av_s;
       // The transfer: this p's support force factors' ramp response at x (support_response()).
-      const double aaq = rq[j] * a_amp[j] * a_amp[j], aav = rv[j] * a_amp[j] * a_amp[j];
+      const Real aaq = rq[j] * a_amp[j] * a_amp[j], aav = rv[j] * a_amp[j] * a_amp[j];
       tq_c[j] += aaq * c;
       tq_s[j] += aaq * s;
       tv_c[j] += aav * c;
       tv_s[j] += aav * s;
       if constexpr (kRotation) {
-        const double abq = rq[j] * a_amp[j] * b_amp[j], abv = rv[j] * a_amp[j] * b_amp[j];
+        const Real abq = rq[j] * a_amp[j] * b_amp[j], abv = rv[j] * a_amp[j] * b_amp[j];
         uq_s[j] += abq * s;
         uq_c[j] -= abq * c;
         uv_s[j] += abv * s;
@@ -172,7 +173,7 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
     return std::tie(a.family, a.branch, a.n) < std::tie(b.family, b.branch, b.n);
   });
   const int P = static_cast<int>(pairs.size());
-  for (Eigen::ArrayXd* x : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_, &a_, &b_}) x->setZero(P);
+  for (Eigen::ArrayX<Real>* x : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_, &a_, &b_}) x->setZero(P);
   for (int i = 0; i < P; ++i) {
     const track::RailMode& m = mode_of(pairs[i]);
     std::vector<Run>& family_runs = runs_[track::index_of(m.family)];
@@ -181,25 +182,28 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
     if (m.n != run.n0 + run.count) throw std::logic_error("FastRail: a family branch of the rail skips a wavenumber");
     ++run.count;
     const ExactOscillators::Coefficients e = oscillators_.coefficients(pairs[i].cosine >= 0 ? pairs[i].cosine : pairs[i].sine);
-    qq_(i) = e.qq, qv_(i) = e.qv, vq_(i) = e.vq, vv_(i) = e.vv, fq_(i) = e.fq, fv_(i) = e.fv, rq_(i) = e.rq, rv_(i) = e.rv;
+    qq_(i) = Real(e.qq), qv_(i) = Real(e.qv), vq_(i) = Real(e.vq), vv_(i) = Real(e.vv);
+    fq_(i) = Real(e.fq), fv_(i) = Real(e.fv), rq_(i) = Real(e.rq), rv_(i) = Real(e.rv);
     // A pair's members share A and B. An absent member (n = 0 has one) must then move nothing and
     // take no load: the translation (cosine) has B = 0, the rotation (sine) A = 0, and sin(0) = 0.
-    a_(i) = m.displacement_amplitude;
-    b_(i) = signed_rotation(m);
+    a_(i) = Real(m.displacement_amplitude);
+    b_(i) = Real(signed_rotation(m));
     if (pairs[i].cosine < 0 || pairs[i].sine < 0) {
-      if (m.n != 0 || (pairs[i].sine < 0 ? b_(i) : a_(i)) != 0.0) {
+      if (m.n != 0 || (pairs[i].sine < 0 ? b_(i) : a_(i)) != 0.0f) {
         throw std::logic_error("FastRail: a mode without its cos / sin partner would move the partner's coordinate");
       }
-    } else if (rail.mode(pairs[i].sine).displacement_amplitude != a_(i) || signed_rotation(rail.mode(pairs[i].sine)) != b_(i)) {
+    } else if (rail.mode(pairs[i].sine).displacement_amplitude != m.displacement_amplitude ||
+               signed_rotation(rail.mode(pairs[i].sine)) != signed_rotation(m)) {
       throw std::logic_error("FastRail: a cos / sin pair differs in amplitude");
     }
   }
   members_ = std::move(pairs);
-  for (Eigen::ArrayXd* x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
+  for (Eigen::ArrayX<Real>* x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
   fold_.resize(sleepers_, 4);
-  for (Eigen::ArrayXXd& u : unfold_) u.setZero(sleepers_, 2);
-  for (Eigen::ArrayXXd& t : transfer_) t.setZero(sleepers_, 8);
-  response_factors_.setZero(sleepers_, 2);
+  fold_out_.resize(sleepers_, 4);
+  for (Eigen::ArrayXX<Real>& u : unfold_) u.setZero(sleepers_, 2);
+  for (Eigen::ArrayXX<Real>& t : transfer_) t.setZero(sleepers_, 8);
+  factors_.setZero(sleepers_, 2);
 }
 
 void FastRail::support_response(const Eigen::MatrixXd& dF, track::AxisVector& displacement, track::AxisVector& rate) {
@@ -208,9 +212,9 @@ void FastRail::support_response(const Eigen::MatrixXd& dF, track::AxisVector& di
   rate.setZero();
   for (int f = 0; f < 3; ++f) {
     const Block& b = blocks_[f];
-    supports_->unfold_row(dF, b.fold_row, response_factors_.col(0).data(), response_factors_.col(1).data());
-    const Eigen::ArrayXXd& t = transfer_[f];
-    const auto gc = response_factors_.col(0), gs = response_factors_.col(1);
+    supports_->unfold_row(dF, b.fold_row, factors_.col(0).data(), factors_.col(1).data());
+    const auto t = transfer_[f].cast<double>();
+    const auto gc = factors_.col(0), gs = factors_.col(1);
     displacement(b.displacement_row) = (t.col(0) * gc + t.col(1) * gs).sum();
     rate(b.displacement_row) = (t.col(2) * gc + t.col(3) * gs).sum();
     if (b.rotation_row >= 0) {
@@ -227,10 +231,10 @@ void FastRail::set_state(const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) 
   }
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Members& m = members_[i];
-    qc_(i) = m.cosine >= 0 ? q(m.cosine) : 0.0;
-    vc_(i) = m.cosine >= 0 ? qdot(m.cosine) : 0.0;
-    qs_(i) = m.sine >= 0 ? q(m.sine) : 0.0;
-    vs_(i) = m.sine >= 0 ? qdot(m.sine) : 0.0;
+    qc_(i) = m.cosine >= 0 ? Real(q(m.cosine)) : Real(0);
+    vc_(i) = m.cosine >= 0 ? Real(qdot(m.cosine)) : Real(0);
+    qs_(i) = m.sine >= 0 ? Real(q(m.sine)) : Real(0);
+    vs_(i) = m.sine >= 0 ? Real(qdot(m.sine)) : Real(0);
   }
   pending_ = Pending::none;  // a load pending for the old state is not this one's
 }
@@ -250,31 +254,31 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
     const Segment kernel = kSegments[rotation][pending][advance][sample];
     // Arrays a kernel does not read point at valid ones (an empty table has no
     // data).
-    const track::RailPointSampler::Trig& now = trig_[sample ? sampled_ : loaded_];
-    const track::RailPointSampler::Trig& at_load = trig_[pending > 0 ? loaded_ : sampled_];
-    const double *cos_now = now.cos_n.data(), *sin_now = now.sin_n.data();
-    const double *cos_load = at_load.cos_n.data(), *sin_load = at_load.sin_n.data();
-    const double ld = load_(b.displacement_row), lr = rotation ? load_(b.rotation_row) : 0.0;
+    const int now = sample ? sampled_ : loaded_, at_load = pending > 0 ? loaded_ : sampled_;
+    const Real *cos_now = cos_n_[now].data(), *sin_now = sin_n_[now].data();
+    const Real *cos_load = cos_n_[at_load].data(), *sin_load = sin_n_[at_load].data();
+    const Real ld = Real(load_(b.displacement_row)), lr = rotation ? Real(load_(b.rotation_row)) : Real(0);
     if (sample) fold_.setZero(), transfer_[f].setZero();
-    double sums[6 * kLanes] = {};
-    double* t = transfer_[f].data();
+    Real sums[6 * kLanes] = {};
+    Real* t = transfer_[f].data();
     for (const Run& r : runs_[f]) {
       for (int i = r.first; i < r.first + r.count;) {
         const int n = r.n0 + (i - r.first), p = n % N, len = std::min(r.first + r.count - i, N - p);
         kernel(len, qq_.data() + i, qv_.data() + i, vq_.data() + i, vv_.data() + i, fq_.data() + i, fv_.data() + i, rq_.data() + i,
-               rv_.data() + i, a_.data() + i, b_.data() + i, k1_ * n, k1_, qc_.data() + i, qs_.data() + i, vc_.data() + i, vs_.data() + i,
-               fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n, sin_load + n, unfold_[f].data() + p,
+               rv_.data() + i, a_.data() + i, b_.data() + i, Real(k1_ * n), Real(k1_), qc_.data() + i, qs_.data() + i, vc_.data() + i,
+               vs_.data() + i, fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n, sin_load + n, unfold_[f].data() + p,
                unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p, fold_.data() + 2 * N + p, fold_.data() + 3 * N + p, t + p,
                t + N + p, t + 2 * N + p, t + 3 * N + p, t + 4 * N + p, t + 5 * N + p, t + 6 * N + p, t + 7 * N + p, ld, lr, sums);
         i += len;
       }
     }
     if (!sample) continue;
-    supports_->fold_row(fold_.col(0).data(), fold_.col(1).data(), b.fold_row, *U);
-    supports_->fold_row(fold_.col(2).data(), fold_.col(3).data(), b.fold_row, *V);
+    fold_out_ = fold_.cast<double>();
+    supports_->fold_row(fold_out_.col(0).data(), fold_out_.col(1).data(), b.fold_row, *U);
+    supports_->fold_row(fold_out_.col(2).data(), fold_out_.col(3).data(), b.fold_row, *V);
     std::array<double, 6> total{};
     for (int a = 0; a < 6; ++a) {
-      for (int l = 0; l < kLanes; ++l) total[a] += sums[a * kLanes + l];
+      for (int l = 0; l < kLanes; ++l) total[a] += double(sums[a * kLanes + l]);
     }
     m.axis(b.displacement_row) = total[0];
     m.rate(b.displacement_row) = total[1];
@@ -293,7 +297,9 @@ track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd& U,
   if (!advance && pending_ != Pending::none) throw std::logic_error("FastRail::sample: a load is pending and the step is not advanced");
   // Into the buffer the pending load does not use.
   sampled_ = pending_ != Pending::none ? 1 - loaded_ : 0;
-  sampler_.wavenumber_trig(x_m, trig_[sampled_]);
+  sampler_.wavenumber_trig(x_m, trig_);
+  cos_n_[sampled_] = trig_.cos_n.cast<Real>();
+  sin_n_[sampled_] = trig_.sin_n.cast<Real>();
   return pass(advance, true, &U, &V);
 }
 
@@ -301,7 +307,10 @@ void FastRail::load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F
   if (pending_ != Pending::none) throw std::logic_error("FastRail::load: the previous load was not applied");
   if (sampled_ < 0) throw std::logic_error("FastRail::load: no sample() gave the load's point");
   load_ = rail_load;
-  for (int f = 0; f < 3; ++f) supports_->unfold_row(F, blocks_[f].fold_row, unfold_[f].col(0).data(), unfold_[f].col(1).data());
+  for (int f = 0; f < 3; ++f) {
+    supports_->unfold_row(F, blocks_[f].fold_row, factors_.col(0).data(), factors_.col(1).data());
+    unfold_[f] = factors_.cast<Real>();
+  }
   pending_ = correct ? Pending::load_and_correct : Pending::load;
   loaded_ = sampled_;  // the load is at the last sample's x
 }
@@ -312,8 +321,8 @@ void FastRail::state(Eigen::VectorXd& q, Eigen::VectorXd& qdot) {
   qdot.resize(modes_);
   for (std::size_t i = 0; i < members_.size(); ++i) {
     const Members& m = members_[i];
-    if (m.cosine >= 0) q(m.cosine) = qc_(i), qdot(m.cosine) = vc_(i);
-    if (m.sine >= 0) q(m.sine) = qs_(i), qdot(m.sine) = vs_(i);
+    if (m.cosine >= 0) q(m.cosine) = double(qc_(i)), qdot(m.cosine) = double(vc_(i));
+    if (m.sine >= 0) q(m.sine) = double(qs_(i)), qdot(m.sine) = double(vs_(i));
   }
 }
 

@@ -13,6 +13,17 @@
 // distribute, correct) become one. The arithmetic is that of ExactOscillators, RailPointSampler
 // and BlochSupports mode by mode (tests/test_fast_path.cpp checks it against them).
 //
+// The pass is in single precision (Real): it is the largest part of a fast step (on the paper's
+// model ~7.5 of ~17-21 us in double; `railvv perf --only 'fast-path/*'`, "the rails' passes") and
+// bound by its arithmetic, so twice the lanes per vector make it about a third cheaper (the track's
+// part of a step 10.5 -> 8.2 us). Its round-off, ~1e-7 of each sum and of each step's correction,
+// is four orders below what the fast step itself differs from the converged reference (1e-3 of
+// the forces, issue 9's agreement; no agreement figure of the perf moves by more than 1e-4 %).
+// The coefficients are computed in double and rounded once; the interface (states, motions,
+// station harmonics, loads) stays double. A mode's rounded step decays within 1e-7 of its exact
+// e^{-zeta omega h}: the slowest free-rail modes (0.5 Hz, 4e-7 per 13.9 us step) keep little of
+// their own damping, but what holds and damps them is the supports, which stay in double.
+//
 //   FastRail rail(track.rail(side), side, supports, h);
 //   rail.set_state(q, qdot);                                  // CyclicRail's mode order
 //   RailMotion m = rail.sample(x, /*advance=*/true, U, V);      // the last load's correction, then
@@ -36,6 +47,8 @@ namespace railvv::simulation {
 
 class FastRail {
  public:
+  using Real = float;  // the pass's arithmetic and per-mode storage (the header says why)
+
   // Throws std::logic_error when the rail's modes are not in CyclicRail's order (a wavenumber's
   // sine mode right after its cosine mode, every n from 0 up in each family branch). Keeps a
   // pointer to `supports`, which must outlive it.
@@ -88,9 +101,10 @@ class FastRail {
   const track::BlochSupports* supports_;
   ExactOscillators oscillators_;
   track::RailPointSampler sampler_;
-  // e^{i n theta} at the last sample's x (trig_[sampled_]) and at the pending load's
-  // (trig_[loaded_]); -1: none yet.
-  std::array<track::RailPointSampler::Trig, 2> trig_;
+  // e^{i n theta} at the last sample's x (cos_n_, sin_n_[sampled_]) and at the pending load's
+  // ([loaded_]); -1: none yet. trig_ is the sampler's output in double.
+  track::RailPointSampler::Trig trig_;
+  std::array<Eigen::ArrayX<Real>, 2> cos_n_, sin_n_;
   int sampled_ = -1, loaded_ = -1;
   std::array<Eigen::Matrix<double, 5, 5>, 2> compliance_;
   std::array<Block, 3> blocks_;
@@ -98,18 +112,20 @@ class FastRail {
   std::vector<Members> members_;
   // Per pair, structure of arrays in run order: the step (ExactOscillators' coefficients), the
   // members' amplitude A (displacement, also the fold's weight) and signed B (rotation).
-  Eigen::ArrayXd qq_, qv_, vq_, vv_, fq_, fv_, rq_, rv_, a_, b_;
+  Eigen::ArrayX<Real> qq_, qv_, vq_, vv_, fq_, fv_, rq_, rv_, a_, b_;
   // Per pair: coordinates, rates and generalised forces f_n of the cos and the sin member.
-  Eigen::ArrayXd qc_, qs_, vc_, vs_, fc_, fs_;
-  // By Bloch index (N rows): the fold's sums (A q_c, A q_s, A v_c, A v_s) of the pass, and per
-  // family the last load's unfolded support force factors (cos, sin).
-  Eigen::ArrayXXd fold_;
-  std::array<Eigen::ArrayXXd, 3> unfold_;
+  Eigen::ArrayX<Real> qc_, qs_, vc_, vs_, fc_, fs_;
+  // By Bloch index (N rows): the fold's sums (A q_c, A q_s, A v_c, A v_s) of the pass (and in
+  // double for BlochSupports::fold_row), and per family the last load's unfolded support force
+  // factors (cos, sin).
+  Eigen::ArrayXX<Real> fold_;
+  Eigen::ArrayXXd fold_out_;
+  std::array<Eigen::ArrayXX<Real>, 3> unfold_;
   // Per family, by Bloch index (N x 8): the sample's transfer sums, sum over the p's pairs of
   // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row); and the
-  // scratch of support_response()'s unfolded factors.
-  std::array<Eigen::ArrayXXd, 3> transfer_;
-  Eigen::ArrayXXd response_factors_;
+  // scratch of BlochSupports::unfold_row's factors (load(), support_response()).
+  std::array<Eigen::ArrayXX<Real>, 3> transfer_;
+  Eigen::ArrayXXd factors_;
   // The last load, until a pass applies it: its axis load, whether it corrects.
   enum class Pending { none, load, load_and_correct };
   Pending pending_ = Pending::none;

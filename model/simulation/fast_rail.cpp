@@ -204,6 +204,7 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   for (Eigen::ArrayXX<Real>& u : unfold_) u.setZero(sleepers_, 2);
   for (Eigen::ArrayXX<Real>& t : transfer_) t.setZero(sleepers_, 8);
   factors_.setZero(sleepers_, 2);
+  response_factors_.setZero(sleepers_, 2);
 }
 
 void FastRail::support_response(const Eigen::MatrixXd& dF, track::AxisVector& displacement, track::AxisVector& rate) {
@@ -213,13 +214,14 @@ void FastRail::support_response(const Eigen::MatrixXd& dF, track::AxisVector& di
   for (int f = 0; f < 3; ++f) {
     const Block& b = blocks_[f];
     supports_->unfold_row(dF, b.fold_row, factors_.col(0).data(), factors_.col(1).data());
-    const auto t = transfer_[f].cast<double>();
-    const auto gc = factors_.col(0), gs = factors_.col(1);
-    displacement(b.displacement_row) = (t.col(0) * gc + t.col(1) * gs).sum();
-    rate(b.displacement_row) = (t.col(2) * gc + t.col(3) * gs).sum();
+    response_factors_ = factors_.cast<Real>();
+    const Eigen::ArrayXX<Real>& t = transfer_[f];
+    const auto gc = response_factors_.col(0), gs = response_factors_.col(1);
+    displacement(b.displacement_row) = double((t.col(0) * gc + t.col(1) * gs).sum());
+    rate(b.displacement_row) = double((t.col(2) * gc + t.col(3) * gs).sum());
     if (b.rotation_row >= 0) {
-      displacement(b.rotation_row) = (t.col(4) * gc + t.col(5) * gs).sum();
-      rate(b.rotation_row) = (t.col(6) * gc + t.col(7) * gs).sum();
+      displacement(b.rotation_row) = double((t.col(4) * gc + t.col(5) * gs).sum());
+      rate(b.rotation_row) = double((t.col(6) * gc + t.col(7) * gs).sum());
     }
   }
 }

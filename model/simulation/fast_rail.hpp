@@ -123,9 +123,11 @@ class FastRail {
   std::array<Eigen::ArrayXX<Real>, 3> unfold_;
   // Per family, by Bloch index (N x 8): the sample's transfer sums, sum over the p's pairs of
   // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row); and the
-  // scratch of BlochSupports::unfold_row's factors (load(), support_response()).
+  // scratch of BlochSupports::unfold_row's factors (load(), support_response()) and of
+  // support_response()'s factors in Real.
   std::array<Eigen::ArrayXX<Real>, 3> transfer_;
   Eigen::ArrayXXd factors_;
+  Eigen::ArrayXX<Real> response_factors_;
   // The last load, until a pass applies it: its axis load, whether it corrects.
   enum class Pending { none, load, load_and_correct };
   Pending pending_ = Pending::none;

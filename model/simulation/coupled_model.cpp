@@ -66,8 +66,8 @@ CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem
     const int j = geometry::index(w);
     const double sigma = geometry::side_sign(w);
     m.surface_[j] = std::make_shared<const wheelset::SurfaceModeTable>(m.wheelset_->surface_table(static_cast<int>(sigma)));
-    m.seat_[j] = m.wheelset_->sampler().axle_box(sigma * m.seat_y_m_);
-    m.taping_[j] = m.wheelset_->sampler().at(Eigen::Vector3d(0.0, sigma * s_w, -s.wheelset.nominal_radius_m));
+    m.seat_phi_[j] = m.wheelset_->sampler().axle_box(sigma * m.seat_y_m_).phi;
+    m.taping_phi_[j] = m.wheelset_->sampler().at(Eigen::Vector3d(0.0, sigma * s_w, -s.wheelset.nominal_radius_m)).phi;
   }
   m.running_.speed_m_s = s.run.speed_m_s;
   m.running_.rolling_radius_m = m.table_->centred_rolling_radius_m();
@@ -106,12 +106,12 @@ Eigen::VectorXd CoupledModel::configuration(const Eigen::VectorXd& q) const {
 }
 
 double CoupledModel::lateral_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const {
-  return taping_[geometry::index(wheel)].phi.row(1).dot(q);
+  return taping_phi_[geometry::index(wheel)].row(1).dot(q);
 }
 
 double CoupledModel::yaw_rad(const Eigen::VectorXd& q) const {
   // A yaw psi about +Z_T moves the seat at +y by -psi y along X_T.
-  const double ux_outer = seat_[0].phi.row(0).dot(q), ux_inner = seat_[1].phi.row(0).dot(q);
+  const double ux_outer = seat_phi_[0].row(0).dot(q), ux_inner = seat_phi_[1].row(0).dot(q);
   return -(ux_outer - ux_inner) / (2.0 * seat_y_m_);
 }
 
@@ -255,7 +255,7 @@ void CoupledModel::add_seat_forces(const CoupledState& state, Evaluation& out, E
   for (Wheel w : geometry::kWheels) {
     const int j = geometry::index(w);
     const bool outer = w == Wheel::outer;
-    const Eigen::Vector3d u = seat_[j].phi * state.q, v = seat_[j].phi * state.qd;
+    const Eigen::Vector3d u = seat_phi_[j] * state.q, v = seat_phi_[j] * state.qd;
     const Eigen::Vector3d du = u - state.seat_reference[j];
     const double offset = outer ? boundary_.outer_longitudinal_offset_m : boundary_.inner_longitudinal_offset_m;
     Eigen::Vector3d F;
@@ -265,7 +265,7 @@ void CoupledModel::add_seat_forces(const CoupledState& state, Evaluation& out, E
             ps.vertical_stiffness_N_per_m * du.z() - ps.vertical_damping_Ns_per_m * v.z();
     out.seat_displacement_m[j] = u;
     out.seat_force_N[j] = F;
-    Q.noalias() += seat_[j].phi.transpose() * F;
+    Q.noalias() += seat_phi_[j].transpose() * F;
   }
 }
 
@@ -281,7 +281,7 @@ double CoupledModel::stable_time_step_s() const {
   for (const auto& p : g.points) {
     if (p.active) k_contact = std::max(k_contact, 1.5 * std::pow(p.hertz_C, 2.0 / 3.0) * std::cbrt(scenario_->contact.reference_load_N));
   }
-  const double inverse_mass_wheel = taping_[0].phi.row(2).squaredNorm();
+  const double inverse_mass_wheel = taping_phi_[0].row(2).squaredNorm();
   track::ModeShapes shapes(track_->rail(track::Side::outer).mode_count());
   track_->rail(track::Side::outer).shapes(0.5 * track_->bay_length_m(track::Side::outer), shapes);
   const double inverse_mass_rail = shapes.value.row(track::RailAxis::wz).squaredNorm();

@@ -144,7 +144,7 @@ class CoupledModel {
   // Rigid-body lateral displacement (at the taping line) and yaw of the wheelset.
   double lateral_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const;
   double yaw_rad(const Eigen::VectorXd& q) const;
-  Eigen::Vector3d seat_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const { return seat_[geometry::index(wheel)].phi * q; }
+  Eigen::Vector3d seat_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const { return seat_phi_[geometry::index(wheel)] * q; }
   // The stability limit of the explicit integrator at this model: 2 / (highest circular
   // frequency of the rails with supports, the wheelset, and the linearised contact).
   double stable_time_step_s() const;
@@ -168,7 +168,10 @@ class CoupledModel {
   std::shared_ptr<const contact::ContactTable> table_;
   std::shared_ptr<const contact::ContactForceModel> forces_;
   std::array<std::shared_ptr<const wheelset::SurfaceModeTable>, 2> surface_;
-  std::array<wheelset::PointModes, 2> seat_, taping_;
+  // The seats' and the taping points' mode shapes Phi (3 x modes), row-major: a step takes dot
+  // products of single rows (yaw, lateral displacement) and 3-row products with q, qd.
+  using PointShapes = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  std::array<PointShapes, 2> seat_phi_, taping_phi_;
   excitation::Excitation excitation_;
   BoundaryConditions boundary_;
   contact::RunningConditions running_;

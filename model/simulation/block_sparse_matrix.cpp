@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/simd/packets.hpp"
+
 namespace railvv::simulation {
 
 namespace {
@@ -29,22 +31,21 @@ Grouping group(const std::vector<int>& ids) {
   return g;
 }
 
-// y -= A x, A rows x cols column-major, four columns at a time; compiled for the machine's widest
-// vectors.
+// y -= A x, A rows x cols row-major: a panel is a few rows (one group, 4 to 22 modes) by many
+// columns (every coupled group's), so its rows are long dot products, each in kLanes partial sums;
+// compiled for the machine's widest vectors.
+constexpr int kLanes = 8;
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void subtract_dense(int rows, int cols,
                                                                                                   const double* __restrict A,
                                                                                                   const double* __restrict x,
                                                                                                   double* __restrict y) {
-  int j = 0;
-  for (; j + 4 <= cols; j += 4) {
-    const double* __restrict a0 = A + static_cast<std::ptrdiff_t>(rows) * j;
-    const double* __restrict a1 = a0 + rows, * __restrict a2 = a1 + rows, * __restrict a3 = a2 + rows;
-    const double x0 = x[j], x1 = x[j + 1], x2 = x[j + 2], x3 = x[j + 3];
-    for (int i = 0; i < rows; ++i) y[i] -= (a0[i] * x0 + a1[i] * x1) + (a2[i] * x2 + a3[i] * x3);
-  }
-  for (; j < cols; ++j) {
-    const double* __restrict a = A + static_cast<std::ptrdiff_t>(rows) * j;
-    for (int i = 0; i < rows; ++i) y[i] -= a[i] * x[j];
+  for (int i = 0; i < rows; ++i) {
+    const double* __restrict a = A + static_cast<std::ptrdiff_t>(cols) * i;
+    double sums[kLanes] = {};
+    simd::for_each_in_packets<kLanes>(cols, [&](int j, int lane) RAILVV_ALWAYS_INLINE { sums[lane] += a[j] * x[j]; });
+    double total = 0.0;
+    for (double v : sums) total += v;
+    y[i] -= total;
   }
 }
 

@@ -47,7 +47,7 @@ class BlockSparseMatrix {
   // small ones (the blocks are 4 to 22 modes wide).
   struct Panel {
     std::vector<Eigen::Index> rows, cols;  // indices into A
-    Eigen::MatrixXd values;                // rows.size() x cols.size(), column-major
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> values;  // rows.size() x cols.size()
   };
   Eigen::Index rows_, cols_, kept_entries_ = 0;
   int kept_blocks_ = 0;

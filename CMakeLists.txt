@@ -4,7 +4,7 @@
 #   railvv_references references/*.cpp   reference-table reader (check tables with provenance)
 #   railvv_reports    reports/*.cpp       gnuplot-iostream figures, JSON, JUnit, Markdown, HTML
 #   railvv_cases      verification/ validation/ calibration/ (+ harness/case.cpp, the case API)
-#   railvv_harness    harness/*.cpp       registry, runner, command line
+#   railvv_harness    harness/*.cpp       registry, runner, sweeps (Open MPI), command line
 # and the executable build/railvv. Each tests/test_<part>.cpp is one Boost.Test executable.
 cmake_minimum_required(VERSION 3.25)
 project(railvv LANGUAGES CXX)
@@ -48,11 +48,19 @@ add_library(railvv_cases STATIC ${PROJECT_SOURCE_DIR}/harness/case.cpp ${RAILVV_
 target_link_libraries(railvv_cases PUBLIC railvv_model railvv_references railvv_reports
   Ceres::ceres NLopt::nlopt PRIVATE railvv_warnings)
 
+# The bench's version (git describe), regenerated at every build, rewritten only when it changes.
+set(RAILVV_VERSION_SOURCE ${PROJECT_BINARY_DIR}/generated/version.cpp)
+add_custom_target(railvv_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${RAILVV_VERSION_SOURCE}
+          -P ${PROJECT_SOURCE_DIR}/cmake/version.cmake
+  BYPRODUCTS ${RAILVV_VERSION_SOURCE})
+
 file(GLOB_RECURSE RAILVV_HARNESS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/harness/*.cpp)
 list(REMOVE_ITEM RAILVV_HARNESS_SOURCES ${PROJECT_SOURCE_DIR}/harness/case.cpp
   ${PROJECT_SOURCE_DIR}/harness/main.cpp)
-add_library(railvv_harness STATIC ${RAILVV_HARNESS_SOURCES})
-target_link_libraries(railvv_harness PUBLIC railvv_cases CLI11::CLI11 Threads::Threads
+add_library(railvv_harness STATIC ${RAILVV_HARNESS_SOURCES} ${RAILVV_VERSION_SOURCE})
+add_dependencies(railvv_harness railvv_version)
+target_link_libraries(railvv_harness PUBLIC railvv_cases CLI11::CLI11 Threads::Threads MPI::MPI_CXX
   PRIVATE railvv_warnings)
 
 add_executable(railvv harness/main.cpp)

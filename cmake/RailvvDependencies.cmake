@@ -38,6 +38,12 @@ if(NOT TARGET nlohmann_json::nlohmann_json)
   railvv_missing("nlohmann-json" "nlohmann-json3-dev")
 endif()
 find_package(Threads REQUIRED)
+# The C API from C++ (the project enables only CXX); Open MPI's deprecated C++ bindings are not used.
+set(MPI_CXX_SKIP_MPICXX ON)
+find_package(MPI QUIET COMPONENTS CXX)
+if(NOT TARGET MPI::MPI_CXX)
+  railvv_missing("MPI (Open MPI, for distributed sweeps)" "openmpi-bin libopenmpi-dev")
+endif()
 
 find_path(RAILVV_FCCP_INCLUDE libfccp/csv.h)
 if(NOT RAILVV_FCCP_INCLUDE)

@@ -1,5 +1,8 @@
 #include "harness/case.hpp"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace railvv::harness {
 
 const char* to_string(CaseKind kind) {
@@ -9,6 +12,19 @@ const char* to_string(CaseKind kind) {
     case CaseKind::calibration: return "calibration";
   }
   return "?";
+}
+
+deck::Deck CaseContext::load_deck(const std::string& relative) const {
+  if (std::find(declared_decks.begin(), declared_decks.end(), relative) == declared_decks.end()) {
+    throw std::logic_error("the case reads the deck " + relative + " without listing it in its Case::decks");
+  }
+  ++*decks_read;
+  return deck::Deck::load(source_dir / relative, overrides);
+}
+
+deck::Deck CaseContext::parse_deck(std::string_view text, const std::string& name) const {
+  ++*decks_read;
+  return deck::Deck::parse(text, name, overrides);
 }
 
 void Outcome::measure(std::string quantity, double value) {

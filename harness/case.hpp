@@ -20,17 +20,27 @@
 //   };
 //   registry.add(std::move(c));
 //
+// A case that reads deck files lists them in `decks` and reads them through the context
+// (`ctx.load_deck("validation/cases/x.toml")`, `ctx.parse_deck(text, name)` for a deck written in
+// code), so that `railvv sweep` can vary any of their keys: the context applies its overrides to
+// every deck the case reads, and the sweep checks the overrides against the listed files before
+// any run starts.
+//
 // A quantity whose reference row says `closed-form` must be measured with the reference value that
 // an independent closed form gives (the row's provenance names the formula); a quantity whose row
 // carries a number must be measured without one. Any mismatch, a row not measured or a measured
 // quantity without a row, is an ERROR of the case, never a silent pass.
 #pragma once
 
+#include <atomic>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "model/deck/deck.hpp"
 
 namespace railvv::harness {
 
@@ -115,10 +125,20 @@ struct CaseContext {
   std::filesystem::path cache_dir;   // precomputation cache shared by cases (modal models, tables)
   bool quick = false;                // the case runs in --quick mode (may shorten itself)
   std::function<void(double)> progress = [](double) {};
+  deck::Overrides overrides;               // applied to every deck the case reads (railvv sweep)
+  std::vector<std::string> declared_decks;  // the case's `decks`
+  // How many decks the run has read through load_deck / parse_deck (shared by the context's
+  // copies): a sweep point whose case read none had overrides that changed nothing.
+  std::shared_ptr<std::atomic<int>> decks_read = std::make_shared<std::atomic<int>>(0);
 
   std::filesystem::path reference(const std::string& relative) const {
     return source_dir / "references" / relative;
   }
+  // A deck file of the repository (relative to its root), with the overrides. A file that is not
+  // among the case's declared decks is a programming error (std::logic_error).
+  deck::Deck load_deck(const std::string& relative) const;
+  // A deck written in code, with the overrides.
+  deck::Deck parse_deck(std::string_view text, const std::string& name) const;
 };
 
 struct Case {
@@ -127,6 +147,7 @@ struct Case {
   CaseKind kind = CaseKind::verification;
   bool quick = false;  // run by `railvv bench --quick` (CI); keep quick cases to seconds
   std::function<Outcome(const CaseContext&)> run;
+  std::vector<std::string> decks = {};  // deck files the run reads, relative to the repository root
 };
 
 }  // namespace railvv::harness

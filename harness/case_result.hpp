@@ -17,6 +17,7 @@ struct CheckResult {
   std::string quantity;
   std::string unit;
   double measured = 0.0;
+  bool has_measurement = false;  // the case measured it (once); false: `measured` means nothing
   double reference = 0.0;
   bool closed_form = false;
   double abs_tol = 0.0;
@@ -45,6 +46,7 @@ struct CaseResult {
   std::vector<Table> tables;
   std::vector<std::string> notes;
   std::vector<std::string> figure_files;  // relative to the report directory (PNG, SVG)
+  int decks_read = 0;  // decks the run read through its context (0: its configuration is in code)
   std::vector<std::string> reference_header;  // provenance block of the check table
   std::string reference_file;                 // relative to the repository root
 };

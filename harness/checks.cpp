@@ -57,6 +57,7 @@ CheckResult from_row(const references::CheckRow& row) {
 
 void judge(CheckResult& c, const references::CheckRow& row, const Measurement& m) {
   c.measured = m.value;
+  c.has_measurement = true;
   if (row.closed_form() != m.closed_form_reference.has_value()) {
     c.message = row.closed_form()
                     ? "the reference row says closed-form but the case gave no closed-form value"
@@ -104,6 +105,7 @@ std::vector<CheckResult> evaluate_checks(const references::CheckTable& table, co
       CheckResult c;
       c.quantity = m.quantity;
       c.measured = m.value;
+      c.has_measurement = true;
       c.message = "measured but no row in " + table.file.filename().string();
       out.push_back(std::move(c));
     }

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   railvv::harness::add_spectrum_command(app);
   railvv::harness::add_modes_command(app);
   railvv::harness::add_calibrate_command(app);
+  railvv::harness::add_sweep_command(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 #include <thread>
 
 #include "harness/checks.hpp"
+#include "harness/sweep/sweep_report.hpp"
 #include "model/deck/deck.hpp"
 #include "references/check_table.hpp"
 #include "reports/plot.hpp"
@@ -68,9 +70,12 @@ CaseResult run_case(const Case& c, const RunOptions& o, const std::function<void
     ctx.source_dir = source;
     ctx.cache_dir = cache_dir_of(o);
     ctx.quick = o.quick;
+    ctx.overrides = o.overrides;
+    ctx.declared_decks = c.decks;
     ctx.progress = progress;
     std::filesystem::create_directories(ctx.cache_dir);
     const Outcome outcome = c.run(ctx);
+    r.decks_read = *ctx.decks_read;
     r.checks = evaluate_checks(table, outcome);
     r.status = overall_status(r.checks);
     r.reported = outcome.reported();
@@ -106,7 +111,12 @@ BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
   worker();
   for (auto& t : threads) t.join();
   summary.duration_s = seconds_since(t0);
-  if (!o.report_dir.empty()) reports::write_report(summary.cases, summary.duration_s, o.report_dir);
+  if (!o.report_dir.empty()) {
+    for (const std::string& line : sweep::attach_sweep_figures(summary.cases, o.sweeps, o.report_dir)) {
+      std::cerr << "bench: " << line << "\n";
+    }
+    reports::write_report(summary.cases, summary.duration_s, o.report_dir);
+  }
   return summary;
 }
 

@@ -28,6 +28,8 @@ struct RunOptions {
   std::filesystem::path source_dir;  // repository root (references/); empty: deck::source_dir()
   std::filesystem::path cache_dir;   // empty: <source_dir>/build/cache
   bool figures = true;               // draw figures (gnuplot) into the report
+  deck::Overrides overrides;         // set over every deck the cases read (railvv sweep)
+  std::vector<std::filesystem::path> sweeps;  // finished sweeps whose figures join their case's section
   ProgressOptions progress = ProgressOptions::for_stderr();
 };
 

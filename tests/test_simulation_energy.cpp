@@ -23,7 +23,7 @@ fs::path cache_dir() {
 // The small fast scenario of tests/test_simulation.cpp (rigid wheelset, 20 bays, rail modes to
 // 2 kHz), standing, frictionless and undamped: a conservative system.
 simulation::Scenario conservative_scenario(bool rigid = true) {
-  return verification::undamped_standing_scenario(rigid, 20, 2000.0);
+  return verification::undamped_standing_scenario(harness::CaseContext{}, rigid, 20, 2000.0);
 }
 
 struct Fixture {

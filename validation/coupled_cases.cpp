@@ -41,7 +41,7 @@ struct FlatRun {
 };
 
 simulation::Scenario deck_scenario(const harness::CaseContext& ctx, const char* deck, bool rigid) {
-  simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck));
+  simulation::Scenario s = deck::read_scenario(ctx.load_deck(std::string("validation/cases/") + deck));
   s.wheelset.rigid = rigid;
   return s;
 }
@@ -256,22 +256,28 @@ harness::Outcome table2_prediction(const harness::CaseContext& ctx) {
 void add_coupled_cases(harness::CaseRegistry& registry) {
   registry.add({"validation/coupled/calibration",
                 "Boundary forces calibrated with Ceres to Table 2's rigid multi-body steady state (flexible wheelset, curve)",
-                harness::CaseKind::validation, false, boundary_calibration});
+                harness::CaseKind::validation, false, boundary_calibration,
+                {"validation/cases/paper-curve.toml", "validation/cases/curve-wheel-flat.toml", "validation/cases/curve-corrugation.toml", "validation/cases/curve-random-roughness.toml"}});
   registry.add({"validation/coupled/table2-prediction",
                 "Table 2 as prediction: the calibrated flexible steady state against the flexible column (lateral split from the contact model)",
-                harness::CaseKind::validation, false, table2_prediction});
+                harness::CaseKind::validation, false, table2_prediction,
+                {"validation/cases/paper-curve.toml"}});
   registry.add({"validation/coupled/wheel-flat-curve",
                 "50 mm wheel flat in the curve at 150 km/h: peak vertical forces, lateral peaks and loss of contact (Figs. 10-12)",
-                harness::CaseKind::validation, false, wheel_flat_curve});
+                harness::CaseKind::validation, false, wheel_flat_curve,
+                {"validation/cases/curve-wheel-flat.toml"}});
   registry.add({"validation/coupled/curve-against-tangent",
                 "Wheel flat: peak vertical force in the curve over that on tangent track (Section 5.3, Conclusions)",
-                harness::CaseKind::validation, false, curve_against_tangent});
+                harness::CaseKind::validation, false, curve_against_tangent,
+                {"validation/cases/curve-wheel-flat.toml", "validation/cases/tangent-wheel-flat.toml"}});
   registry.add({"validation/coupled/rigid-against-flexible",
                 "Wheel flat in the curve: rigid over flexible wheelset, outer peak forces (Section 5.3)",
-                harness::CaseKind::validation, false, rigid_against_flexible});
+                harness::CaseKind::validation, false, rigid_against_flexible,
+                {"validation/cases/curve-wheel-flat.toml"}});
   registry.add({"validation/coupled/wheel-flat-tangent",
                 "50 mm wheel flat on tangent track at 150 km/h: peak vertical force and loss of contact (Fig. 13)",
-                harness::CaseKind::validation, false, wheel_flat_tangent});
+                harness::CaseKind::validation, false, wheel_flat_tangent,
+                {"validation/cases/tangent-wheel-flat.toml"}});
 }
 
 }  // namespace railvv::validation

@@ -67,7 +67,7 @@ double peak_to_peak(const std::vector<double>& v) {
 }
 
 harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
-  simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/curve-corrugation.toml"));
+  simulation::Scenario s = deck::read_scenario(ctx.load_deck("validation/cases/curve-corrugation.toml"));
   const CorrugationRun flexible = run(s, ctx);
   ctx.progress(0.5);
   s.wheelset.rigid = true;
@@ -120,7 +120,8 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
 void add_excitation_cases(harness::CaseRegistry& registry) {
   registry.add({"validation/excitation/harmonic-corrugation",
                 "60 mm, 2.42 um corrugation in the curve at 150 km/h: force harmonics and rigid/flexible peak-to-peak (Figs 3-4)",
-                harness::CaseKind::validation, false, harmonic_corrugation});
+                harness::CaseKind::validation, false, harmonic_corrugation,
+                {"validation/cases/curve-corrugation.toml"}});
 }
 
 }  // namespace railvv::validation

@@ -215,7 +215,7 @@ harness::Figure band_spectrum_figure(Wheel w, const std::vector<signal::Band>& b
 
 harness::Outcome random_roughness(const harness::CaseContext& ctx) {
   const simulation::Scenario s =
-      deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/curve-random-roughness.toml"));
+      deck::read_scenario(ctx.load_deck("validation/cases/curve-random-roughness.toml"));
   const std::vector<RoughnessRun> flexible = run_seeds(s, false, ctx, 0, 2 * kSeeds);
   const std::vector<RoughnessRun> rigid = run_seeds(s, true, ctx, kSeeds, 2 * kSeeds);
   const auto bands = signal::third_octave_bands(kLowestBand_Hz, kHighestBand_Hz);
@@ -312,7 +312,8 @@ void add_roughness_cases(harness::CaseRegistry& registry) {
   registry.add({"validation/excitation/random-roughness",
                 "ISO 3095 random roughness in the curve at 150 km/h, 5 seeds, flexible and rigid wheelset: extreme vertical "
                 "forces and band spectra (Figs 5-9)",
-                harness::CaseKind::validation, false, random_roughness});
+                harness::CaseKind::validation, false, random_roughness,
+                {"validation/cases/curve-random-roughness.toml"}});
 }
 
 }  // namespace railvv::validation

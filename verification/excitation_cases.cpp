@@ -108,7 +108,7 @@ SmallRun small_random_run(const harness::CaseContext& ctx, std::uint64_t seed) {
                            "[track]\nsleepers = 20\nmax_frequency_Hz = 2000.0\n"
                            "[excitation]\nkind = \"random\"\nspectrum = \"ISO3095\"\nwheel_spectrum = \"ISO3095\"\nseed = " +
                            std::to_string(seed) + "\n";
-  const simulation::Scenario s = deck::read_scenario(deck::Deck::parse(text, "determinism.toml"));
+  const simulation::Scenario s = deck::read_scenario(ctx.parse_deck(text, "determinism.toml"));
   simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
   simulation::Signals signals = simulation::simulate(model, ss.state).signals;

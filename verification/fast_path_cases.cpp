@@ -26,7 +26,7 @@ struct PairOfRuns {
 };
 
 PairOfRuns run_both(const harness::CaseContext& ctx, const std::string& deck_name, double progress_from, double progress_to) {
-  simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases" / deck_name));
+  simulation::Scenario s = deck::read_scenario(ctx.load_deck("validation/cases/" + deck_name));
   // The steps do not depend on the run's duration; the duration is cut to a whole number of
   // output steps so that both runs end on the same sample.
   const double h_fast = simulation::fast_time_step_s(simulation::CoupledModel::build(s, ctx.cache_dir));
@@ -109,7 +109,7 @@ double cost_exponent(const std::vector<simulation::ScalingPoint>& pts, const std
 }
 
 harness::Outcome fast_path_scaling(const harness::CaseContext& ctx) {
-  const simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
+  const simulation::Scenario s = deck::read_scenario(ctx.load_deck("validation/cases/tangent-wheel-flat.toml"));
   const std::vector<simulation::ScalingPoint> pts = simulation::fast_path_scaling(s, ctx.cache_dir, 0.02);
   ctx.progress(1.0);
   harness::Outcome out;
@@ -170,10 +170,12 @@ harness::Outcome fast_path_scaling(const harness::CaseContext& ctx) {
 void add_fast_path_cases(harness::CaseRegistry& registry) {
   registry.add({"verification/simulation/fast-path-agreement",
                 "Fast integration path against the reference path on the wheel-flat impact (peaks, RMS difference)",
-                harness::CaseKind::verification, false, fast_path_agreement});
+                harness::CaseKind::verification, false, fast_path_agreement,
+                {"validation/cases/tangent-wheel-flat.toml", "validation/cases/curve-wheel-flat.toml"}});
   registry.add({"verification/simulation/fast-path-scaling",
                 "Fast path's real-time factor against wheelset modes, rail cut-off and sleepers (table and figures)",
-                harness::CaseKind::verification, false, fast_path_scaling});
+                harness::CaseKind::verification, false, fast_path_scaling,
+                {"validation/cases/tangent-wheel-flat.toml"}});
 }
 
 }  // namespace railvv::verification

@@ -38,7 +38,7 @@ outer_vertical_N = 55000.0
 inner_vertical_N = 50000.0
 lateral_N = 500.0
 )";
-  const simulation::Scenario s = deck::read_scenario(deck::Deck::parse(deck, "verification/simulation/steady-state-balance"));
+  const simulation::Scenario s = deck::read_scenario(ctx.parse_deck(deck, "verification/simulation/steady-state-balance"));
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
   const double m = model.wheelset().section().integrals(s.wheelset.material.density_kg_per_m3).mass_kg;
@@ -65,7 +65,7 @@ harness::Outcome time_step_convergence(const harness::CaseContext& ctx) {
   // (h: the step a run of the deck takes, at most an eighth of the stability limit): the impact peak must change by less
   // than 0.5 % from h to h/2; the observed order is log2 of the ratio of successive changes.
   const simulation::Scenario s =
-      deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
+      deck::read_scenario(ctx.load_deck("validation/cases/tangent-wheel-flat.toml"));
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
   // The step the validation runs of this deck take (the default, divided into the output step).
@@ -110,7 +110,8 @@ void add_simulation_cases(harness::CaseRegistry& registry) {
                 harness::CaseKind::verification, true, steady_state_balance});
   registry.add({"verification/simulation/time-step",
                 "Time-step convergence of the wheel-flat impact peak (h, h/2, h/4) and the integrator's observed order",
-                harness::CaseKind::verification, false, time_step_convergence});
+                harness::CaseKind::verification, false, time_step_convergence,
+                {"validation/cases/tangent-wheel-flat.toml"}});
 }
 
 }  // namespace railvv::verification

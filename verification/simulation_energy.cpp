@@ -7,7 +7,8 @@
 
 namespace railvv::verification {
 
-simulation::Scenario undamped_standing_scenario(bool rigid, int sleepers, std::optional<double> max_frequency_Hz) {
+simulation::Scenario undamped_standing_scenario(const harness::CaseContext& ctx, bool rigid, int sleepers,
+                                                std::optional<double> max_frequency_Hz) {
   std::ostringstream deck;
   deck << (rigid ? "[wheelset]\nmodel = \"rigid\"\n" : "[wheelset]\nmodal_damping = 0.0\n") << R"(
 [primary_suspension]
@@ -26,7 +27,7 @@ pad_damping_Ns_per_m = 0.0
 ballast_damping_Ns_per_m = 0.0
 pad_roll_damping_Nms_per_rad = 0.0
 )";
-  simulation::Scenario s = deck::read_scenario(deck::Deck::parse(deck.str(), "verification/simulation/energy"));
+  simulation::Scenario s = deck::read_scenario(ctx.parse_deck(deck.str(), "verification/simulation/energy"));
   s.run.speed_m_s = 0.0;
   s.contact.friction = 0.0;
   return s;

@@ -24,6 +24,7 @@
 #include <optional>
 #include <string>
 
+#include "harness/case.hpp"
 #include "model/simulation/coupled_model.hpp"
 
 namespace railvv::verification {
@@ -32,8 +33,10 @@ namespace railvv::verification {
 // its deck keys, then V = 0 and friction 0 (not admissible in a running deck: the creepages divide
 // by V and a run needs friction > 0; with friction 0 the creep law returns no force whatever the
 // creepage, and V = 0 gives Omega = 0: no gyroscopic, centrifugal or frame terms in eq. 26).
-// The flexible wheelset or the rigid one; max_frequency_Hz empty: the track's default cut-off.
-simulation::Scenario undamped_standing_scenario(bool rigid, int sleepers, std::optional<double> max_frequency_Hz);
+// The flexible wheelset or the rigid one; max_frequency_Hz empty: the track's default cut-off;
+// The deck is read through `ctx` (its overrides apply).
+simulation::Scenario undamped_standing_scenario(const harness::CaseContext& ctx, bool rigid, int sleepers,
+                                                std::optional<double> max_frequency_Hz);
 
 struct EnergyBudget {
   double wheelset_kinetic_J = 0.0;

@@ -107,7 +107,7 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   // n . dr/ds ds, on which the normal force does no work (and the table's delta and C change with
   // the lateral position). energy_drift_less_eq38_geometry_rel removes exactly those terms
   // (verification/simulation_energy.hpp) and is what the coupling and integrator conserve.
-  const simulation::Scenario s = undamped_standing_scenario(false, 70, std::nullopt);
+  const simulation::Scenario s = undamped_standing_scenario(ctx, false, 70, std::nullopt);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
   const EnergyBudget steady = energy_budget(model, ss.state, ss.evaluation);
@@ -227,7 +227,7 @@ start_position_m = 0.3
 [track]
 residual_flexibility = false
 )";
-  simulation::Scenario base = deck::read_scenario(deck::Deck::parse(text, "verification/simulation/linear-limit"));
+  simulation::Scenario base = deck::read_scenario(ctx.parse_deck(text, "verification/simulation/linear-limit"));
   base.contact.friction = 0.0;
   constexpr double amplitude_m = 1e-7, duration_s = 0.15;
   const std::array<double, 5> frequencies{100.0, 250.0, 400.0, 600.0, 800.0};

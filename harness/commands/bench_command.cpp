@@ -36,6 +36,8 @@ void add_bench_command(CLI::App& app) {
       ->default_val(std::max(1u, std::thread::hardware_concurrency()));
   cmd->add_option("--report", opts->report_dir, "Report directory")->default_val("build/report");
   cmd->add_flag("!--no-figures", opts->figures, "Skip drawing figures");
+  cmd->add_option("--sweep", opts->sweeps, "A finished sweep's folder (railvv sweep --out): its figures join its case's section")
+      ->check(CLI::ExistingDirectory);
   cmd->callback([opts] {
     const CaseRegistry registry = all_cases();
     if (opts->report_dir.is_relative()) opts->report_dir = std::filesystem::absolute(opts->report_dir);

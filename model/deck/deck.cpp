@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <charconv>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -12,6 +14,8 @@ namespace railvv::deck {
 struct Table::Shared {
   toml::table document;
   std::filesystem::path file;
+  // Dotted key -> where its override came from, for messages (an override has no line).
+  std::map<std::string, std::string, std::less<>> overridden;
 };
 
 namespace {
@@ -80,6 +84,10 @@ bool Table::has(std::string_view key) {
 std::string Table::where(std::string_view key) const {
   std::ostringstream s;
   s << shared_->file.string();
+  if (auto o = shared_->overridden.find(dotted(key)); o != shared_->overridden.end()) {
+    s << " (" << o->second << ")";
+    return s.str();
+  }
   if (table_) {
     if (const toml::node* n = table_->get(key)) {
       s << ":" << n->source().begin.line << ":" << n->source().begin.column;
@@ -215,7 +223,68 @@ void Table::finish() const {
 
 Deck::Deck(std::shared_ptr<Table::Shared> shared) : shared_(std::move(shared)) {}
 
-Deck Deck::parse(std::string_view text, const std::string& source_name) {
+std::string Override::value_text() const {
+  return std::visit(
+      [](const auto& v) -> std::string {
+        using T = std::decay_t<decltype(v)>;
+        if constexpr (std::is_same_v<T, std::string>) {
+          return "\"" + v + "\"";
+        } else if constexpr (std::is_same_v<T, bool>) {
+          return v ? "true" : "false";
+        } else if constexpr (std::is_same_v<T, long>) {
+          return std::to_string(v);
+        } else {
+          // The shortest text that reads back as the same double (0.03, not 0.029999999999999999).
+          char buffer[32];
+          const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+          std::string text(buffer, end);
+          if (text.find_first_of(".eEn") == std::string::npos) text += ".0";  // stays a TOML float
+          return text;
+        }
+      },
+      value);
+}
+
+std::string Override::describe() const {
+  return key + " = " + value_text() + (origin.empty() ? "" : " (" + origin + ")");
+}
+
+Override::Value Override::parse_value(std::string_view text) {
+  if (text == "true") return true;
+  if (text == "false") return false;
+  const char* end = text.data() + text.size();
+  long i = 0;
+  if (auto [p, ec] = std::from_chars(text.data(), end, i); ec == std::errc() && p == end) return i;
+  double d = 0.0;
+  if (auto [p, ec] = std::from_chars(text.data(), end, d); ec == std::errc() && p == end) return d;
+  return std::string(text);
+}
+
+namespace {
+
+// Sets one override in the document, creating the tables on its path.
+void apply(toml::table& document, const Override& o, const std::string& file) {
+  const auto bad = [&](const std::string& what) { throw DeckError(file + ": override " + o.describe() + ": " + what); };
+  if (o.key.empty()) bad("empty key");
+  toml::table* table = &document;
+  std::string_view rest = o.key;
+  for (std::size_t dot; (dot = rest.find('.')) != std::string_view::npos; rest.remove_prefix(dot + 1)) {
+    const std::string_view name = rest.substr(0, dot);
+    if (name.empty()) bad("empty table name in the dotted key");
+    auto it = table->emplace<toml::table>(std::string(name)).first;
+    table = it->second.as_table();
+    if (!table) bad("'" + std::string(name) + "' is not a table in this deck");
+  }
+  if (rest.empty()) bad("the dotted key ends with '.'");
+  if (const toml::node* existing = table->get(rest); existing && existing->is_table()) {
+    bad("'" + std::string(rest) + "' is a table, not a value");
+  }
+  std::visit([&](const auto& v) { table->insert_or_assign(std::string(rest), v); }, o.value);
+}
+
+}  // namespace
+
+Deck Deck::parse(std::string_view text, const std::string& source_name, const Overrides& overrides) {
   auto shared = std::make_shared<Table::Shared>();
   shared->file = source_name;
   try {
@@ -226,16 +295,19 @@ Deck Deck::parse(std::string_view text, const std::string& source_name) {
                     std::to_string(src.begin.column) + ": not valid TOML: " +
                     std::string(e.description()));
   }
+  for (const Override& o : overrides) {
+    apply(shared->document, o, source_name);
+    shared->overridden.insert_or_assign(o.key, "override " + o.describe());
+  }
   return Deck(std::move(shared));
 }
 
-Deck Deck::load(const std::filesystem::path& file) {
+Deck Deck::load(const std::filesystem::path& file, const Overrides& overrides) {
   std::ifstream in(file);
   if (!in) throw DeckError(file.string() + ": cannot open the deck file");
   std::stringstream text;
   text << in.rdbuf();
-  Deck d = parse(text.str(), file.string());
-  return d;
+  return parse(text.str(), file.string(), overrides);
 }
 
 Table Deck::root() const { return Table(shared_, &shared_->document, ""); }

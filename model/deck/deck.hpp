@@ -13,6 +13,13 @@
 //
 // Defaults are those of the paper's Table 1 where it gives one; each part documents its own.
 // Relative file paths resolve against the deck's folder first, then the repository root.
+//
+// Overrides set dotted keys over what the file says, before any part reads it (`railvv sweep`
+// varies a case's decks this way); the parts then check them like any other key, and their
+// messages name the override instead of a line:
+//
+//   deck::Overrides o{{"excitation.flat_depth_m", 0.46e-3, "--vary"}};
+//   deck::Deck d = deck::Deck::load("case.toml", o);
 #pragma once
 
 #include <filesystem>
@@ -23,6 +30,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 namespace toml {
@@ -63,6 +71,23 @@ struct Range {
 };
 
 class Deck;
+
+// A value set on a dotted key over a deck's own: `key` is "table.sub.key" (tables are created
+// where absent), `origin` says where it came from for messages ("--vary").
+struct Override {
+  using Value = std::variant<double, long, bool, std::string>;
+  std::string key;
+  Value value;
+  std::string origin;
+
+  // The value as TOML would write it: 0.05, 70, true, "S1002".
+  std::string value_text() const;
+  // "key = value (origin)".
+  std::string describe() const;
+  // A value written on a command line: an integer literal, a number, true/false, else a string.
+  static Value parse_value(std::string_view text);
+};
+using Overrides = std::vector<Override>;
 
 // A view on one table of a deck. Cheap to copy; all copies share the record of asked-for keys.
 class Table {
@@ -112,8 +137,10 @@ class Table {
 // A parsed deck file.
 class Deck {
  public:
-  static Deck load(const std::filesystem::path& file);
-  static Deck parse(std::string_view text, const std::string& source_name);
+  // Overrides that do not fit the document (a key below a value that is not a table, an empty
+  // key) are a DeckError naming the override.
+  static Deck load(const std::filesystem::path& file, const Overrides& overrides = {});
+  static Deck parse(std::string_view text, const std::string& source_name, const Overrides& overrides = {});
 
   Table root() const;
   const std::filesystem::path& file() const;

@@ -10,8 +10,9 @@ namespace railvv::io {
 
 std::filesystem::path temporary_name_for(const std::filesystem::path& target) {
   static std::atomic<unsigned long> counter{0};
-  const std::string name = "." + target.filename().string() + "." + std::to_string(::getpid()) + "." +
-                           std::to_string(counter++) + ".tmp";
+  std::string name(1, '.');  // appended piecewise: GCC 12 warns (-Wrestrict) on "." + string
+  name.append(target.filename().string()).append(".").append(std::to_string(::getpid()));
+  name.append(".").append(std::to_string(counter++)).append(".tmp");
   return target.parent_path() / name;
 }
 

@@ -1,0 +1,29 @@
+// The figures of a sweep, drawn from its finished points:
+//   oat                one tornado per quantity (each key's swing, largest first: the band from
+//                      the smallest to the largest value over the key's points and the nominal
+//                      point, the nominal value a line), and one line plot per key (every
+//                      quantity's change from its nominal value, in %, against the key)
+//   grid, lhs, sobol   one scatter plot per quantity and key
+// A string-valued key is drawn at the position of its value in the --vary list.
+#pragma once
+
+#include <vector>
+
+#include "harness/case.hpp"
+#include "harness/sweep/sweep.hpp"
+
+namespace railvv::harness::sweep {
+
+std::vector<Figure> sweep_figures(const SweepOptions& options, const std::vector<PointResult>& results);
+
+// The swing of each factor of an oat sweep for one quantity, largest first.
+struct Swing {
+  std::size_t factor = 0;
+  double low = 0.0;
+  double high = 0.0;
+  double swing() const { return high - low; }
+};
+std::vector<Swing> oat_swings(const SweepOptions& options, const std::vector<PointResult>& results,
+                              const std::string& quantity);
+
+}  // namespace railvv::harness::sweep

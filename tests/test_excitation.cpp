@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "model/deck/excitation_deck.hpp"
+#include "model/deck/scenario_deck.hpp"
 #include "model/excitation/excitation.hpp"
 #include "model/signal/spectrum.hpp"
 #include "model/signal/third_octave.hpp"
@@ -230,6 +231,18 @@ BOOST_AUTO_TEST_CASE(rounded_flat_geometry) {
              tt::tolerance(1e-5));
 }
 
+BOOST_AUTO_TEST_CASE(a_flat_of_another_depth) {
+  // The paper's "approximately 1/1000 of the wheel radius": 0.46 mm on R0 0.46 m.
+  const excitation::RoundedWheelFlat flat(0.05, 0.46, M_PI, 0.46e-3);
+  BOOST_TEST(flat.depth_m() == 0.46e-3);
+  BOOST_TEST(flat.radial_deviation_m(flat.first_impact_distance_m()) == -0.46e-3, tt::tolerance(1e-12));
+  // The sharp flat l²/(8 R0) = 0.679 mm is the deepest; deeper, or zero, is refused.
+  BOOST_TEST(excitation::RoundedWheelFlat(0.05, 0.46, M_PI, 0.05 * 0.05 / (8 * 0.46)).depth_m() == 0.6793e-3,
+             tt::tolerance(1e-4));
+  BOOST_TEST(error_of([] { excitation::RoundedWheelFlat(0.05, 0.46, M_PI, 0.7e-3); }).find("sharp flat") != std::string::npos);
+  BOOST_TEST(error_of([] { excitation::RoundedWheelFlat(0.05, 0.46, M_PI, 0.0); }).find("must be > 0") != std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(flat_longer_than_a_tenth_of_the_circumference) {
   BOOST_TEST(error_of([] { excitation::RoundedWheelFlat(0.30, 0.46, 0.0); }).find("exceeds a tenth") !=
              std::string::npos);
@@ -257,6 +270,13 @@ BOOST_AUTO_TEST_CASE(errors_name_the_key) {
   BOOST_TEST(error_of([&] { deck::read_excitation(u); }).find("no such file \"nope.csv\"") != std::string::npos);
   auto v = deck::Deck::parse("[excitation]\namplitude_m = -1e-6\n", "c.toml").root();
   BOOST_TEST(error_of([&] { deck::read_excitation(v); }).find("c.toml:2:") != std::string::npos);
+  // A flat deeper than the sharp one of its length on the deck's wheel: the key and its line.
+  const std::string deep = error_of([] {
+    deck::read_scenario(deck::Deck::parse("[excitation]\nkind = \"wheel_flat\"\nflat_depth_m = 0.9e-3\n", "f.toml"));
+  });
+  BOOST_TEST(deep.find("f.toml:3:") != std::string::npos, deep);
+  BOOST_TEST(deep.find("'excitation.flat_depth_m'") != std::string::npos, deep);
+  BOOST_TEST(deep.find("sharp flat") != std::string::npos, deep);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

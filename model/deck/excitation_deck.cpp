@@ -43,6 +43,7 @@ excitation::ExcitationOptions read_excitation(Table root) {
   }
   o.flat_length_m = t.number("flat_length_m", o.flat_length_m, Range::positive("m"));
   o.flat_angle_rad = t.number("flat_angle_rad", o.flat_angle_rad, Range::any("rad"));
+  o.flat_depth_m = t.optional_number("flat_depth_m", Range::positive("m"));
   t.finish();
   return o;
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include <toml++/toml.h>
 
@@ -9,6 +10,7 @@
 #include "model/deck/excitation_deck.hpp"
 #include "model/deck/track_deck.hpp"
 #include "model/deck/wheelset_deck.hpp"
+#include "model/excitation/wheel_flat.hpp"
 
 namespace railvv::deck {
 
@@ -88,6 +90,16 @@ simulation::Scenario read_scenario(const Deck& deck) {
                                          " m); give the rolling radius once, in [wheelset]");
   }
   s.excitation = read_excitation(root);
+  if (s.excitation.kind == excitation::ExcitationKind::wheel_flat) {
+    // The flat's limits depend on the wheel's radius, which [excitation] does not know.
+    try {
+      excitation::RoundedWheelFlat(s.excitation.flat_length_m, s.wheelset.nominal_radius_m, s.excitation.flat_angle_rad,
+                                   s.excitation.flat_depth_m);
+    } catch (const std::invalid_argument& e) {
+      const std::string what = e.what();
+      root.table("excitation").fail(what.find("depth") != std::string::npos ? "flat_depth_m" : "flat_length_m", what);
+    }
+  }
   root.finish();
   return s;
 }

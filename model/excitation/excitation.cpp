@@ -60,7 +60,7 @@ Excitation build_excitation(const ExcitationOptions& o, double wheel_radius_m) {
       break;
     }
     case ExcitationKind::wheel_flat:
-      e.flat_.emplace(o.flat_length_m, wheel_radius_m, o.flat_angle_rad);
+      e.flat_.emplace(o.flat_length_m, wheel_radius_m, o.flat_angle_rad, o.flat_depth_m);
       break;
   }
   if (!o.wheel_spectrum_file.empty()) {

@@ -41,6 +41,7 @@ struct ExcitationOptions {
   std::filesystem::path wheel_spectrum_file;  // optional random wheel roughness
   // wheel_flat: Section 5.3, 50 mm rounded flat on both wheels in phase.
   double flat_length_m = 0.050;
+  std::optional<double> flat_depth_m;  // empty: l²/(16 R0) (RoundedWheelFlat)
   double flat_angle_rad = M_PI;  // flat centre half a revolution away at t = 0
 
   std::string summary() const;

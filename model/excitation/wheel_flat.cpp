@@ -6,7 +6,12 @@
 
 namespace railvv::excitation {
 
-RoundedWheelFlat::RoundedWheelFlat(double length_m, double wheel_radius_m, double centre_angle_rad)
+double RoundedWheelFlat::rounded_depth_m(double length_m, double wheel_radius_m) {
+  return length_m * length_m / (16.0 * wheel_radius_m);
+}
+
+RoundedWheelFlat::RoundedWheelFlat(double length_m, double wheel_radius_m, double centre_angle_rad,
+                                   std::optional<double> depth_m)
     : length_m_(length_m), radius_m_(wheel_radius_m) {
   if (!(wheel_radius_m > 0.0)) throw std::invalid_argument("wheel flat: wheel radius must be > 0 m");
   const double circumference = 2.0 * M_PI * wheel_radius_m;
@@ -19,7 +24,14 @@ RoundedWheelFlat::RoundedWheelFlat(double length_m, double wheel_radius_m, doubl
   }
   if (!std::isfinite(centre_angle_rad)) throw std::invalid_argument("wheel flat: angle must be finite");
   centre_m_ = centre_angle_rad * wheel_radius_m;
-  depth_m_ = length_m * length_m / (16.0 * wheel_radius_m);
+  depth_m_ = depth_m.value_or(rounded_depth_m(length_m, wheel_radius_m));
+  const double sharp_m = 2.0 * rounded_depth_m(length_m, wheel_radius_m);
+  if (!(depth_m_ > 0.0) || depth_m_ > sharp_m * (1.0 + 1e-12)) {
+    std::ostringstream s;
+    s << "wheel flat: depth " << depth_m_ << " m must be > 0 and at most the sharp flat's l^2/(8 R0) = " << sharp_m
+      << " m for a " << length_m << " m flat on R0 " << wheel_radius_m << " m";
+    throw std::invalid_argument(s.str());
+  }
 }
 
 double RoundedWheelFlat::circumferential_offset_m(double s) const {

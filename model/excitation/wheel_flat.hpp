@@ -1,9 +1,11 @@
-// A rounded wheel flat (Baeza et al. 2006; Nielsen & Igeland 1995 form), as DESIGN.md fixes it:
-// length l, depth d = l²/(16 R0), radial deviation -(d/2)(1 + cos(2π c / l)) for |c| <= l/2,
-// where c is the circumferential distance from the flat's centre. It is a geometric irregularity
+// A rounded wheel flat (Baeza et al. 2006; Nielsen & Igeland 1995 form): length l, depth d
+// (by default l²/(16 R0), the rounded flat worn from a sharp one of the same length; the paper
+// gives no depth), radial deviation -(d/2)(1 + cos(2π c / l)) for |c| <= l/2, where c is the
+// circumferential distance from the flat's centre. It is a geometric irregularity
 // only (the paper's Section 5.3: the wheel's inertia is unchanged), periodic in wheel revolutions.
 //
 //   RoundedWheelFlat flat(0.05, 0.46, /*centre_angle_rad=*/M_PI);   // throws if l > 2πR0/10
+//   RoundedWheelFlat deep(0.05, 0.46, M_PI, /*depth_m=*/0.46e-3);    // another depth
 //   double dz = flat.radial_deviation_m(rolled_distance_m);           // <= 0: material removed
 //
 // `centre_angle_rad` is where the flat's centre sits on the wheel at t = 0, measured from the
@@ -11,13 +13,19 @@
 // has rolled R0·angle.
 #pragma once
 
+#include <optional>
 #include <string>
 
 namespace railvv::excitation {
 
 class RoundedWheelFlat {
  public:
-  RoundedWheelFlat(double length_m, double wheel_radius_m, double centre_angle_rad);
+  // `depth_m` empty: l²/(16 R0). Throws std::invalid_argument for a non-positive depth or one
+  // deeper than the sharp flat of the same length, l²/(8 R0) (a chord cannot cut deeper).
+  RoundedWheelFlat(double length_m, double wheel_radius_m, double centre_angle_rad,
+                   std::optional<double> depth_m = std::nullopt);
+  // l²/(16 R0), the default depth.
+  static double rounded_depth_m(double length_m, double wheel_radius_m);
   double length_m() const { return length_m_; }
   double depth_m() const { return depth_m_; }
   double radial_deviation_m(double rolled_distance_m) const;

@@ -10,7 +10,6 @@
 namespace railvv::verification {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 track::Side side_of(geometry::Wheel w) { return w == geometry::Wheel::outer ? track::Side::outer : track::Side::inner; }
 }  // namespace
 
@@ -29,8 +28,8 @@ std::string ContactReceptances::summary() const {
 }
 
 LinearContactCoupling::LinearContactCoupling(const simulation::CoupledModel& model, const simulation::Evaluation& steady,
-                                             double t_s)
-    : K_(model.stiffness()), C_(model.damping()) {
+                                             double t_s) {
+  Eigen::MatrixXd K = model.stiffness(), C = model.damping();
   const simulation::Scenario& s = model.scenario();
   const int n = model.wheelset_modes();
   // The primary suspension's springs and dampers act on the wheelset's seats (CoupledModel::evaluate).
@@ -57,8 +56,8 @@ LinearContactCoupling::LinearContactCoupling(const simulation::CoupledModel& mod
     const int j = geometry::index(w);
     const double sigma = geometry::side_sign(w);
     const wheelset::PointModes seat = model.wheelset().sampler().axle_box(sigma * s.wheelset.axle_box_y_m);
-    K_.noalias() += seat.phi.transpose() * k.asDiagonal() * seat.phi;
-    C_.noalias() += seat.phi.transpose() * c.asDiagonal() * seat.phi;
+    K.noalias() += seat.phi.transpose() * k.asDiagonal() * seat.phi;
+    C.noalias() += seat.phi.transpose() * c.asDiagonal() * seat.phi;
     const wheelset::SurfaceModeTable surface = model.wheelset().surface_table(static_cast<int>(sigma));
     const simulation::WheelRail& wr = steady.wheels[j];
     const double x = model.rail_position_m(w, t_s);
@@ -78,20 +77,17 @@ LinearContactCoupling::LinearContactCoupling(const simulation::CoupledModel& mod
       }
     }
   }
+  wheel_ = std::make_shared<const wheelset::ModalReceptance>(std::move(K), std::move(C));
   for (int a = 0; a < P; ++a) track_.push_back(std::make_shared<const track::CoupledReceptance>(model.track(), loads[a], probes));
 }
 
 ContactReceptances LinearContactCoupling::at(double f_Hz) const {
   using cd = std::complex<double>;
-  const double w = 2.0 * kPi * f_Hz;
   const int P = points();
-  Eigen::MatrixXcd D = K_.cast<cd>() + cd(0.0, w) * C_.cast<cd>();
-  D.diagonal().array() -= w * w;
-  const Eigen::MatrixXcd X = D.partialPivLu().solve(load_.cast<cd>());
   ContactReceptances r;
   r.f_Hz = f_Hz;
   r.cos_gamma = cos_gamma_;
-  r.wheel_m_per_N = probe_.cast<cd>() * X;
+  r.wheel_m_per_N = wheel_->at(f_Hz, probe_, load_);
   r.contact_m_per_N = k_hertz_.cwiseInverse().cast<cd>().asDiagonal();
   r.rail_m_per_N.resize(P, P);
   for (int k = 0; k < P; ++k) {

@@ -11,8 +11,9 @@
 // rail), time dependence e^{+i omega t}, computed apart from the coupled time integration:
 //   A_wheel(i,k)  n_i . Phi_i (K - omega^2 I + i omega C)^-1 (Phi_k^T n_k + the mirror point's on
 //                 the other wheel): the wheelset's modes in the moving frame (CoupledModel::stiffness
-//                 and damping: eq. 26 at this speed with modal damping) plus the primary suspension's
-//                 springs and dampers; point plus cross receptance, as both wheels carry N~_k.
+//                 and damping: eq. 26 at this speed with modal damping, wheelset::ModalReceptance as
+//                 `railvv receptance` uses it) plus the primary suspension's springs and dampers;
+//                 point plus cross receptance, as both wheels carry N~_k.
 //   A_contact     diag(1 / k_H,i), the Hertz springs N = C p^(3/2) linearised at the steady loads:
 //                 k_H = 3/2 C^(2/3) N0^(1/3).
 //   A_rail(i,k)   the track's CoupledReceptance along n_i at point i for unit forces along n_k at
@@ -33,6 +34,7 @@
 
 #include "model/simulation/coupled_model.hpp"
 #include "model/track/coupled_receptance.hpp"
+#include "model/wheelset/modal_receptance.hpp"
 
 namespace railvv::verification {
 
@@ -57,7 +59,9 @@ class LinearContactCoupling {
   const Eigen::VectorXd& cos_gamma() const { return cos_gamma_; }
 
  private:
-  Eigen::MatrixXd K_, C_;    // wheelset with the primary suspension
+  // The wheelset with the primary suspension, in the model's modal dynamics (the receptance that
+  // `railvv receptance` writes for structure = "wheelset", plus the suspension).
+  std::shared_ptr<const wheelset::ModalReceptance> wheel_;
   Eigen::MatrixXd load_;     // n x P: Phi_k^T n_k on both wheels
   Eigen::MatrixXd probe_;    // P x n: n_i^T Phi_i on the outer wheel
   Eigen::VectorXd k_hertz_, cos_gamma_;

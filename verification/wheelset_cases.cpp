@@ -13,6 +13,7 @@
 #include "model/wheelset/fe_assembly.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 #include "verification/wheelset_closed_forms.hpp"
+#include "verification/wheelset_eigenfrequencies.hpp"
 
 namespace railvv::verification {
 namespace {
@@ -322,31 +323,6 @@ harness::Outcome matrix_structure(const harness::CaseContext& ctx) {
   return out;
 }
 
-struct Eigenfrequency {
-  double f_Hz;
-  int shape;  // dominant meridian shape of the eigenvector
-};
-
-std::vector<Eigenfrequency> homogeneous_eigenfrequencies(const WheelsetModel& ws, const Eq26& e) {
-  const int n = ws.mode_count();
-  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * n, 2 * n);
-  A.topRightCorner(n, n).setIdentity();
-  A.bottomLeftCorner(n, n) = -e.stiffness();
-  A.bottomRightCorner(n, n) = -e.gyroscopic();
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(A);
-  std::vector<Eigenfrequency> out;
-  for (int k = 0; k < 2 * n; ++k) {
-    const std::complex<double> lambda = es.eigenvalues()(k);
-    if (lambda.imag() <= kTwoPi * 1.0) continue;
-    const Eigen::VectorXcd x = es.eigenvectors().col(k).head(n);
-    std::map<int, double> p;
-    for (int i = 0; i < n; ++i) p[ws.basis().modes[i].shape] += std::norm(x(i));
-    const auto best = std::max_element(p.begin(), p.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
-    out.push_back({lambda.imag() / kTwoPi, best->first});
-  }
-  return out;
-}
-
 // 6. Gyroscopic splitting of the wheel modes in the paper's curve at 150 and 300 km/h.
 harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
   harness::Outcome out;
@@ -359,7 +335,8 @@ harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
                         "Omega |n + beta|/2pi (Hz)", "error (%)"}, {}};
   for (double kmh : {150.0, 300.0}) {
     const FrameMotion m = paper_curve(kmh);
-    const auto eig = homogeneous_eigenfrequencies(ws, ws.equations(m));
+    const Eq26 e = ws.equations(m);
+    const auto eig = homogeneous_eigenfrequencies(b, e.stiffness(), e.gyroscopic());
     // Families: elastic shapes of one n within 1 % of each other (the two wheels in and out of phase).
     std::vector<std::vector<int>> families;
     for (int s = 0; s < static_cast<int>(b.shapes.size()); ++s) {

@@ -7,6 +7,7 @@
 
 #include "model/deck/contact_deck.hpp"
 #include "model/deck/excitation_deck.hpp"
+#include "model/deck/receptance_deck.hpp"
 #include "model/deck/track_deck.hpp"
 #include "model/deck/wheelset_deck.hpp"
 
@@ -77,7 +78,7 @@ simulation::Scenario read_scenario(const Deck& deck) {
   s.suspension = read_primary_suspension(root);
   s.boundary = read_boundary(root);
   s.track = read_track(root);
-  read_receptance(root);  // a track deck's [receptance] may sit beside a run
+  check_receptance(root);  // a receptance deck's [receptance] may sit beside a run
   Table contact = root.table("contact");
   const bool contact_radius = contact.has("nominal_radius_m");
   s.contact = read_contact_options(root);

@@ -57,6 +57,7 @@ track::ReceptanceOptions read_receptance(Table root) {
   using namespace track;
   ReceptanceOptions o;
   Table t = root.table("receptance");
+  t.choice("structure", "track", {"track"});
   const std::string pos = t.choice("position", "mid_span", {"mid_span", "over_sleeper", "both"});
   o.position = pos == "mid_span"       ? ReceptancePosition::mid_span
                : pos == "over_sleeper" ? ReceptancePosition::over_sleeper

@@ -5,7 +5,7 @@
 //   deck::Deck d = deck::Deck::load("track.toml");
 //   track::TrackOptions t = deck::read_track(d.root());          // [track] + [track.lateral]
 //   track::Curve c = deck::read_curve(d.root());                 // [curve]
-//   track::ReceptanceOptions r = deck::read_receptance(d.root());
+//   track::ReceptanceOptions r = deck::read_receptance(d.root());  // structure = "track" (receptance_deck.hpp)
 //
 // Each reader calls finish() on its tables, so an unknown key is a DeckError with file:line.
 #pragma once

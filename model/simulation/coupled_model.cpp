@@ -1,5 +1,7 @@
 #include "model/simulation/coupled_model.hpp"
 
+#include "model/wheelset/modal_receptance.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
@@ -19,18 +21,6 @@ wheelset::FrameMotion frame_motion(const Scenario& s, double rolling_radius_m) {
   return wheelset::FrameMotion::steady_curve(s.run.speed_m_s, radius, s.cant_angle_rad(), rolling_radius_m);
 }
 
-int spin_mode_of(const wheelset::WheelsetModel& w) {
-  const wheelset::EulerianTensors& t = w.tensors();
-  // int rho Phi^T J u = position[x z] - position[z x].
-  const auto spin_projection = [&](int i) { return std::abs(t.position[2](i) - t.position[6](i)); };
-  int spin = -1;
-  for (int i = 0; i < static_cast<int>(w.basis().modes.size()); ++i) {
-    if (w.basis().modes[i].rigid && (spin < 0 || spin_projection(i) > spin_projection(spin))) spin = i;
-  }
-  if (spin < 0) throw std::logic_error("wheelset model without rigid modes: no spin mode");
-  return spin;
-}
-
 }  // namespace
 
 CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem::path& cache_dir, const Warn& warn) {
@@ -45,15 +35,13 @@ CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem
   m.table_ = std::make_shared<const contact::ContactTable>(contact::ContactTable::build(s.contact));
   m.forces_ = std::make_shared<const contact::ContactForceModel>(s.contact);
   m.wheelset_ = std::make_shared<const wheelset::WheelsetModel>(wheelset::WheelsetModel::build(s.wheelset, cache_dir, warn));
-  const wheelset::Eq26 eq = m.wheelset_->equations(frame_motion(s, m.table_->centred_rolling_radius_m()));
-  m.spin_rad_s_ = eq.spin_rad_s;
-  m.damping_ = eq.gyroscopic();
-  m.damping_.diagonal() += m.wheelset_->modal_damping_coefficients();
-  m.stiffness_ = eq.stiffness();
-  m.spin_mode_ = spin_mode_of(*m.wheelset_);
-  m.stiffness_.row(m.spin_mode_).setZero();
-  m.stiffness_.col(m.spin_mode_).setZero();
-  m.inertial_force_ = eq.inertial_force();
+  const wheelset::FrameMotion motion = frame_motion(s, m.table_->centred_rolling_radius_m());
+  wheelset::ModalDynamics dynamics = wheelset::ModalDynamics::of(*m.wheelset_, motion);
+  m.spin_rad_s_ = dynamics.spin_rad_s;
+  m.damping_ = std::move(dynamics.damping);
+  m.stiffness_ = std::move(dynamics.stiffness);
+  m.spin_mode_ = dynamics.spin_mode;
+  m.inertial_force_ = m.wheelset_->equations(motion).inertial_force();
 
   m.track_ = std::make_shared<const track::Track>(track::Track::build(s.track, s.curve));
   m.dynamics_ = std::make_shared<const track::TrackDynamics>(*m.track_);

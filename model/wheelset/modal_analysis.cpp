@@ -16,26 +16,6 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-// Regularity on the axis (r = 0): n = 0: a_r = a_th = 0; n = 1: a_th = -a_r, a_y = 0 (a single-valued
-// transverse displacement); n >= 2: all zero. Returns full = T * reduced.
-SpMat axis_constraints(const SectionMesh& mesh, int n) {
-  std::vector<Eigen::Triplet<double>> trip;
-  int col = 0;
-  for (std::size_t p = 0; p < mesh.nodes.size(); ++p) {
-    const int row = 3 * static_cast<int>(p);
-    if (mesh.nodes[p].y() > 0.0) {
-      for (int k = 0; k < 3; ++k) trip.emplace_back(row + k, col++, 1.0);
-    } else if (n == 0) {
-      trip.emplace_back(row + 2, col++, 1.0);
-    } else if (n == 1) {
-      trip.emplace_back(row, col, 1.0);
-      trip.emplace_back(row + 1, col++, -1.0);
-    }
-  }
-  SpMat T(3 * static_cast<int>(mesh.nodes.size()), col);
-  T.setFromTriplets(trip.begin(), trip.end());
-  return T;
-}
 
 // (K - sigma M)^-1 x for Spectra, on a sparse LDL^T factorisation.
 class ShiftInvert {
@@ -168,6 +148,25 @@ void m_orthonormalise(Eigen::MatrixXd& X, const SpMat& M) {
 }
 
 }  // namespace
+
+SpMat axis_constraints(const SectionMesh& mesh, int n) {
+  std::vector<Eigen::Triplet<double>> trip;
+  int col = 0;
+  for (std::size_t p = 0; p < mesh.nodes.size(); ++p) {
+    const int row = 3 * static_cast<int>(p);
+    if (mesh.nodes[p].y() > 0.0) {
+      for (int k = 0; k < 3; ++k) trip.emplace_back(row + k, col++, 1.0);
+    } else if (n == 0) {
+      trip.emplace_back(row + 2, col++, 1.0);
+    } else if (n == 1) {
+      trip.emplace_back(row, col, 1.0);
+      trip.emplace_back(row + 1, col++, -1.0);
+    }
+  }
+  SpMat T(3 * static_cast<int>(mesh.nodes.size()), col);
+  T.setFromTriplets(trip.begin(), trip.end());
+  return T;
+}
 
 Eigen::MatrixXd rigid_fields(const SectionMesh& mesh, int n) {
   const int N = static_cast<int>(mesh.nodes.size());

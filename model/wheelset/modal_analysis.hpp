@@ -72,6 +72,10 @@ ModalBasis free_free_modes(const geometry::WheelsetSection& section, SectionMesh
 // n = 1: vertical translation, rotation about X_T), not normalised, one per column.
 Eigen::MatrixXd rigid_fields(const SectionMesh& mesh, int n);
 
+// Regularity on the axis (r = 0) of harmonic n: n = 0: a_r = a_th = 0; n = 1: a_th = -a_r, a_y = 0 (a
+// single-valued transverse displacement); n >= 2: all zero. Returns T with full dofs = T * reduced.
+Eigen::SparseMatrix<double> axis_constraints(const SectionMesh& mesh, int n);
+
 // The stiffness and mass of harmonic n on the full (unconstrained) node dofs.
 struct HarmonicMatrices {
   Eigen::SparseMatrix<double> K, M;

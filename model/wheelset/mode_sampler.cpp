@@ -16,8 +16,7 @@ namespace railvv::wheelset {
 
 ModeSampler::ModeSampler(const ModalBasis& basis) : basis_(basis) {}
 
-Eigen::Matrix3Xd ModeSampler::shape_amplitudes(double y, double r) const {
-  const SectionMesh& m = basis_.mesh;
+MeshLocation locate(const SectionMesh& m, double y, double r) {
   const Eigen::Vector2d p(y, r);
   int best = -1;
   double best_min = -std::numeric_limits<double>::infinity(), bl1 = 0.0, bl2 = 0.0, best_dist = 0.0;
@@ -41,11 +40,15 @@ Eigen::Matrix3Xd ModeSampler::shape_amplitudes(double y, double r) const {
   if (best < 0 || (best_min < 0.0 && best_dist > 1e-6))
     throw std::out_of_range("wheelset: point (y = " + std::to_string(y) + " m, r = " + std::to_string(r) +
                             " m) is outside the wheelset section");
-  const Eigen::Matrix<double, 6, 1> N = t6_shape(bl1, bl2);
-  const auto& t = m.triangles[best];
+  return {best, t6_shape(bl1, bl2)};
+}
+
+Eigen::Matrix3Xd ModeSampler::shape_amplitudes(double y, double r) const {
+  const MeshLocation at = locate(basis_.mesh, y, r);
+  const auto& t = basis_.mesh.triangles[at.element];
   Eigen::Matrix3Xd out = Eigen::Matrix3Xd::Zero(3, basis_.shapes.size());
   for (std::size_t s = 0; s < basis_.shapes.size(); ++s)
-    for (int a = 0; a < 6; ++a) out.col(s) += N(a) * basis_.shapes[s].amplitude.segment<3>(3 * t[a]);
+    for (int a = 0; a < 6; ++a) out.col(s) += at.N(a) * basis_.shapes[s].amplitude.segment<3>(3 * t[a]);
   return out;
 }
 

@@ -28,6 +28,14 @@ struct PointModes {
   Eigen::Matrix3Xd L_phi;  // 3 x modes: L Phi(u) = dPhi/dtheta (Cartesian components)
 };
 
+// Where a meridian point (y, r) lies in the mesh: its element and the element's six shape functions
+// there (a scan; throws std::out_of_range beyond 1e-6 m outside the section).
+struct MeshLocation {
+  int element = -1;
+  Eigen::Matrix<double, 6, 1> N;
+};
+MeshLocation locate(const SectionMesh& mesh, double y_m, double r_m);
+
 class ModeSampler {
  public:
   explicit ModeSampler(const ModalBasis& basis);  // keeps a reference to basis

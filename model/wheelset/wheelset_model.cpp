@@ -260,6 +260,11 @@ WheelsetModel WheelsetModel::build(const geometry::WheelsetSection& section, con
 }
 
 SurfaceModeTable WheelsetModel::surface_table(int side, double step_m) const {
+  const auto [lo, hi] = running_surface_m(side);
+  return SurfaceModeTable(*basis_, *section_, lo, hi, step_m, std::numbers::pi);
+}
+
+std::pair<double, double> WheelsetModel::running_surface_m(int side) const {
   const double y = side * options_->rolling_circle_y_m, r0 = options_->nominal_radius_m;
   const auto on_wheel = [&](double yy) { return section_->outer_radius_at(yy) >= 0.9 * r0; };
   if (std::abs(section_->outer_radius_at(y) - r0) > 0.1 * r0) {
@@ -272,7 +277,7 @@ SurfaceModeTable WheelsetModel::surface_table(int side, double step_m) const {
   double lo = y, hi = y;
   while (on_wheel(lo - dy)) lo -= dy;
   while (on_wheel(hi + dy)) hi += dy;
-  return SurfaceModeTable(*basis_, *section_, lo, hi, step_m, std::numbers::pi);
+  return {lo, hi};
 }
 
 Eigen::VectorXd WheelsetModel::modal_damping_coefficients() const {

@@ -16,6 +16,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "model/geometry/wheelset_section.hpp"
 #include "model/wheelset/eulerian_matrices.hpp"
@@ -64,6 +65,8 @@ class WheelsetModel {
   // at the contact (theta = pi, the bottom): the lateral range is where the outline stays above 0.9 R0
   // around the taping line at side * rolling_circle_y_m (an error when the outline there is not near R0).
   SurfaceModeTable surface_table(int side, double step_m = 0.5e-3) const;
+  // The lateral range [from, to] of that running surface (same rule, same error).
+  std::pair<double, double> running_surface_m(int side) const;
   // 2 zeta omega_i per mode (0 for the rigid modes): modal damping of eq. (26)'s left side.
   Eigen::VectorXd modal_damping_coefficients() const;
   std::string summary() const;

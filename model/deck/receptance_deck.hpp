@@ -1,0 +1,34 @@
+// Reads the [receptance] table of a deck for either structure (keys in the README's deck reference,
+// section [receptance]): `structure = "track"` (default) is read by read_receptance
+// (model/deck/track_deck.hpp); `structure = "wheelset"` by read_wheelset_receptance below.
+//
+//   deck::Deck d = deck::Deck::load("wheelset_receptance.toml");
+//   if (deck::read_receptance_structure(d.root()) == deck::ReceptanceStructure::wheelset) {
+//     deck::WheelsetReceptanceRequest r = deck::read_wheelset_receptance(d.root());
+//     ...   // r.options, r.at_speed ([run] speed and [curve] apply)
+//   }
+//
+// Unknown keys, keys of the other structure and bad values are DeckErrors naming file:line, the key
+// and the valid values.
+#pragma once
+
+#include "model/deck/deck.hpp"
+#include "model/wheelset/wheelset_receptance.hpp"
+
+namespace railvv::deck {
+
+enum class ReceptanceStructure { track, wheelset };
+
+ReceptanceStructure read_receptance_structure(Table root);
+
+struct WheelsetReceptanceRequest {
+  wheelset::WheelsetReceptanceOptions options;
+  bool at_speed = false;  // speed = "run": the deck's [run] speed in its [curve]; "rest" (default): standing
+};
+
+WheelsetReceptanceRequest read_wheelset_receptance(Table root);
+
+// Reads whichever structure the deck names (a run deck's [receptance] is checked this way).
+void check_receptance(Table root);
+
+}  // namespace railvv::deck

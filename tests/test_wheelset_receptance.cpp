@@ -1,0 +1,308 @@
+#define BOOST_TEST_MODULE wheelset_receptance
+#include <boost/test/unit_test.hpp>
+
+#include "tests/support.hpp"
+
+#include <cmath>
+#include <complex>
+#include <cstdlib>
+#include <fstream>
+#include <numbers>
+#include <string>
+#include <sys/wait.h>
+
+#include "model/deck/receptance_deck.hpp"
+#include "model/deck/scenario_deck.hpp"
+#include "model/deck/track_deck.hpp"
+#include "model/deck/wheelset_deck.hpp"
+#include "model/wheelset/harmonic_field.hpp"
+#include "model/wheelset/modal_receptance.hpp"
+#include "model/wheelset/wheelset_model.hpp"
+#include "model/wheelset/wheelset_receptance.hpp"
+#include "verification/wheelset_direct_solve.hpp"
+
+using namespace railvv;
+using namespace railvv::wheelset;
+using cd = std::complex<double>;
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr char kModule[] = "wheelset_receptance";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
+
+bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+// A coarse mesh and a low cut-off: the tests check properties that hold on any mesh.
+WheelsetOptions coarse(double f_max = 2000.0) {
+  WheelsetOptions o;
+  o.section = deck::source_dir() / deck::kDefaultWheelsetSection;
+  o.max_frequency_Hz = f_max;
+  o.mesh.element_size_m = 0.05;
+  o.mesh.elements_across_thickness = 1.5;
+  o.mesh.corner_refinement = 0.5;
+  return o;
+}
+
+const WheelsetModel& coarse_model() {
+  static const WheelsetModel ws = WheelsetModel::build(coarse(), test::cache_dir(kModule));
+  return ws;
+}
+
+std::string deck_error(const std::string& text, bool wheelset = true) {
+  return test::error_of<deck::DeckError>([&] {
+    const deck::Deck d = deck::Deck::parse(text, "r.toml");
+    if (wheelset) deck::read_wheelset_receptance(d.root());
+    else deck::read_receptance(d.root());
+  });
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_SUITE(modal_receptance)
+
+BOOST_AUTO_TEST_CASE(two_modes_against_the_closed_form) {
+  // Two uncoupled modes: H = sum_i p_i l_i / (k_i - w^2 + i w c_i).
+  Eigen::MatrixXd K = Eigen::Vector2d(4.0e6, 9.0e6).asDiagonal(), C = Eigen::Vector2d(3.0, 5.0).asDiagonal();
+  const ModalReceptance h(K, C);
+  Eigen::MatrixXd probe(1, 2), load(2, 1);
+  probe << 0.5, -2.0;
+  load << 1.5, 0.25;
+  for (double f : {10.0, 300.0, 480.0, 1000.0}) {
+    const double w = kTwoPi * f;
+    const cd expected = 0.5 * 1.5 / (cd(4.0e6 - w * w, 3.0 * w)) + -2.0 * 0.25 / (cd(9.0e6 - w * w, 5.0 * w));
+    BOOST_TEST(std::abs(h.at(f, probe, load)(0, 0) - expected) <= 1e-12 * std::abs(expected));
+  }
+  BOOST_TEST(contains(test::error_of([&] { h.at(0.0, probe, load); }), "f must be > 0"));
+  BOOST_TEST(contains(test::error_of([&] { h.at(10.0, probe.leftCols(1), load); }), "probe"));
+}
+
+BOOST_AUTO_TEST_CASE(gyroscopic_reciprocity) {
+  // A gyroscopic (skew) damping term breaks symmetry: H(Omega) = H(-Omega)^T, not H(Omega)^T.
+  Eigen::MatrixXd K(3, 3), G(3, 3);
+  K << 5e6, 1e5, 0, 1e5, 7e6, 2e5, 0, 2e5, 9e6;
+  G << 0, 400, -100, -400, 0, 250, 100, -250, 0;
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(3, 3);
+  const Eigen::MatrixXd D = 2.0 * Eigen::Vector3d(1, 2, 3).asDiagonal();
+  const ModalReceptance plus(K, G + D), minus(K, -G + D);
+  const Eigen::MatrixXcd Hp = plus.at(400.0, I, I), Hm = minus.at(400.0, I, I);
+  BOOST_TEST((Hp - Hm.transpose()).norm() <= 1e-12 * Hp.norm());
+  BOOST_TEST((Hp - Hp.transpose()).norm() >= 1e-3 * Hp.norm());
+}
+
+BOOST_AUTO_TEST_CASE(coupled_model_dynamics_zero_the_spin_mode) {
+  const WheelsetModel& ws = coarse_model();
+  const FrameMotion m = FrameMotion::steady_curve(150.0 / 3.6, 1000.0, 0.1, 0.46);
+  const ModalDynamics d = ModalDynamics::of(ws, m);
+  const Eq26 e = ws.equations(m);
+  BOOST_TEST(d.stiffness.row(d.spin_mode).norm() == 0.0);
+  BOOST_TEST(d.stiffness.col(d.spin_mode).norm() == 0.0);
+  Eigen::MatrixXd expected = e.gyroscopic();
+  expected.diagonal() += ws.modal_damping_coefficients();
+  BOOST_TEST((d.damping - expected).norm() == 0.0);
+  BOOST_TEST(d.spin_rad_s == e.spin_rad_s);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(receptance_curve)
+
+BOOST_AUTO_TEST_CASE(rows_labels_and_reciprocity_at_rest) {
+  const WheelsetModel& ws = coarse_model();
+  WheelsetReceptanceOptions o;
+  o.direction = ReceptanceAxis::both;
+  o.cross_direction = true;
+  o.f_min_Hz = 50.0;
+  o.f_max_Hz = 1500.0;
+  o.points = 7;
+  const auto rows = wheelset_receptance_curve(ws, ModalDynamics::of(ws, FrameMotion{}), o);
+  BOOST_TEST(rows.size() == 4u * 7u);
+  BOOST_TEST(rows.front().position == "outer_tread");
+  BOOST_TEST(rows.front().response == "point");
+  // Rows: (vertical force: vertical, lateral response), (lateral force: vertical, lateral response).
+  for (int j = 0; j < 7; ++j) {
+    const auto& vl = rows[7 + j];
+    const auto& lv = rows[14 + j];
+    BOOST_TEST(vl.direction == "vertical");
+    BOOST_TEST(vl.response_direction == "lateral");
+    BOOST_TEST(lv.direction == "lateral");
+    BOOST_TEST(lv.response_direction == "vertical");
+    BOOST_TEST(std::abs(vl.receptance_m_per_N - lv.receptance_m_per_N) <= 1e-10 * std::abs(vl.receptance_m_per_N));
+  }
+  // Far below the first elastic mode the point receptance is mass-like: displacement against the force.
+  BOOST_TEST(rows.front().receptance_m_per_N.real() < 0.0);
+  o.cross_direction = false;
+  BOOST_TEST(wheelset_receptance_curve(ws, ModalDynamics::of(ws, FrameMotion{}), o).size() == 2u * 7u);
+}
+
+BOOST_AUTO_TEST_CASE(cross_wheel_and_off_tread_errors) {
+  const WheelsetModel& ws = coarse_model();
+  WheelsetReceptanceOptions o;
+  o.response = WheelReceptanceResponse::cross_wheel;
+  o.side = -1;
+  o.points = 3;
+  const auto rows = wheelset_receptance_curve(ws, ModalDynamics::of(ws, FrameMotion{}), o);
+  BOOST_TEST(rows.front().position == "inner_tread");
+  BOOST_TEST(rows.front().response == "cross_wheel");
+  o.contact_y_m = 0.4;
+  const std::string e = test::error_of<WheelsetError>([&] { wheelset_receptance_curve(ws, ModalDynamics::of(ws, FrameMotion{}), o); });
+  BOOST_TEST(contains(e, "receptance.contact_y_m = 0.4"));
+  BOOST_TEST(contains(e, "running surface of the inner wheel"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(direct_solve)
+
+BOOST_AUTO_TEST_CASE(low_frequency_limit_is_the_rigid_body_plus_the_static_flexibility) {
+  // At 2 Hz, far below the first elastic mode (77 Hz), the free wheelset is a rigid body,
+  // -(F/m + (J^-1 (d x F)) x d) / w^2 from the polygon's exact integrals (harmonics 0 and 1 carry
+  // the translations and rotations), plus its elastic static flexibility to (2/77)^2 of the latter.
+  const WheelsetModel& ws = coarse_model();
+  const ModalBasis& b = ws.basis();
+  verification::DirectHarmonicSolve direct(b.mesh, b.material, b.highest_harmonic, 0.0);
+  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const auto e = ws.section().integrals(b.material.density_kg_per_m3);
+  const Eigen::Vector3d u = spatial_point(p.y_m, p.r_m, std::numbers::pi), c(0.0, e.centre_y_m, 0.0);
+  const Eigen::Vector3d J(e.diametral_inertia_kg_m2, e.axial_inertia_kg_m2, e.diametral_inertia_kg_m2);
+  const double f = 2.0, w = kTwoPi * f;
+  BOOST_REQUIRE(b.first_elastic_Hz() > 70.0);
+  const std::vector<verification::MeridianForce> forces = {{p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitZ()},
+                                                           {p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitY()}};
+  const Eigen::MatrixXcd H = direct.receptance(f, forces, forces);
+  const Eigen::MatrixXd G = direct.elastic_static_flexibility(forces, forces);
+  for (int k = 0; k < 2; ++k)
+    for (int i = 0; i < 2; ++i) {
+      const Eigen::Vector3d F = forces[k].direction, d = u - c;
+      const double rigid = -forces[i].direction.dot(F / e.mass_kg + (d.cross(F)).cwiseQuotient(J).cross(d)) / (w * w);
+      BOOST_TEST(std::abs(H(i, k).real() - rigid - G(i, k)) <= 1e-3 * std::sqrt(G(i, i) * G(k, k)) + 1e-9 * std::abs(rigid));
+    }
+  // Reciprocity of the direct solve, to its round-off.
+  BOOST_TEST(std::abs(H(0, 1) - H(1, 0)) <= 1e-6 * H.cwiseAbs().maxCoeff());
+}
+
+BOOST_AUTO_TEST_CASE(static_flexibility_holds_more_than_the_kept_modes) {
+  // The elastic static flexibility is sum_i phi phi / omega_i^2 over every FE mode: symmetric,
+  // positive, and larger than the part of the kept modes (the dropped modes add positive terms).
+  const WheelsetModel& ws = coarse_model();
+  const ModalBasis& b = ws.basis();
+  const verification::DirectHarmonicSolve direct(b.mesh, b.material, b.highest_harmonic, 0.0);
+  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const std::vector<verification::MeridianForce> forces = {{p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitZ()},
+                                                           {p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitY()}};
+  const Eigen::MatrixXd G = direct.elastic_static_flexibility(forces, forces);
+  BOOST_TEST(std::abs(G(0, 1) - G(1, 0)) <= 1e-9 * std::sqrt(G(0, 0) * G(1, 1)));
+  for (int a = 0; a < 2; ++a) {
+    const Eigen::RowVectorXd phi = tread_projection(ws, p, forces[a].direction);
+    double kept = 0.0;
+    for (int i = 0; i < ws.mode_count(); ++i)
+      if (!b.modes[i].rigid) kept += phi(i) * phi(i) / ws.tensors().omega2(i);
+    BOOST_TEST(G(a, a) > kept);
+    BOOST_TEST(kept > 0.2 * G(a, a));
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(deck_keys)
+
+BOOST_AUTO_TEST_CASE(wheelset_receptance_keys) {
+  const deck::Deck d = deck::Deck::parse(R"(
+[receptance]
+structure = "wheelset"
+position = "inner_tread"
+contact_y_m = -0.005
+direction = "both"
+response = "cross_wheel"
+cross_direction = true
+speed = "run"
+f_min_Hz = 20
+f_max_Hz = 2000
+points = 50
+)", "r.toml");
+  BOOST_TEST((deck::read_receptance_structure(d.root()) == deck::ReceptanceStructure::wheelset));
+  const deck::WheelsetReceptanceRequest r = deck::read_wheelset_receptance(d.root());
+  BOOST_TEST(r.options.side == -1);
+  BOOST_TEST(r.options.contact_y_m == -0.005);
+  BOOST_TEST((r.options.direction == ReceptanceAxis::both));
+  BOOST_TEST((r.options.response == WheelReceptanceResponse::cross_wheel));
+  BOOST_TEST(r.options.cross_direction);
+  BOOST_TEST(r.at_speed);
+  BOOST_TEST(r.options.points == 50);
+  // A run deck accepts a wheelset [receptance] beside it.
+  BOOST_CHECK_NO_THROW(deck::read_scenario(d));
+  // Defaults: outer tread, vertical, point, at rest.
+  const deck::Deck e = deck::Deck::parse("[receptance]\nstructure = \"wheelset\"\n", "e.toml");
+  const deck::WheelsetReceptanceRequest q = deck::read_wheelset_receptance(e.root());
+  BOOST_TEST(q.options.side == 1);
+  BOOST_TEST((q.options.direction == ReceptanceAxis::vertical));
+  BOOST_TEST(!q.at_speed);
+  BOOST_TEST((deck::read_receptance_structure(deck::Deck::parse("", "t.toml").root()) == deck::ReceptanceStructure::track));
+}
+
+BOOST_AUTO_TEST_CASE(errors_name_the_key_and_the_valid_values) {
+  const std::string head = "[receptance]\nstructure = \"wheelset\"\n";
+  std::string e = deck_error(head + "position = \"mid_span\"\n");
+  BOOST_TEST(contains(e, "r.toml:3"));
+  BOOST_TEST(contains(e, "receptance.position"));
+  BOOST_TEST(contains(e, "\"outer_tread\", \"inner_tread\""));
+  e = deck_error(head + "direction = \"up\"\n");
+  BOOST_TEST(contains(e, "\"vertical\", \"lateral\", \"both\""));
+  e = deck_error(head + "response = \"transfer\"\n");
+  BOOST_TEST(contains(e, "\"point\", \"cross_wheel\""));
+  e = deck_error(head + "speed = \"fast\"\n");
+  BOOST_TEST(contains(e, "\"rest\", \"run\""));
+  e = deck_error(head + "f_min_Hz = 0\n");
+  BOOST_TEST(contains(e, "receptance.f_min_Hz"));
+  e = deck_error(head + "f_min_Hz = 100\nf_max_Hz = 50\n");
+  BOOST_TEST(contains(e, "greater than f_min_Hz"));
+  // A track key in a wheelset receptance is unknown there, and the valid keys are listed.
+  e = deck_error(head + "loading = \"one_rail\"\n");
+  BOOST_TEST(contains(e, "unknown key 'receptance.loading'"));
+  BOOST_TEST(contains(e, "contact_y_m"));
+  e = test::error_of<deck::DeckError>(
+      [] { deck::read_receptance_structure(deck::Deck::parse("[receptance]\nstructure = \"bridge\"\n", "r.toml").root()); });
+  BOOST_TEST(contains(e, "\"track\", \"wheelset\""));
+  // The track's reader (and so `calibrate track`) refuses a wheelset receptance.
+  e = deck_error(head, false);
+  BOOST_TEST(contains(e, "receptance.structure"));
+  BOOST_TEST(contains(e, "\"track\""));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(command)
+
+BOOST_AUTO_TEST_CASE(receptance_command_writes_the_wheelset_table_and_names_bad_keys) {
+  const auto dir = test::scratch_dir(kModule);
+  const auto deck = dir / "wheelset_receptance.toml";
+  const std::string wheelset = "[wheelset]\nmax_frequency_Hz = 1500.0\nelement_size_m = 0.05\nelements_across_thickness = 1.5\n"
+                               "corner_refinement = 0.5\n";
+  std::ofstream(deck) << wheelset
+                      << "[run]\nspeed_kmh = 150\n[receptance]\nstructure = \"wheelset\"\ndirection = \"both\"\n"
+                         "cross_direction = true\nspeed = \"run\"\nf_min_Hz = 100\nf_max_Hz = 1000\npoints = 5\n";
+  const auto csv = dir / "wheelset_receptance.csv", log = dir / "wheelset_receptance.log";
+  const std::string cache = " --cache " + test::cache_dir(kModule).string();
+  const std::string run = std::string(RAILVV_BINARY) + " receptance " + deck.string() + " --out " + csv.string() + cache +
+                          " > " + log.string() + " 2>&1";
+  BOOST_REQUIRE(std::system(run.c_str()) == 0);
+  std::ifstream in(csv);
+  std::string header, line;
+  std::getline(in, header);
+  BOOST_TEST(header == "f_Hz,position,direction,response,response_direction,receptance_m_per_N,phase_deg,real_m_per_N,imag_m_per_N");
+  int rows = 0;
+  while (std::getline(in, line)) ++rows;
+  BOOST_TEST(rows == 4 * 5);
+  std::ofstream(deck) << wheelset << "[receptance]\nstructure = \"wheelset\"\nposition = \"mid_span\"\n";
+  const int rc = std::system((std::string(RAILVV_BINARY) + " receptance " + deck.string() + " --out " + csv.string() + cache +
+                              " > " + log.string() + " 2>&1").c_str());
+  BOOST_TEST(WEXITSTATUS(rc) == 2);
+  std::ifstream l(log);
+  const std::string message((std::istreambuf_iterator<char>(l)), std::istreambuf_iterator<char>());
+  BOOST_TEST(contains(message, "wheelset_receptance.toml:8"));
+  BOOST_TEST(contains(message, "receptance.position"));
+  BOOST_TEST(contains(message, "\"outer_tread\", \"inner_tread\""));
+}
+
+BOOST_AUTO_TEST_SUITE_END()

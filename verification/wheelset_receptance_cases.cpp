@@ -1,0 +1,507 @@
+#include "verification/wheelset_receptance_cases.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <limits>
+#include <functional>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "model/track/receptance_curve.hpp"
+#include "model/wheelset/harmonic_field.hpp"
+#include "model/wheelset/modal_receptance.hpp"
+#include "model/wheelset/wheelset_model.hpp"
+#include "model/wheelset/wheelset_receptance.hpp"
+#include "verification/wheelset_direct_solve.hpp"
+#include "verification/wheelset_eigenfrequencies.hpp"
+
+namespace railvv::verification {
+namespace {
+
+using namespace railvv::wheelset;
+using cd = std::complex<double>;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kCorrugation_Hz = 694.0;  // validation/excitation/harmonic-corrugation: 150 km/h over 60 mm
+
+// The paper's running condition: 150 km/h, R = 1000 m, cant 150 mm over 1.5 m between rail centres.
+FrameMotion paper_curve_150kmh(const WheelsetOptions& o) {
+  return FrameMotion::steady_curve(150.0 / 3.6, 1000.0, std::asin(0.150 / 1.5), o.nominal_radius_m);
+}
+
+WheelsetOptions default_options(const harness::CaseContext& ctx) {
+  WheelsetOptions o;
+  o.section = ctx.reference("wheelsets/trailer_920_s1002.csv");
+  return o;
+}
+
+std::string fmt(double v, int precision = 6) {
+  std::ostringstream s;
+  s.precision(precision);
+  s << v;
+  return s.str();
+}
+
+// The force directions at the outer tread that the cases load and probe: vertical, lateral.
+const std::array<ReceptanceAxis, 2> kAxes = {ReceptanceAxis::vertical, ReceptanceAxis::lateral};
+const char* axis_name(ReceptanceAxis a) { return a == ReceptanceAxis::vertical ? "vertical" : "lateral"; }
+
+// Probe rows / load columns of the modal model for the two axes at one tread point.
+struct TreadProjections {
+  Eigen::MatrixXd probe;  // 2 x modes
+  Eigen::MatrixXd load;   // modes x 2
+};
+TreadProjections projections(const WheelsetModel& ws, const TreadPoint& p) {
+  TreadProjections t;
+  t.probe.resize(2, ws.mode_count());
+  for (int k = 0; k < 2; ++k) t.probe.row(k) = tread_projection(ws, p, axis_vector(kAxes[k]));
+  t.load = t.probe.transpose();
+  return t;
+}
+
+// sum over the kept elastic modes of probe_i load_i / omega_i^2 (the static part the modal sum holds).
+Eigen::MatrixXd kept_static_flexibility(const WheelsetModel& ws, const TreadProjections& t) {
+  Eigen::VectorXd inv = Eigen::VectorXd::Zero(ws.mode_count());
+  for (int i = 0; i < ws.mode_count(); ++i)
+    if (!ws.basis().modes[i].rigid) inv(i) = 1.0 / ws.tensors().omega2(i);
+  return t.probe * inv.asDiagonal() * t.load;
+}
+
+// 20 frequencies from 20 Hz to half the cut-off, away from resonances: 20 Hz, then geometric
+// midpoints of the widest gaps between consecutive elastic frequencies.
+std::vector<double> test_frequencies(const ModalBasis& b, double f_max_Hz, int count) {
+  std::vector<double> f_el;
+  for (const auto& m : b.modes)
+    if (!m.rigid && m.frequency_Hz < f_max_Hz) f_el.push_back(m.frequency_Hz);
+  f_el.push_back(f_max_Hz);
+  std::sort(f_el.begin(), f_el.end());
+  std::vector<std::pair<double, double>> gaps;  // (log width, midpoint)
+  double lower = 40.0;  // above 20 Hz, which is always taken
+  for (double f : f_el) {
+    if (f > lower * 1.0001) gaps.push_back({std::log(f / lower), std::sqrt(f * lower)});
+    lower = std::max(lower, f);
+  }
+  std::sort(gaps.begin(), gaps.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<double> out = {20.0};
+  for (std::size_t i = 0; i < gaps.size() && static_cast<int>(out.size()) < count; ++i) out.push_back(gaps[i].second);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+// The tread point of the outer wheel on the nominal rolling circle, as the direct solve's force.
+MeridianForce meridian_force(const TreadPoint& p, ReceptanceAxis a) { return {p.y_m, p.r_m, std::numbers::pi, axis_vector(a)}; }
+
+// 1. The modal sum at rest against a direct harmonic FE solve of the same mesh.
+harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const WheelsetOptions o = default_options(ctx);
+  const std::array<double, 4> cut_offs = {2000.0, 3000.0, o.max_frequency_Hz, 6000.0};
+  constexpr std::size_t kDefault = 2;
+  std::vector<WheelsetModel> models;
+  for (double f_cut : cut_offs) {
+    WheelsetOptions oc = o;
+    oc.max_frequency_Hz = f_cut;
+    models.push_back(WheelsetModel::build(oc, ctx.cache_dir));
+    ctx.progress(0.1 * models.size());
+  }
+  const WheelsetModel& ws = models[kDefault];
+  const ModalBasis& b = ws.basis();
+  // Stiffness-proportional damping in both: modally beta omega_i^2 = 2 zeta_i omega_i, zeta = the deck's
+  // default modal damping at the cut-off.
+  const double beta = 2.0 * o.modal_damping / (kTwoPi * o.max_frequency_Hz);
+  const int harmonics = models.back().basis().highest_harmonic;  // the highest cut-off's: the same load for all
+  DirectHarmonicSolve direct(b.mesh, b.material, harmonics, beta);
+  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const std::vector<MeridianForce> forces = {meridian_force(p, kAxes[0]), meridian_force(p, kAxes[1])};
+  const Eigen::MatrixXd G_el = direct.elastic_static_flexibility(forces, forces);
+  ctx.progress(0.4);
+
+  // pair (probe axis i, load axis k): vertical point, lateral point, vertical force -> lateral response.
+  const std::array<std::pair<int, int>, 3> pairs = {{{0, 0}, {1, 1}, {1, 0}}};
+  const std::array<std::string, 3> names = {"vertical_point", "lateral_point", "vertical_to_lateral"};
+
+  const TreadProjections t = projections(ws, p);
+  const Eigen::MatrixXd G_res = G_el - kept_static_flexibility(ws, t);
+  const ModalDynamics rest = ModalDynamics::of(ws, FrameMotion{});
+  const ModalReceptance modal(rest.stiffness, beta * rest.stiffness);
+  const std::vector<double> freqs = test_frequencies(b, 0.5 * o.max_frequency_Hz, 20);
+
+  harness::Table table{"direct", "Modal sum (modes below " + fmt(o.max_frequency_Hz) + " Hz) against the direct harmonic solve",
+                       {"f (Hz)", "pair", "Re H direct (m/N)", "Re H modal (m/N)", "difference (m/N)", "static residual (m/N)",
+                        "|diff - residual| / sqrt(G_pp G_qq)", "bound (x + eps)/(1 - x)"},
+                       {}};
+  std::array<double, 3> worst{0.0, 0.0, 0.0};
+  std::array<harness::Series, 2> direct_curve, modal_curve, difference, residual;
+  for (int k = 0; k < 2; ++k) {
+    direct_curve[k] = {std::string(axis_name(kAxes[k])) + " point, direct FE", {}, {}, harness::Series::Style::points};
+    modal_curve[k] = {std::string(axis_name(kAxes[k])) + " point, modal sum", {}, {}, harness::Series::Style::lines};
+    difference[k] = {std::string(axis_name(kAxes[k])) + ": direct - modal", {}, {}, harness::Series::Style::linespoints};
+    residual[k] = {std::string(axis_name(kAxes[k])) + ": static residual of the dropped modes", {}, {}, harness::Series::Style::lines};
+  }
+  for (std::size_t j = 0; j < freqs.size(); ++j) {
+    const double f = freqs[j], w = kTwoPi * f;
+    const Eigen::MatrixXcd Hd = direct.receptance(f, forces, forces);
+    const Eigen::MatrixXcd Hm = modal.at(f, t.probe, t.load);
+    const double x = std::pow(f / o.max_frequency_Hz, 2), eps = w * beta, bound = (x + eps) / (1.0 - x);
+    for (std::size_t q = 0; q < pairs.size(); ++q) {
+      const auto [i, k] = pairs[q];
+      const cd diff = Hd(i, k) - Hm(i, k);
+      const double scale = std::sqrt(G_res(i, i) * G_res(k, k));
+      const double excess = std::abs(diff - G_res(i, k)) / scale;
+      worst[q] = std::max(worst[q], excess / bound);
+      table.rows.push_back({fmt(f, 5), names[q], fmt(Hd(i, k).real()), fmt(Hm(i, k).real()), fmt(diff.real()),
+                            fmt(G_res(i, k)), fmt(excess, 3), fmt(bound, 3)});
+      if (j == 0) {
+        if (q < 2) out.measure(names[q] + "_difference_20Hz_m_per_N", diff.real(), G_res(i, k));
+        out.report(names[q] + "_static_residual_m_per_N", G_res(i, k), "m/N");
+      }
+      if (i == k) {
+        direct_curve[i].x.push_back(f);
+        direct_curve[i].y.push_back(std::abs(Hd(i, i)));
+        difference[i].x.push_back(f);
+        difference[i].y.push_back(diff.real());
+        residual[i].x.push_back(f);
+        residual[i].y.push_back(G_res(i, i));
+      }
+    }
+    ctx.progress(0.4 + 0.5 * (j + 1.0) / freqs.size());
+  }
+  for (std::size_t q = 0; q < pairs.size(); ++q) out.measure(names[q] + "_worst_excess_over_bound", worst[q]);
+  // The difference is the residual at every cut-off, and falls as the cut-off rises (20 Hz, vertical point).
+  const Eigen::MatrixXcd Hd20 = direct.receptance(freqs.front(), forces, forces);
+  std::vector<double> difference_by_cut;
+  harness::Table truncation{"truncation_694Hz", "Point receptances at the outer tread at 694 Hz against the cut-off (at rest, modal damping " +
+                                                    fmt(o.modal_damping) + "), and the static residual of the modes above it",
+                            {"cut-off (Hz)", "modes", "vertical Re (m/N)", "vertical |H| (m/N)", "lateral Re (m/N)", "lateral |H| (m/N)",
+                             "vertical residual (m/N)", "lateral residual (m/N)"},
+                            {}};
+  harness::Series vertical_694{"vertical point, Re H(694 Hz)", {}, {}, harness::Series::Style::linespoints};
+  harness::Series lateral_694{"lateral point, Re H(694 Hz)", {}, {}, harness::Series::Style::linespoints};
+  harness::Series residual_cut{"vertical point: static residual of the dropped modes", {}, {}, harness::Series::Style::linespoints};
+  for (std::size_t c = 0; c < models.size(); ++c) {
+    const WheelsetModel& m = models[c];
+    const TreadProjections tc = projections(m, p);
+    const ModalDynamics rc = ModalDynamics::of(m, FrameMotion{});
+    const cd diff = Hd20(0, 0) - ModalReceptance(rc.stiffness, beta * rc.stiffness).at(freqs.front(), tc.probe, tc.load)(0, 0);
+    const double residual_c = G_el(0, 0) - kept_static_flexibility(m, tc)(0, 0);
+    difference_by_cut.push_back(diff.real());
+    const std::string tag = "vertical_point_difference_20Hz_cut_" + fmt(cut_offs[c], 5) + "Hz_m_per_N";
+    if (c != kDefault) out.measure(tag, diff.real(), residual_c);
+    out.report("modes_below_" + fmt(cut_offs[c], 5) + "Hz", m.mode_count(), "-");
+    // What the coupled model sees at 694 Hz at this cut-off (the deck's modal damping).
+    const ModalDynamics dc = ModalDynamics::of(m, FrameMotion{});
+    const Eigen::MatrixXcd H694 = ModalReceptance(dc.stiffness, dc.damping).at(kCorrugation_Hz, tc.probe, tc.load);
+    const Eigen::MatrixXd residual_694 = G_el - kept_static_flexibility(m, tc);
+    truncation.rows.push_back({fmt(cut_offs[c], 5), std::to_string(m.mode_count()), fmt(H694(0, 0).real(), 4),
+                               fmt(std::abs(H694(0, 0)), 4), fmt(H694(1, 1).real(), 4), fmt(std::abs(H694(1, 1)), 4),
+                               fmt(residual_694(0, 0), 4), fmt(residual_694(1, 1), 4)});
+    vertical_694.x.push_back(cut_offs[c]);
+    vertical_694.y.push_back(H694(0, 0).real());
+    lateral_694.x.push_back(cut_offs[c]);
+    lateral_694.y.push_back(H694(1, 1).real());
+    residual_cut.x.push_back(cut_offs[c]);
+    residual_cut.y.push_back(residual_694(0, 0));
+    out.report("vertical_point_694Hz_cut_" + fmt(cut_offs[c], 5) + "Hz_real_m_per_N", H694(0, 0).real(), "m/N");
+  }
+  out.add_table(std::move(truncation));
+  out.add_figure({"truncation_694Hz", "Point receptance at 694 Hz against the wheelset cut-off (a point load: the sum keeps growing)",
+                  "wheelset.max_frequency_Hz (Hz)", "m/N", harness::Figure::Axes::linear, {vertical_694, lateral_694, residual_cut}, {}});
+  double worst_ratio = 0.0;
+  for (std::size_t c = 1; c < difference_by_cut.size(); ++c)
+    worst_ratio = std::max(worst_ratio, difference_by_cut[c] / difference_by_cut[c - 1]);
+  out.measure("vertical_point_difference_worst_ratio_to_lower_cut", worst_ratio);
+  ctx.progress(0.95);
+
+  // The modal sum on a fine grid beside the direct points.
+  for (double f : track::log_frequencies(20.0, 0.5 * o.max_frequency_Hz, 300)) {
+    const Eigen::MatrixXcd Hm = modal.at(f, t.probe, t.load);
+    for (int k = 0; k < 2; ++k) {
+      modal_curve[k].x.push_back(f);
+      modal_curve[k].y.push_back(std::abs(Hm(k, k)));
+    }
+  }
+  out.add_figure({"direct_vs_modal", "Point receptance at the outer tread at rest: modal sum against the direct FE solve",
+                  "f (Hz)", "|H| (m/N)", harness::Figure::Axes::log_log,
+                  {modal_curve[0], direct_curve[0], modal_curve[1], direct_curve[1]}, {}});
+  out.add_figure({"difference_vs_residual", "Direct minus modal (real part) against the static residual of the modes above the cut-off",
+                  "f (Hz)", "m/N", harness::Figure::Axes::log_x, {difference[0], residual[0], difference[1], residual[1]}, {}});
+  out.add_table(std::move(table));
+  out.report("harmonics_in_the_direct_solve", harmonics + 1, "-");
+  out.report("stiffness_damping_beta_s", beta, "s");
+  out.note("Default wheelset (" + b.mesh.summary() + "), outer tread on the nominal rolling circle (y = " + fmt(p.y_m) +
+           " m, r = " + fmt(p.r_m) + " m, theta = pi). Both sides carry the damping beta K (modally beta omega_i^2, "
+           "zeta = 1e-3 at the cut-off). The direct solve sums harmonics 0.." + std::to_string(harmonics) +
+           " (those the 6 kHz model keeps) and the static residual is the inertia-relief static flexibility of the FE in "
+           "the same harmonics minus sum_kept phi phi / omega^2. Bound of each row: every dropped mode has omega_i >= the "
+           "cut-off omega_c, so with x = omega^2 / omega_c^2 and eps = omega beta, |term / static term - 1| <= (x + eps) / "
+           "(1 - x); for a point receptance all static terms are positive, for the cross term Cauchy-Schwarz bounds their "
+           "absolute sum by sqrt(G_pp G_qq).");
+  return out;
+}
+
+// The rigid body's receptance from the polygon's exact mass and inertia (Green), about the centre
+// of mass (principal axes X_T, Y_T, Z_T for a body of revolution): -(F/m + (J^-1 (d_q x F)) x d_p) / omega^2.
+cd rigid_body_receptance(const geometry::SectionIntegrals& e, const Eigen::Vector3d& load_at, const Eigen::Vector3d& load_dir,
+                         const Eigen::Vector3d& probe_at, const Eigen::Vector3d& probe_dir, double f_Hz) {
+  const double w = kTwoPi * f_Hz;
+  const Eigen::Vector3d c(0.0, e.centre_y_m, 0.0);
+  const Eigen::Vector3d J(e.diametral_inertia_kg_m2, e.axial_inertia_kg_m2, e.diametral_inertia_kg_m2);
+  const Eigen::Vector3d angular = (load_at - c).cross(load_dir).cwiseQuotient(J);
+  const Eigen::Vector3d linear = load_dir / e.mass_kg + angular.cross(probe_at - c);
+  return -probe_dir.dot(linear) / (w * w);
+}
+
+Eigen::Vector3d spatial(const TreadPoint& p) { return spatial_point(p.y_m, p.r_m, std::numbers::pi); }
+
+// 2. wheelset.model = "rigid": the receptance of the six rigid modes against the rigid body.
+harness::Outcome receptance_rigid(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  WheelsetOptions o = default_options(ctx);
+  o.rigid = true;
+  const WheelsetModel ws = WheelsetModel::build(o, ctx.cache_dir);
+  const auto exact = ws.section().integrals(o.material.density_kg_per_m3);
+  const TreadPoint outer = tread_point(ws, +1, 0.0), inner = tread_point(ws, -1, 0.0);
+  const TreadProjections to = projections(ws, outer), ti = projections(ws, inner);
+  Eigen::MatrixXd probe(4, ws.mode_count());
+  probe << to.probe, ti.probe;
+  const ModalDynamics rest = ModalDynamics::of(ws, FrameMotion{});
+  const ModalReceptance modal(rest.stiffness, rest.damping);
+  const std::array<const TreadPoint*, 4> probe_at = {&outer, &outer, &inner, &inner};
+  const std::array<ReceptanceAxis, 4> probe_axis = {kAxes[0], kAxes[1], kAxes[0], kAxes[1]};
+  const std::array<std::string, 4> probe_name = {"point_vertical", "point_lateral", "cross_wheel_vertical", "cross_wheel_lateral"};
+  harness::Table table{"rigid", "Rigid wheelset: modal receptance against the rigid-body closed form (force at the outer tread)",
+                       {"f (Hz)", "force", "response", "modal (m/N)", "closed form (m/N)", "relative error"}, {}};
+  double worst = 0.0;
+  for (double f : {10.0, 100.0, kCorrugation_Hz, 2000.0}) {
+    const Eigen::MatrixXcd H = modal.at(f, probe, to.load);
+    for (int k = 0; k < 2; ++k)
+      for (int i = 0; i < 4; ++i) {
+        const cd cf = rigid_body_receptance(exact, spatial(outer), axis_vector(kAxes[k]), spatial(*probe_at[i]),
+                                            axis_vector(probe_axis[i]), f);
+        const double err = std::abs(H(i, k) - cf) / std::abs(cf);
+        worst = std::max(worst, err);
+        const std::string name = std::string(axis_name(kAxes[k])) + "_force_" + probe_name[i];
+        if (f == kCorrugation_Hz) out.measure(name + "_694Hz_m_per_N", H(i, k).real(), cf.real());
+        table.rows.push_back({fmt(f, 5), axis_name(kAxes[k]), probe_name[i], fmt(H(i, k).real(), 10), fmt(cf.real(), 10), fmt(err, 3)});
+      }
+  }
+  out.measure("worst_relative_error", worst);
+  out.add_table(std::move(table));
+  out.report("mass_kg", exact.mass_kg, "kg");
+  out.report("diametral_inertia_kg_m2", exact.diametral_inertia_kg_m2, "kg m2");
+  out.report("axial_inertia_kg_m2", exact.axial_inertia_kg_m2, "kg m2");
+  out.note("wheelset.model = \"rigid\" on the default mesh (" + ws.basis().mesh.summary() + "), at rest; forces at the outer "
+           "tread (y = " + fmt(outer.y_m) + " m, r = " + fmt(outer.r_m) + " m, bottom of the wheel), responses there and at the "
+           "inner tread. Closed form from the polygon's exact integrals (mass, centre, axial and diametral inertia).");
+  return out;
+}
+
+// The local maximum of |H(f)| nearest f0 within +-0.5 %: sampled every 0.025 %, refined by a parabola
+// through the best sample and its neighbours; empty when the window's largest sample is at its edge.
+std::optional<double> nearest_peak_Hz(const std::function<double(double)>& magnitude, double f0) {
+  constexpr int kHalf = 20;
+  constexpr double kStep = 2.5e-4;
+  std::vector<double> g(2 * kHalf + 1);
+  for (int k = -kHalf; k <= kHalf; ++k) g[k + kHalf] = magnitude(f0 * (1.0 + k * kStep));
+  const int best = static_cast<int>(std::max_element(g.begin(), g.end()) - g.begin());
+  if (best == 0 || best == 2 * kHalf) return std::nullopt;
+  const double a = std::log(g[best - 1]), b = std::log(g[best]), c = std::log(g[best + 1]);
+  const double shift = 0.5 * (a - c) / (a - 2.0 * b + c);
+  return f0 * (1.0 + (best - kHalf + shift) * kStep);
+}
+
+// 3. At 150 km/h in the paper's curve the n >= 1 peaks split to the eigenfrequencies of eq. (26).
+harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const WheelsetOptions o = default_options(ctx);
+  WheelsetOptions o_rigid = o;
+  o_rigid.rigid = true;
+  const WheelsetModel ws = WheelsetModel::build(o, ctx.cache_dir), rigid = WheelsetModel::build(o_rigid, ctx.cache_dir);
+  const ModalBasis& b = ws.basis();
+  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const TreadProjections t = projections(ws, p), tr = projections(rigid, tread_point(rigid, +1, 0.0));
+  const ModalDynamics moving = ModalDynamics::of(ws, paper_curve_150kmh(o)), rest = ModalDynamics::of(ws, FrameMotion{});
+  const ModalDynamics rigid_rest = ModalDynamics::of(rigid, FrameMotion{});
+  const ModalReceptance at_speed(moving.stiffness, moving.damping), at_rest(rest.stiffness, rest.damping),
+      rigid_at_rest(rigid_rest.stiffness, rigid_rest.damping);
+  ctx.progress(0.2);
+
+  const double f_top = 3000.0;
+  harness::Table peaks{"split_peaks", "n >= 1 eigenfrequencies at 150 km/h and the nearest peak of the point receptance",
+                       {"n", "type", "f at rest (Hz)", "eigenfrequency (Hz)", "receptance", "peak (Hz)", "offset (%)"}, {}};
+  double worst = 0.0, smallest_split = std::numeric_limits<double>::infinity();
+  int visible = 0, candidates = 0;
+  const std::vector<Eigenfrequency> eigenfrequencies = homogeneous_eigenfrequencies(b, moving.stiffness, moving.damping);
+  // A peak is e's when no eigenfrequency clearly apart from e (beyond the half-power width 2 zeta f)
+  // lies nearer to it: otherwise e's own peak has merged into a neighbour's.
+  const auto belongs_to = [&](double peak, const Eigenfrequency& e) {
+    for (const Eigenfrequency& other : eigenfrequencies)
+      if (std::abs(other.f_Hz - e.f_Hz) > 2.0 * o.modal_damping * e.f_Hz &&
+          std::abs(peak - other.f_Hz) < std::abs(peak - e.f_Hz))
+        return false;
+    return true;
+  };
+  for (const Eigenfrequency& e : eigenfrequencies) {
+    const HarmonicShape& h = b.shapes[e.shape];
+    if (h.rigid || h.n < 1 || e.f_Hz > f_top) continue;
+    ++candidates;
+    // The receptance where the family moves most: axial shapes laterally, the others vertically.
+    const int axis = h.type.find("axial") != std::string::npos || h.type == "axle bending" ? 1 : 0;
+    const auto magnitude = [&](double f) { return std::abs(at_speed.at(f, t.probe.row(axis), t.load.col(axis))(0, 0)); };
+    const std::optional<double> peak = nearest_peak_Hz(magnitude, e.f_Hz);
+    const bool own = peak && belongs_to(*peak, e);
+    const double offset = peak ? std::abs(*peak - e.f_Hz) / e.f_Hz : std::numeric_limits<double>::quiet_NaN();
+    if (own) {
+      ++visible;
+      worst = std::max(worst, offset);
+      if (h.n >= 2) smallest_split = std::min(smallest_split, std::abs(e.f_Hz - h.frequency_Hz) / e.f_Hz);
+    }
+    const std::string found = !peak ? "no peak within 0.5 %" : own ? fmt(*peak, 6) : fmt(*peak, 6) + " (a neighbour's)";
+    peaks.rows.push_back({std::to_string(h.n), h.type, fmt(h.frequency_Hz, 6), fmt(e.f_Hz, 6),
+                          axis == 1 ? "lateral" : "vertical", found, own ? fmt(100.0 * offset, 3) : "-"});
+  }
+  std::sort(peaks.rows.begin(), peaks.rows.end(), [](const auto& a, const auto& c) { return std::stod(a[3]) < std::stod(c[3]); });
+  if (visible < 4)
+    throw std::runtime_error("receptance-splitting: only " + std::to_string(visible) +
+                             " split peaks stand out in the point receptances: nothing to check against");
+  out.measure("worst_split_peak_offset", worst);
+  // The converse: every clear peak of the two point receptances at speed (6 dB above the higher
+  // trough beside it) lies at an eigenfrequency; a receptance that misses the gyroscopic terms keeps
+  // peaks at the unsplit frequencies, which are no eigenfrequencies at speed.
+  const std::vector<double> scan = track::log_frequencies(50.0, f_top, 4097);  // steps of 0.1 %
+  double worst_converse = 0.0;
+  int clear_peaks = 0;
+  for (int a = 0; a < 2; ++a) {
+    std::vector<double> g;
+    for (double f : scan) g.push_back(std::abs(at_speed.at(f, t.probe.row(a), t.load.col(a))(0, 0)));
+    std::vector<std::size_t> maxima;
+    for (std::size_t j = 1; j + 1 < g.size(); ++j)
+      if (g[j] > g[j - 1] && g[j] >= g[j + 1]) maxima.push_back(j);
+    for (std::size_t k = 0; k < maxima.size(); ++k) {
+      const std::size_t from = k == 0 ? 0 : maxima[k - 1], to = k + 1 == maxima.size() ? g.size() - 1 : maxima[k + 1];
+      const double left = *std::min_element(g.begin() + from, g.begin() + maxima[k]);
+      const double right = *std::min_element(g.begin() + maxima[k], g.begin() + to + 1);
+      if (g[maxima[k]] < 2.0 * std::max(left, right)) continue;
+      ++clear_peaks;
+      const std::size_t j = maxima[k];
+      const double la = std::log(g[j - 1]), lb = std::log(g[j]), lc = std::log(g[j + 1]);
+      const double peak = scan[j] * std::pow(scan[j + 1] / scan[j], 0.5 * (la - lc) / (la - 2.0 * lb + lc));
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Eigenfrequency& e : eigenfrequencies) nearest = std::min(nearest, std::abs(peak - e.f_Hz) / peak);
+      worst_converse = std::max(worst_converse, nearest);
+    }
+  }
+  out.measure("worst_clear_peak_to_eigenfrequency_offset", worst_converse);
+  out.report("clear_peaks_below_3kHz", clear_peaks, "-");
+  out.report("split_eigenfrequencies_below_3kHz", candidates, "-");
+  out.report("split_peaks_visible", visible, "-");
+  // How far an unsplit (at-rest) peak would sit from the checked n >= 2 eigenfrequencies.
+  out.report("smallest_checked_n2plus_shift_from_rest", smallest_split, "-");
+  out.add_table(std::move(peaks));
+  ctx.progress(0.6);
+
+  // Figures: point receptances flexible at rest / at 150 km/h, rigid, with 694 Hz marked.
+  const std::vector<double> grid = track::log_frequencies(20.0, 4000.0, 700);
+  for (int a = 0; a < 2; ++a) {
+    harness::Series s_rest{"flexible, at rest", {}, {}, harness::Series::Style::lines};
+    harness::Series s_speed{"flexible, 150 km/h in the curve", {}, {}, harness::Series::Style::lines};
+    harness::Series s_rigid{"rigid", {}, {}, harness::Series::Style::lines};
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    for (double f : grid) {
+      const double r = std::abs(at_rest.at(f, t.probe.row(a), t.load.col(a))(0, 0));
+      const double m = std::abs(at_speed.at(f, t.probe.row(a), t.load.col(a))(0, 0));
+      const double g = std::abs(rigid_at_rest.at(f, tr.probe.row(a), tr.load.col(a))(0, 0));
+      s_rest.x.push_back(f), s_rest.y.push_back(r);
+      s_speed.x.push_back(f), s_speed.y.push_back(m);
+      s_rigid.x.push_back(f), s_rigid.y.push_back(g);
+      lo = std::min({lo, r, m, g});
+      hi = std::max({hi, r, m, g});
+    }
+    harness::Series mark{"694 Hz (corrugation, 150 km/h over 60 mm)", {kCorrugation_Hz, kCorrugation_Hz}, {lo, hi},
+                         harness::Series::Style::lines};
+    const std::string name = axis_name(kAxes[a]);
+    out.add_figure({name + "_point_receptance", "Default wheelset: " + name + " point receptance at the outer tread",
+                    "f (Hz)", "|H| (m/N)", harness::Figure::Axes::log_log, {s_rest, s_speed, s_rigid, mark}, {}});
+  }
+  ctx.progress(0.9);
+
+  // What makes the receptance at 694 Hz: each mode's part of the total at rest.
+  for (int a = 0; a < 2; ++a) {
+    const Eigen::MatrixXcd x = at_rest.modal_response(kCorrugation_Hz, t.load.col(a));
+    const cd total = (t.probe.row(a).cast<cd>() * x)(0, 0);
+    const cd rigid_total = rigid_at_rest.at(kCorrugation_Hz, tr.probe.row(a), tr.load.col(a))(0, 0);
+    const cd speed_total = at_speed.at(kCorrugation_Hz, t.probe.row(a), t.load.col(a))(0, 0);
+    std::vector<std::pair<double, int>> share;
+    for (int i = 0; i < ws.mode_count(); ++i) {
+      const cd c = t.probe(a, i) * x(i, 0);
+      share.push_back({(c * std::conj(total)).real() / std::norm(total), i});
+    }
+    std::sort(share.begin(), share.end(), [](const auto& l, const auto& r) { return std::abs(l.first) > std::abs(r.first); });
+    const std::string name = axis_name(kAxes[a]);
+    harness::Table table{name + "_contributions_694Hz",
+                         "Modes that make the " + name + " point receptance at 694 Hz, at rest (total " + fmt(total.real(), 4) +
+                             " m/N real; rigid " + fmt(rigid_total.real(), 4) + " m/N)",
+                         {"mode", "f (Hz)", "n", "type", "contribution, real (m/N)", "share of the total (%)"}, {}};
+    double elastic_above = 0.0, elastic_below = 0.0;
+    for (int i = 0; i < ws.mode_count(); ++i) {
+      const Mode& m = b.modes[i];
+      const double c = (t.probe(a, i) * x(i, 0)).real();
+      if (!m.rigid) (m.frequency_Hz > kCorrugation_Hz ? elastic_above : elastic_below) += c;
+    }
+    for (std::size_t k = 0; k < share.size() && k < 10; ++k) {
+      const int i = share[k].second;
+      const Mode& m = b.modes[i];
+      table.rows.push_back({std::to_string(i + 1), fmt(m.frequency_Hz, 6), std::to_string(m.n), m.type,
+                            fmt((t.probe(a, i) * x(i, 0)).real(), 4), fmt(100.0 * share[k].first, 3)});
+    }
+    out.add_table(std::move(table));
+    out.report(name + "_point_694Hz_flexible_rest_real_m_per_N", total.real(), "m/N");
+    out.report(name + "_point_694Hz_flexible_150kmh_real_m_per_N", speed_total.real(), "m/N");
+    out.report(name + "_point_694Hz_rigid_real_m_per_N", rigid_total.real(), "m/N");
+    out.report(name + "_point_694Hz_elastic_modes_below_real_m_per_N", elastic_below, "m/N");
+    out.report(name + "_point_694Hz_elastic_modes_above_real_m_per_N", elastic_above, "m/N");
+  }
+  // Along a contact normal: the rail pushes the outer wheel up and, on a tilted contact (flange root
+  // side), towards the track centre: e = (0, -sin gamma, cos gamma) at the tread point.
+  harness::Table normal{"normal_receptance_694Hz", "Receptance at 694 Hz along a tilted contact normal e = (0, -sin gamma, cos gamma) at the outer tread, at rest (real parts)",
+                        {"gamma (rad)", "flexible (m/N)", "rigid (m/N)", "flexible - rigid (m/N)"}, {}};
+  const Eigen::MatrixXcd H694 = at_rest.at(kCorrugation_Hz, t.probe, t.load), R694 = rigid_at_rest.at(kCorrugation_Hz, tr.probe, tr.load);
+  for (double gamma : {0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9}) {
+    const Eigen::Vector2cd e(std::cos(gamma), -std::sin(gamma));  // (vertical, lateral) components
+    const double flexible = (e.transpose() * H694 * e)(0, 0).real(), rigid_n = (e.transpose() * R694 * e)(0, 0).real();
+    normal.rows.push_back({fmt(gamma, 3), fmt(flexible, 4), fmt(rigid_n, 4), fmt(flexible - rigid_n, 4)});
+  }
+  out.add_table(std::move(normal));
+  out.note("Default wheelset, modes below " + fmt(o.max_frequency_Hz) + " Hz (" + b.mesh.summary() + "), modal damping " +
+           fmt(o.modal_damping) + "; outer tread on the nominal rolling circle at the bottom of the wheel. At speed: 150 km/h "
+           "in the paper's curve (R = 1000 m, cant 150 mm), eq. (26) with its gyroscopic and convective terms, the receptance "
+           "at the point fixed in space. Reference frequencies: the eigenvalues of the same damped homogeneous equation "
+           "(as in verification/wheelset/gyroscopic-splitting), each assigned to its dominant meridian shape; a peak is "
+           "the local maximum of |H| within 0.5 %, counted as the eigenvalue's own when no eigenfrequency further than the "
+           "half-power width (2 zeta f) from it lies nearer the peak (otherwise its peak has merged into a neighbour's; "
+           "listed, not checked). "
+           "Contributions: mode i's part probe_i q_i of the total; share = Re(c conj(H)) / |H|^2 (the shares sum to 100 %).");
+  return out;
+}
+
+}  // namespace
+
+void add_wheelset_receptance_cases(harness::CaseRegistry& registry) {
+  auto add = [&](const char* name, const char* title, bool quick,
+                 std::function<harness::Outcome(const harness::CaseContext&)> run) {
+    harness::Case c;
+    c.id = std::string("verification/wheelset/") + name;
+    c.title = title;
+    c.kind = harness::CaseKind::verification;
+    c.quick = quick;
+    c.run = std::move(run);
+    registry.add(std::move(c));
+  };
+  add("receptance-direct", "Wheelset point receptances: modal sum against a direct harmonic FE solve; the difference is the dropped modes' static residual", false, receptance_direct);
+  add("receptance-rigid", "Rigid wheelset receptances at the treads against the rigid-body closed form", true, receptance_rigid);
+  add("receptance-splitting", "At 150 km/h the n >= 1 receptance peaks sit at the split eigenfrequencies; receptance figures at 694 Hz", false, receptance_splitting);
+}
+
+}  // namespace railvv::verification

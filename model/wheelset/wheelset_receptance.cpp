@@ -1,8 +1,10 @@
 #include "model/wheelset/wheelset_receptance.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include "model/track/receptance_curve.hpp"
 

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
@@ -11,6 +10,7 @@
 #include "model/calibration/track_calibration.hpp"
 #include "model/deck/calibration_deck.hpp"
 #include "model/deck/track_deck.hpp"
+#include "model/io/atomic_file.hpp"
 #include "model/track/coupled_receptance.hpp"
 #include "model/track/track.hpp"
 
@@ -155,8 +155,8 @@ harness::Outcome round_trip(const harness::CaseContext& ctx) {
   const std::filesystem::path dir = ctx.cache_dir / "calibration-track-round-trip";
   std::filesystem::create_directories(dir);
   const std::filesystem::path fitted_file = dir / "fitted.toml";
-  std::ofstream(fitted_file) << deck::fitted_deck_text(p.deck_file, r.fitted, r.fitted_ids(),
-                                                       "# round-trip case: fitted deck\n");
+  io::write_file_atomically(fitted_file, deck::fitted_deck_text(p.deck_file, r.fitted, r.fitted_ids(),
+                                                                "# round-trip case: fitted deck\n"));
   const deck::Deck fitted_deck = deck::Deck::load(fitted_file);
   ModelInputs again = deck::read_model_inputs(fitted_deck.root());
   const track::Track model(again.track, again.curve, again.section);
@@ -232,7 +232,7 @@ harness::Outcome bad_data(const harness::CaseContext& ctx) {
   int rejected = 0;
   for (const auto& f : files) {
     const std::filesystem::path path = dir / f.name;
-    std::ofstream(path) << f.text;
+    io::write_file_atomically(path, f.text);
     std::string message = "(accepted)";
     try {
       if (f.decay)

@@ -4,8 +4,10 @@
 #include <iostream>
 
 #include "harness/commands.hpp"
+#include "model/io/atomic_file.hpp"
 
 int main(int argc, char** argv) {
+  railvv::io::remove_temporaries_on_signals();  // Ctrl-C leaves no temporary output behind
   CLI::App app{"railvv: verification and validation of wheelset-track interaction in curves"};
   app.require_subcommand(1);
   railvv::harness::add_list_command(app);

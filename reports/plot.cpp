@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "model/io/atomic_file.hpp"
+
 namespace railvv::reports {
 
 namespace {
@@ -108,21 +110,21 @@ std::vector<std::filesystem::path> plot_figure(const harness::Figure& figure,
                                                const std::filesystem::path& out_dir,
                                                const PlotOptions& o) {
   std::filesystem::create_directories(out_dir);
-  const auto png = out_dir / (figure.name + ".png");
-  const auto svg = out_dir / (figure.name + ".svg");
+  // gnuplot writes each file by name: it draws into the temporary file, renamed when whole.
+  io::AtomicFile png(out_dir / (figure.name + ".png"), std::ios::binary);
+  io::AtomicFile svg(out_dir / (figure.name + ".svg"), std::ios::binary);
   const std::string font = " font \"Sans," + std::to_string(o.font_size_pt) + "\"";
-  {
-    draw(figure, "pngcairo size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + font, png);
-  }
-  {
-    draw(figure, "svg size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + " dynamic" + font, svg);
-  }
-  for (const auto& f : {png, svg}) {
-    if (!std::filesystem::exists(f) || std::filesystem::file_size(f) == 0) {
-      throw std::runtime_error("gnuplot did not write " + f.string());
+  draw(figure, "pngcairo size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + font,
+       png.temporary());
+  draw(figure, "svg size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + " dynamic" + font,
+       svg.temporary());
+  for (io::AtomicFile* f : {&png, &svg}) {
+    if (std::filesystem::file_size(f->temporary()) == 0) {
+      throw std::runtime_error("gnuplot did not write " + f->target().string());
     }
+    f->commit();
   }
-  return {png, svg};
+  return {png.target(), svg.target()};
 }
 
 }  // namespace railvv::reports

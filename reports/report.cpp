@@ -1,10 +1,11 @@
 #include "reports/report.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+
+#include "model/io/atomic_file.hpp"
 
 namespace railvv::reports {
 
@@ -51,12 +52,6 @@ std::size_t count(const std::vector<CaseResult>& results, Status s) {
   std::size_t n = 0;
   for (const auto& r : results) n += r.status == s;
   return n;
-}
-
-void write_file(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
 std::string check_detail(const CheckResult& k) {
@@ -287,13 +282,13 @@ void write_report(const std::vector<CaseResult>& results, double duration_s,
   all["cases"] = nlohmann::json::array();
   for (const auto& r : results) {
     const nlohmann::json j = to_json(r);
-    write_file(dir / "cases" / (harness::slug(r.id) + ".json"), j.dump(2) + "\n");
+    io::write_file_atomically(dir / "cases" / (harness::slug(r.id) + ".json"), j.dump(2) + "\n");
     all["cases"].push_back(j);
   }
-  write_file(dir / "results.json", all.dump(2) + "\n");
-  write_file(dir / "junit.xml", junit_xml(results, duration_s));
-  write_file(dir / "summary.md", markdown_summary(results));
-  write_file(dir / "index.html", html_index(results, duration_s));
+  io::write_file_atomically(dir / "results.json", all.dump(2) + "\n");
+  io::write_file_atomically(dir / "junit.xml", junit_xml(results, duration_s));
+  io::write_file_atomically(dir / "summary.md", markdown_summary(results));
+  io::write_file_atomically(dir / "index.html", html_index(results, duration_s));
 }
 
 }  // namespace railvv::reports

@@ -1,7 +1,11 @@
-// Helpers shared by the unit tests: the message of an expected exception, a scratch cache folder
-// per test module (the wheelset's modal cache is keyed by its inputs, so modules may share nothing
-// but the folder's name), and a scratch folder per test process for the files a test writes,
-// removed when the module ends.
+// Helpers shared by the unit tests: the message of an expected exception, a cache folder per test
+// module, a scratch folder per test process for the files a test writes (removed when the module
+// ends), and the railvv binary run as a child process.
+//
+// The cache folder is the one place that concurrent test processes (and two ctest runs at once)
+// share, on purpose: an entry is keyed by its inputs and written whole under a temporary name
+// (io::AtomicFile), so sharing it saves the modal analyses without any process seeing another's
+// half-written file. Everything else a test writes goes under scratch_dir().
 //
 //   BOOST_TEST(railvv::test::error_of([] { parse(bad); }).find("line 3") != std::string::npos);
 //   railvv::test::error_of<deck::DeckError>([] { ... });   // only that kind
@@ -11,14 +15,23 @@
 //   using RemoveScratch = railvv::test::RemoveScratchAtEnd<kModule>;
 //   BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 //   std::ofstream(railvv::test::scratch_dir(kModule) / "bad.csv") << text;
+//
+//   railvv::test::Process run({"modes", deck, "--out", csv}, log);  // build/railvv, started now
+//   while (run.running()) { ... }                  // watch what it writes
+//   BOOST_TEST(run.exit_code() == 0);
 #pragma once
+
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <stdexcept>
 #include <string>
 #include <system_error>
-#include <unistd.h>
+#include <vector>
 
 namespace railvv::test {
 
@@ -59,6 +72,55 @@ struct RemoveScratchAtEnd {
     std::error_code ignored;  // nothing to report at exit: a left folder is only untidy
     std::filesystem::remove_all(scratch_path(kModule), ignored);
   }
+};
+
+// The railvv binary (RAILVV_BINARY) run as a child process with `args`, stdout and stderr into
+// `log`, so that a test can watch it run, signal it and read how it ended. The destructor waits.
+class Process {
+ public:
+  Process(const std::vector<std::string>& args, const std::filesystem::path& log) {
+    std::vector<std::string> words{RAILVV_BINARY};
+    words.insert(words.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    pid_ = ::fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {  // the child: only async-signal-safe calls until exec
+      const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (fd >= 0) {
+        ::dup2(fd, 1);
+        ::dup2(fd, 2);
+      }
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+  }
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+  ~Process() { wait(); }
+
+  pid_t pid() const { return pid_; }
+  bool running() {
+    if (ended_) return false;
+    ended_ = ::waitpid(pid_, &status_, WNOHANG) == pid_;
+    return !ended_;
+  }
+  // The waitpid status once it has ended.
+  int wait() {
+    if (!ended_) ended_ = ::waitpid(pid_, &status_, 0) == pid_;
+    return status_;
+  }
+  // The exit code, or -1 when a signal ended it.
+  int exit_code() {
+    const int s = wait();
+    return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int status_ = 0;
+  bool ended_ = false;
 };
 
 }  // namespace railvv::test

@@ -10,7 +10,6 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -22,6 +21,7 @@
 #include "model/calibration/track_calibration.hpp"
 #include "model/deck/calibration_deck.hpp"
 #include "model/deck/scenario_deck.hpp"
+#include "model/io/atomic_file.hpp"
 #include "reports/plot.hpp"
 
 namespace railvv::harness {
@@ -83,9 +83,7 @@ void run_track(const TrackArgs& a) {
   for (const auto& p : r.identifiability.parameters)
     header << " " << calibration::info(p.id).deck_key << " (" << p.verdict << ")";
   header << "\n";
-  std::ofstream out(a.out);
-  if (!out) throw std::runtime_error("cannot write " + a.out);
-  out << deck::fitted_deck_text(d.file(), r.fitted, r.fitted_ids(), header.str());
+  io::write_file_atomically(a.out, deck::fitted_deck_text(d.file(), r.fitted, r.fitted_ids(), header.str()));
   std::cout << "wrote " << a.out << "\n";
   if (a.figures.empty()) return;
   std::filesystem::create_directories(a.figures);
@@ -118,9 +116,7 @@ void run_boundary(const BoundaryArgs& a) {
   std::ostringstream header;
   header << "# railvv calibrate boundary " << a.deck << ", targets from " << targets_source << "\n# residuals [N]: "
          << c.residual_N.transpose() << " (Ceres: " << c.termination << ")\n";
-  std::ofstream out(a.out);
-  if (!out) throw std::runtime_error("cannot write " + a.out);
-  out << deck::boundary_deck_text(a.deck, c.boundary, header.str());
+  io::write_file_atomically(a.out, deck::boundary_deck_text(a.deck, c.boundary, header.str()));
   std::cout << "wrote " << a.out << "\n";
 }
 

@@ -2,7 +2,6 @@
 // own, one row per lateral position, wheel and active potential contact point.
 #include <CLI/CLI.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -11,6 +10,7 @@
 #include "model/contact/conicity.hpp"
 #include "model/contact/contact_table.hpp"
 #include "model/deck/contact_deck.hpp"
+#include "model/io/atomic_file.hpp"
 
 namespace railvv::harness {
 
@@ -24,8 +24,8 @@ void add_contact_table_command(CLI::App& app) {
     const deck::Deck d = deck::Deck::load(*deck_file);
     const contact::ContactOptions options = deck::read_contact_options(d.root());
     const contact::ContactTable table = contact::ContactTable::build(options);
-    std::ofstream out(*out_file);
-    if (!out) throw std::runtime_error(*out_file + ": cannot open for writing");
+    io::AtomicFile csv(*out_file);
+    std::ostream& out = csv.stream();
     out.precision(10);
     out << "# " << table.summary() << "\n# " << options.summary() << "\n"
         << "# a_m, b_m, hertz_C_N_per_m1.5, approach_m at reference_load_N = " << options.reference_load_N
@@ -43,7 +43,7 @@ void add_contact_table_command(CLI::App& app) {
         }
       }
     }
-    if (!out) throw std::runtime_error(*out_file + ": write failed");
+    csv.commit();
     std::cout << table.summary() << "\n";
     if (table.lateral_max_m() >= 0.003 && table.lateral_min_m() <= -0.003) {
       std::cout << "equivalent conicity at 3 mm: " << contact::equivalent_conicity(table, 0.003) << "\n";

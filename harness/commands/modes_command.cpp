@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -16,6 +15,7 @@
 #include "harness/commands.hpp"
 #include "model/deck/deck.hpp"
 #include "model/deck/wheelset_deck.hpp"
+#include "model/io/atomic_file.hpp"
 #include "model/wheelset/harmonic_field.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 
@@ -26,8 +26,8 @@ void write_vtk(const wheelset::WheelsetModel& model, int modes, const std::strin
   const auto& b = model.basis();
   const auto& m = b.mesh;
   const int angles = 36, nodes = m.corner_nodes;  // corners only: linear wedges
-  std::ofstream out(file);
-  if (!out) throw std::runtime_error("cannot write " + file);
+  io::AtomicFile vtk(file);
+  std::ostream& out = vtk.stream();
   out << "# vtk DataFile Version 3.0\nrailvv wheelset modes\nASCII\nDATASET UNSTRUCTURED_GRID\n";
   out << "POINTS " << angles * nodes << " double\n" << std::setprecision(9);
   for (int k = 0; k < angles; ++k)
@@ -53,6 +53,7 @@ void write_vtk(const wheelset::WheelsetModel& model, int modes, const std::strin
         out << (Q * b.shapes[md.shape].amplitude.segment<3>(3 * p)).transpose() << "\n";
     }
   }
+  vtk.commit();
 }
 
 }  // namespace
@@ -79,12 +80,13 @@ void add_modes_command(CLI::App& app) {
         throw std::runtime_error(*deck_file + ": " + e.what());
       }
     }();
-    std::ofstream out(*out_file);
-    if (!out) throw std::runtime_error("cannot write " + *out_file);
+    io::AtomicFile csv(*out_file);
+    std::ostream& out = csv.stream();
     out << "mode,f_Hz,n,type\n" << std::setprecision(10);
     const auto& modes = model.basis().modes;
     for (std::size_t i = 0; i < modes.size(); ++i)
       out << i + 1 << ',' << modes[i].frequency_Hz << ',' << modes[i].n << ',' << modes[i].type << '\n';
+    csv.commit();
     std::cout << model.summary() << "\nwrote " << modes.size() << " modes to " << *out_file << "\n";
     if (!vtk_file->empty()) {
       write_vtk(model, *vtk_modes, *vtk_file);

@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -13,6 +12,7 @@
 
 #include "harness/commands.hpp"
 #include "model/deck/track_deck.hpp"
+#include "model/io/atomic_file.hpp"
 #include "model/track/receptance_curve.hpp"
 #include "model/track/track.hpp"
 
@@ -38,13 +38,14 @@ void add_receptance_command(CLI::App& app) {
       }
     }();
     const auto rows = track::receptance_curve(model, rec);
-    std::ofstream out(*out_file);
-    if (!out) throw std::runtime_error("cannot write " + *out_file);
+    io::AtomicFile csv(*out_file);
+    std::ostream& out = csv.stream();
     out << "f_Hz,position,direction,receptance_m_per_N,phase_deg\n" << std::setprecision(10);
     for (const auto& r : rows) {
       out << r.f_Hz << ',' << r.position << ',' << r.direction << ',' << std::abs(r.receptance_m_per_N)
           << ',' << std::arg(r.receptance_m_per_N) * 180.0 / std::numbers::pi << '\n';
     }
+    csv.commit();
     std::cout << model.summary() << "\nwrote " << rows.size() << " rows to " << *out_file << "\n";
   });
 }

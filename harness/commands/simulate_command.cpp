@@ -4,14 +4,15 @@
 // (DIR/vertical_force.png|svg, lateral_force, longitudinal_force) and DIR/summary.txt.
 #include <CLI/CLI.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "harness/commands.hpp"
 #include "harness/progress.hpp"
 #include "model/deck/deck.hpp"
 #include "model/deck/scenario_deck.hpp"
+#include "model/io/atomic_file.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
 #include "reports/plot.hpp"
@@ -65,8 +66,9 @@ void add_simulate_command(CLI::App& app) {
     reports::plot_figure(force_figure(result.signals, "vertical", "Vertical contact forces, " + where), out);
     reports::plot_figure(force_figure(result.signals, "lateral", "Lateral contact forces, " + where), out);
     reports::plot_figure(force_figure(result.signals, "longitudinal", "Longitudinal contact forces, " + where), out);
-    std::ofstream summary(out / "summary.txt");
+    std::ostringstream summary;
     summary << scenario.summary() << model.summary() << "\n" << steady.summary() << "\n" << result.summary() << "\n";
+    io::write_file_atomically(out / "summary.txt", summary.str());
     std::cout << result.summary() << "\nwrote " << (out / "signals.csv").string() << "\n";
   });
 }

@@ -9,11 +9,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "harness/commands.hpp"
+#include "model/io/atomic_file.hpp"
 #include "model/signal/spectrum.hpp"
 #include "model/signal/third_octave.hpp"
 #include "model/simulation/signals.hpp"
@@ -69,7 +69,8 @@ void run_spectrum(const SpectrumArgs& a) {
   }
   if (bands.empty()) throw std::runtime_error("no third-octave band in [--f-min-Hz, --f-max-Hz] is wider than the record's resolution " + std::to_string(resolution_Hz) + " Hz");
   const auto ms = signal::band_mean_square(x, fs, bands);
-  std::ofstream bands_csv(out / (a.channel + "_third_octave.csv"));
+  io::AtomicFile bands_file(out / (a.channel + "_third_octave.csv"));
+  std::ostream& bands_csv = bands_file.stream();
   bands_csv << "band_Hz,centre_Hz,level_dB\n";
   Figure fig;
   fig.name = a.channel + "_third_octave";
@@ -85,14 +86,16 @@ void run_spectrum(const SpectrumArgs& a) {
     bars.x.push_back(bands[k].centre);
     bars.y.push_back(level);
   }
+  bands_file.commit();
   fig.series.push_back(std::move(bars));
   reports::plot_figure(fig, out);
 
   const auto psd = signal::welch_psd(x, fs, std::min(a.segment, x.size()));
-  std::ofstream psd_csv(out / (a.channel + "_psd.csv"));
+  io::AtomicFile psd_file(out / (a.channel + "_psd.csv"));
+  std::ostream& psd_csv = psd_file.stream();
   psd_csv << "f_Hz,psd_" << unit << "2_per_Hz\n";
   for (std::size_t k = 0; k < psd.frequency.size(); ++k) psd_csv << psd.frequency[k] << "," << psd.density[k] << "\n";
-  if (!bands_csv || !psd_csv) throw std::runtime_error("cannot write " + out.string());
+  psd_file.commit();
   std::cout << "wrote " << (out / (a.channel + "_third_octave.csv")).string() << " and " << (out / (a.channel + "_psd.csv")).string()
             << " (" << x.size() << " samples at " << fs << " Hz, resolution " << resolution_Hz << " Hz: bands from "
             << bands.front().nominal() << " Hz; dB re " << reference << " " << unit << ")\n";

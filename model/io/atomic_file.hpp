@@ -10,6 +10,11 @@
 //
 //   io::write_file_atomically("summary.txt", text);  // the same in one call
 //
+// A program calls io::remove_temporaries_on_signals() once at the start of main(): a SIGINT or
+// SIGTERM then also removes the temporary files still being written (the default action of those
+// signals ends the process without running destructors), and ends the process as the signal would
+// have. Without it an interrupted run leaves at most hidden ".*.tmp" files, never a torn target.
+//
 // Every failure (folder not writable, disk full, rename refused) throws std::runtime_error naming
 // the target file.
 #pragma once
@@ -28,6 +33,8 @@ class AtomicFile {
   AtomicFile& operator=(const AtomicFile&) = delete;
   ~AtomicFile();
 
+  // A writer that cannot use the stream (another program writing the file by name) writes
+  // temporary() instead; commit() then renames what it wrote.
   std::ostream& stream() { return out_; }
   // Flushes and closes the temporary file, then renames it over the target.
   void commit();
@@ -38,6 +45,7 @@ class AtomicFile {
  private:
   std::filesystem::path target_;
   std::filesystem::path temporary_;
+  int signal_slot_ = -1;  // where remove_temporaries_on_signals() finds temporary_; -1: not listed
   std::ofstream out_;
   bool committed_ = false;
 };
@@ -47,5 +55,9 @@ void write_file_atomically(const std::filesystem::path& target, std::string_view
 // A temporary name beside `target`, unique across processes and threads: the hidden
 // ".<name>.<pid>.<counter>.tmp".
 std::filesystem::path temporary_name_for(const std::filesystem::path& target);
+
+// Installs the SIGINT and SIGTERM handler that removes the pending temporary files, then lets the
+// signal end the process. A signal the process ignores (a background job's SIGINT) stays ignored.
+void remove_temporaries_on_signals();
 
 }  // namespace railvv::io

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/io/atomic_file.hpp"
 #include "model/parsing/parse_number.hpp"
 
 namespace railvv::simulation {
@@ -46,7 +47,8 @@ void Signals::write_csv(const std::filesystem::path& file) const {
     }
   }
   if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
-  std::ofstream out(file);
+  io::AtomicFile csv(file);
+  std::ostream& out = csv.stream();
   out.precision(10);
   out << "t_s";
   for (const auto& name : order_) out << "," << name;
@@ -56,7 +58,7 @@ void Signals::write_csv(const std::filesystem::path& file) const {
     for (const auto& name : order_) out << "," << channels_.at(name)[i];
     out << "\n";
   }
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  csv.commit();
 }
 
 Signals Signals::read_csv(const std::filesystem::path& file) {

@@ -6,7 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -47,6 +49,11 @@ std::string error_of(F&& f) {
 }
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 // A coarse mesh: tests check properties that hold on any mesh.
 WheelsetOptions coarse(const std::filesystem::path& section, double f_max = 2500.0) {
@@ -365,6 +372,47 @@ BOOST_AUTO_TEST_CASE(second_build_loads_and_corrupt_file_is_recomputed) {
   BOOST_TEST(cache_key(a.section(), o) != cache_key(a.section(), coarse(kSection, 800.0)));
 }
 
+// Each kind of damage is found, reported in one line naming the file and what is wrong, and the
+// entry rebuilt to the same bytes.
+BOOST_AUTO_TEST_CASE(a_damaged_entry_is_reported_in_one_line_and_rebuilt) {
+  const auto dir = temp_dir() / "damaged";
+  std::filesystem::remove_all(dir);
+  const WheelsetOptions o = coarse(kSection, 800.0);
+  const auto a = WheelsetModel::build(o, dir);
+  const std::string whole = slurp(a.cache_file());
+  BOOST_REQUIRE(whole.size() > 1000u);
+  struct Damage {
+    const char* what;
+    std::function<void(std::string&)> apply;
+    const char* reported;
+  };
+  const std::vector<Damage> damages = {
+      {"truncated", [](std::string& b) { b.resize(b.size() / 2); }, "payload bytes, the header says"},
+      {"shorter than its header", [](std::string& b) { b.resize(20); }, "20 bytes, shorter than the header"},
+      {"one payload byte flipped", [](std::string& b) { b[b.size() - 100] ^= 0x01; }, "payload hash mismatch"},
+      {"another format version", [](std::string& b) { b[7] = '0'; }, "format version 00, this build reads 01"},
+      {"not a cache file", [](std::string& b) { b[0] = 'X'; }, "not a wheelset cache file"},
+      {"another entry's key", [](std::string& b) { b[8] ^= 0x01; }, "key mismatch"},
+  };
+  for (const Damage& d : damages) {
+    BOOST_TEST_CONTEXT(d.what) {
+      std::string bytes = whole;
+      d.apply(bytes);
+      std::ofstream(a.cache_file(), std::ios::binary | std::ios::trunc) << bytes;
+      std::vector<std::string> warnings;
+      const auto b = WheelsetModel::build(o, dir, [&](const std::string& w) { warnings.push_back(w); });
+      BOOST_TEST(!b.loaded_from_cache());
+      BOOST_REQUIRE(warnings.size() == 1u);
+      BOOST_TEST(contains(warnings[0], a.cache_file().string() + " is unreadable"), warnings[0]);
+      BOOST_TEST(contains(warnings[0], d.reported), warnings[0]);
+      BOOST_TEST(!contains(warnings[0], "\n"));
+      BOOST_TEST(b.mode_count() == a.mode_count());
+      BOOST_TEST((slurp(a.cache_file()) == whole));
+    }
+  }
+  BOOST_TEST(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(command)
@@ -396,6 +444,59 @@ BOOST_AUTO_TEST_CASE(modes_command_writes_the_table_and_rejects_a_low_cut_off) {
   const std::string message((std::istreambuf_iterator<char>(l)), std::istreambuf_iterator<char>());
   BOOST_TEST(contains(message, "modes.toml"));
   BOOST_TEST(contains(message, "wheelset.max_frequency_Hz"));
+}
+
+// Two processes build the same entry at once into an empty cache folder, while this one looks at
+// the entry whenever it exists: it is always whole (as long as its header says), both runs agree,
+// neither warns, no temporary is left, and a third run loads it.
+BOOST_AUTO_TEST_CASE(two_processes_building_one_entry_never_see_it_torn) {
+  const auto dir = temp_dir() / "concurrent";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const auto deck = dir / "modes.toml", cache = dir / "cache";
+  std::ofstream(deck) << "[wheelset]\nmax_frequency_Hz = 1500.0\nelement_size_m = 0.05\nelements_across_thickness = 1.5\n"
+                         "corner_refinement = 0.5\n";
+  const auto modes = [&](const std::string& name) {
+    return std::vector<std::string>{"modes", deck.string(), "--out", (dir / (name + ".csv")).string(), "--cache",
+                                    cache.string()};
+  };
+  int whole_reads = 0, torn_reads = 0;
+  {
+    test::Process first(modes("first"), dir / "first.log"), second(modes("second"), dir / "second.log");
+    while (first.running() || second.running()) {
+      std::error_code ec;
+      for (const auto& e : std::filesystem::directory_iterator(cache, ec)) {
+        const std::string name = e.path().filename().string();
+        if (name.rfind("wheelset-", 0) != 0) continue;  // a temporary: ".wheelset-...tmp"
+        // The header (magic, key, payload length, hash) and the length of the file as opened now:
+        // cheap, so that the polling is fine enough to see a write in progress.
+        std::ifstream in(e.path(), std::ios::binary);
+        char header[32];
+        std::uint64_t payload = 0;
+        const bool has_header = static_cast<bool>(in.read(header, sizeof header));
+        if (has_header) std::memcpy(&payload, header + 16, sizeof payload);
+        in.clear();
+        in.seekg(0, std::ios::end);
+        const auto length = static_cast<std::uint64_t>(in.tellg());
+        (has_header && length == sizeof header + payload ? whole_reads : torn_reads) += 1;
+      }
+    }
+    BOOST_TEST(first.exit_code() == 0, slurp(dir / "first.log"));
+    BOOST_TEST(second.exit_code() == 0, slurp(dir / "second.log"));
+  }
+  BOOST_TEST_MESSAGE(whole_reads << " looks at the entry while it was built, " << torn_reads << " torn");
+  BOOST_TEST(torn_reads == 0);
+  BOOST_TEST(slurp(dir / "first.csv") == slurp(dir / "second.csv"));
+  for (const char* log : {"first.log", "second.log"}) BOOST_TEST(!contains(slurp(dir / log), "warning"), log);
+  std::vector<std::string> entries;
+  for (const auto& e : std::filesystem::directory_iterator(cache)) entries.push_back(e.path().filename().string());
+  BOOST_REQUIRE(entries.size() == 1u);
+  BOOST_TEST((entries[0].rfind("wheelset-", 0) == 0 && entries[0].size() > 4 &&
+              entries[0].substr(entries[0].size() - 4) == ".bin"), entries[0]);
+  test::Process third(modes("third"), dir / "third.log");
+  BOOST_TEST(third.exit_code() == 0);
+  BOOST_TEST(contains(slurp(dir / "third.log"), "(from cache"));
+  BOOST_TEST(slurp(dir / "third.csv") == slurp(dir / "first.csv"));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -8,10 +8,15 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/io/atomic_file.hpp"
+
 namespace railvv::wheelset {
 namespace {
 
+// A cache file: kMagic (the last two characters the format version), the key, the payload's length
+// and its FNV-1a hash, then the payload. A file that fails any of these is rebuilt, not trusted.
 constexpr char kMagic[8] = {'R', 'V', 'V', 'W', 'S', 'C', '0', '1'};
+constexpr std::size_t kHeaderBytes = sizeof kMagic + 3 * sizeof(std::uint64_t);
 constexpr std::uint64_t kAlgorithmVersion = 2;  // bump when the mesher or the modal analysis changes
 
 std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 1469598103934665603ull) {
@@ -210,17 +215,26 @@ WheelsetModel WheelsetModel::build(const geometry::WheelsetSection& section, con
     if (in) {
       const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
       try {
+        if (bytes.size() < kHeaderBytes) {
+          throw std::runtime_error(std::to_string(bytes.size()) + " bytes, shorter than the header");
+        }
         Reader r(bytes.data(), bytes.size());
-        char magic[8];
+        char magic[sizeof kMagic];
         for (char& c : magic) c = r.pod<char>();
-        if (std::memcmp(magic, kMagic, 8) != 0) throw std::runtime_error("not a wheelset cache file");
-        if (r.pod<std::uint64_t>() != key) throw std::runtime_error("key mismatch");
+        if (std::memcmp(magic, kMagic, 6) != 0) throw std::runtime_error("not a wheelset cache file");
+        if (std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
+          throw std::runtime_error("format version " + std::string(magic + 6, 2) + ", this build reads " +
+                                   std::string(kMagic + 6, 2));
+        }
+        if (r.pod<std::uint64_t>() != key) throw std::runtime_error("written for other inputs (key mismatch)");
         const auto size = r.pod<std::uint64_t>();
         const auto sum = r.pod<std::uint64_t>();
-        const std::size_t head = 8 + 3 * sizeof(std::uint64_t);
-        if (bytes.size() != head + size) throw std::runtime_error("size mismatch");
-        if (fnv1a(bytes.data() + head, size) != sum) throw std::runtime_error("checksum mismatch");
-        Reader payload(bytes.data() + head, size);
+        if (bytes.size() != kHeaderBytes + size) {
+          throw std::runtime_error(std::to_string(bytes.size() - kHeaderBytes) + " payload bytes, the header says " +
+                                   std::to_string(size));
+        }
+        if (fnv1a(bytes.data() + kHeaderBytes, size) != sum) throw std::runtime_error("payload hash mismatch");
+        Reader payload(bytes.data() + kHeaderBytes, size);
         deserialise(payload, *basis, *tensors);
         model.from_cache_ = true;
       } catch (const std::exception& e) {
@@ -241,16 +255,16 @@ WheelsetModel WheelsetModel::build(const geometry::WheelsetSection& section, con
       head.pod<std::uint64_t>(key);
       head.pod<std::uint64_t>(payload.size());
       head.pod<std::uint64_t>(fnv1a(payload.data(), payload.size()));
-      std::filesystem::create_directories(cache_dir);
-      const auto tmp = model.cache_file_.string() + ".tmp" + hex(reinterpret_cast<std::uintptr_t>(&payload));
-      {
-        std::ofstream out(tmp, std::ios::binary);
-        out << head.bytes() << payload;
-        if (!out) say("could not write the wheelset cache " + tmp);
+      // Written whole or not at all: a second process building the same entry, or reading it
+      // meanwhile, never sees half a file. A cache that cannot be written costs only time.
+      try {
+        std::filesystem::create_directories(cache_dir);
+        io::AtomicFile out(model.cache_file_, std::ios::binary);
+        out.stream() << head.bytes() << payload;
+        out.commit();
+      } catch (const std::exception& e) {
+        say("wheelset cache not written: " + std::string(e.what()));
       }
-      std::error_code ec;
-      std::filesystem::rename(tmp, model.cache_file_, ec);  // atomic: concurrent builders never see half a file
-      if (ec) say("could not write the wheelset cache " + model.cache_file_.string() + ": " + ec.message());
     }
   }
   model.basis_ = basis;

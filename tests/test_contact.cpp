@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE contact
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -25,6 +27,10 @@ using geometry::Wheel;
 
 namespace {
 
+constexpr char kModule[] = "contact";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
+
 std::filesystem::path repo() { return deck::source_dir(); }
 
 const contact::ContactTable& default_table() {
@@ -32,9 +38,9 @@ const contact::ContactTable& default_table() {
   return t;
 }
 
-// Writes `text` to a temporary file with the given name and returns its path.
+// Writes `text` to a file of this process's scratch folder and returns its path.
 std::filesystem::path temp_file(const std::string& name, const std::string& text) {
-  const auto p = std::filesystem::temp_directory_path() / ("railvv_test_contact_" + name);
+  const auto p = test::scratch_dir(kModule) / name;
   std::ofstream(p) << text;
   return p;
 }
@@ -419,7 +425,7 @@ BOOST_AUTO_TEST_SUITE(command)
 
 BOOST_AUTO_TEST_CASE(contact_table_csv) {
   const auto deck = temp_file("cli.toml", "[contact]\nlateral_min_m = -0.002\nlateral_max_m = 0.002\nlateral_step_m = 1e-4\n");
-  const auto csv = std::filesystem::temp_directory_path() / "railvv_test_contact_cli.csv";
+  const auto csv = test::scratch_dir(kModule) / "cli.csv";
   const std::string cmd = std::string(RAILVV_BINARY) + " contact-table " + deck.string() + " --out " + csv.string() + " > /dev/null";
   BOOST_REQUIRE_EQUAL(std::system(cmd.c_str()), 0);
   std::ifstream in(csv);

@@ -23,6 +23,10 @@ namespace {
 
 using test::error_of;
 
+constexpr char kModule[] = "simulation";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
+
 fs::path cache_dir() { return test::cache_dir("simulation"); }
 
 // A small, fast track (20 bays, rail modes to 2 kHz) and the rigid wheelset on tangent track:
@@ -69,7 +73,7 @@ BOOST_AUTO_TEST_CASE(csv_has_units_in_the_header) {
     s.append("outer_vertical_N", 1e3 * i);
     s.append("outer_penetration_m", 1e-5 * i);
   }
-  const fs::path f = fs::temp_directory_path() / "railvv-test-signals.csv";
+  const fs::path f = test::scratch_dir(kModule) / "signals.csv";
   s.write_csv(f);
   std::ifstream in(f);
   std::string header;
@@ -83,7 +87,7 @@ BOOST_AUTO_TEST_CASE(csv_reads_back_and_bad_cells_name_file_line_and_column) {
     s.append_time(i * 1e-3);
     s.append("outer_vertical_N", 1e3 * i + 0.125);
   }
-  const fs::path f = fs::temp_directory_path() / "railvv-test-signals-read.csv";
+  const fs::path f = test::scratch_dir(kModule) / "signals-read.csv";
   s.write_csv(f);
   const auto r = simulation::Signals::read_csv(f);
   BOOST_TEST(r.samples() == 3u);

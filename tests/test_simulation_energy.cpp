@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE simulation_energy
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <cmath>
 #include <filesystem>
 
@@ -14,11 +16,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-fs::path cache_dir() {
-  const fs::path p = fs::temp_directory_path() / "railvv-test-simulation-cache";
-  fs::create_directories(p);
-  return p;
-}
+fs::path cache_dir() { return test::cache_dir("simulation"); }
 
 // The small fast scenario of tests/test_simulation.cpp (rigid wheelset, 20 bays, rail modes to
 // 2 kHz), standing, frictionless and undamped: a conservative system.

@@ -1,6 +1,8 @@
 #define BOOST_TEST_MODULE track
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <complex>
@@ -18,6 +20,10 @@ using namespace railvv::track;
 using cd = std::complex<double>;
 
 namespace {
+
+constexpr char kModule[] = "track";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 
 const RailSection& uic60() {
   static const RailSection s = RailSection::builtin("UIC60");
@@ -443,7 +449,7 @@ BOOST_AUTO_TEST_CASE(cut_off_below_first_mode_names_the_key) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_rail_section_file_names_the_row) {
-  const auto file = std::filesystem::temp_directory_path() / "railvv_bad_rail.csv";
+  const auto file = test::scratch_dir(kModule) / "bad_rail.csv";
   {
     std::ofstream out(file);
     out << "key,value,unit,source\narea_m2,-1,m2,x\n";

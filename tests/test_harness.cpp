@@ -1,14 +1,18 @@
 #define BOOST_TEST_MODULE harness
 #include <boost/test/unit_test.hpp>
 
+#include "tests/support.hpp"
+
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include "harness/checks.hpp"
 #include "harness/runner.hpp"
+#include <nlohmann/json.hpp>
 #include "references/check_table.hpp"
 #include "reports/report.hpp"
 
@@ -18,12 +22,17 @@ using harness::Status;
 
 namespace {
 
-// A scratch repository root with a references/ folder, removed at the end of the test.
+constexpr char kModule[] = "harness";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
+
+// A repository root with a references/ folder in this process's scratch folder, removed at the
+// end of the test.
 struct ScratchRoot {
   fs::path dir;
   ScratchRoot() {
-    dir = fs::temp_directory_path() /
-          ("railvv-test-" + std::to_string(std::rand()) + "-" + std::to_string(::getpid()));
+    static int roots = 0;
+    dir = test::scratch_dir(kModule) / ("root-" + std::to_string(roots++));
     fs::create_directories(dir / "references");
   }
   ~ScratchRoot() { fs::remove_all(dir); }
@@ -300,8 +309,43 @@ int run_binary(const std::string& args) {
 
 BOOST_AUTO_TEST_CASE(exit_codes) {
   BOOST_TEST(run_binary("list") == 0);
-  BOOST_TEST(run_binary("bench --only 'no-such-case*' --report /tmp/railvv-none") == 1);
+  BOOST_TEST(run_binary("bench --only 'no-such-case*' --report " + (test::scratch_dir(kModule) / "none").string()) == 1);
   BOOST_TEST(run_binary("no-such-command") != 0);
+}
+
+// What a report measured, as results.json holds it: "<case> <quantity>" -> the JSON number (or
+// null), for every check and every reported value.
+std::map<std::string, nlohmann::json> measurements(const fs::path& results_json) {
+  std::map<std::string, nlohmann::json> m;
+  const nlohmann::json results = nlohmann::json::parse(slurp(results_json));
+  for (const auto& c : results.at("cases")) {
+    for (const auto& k : c["checks"]) m[c["id"].get<std::string>() + " " + k["quantity"].get<std::string>()] = k["measured"];
+    for (const auto& p : c["reported"]) m[c["id"].get<std::string>() + " " + p["quantity"].get<std::string>()] = p["value"];
+  }
+  return m;
+}
+
+// Cases running side by side share the process and the cache, not their results: the cheap quick
+// cases of the signal, excitation, contact and simulation parts (ten, a few seconds) measure the
+// same doubles, bit for bit, on one thread and on two.
+constexpr char kDeterminismCases[] = "verification/[ces]*";
+
+BOOST_AUTO_TEST_CASE(one_job_and_two_jobs_measure_bit_for_bit_the_same) {
+  const fs::path dir = test::scratch_dir(kModule) / "jobs";
+  const std::string cases = "bench --quick --no-figures --only '" + std::string(kDeterminismCases) + "'";
+  for (const char* jobs : {"1", "2"}) {
+    const int rc = run_binary(cases + " --jobs " + jobs + " --report " + (dir / jobs).string());
+    BOOST_REQUIRE(rc == 0 || rc == 1);  // 1: a check failed, still measured
+  }
+  const auto one = measurements(dir / "1" / "results.json"), two = measurements(dir / "2" / "results.json");
+  BOOST_TEST(one.size() >= 6u);
+  BOOST_TEST(one.size() == two.size());
+  for (const auto& [what, value] : one) {
+    BOOST_TEST_CONTEXT(what) {
+      BOOST_REQUIRE(two.count(what) == 1u);
+      BOOST_TEST(value.dump() == two.at(what).dump());  // the shortest text that reads back to the same double
+    }
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -417,6 +417,7 @@ BOOST_AUTO_TEST_CASE(errors_name_the_key) {
   expect("[contact]\npoisson_ratio = 0.5\n", "contact.poisson_ratio");
   expect("[contact]\ngauge_m = 1.2\nflange_back_m = 1.3\n", "contact.gauge_m");
   expect("[contact]\nlateral_step_m = 7e-5\n", "contact.lateral_step_m");
+  expect("[contact]\nlateral_step_m = 1e-9\n", "contact.lateral_step_m");  // was std::bad_alloc
 }
 
 BOOST_AUTO_TEST_SUITE_END()

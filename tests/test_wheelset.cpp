@@ -446,6 +446,25 @@ BOOST_AUTO_TEST_CASE(modes_command_writes_the_table_and_rejects_a_low_cut_off) {
   BOOST_TEST(contains(message, "wheelset.max_frequency_Hz"));
 }
 
+// A cut-off far above what the mesh resolves once reached Spectra ("nev must satisfy 1 <= nev <=
+// n - 1"); now the message names the deck and key, what the mesh allows and the remedies.
+BOOST_AUTO_TEST_CASE(a_cut_off_beyond_the_mesh_names_the_key_and_what_the_mesh_allows) {
+  const auto dir = temp_dir();
+  const auto deck = dir / "beyond.toml", log = dir / "beyond.log";
+  std::ofstream(deck) << "[wheelset]\nmax_frequency_Hz = 1e7\nelement_size_m = 0.05\nelements_across_thickness = 1.5\n"
+                         "corner_refinement = 0.5\n";
+  test::Process run({"modes", deck.string(), "--out", (dir / "beyond.csv").string(), "--cache", ""}, log);
+  BOOST_TEST(run.exit_code() == 2);
+  const std::string message = slurp(log);
+  BOOST_TEST(contains(message, "beyond.toml: wheelset.max_frequency_Hz = 1e+07 Hz"), message);
+  BOOST_TEST(contains(message, "degrees of freedom"));
+  BOOST_TEST(contains(message, "this mesh reaches at about"));
+  BOOST_TEST(contains(message, "lower wheelset.max_frequency_Hz"));
+  BOOST_TEST(contains(message, "wheelset.element_size_m"));
+  BOOST_TEST(!contains(message, "nev"));
+  BOOST_TEST(!std::filesystem::exists(dir / "beyond.csv"));
+}
+
 // Two processes build the same entry at once into an empty cache folder, while this one looks at
 // the entry whenever it exists: it is always whole (as long as its header says), both runs agree,
 // neither warns, no temporary is left, and a third run loads it.

@@ -28,7 +28,9 @@ contact::ContactOptions read_contact_options(Table root) {
   o.reference_load_N = t.number("reference_load_N", o.reference_load_N, Range::positive("N"));
   o.lateral_min_m = t.number("lateral_min_m", o.lateral_min_m, Range::between(-0.03, 0.0, "m"));
   o.lateral_max_m = t.number("lateral_max_m", o.lateral_max_m, Range::between(0.0, 0.03, "m"));
-  o.lateral_step_m = t.number("lateral_step_m", o.lateral_step_m, {0.0, 1e-3, false, true, "m"});
+  // From 1 um: a finer step resolves nothing the profiles hold, and the table (one row per step,
+  // up to 0.06 m wide) would outgrow the memory before the row count could be checked.
+  o.lateral_step_m = t.number("lateral_step_m", o.lateral_step_m, Range::between(1e-6, 1e-3, "m"));
   o.min_prominence_m = t.number("min_prominence_m", o.min_prominence_m, Range::between(0.0, 1e-4, "m"));
   t.finish();
   if (!(o.layout.gauge_m > o.layout.flange_back_m)) {

@@ -65,6 +65,36 @@ int sturm_count(const SpMat& K, const SpMat& M, double lambda) {
   return static_cast<int>((ldlt.vectorD().array() < 0.0).count());
 }
 
+// A cut-off may keep at most half of a harmonic's finite-element modes: above that the eigenvalues
+// are the mesh's rather than the wheelset's, and the eigensolver's basis grows to the size of the
+// problem (Spectra refuses outright from n - 1 modes of n dofs, with a message about "nev").
+int most_modes_of(int dofs) { return dofs / 2; }
+
+// The error for a cut-off above that: the key, what this mesh allows in harmonic n (the frequency
+// below which it has most_modes_of(dofs) modes, by bisection on the Sturm count) and the remedies.
+WheelsetError cut_off_beyond_the_mesh(const geometry::WheelsetSection& section, const SectionMesh& mesh,
+                                      const SpMat& K, const SpMat& M, int n, int count, double max_frequency_Hz) {
+  const int dofs = static_cast<int>(K.rows()), allowed = most_modes_of(dofs);
+  const auto count_below = [&](double f_Hz) { return sturm_count(K, M, std::pow(kTwoPi * f_Hz, 2)); };
+  double hi = max_frequency_Hz, lo = 0.5 * max_frequency_Hz;
+  while (count_below(lo) > allowed) {
+    hi = lo;
+    lo *= 0.5;
+  }
+  for (int i = 0; i < 30; ++i) {
+    const double mid = std::sqrt(lo * hi);
+    (count_below(mid) > allowed ? hi : lo) = mid;
+  }
+  std::ostringstream msg;
+  msg.precision(3);
+  msg << "wheelset.max_frequency_Hz = " << max_frequency_Hz << " Hz is beyond what the mesh of " << section.source
+      << " resolves: its harmonic n = " << n << " has " << dofs << " degrees of freedom and " << count
+      << " modes below the cut-off, more than the " << allowed << " (half) that a cut-off may keep, which this mesh "
+      << "reaches at about " << lo << " Hz (" << mesh.summary() << "); lower wheelset.max_frequency_Hz (the paper "
+      << "keeps modes to 4300 Hz) or refine the mesh (a smaller wheelset.element_size_m)";
+  return WheelsetError(msg.str());
+}
+
 struct Eigenpairs {
   Eigen::VectorXd lambda;
   Eigen::MatrixXd vectors;  // reduced dofs, M-normalised
@@ -227,6 +257,9 @@ ModalBasis free_free_modes(const geometry::WheelsetSection& section, SectionMesh
     const SpMat M = T.transpose() * full.M * T;
     const int rigid = n <= 1 ? 2 : 0;
     const int count = options.rigid_only ? 0 : sturm_count(K, M, lambda_cut);
+    if (count > most_modes_of(static_cast<int>(K.rows()))) {
+      throw cut_off_beyond_the_mesh(section, m, K, M, n, count, options.max_frequency_Hz);
+    }
     if (!options.rigid_only && count <= rigid) {
       if (n >= 2 && ++empty_in_a_row == 2) break;
       if (count < rigid) throw std::logic_error("wheelset: fewer rigid modes than expected");

@@ -135,6 +135,22 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(mesh)
 
+// Options far too fine once ran for hours (or ran out of memory); now they are refused at once,
+// naming the keys to change.
+BOOST_AUTO_TEST_CASE(a_mesh_far_too_fine_is_refused_naming_the_keys, *boost::unit_test::timeout(60)) {
+  const auto s = geometry::read_wheelset_section(kSection);
+  MeshOptions tiny_elements = coarse(kSection).mesh, tiny_corners = coarse(kSection).mesh;
+  tiny_elements.element_size_m = 1e-7;
+  tiny_corners.corner_refinement = 1e-9;
+  for (const MeshOptions& o : {tiny_elements, tiny_corners}) {
+    const std::string m = test::error_of<std::invalid_argument>([&] { mesh_section(s, o); });
+    BOOST_TEST(contains(m, "finer than the mesher builds"), m);
+    BOOST_TEST(contains(m, "wheelset.element_size_m"));
+    BOOST_TEST(contains(m, "wheelset.corner_refinement"));
+    BOOST_TEST(contains(m, s.source));
+  }
+}
+
 BOOST_AUTO_TEST_CASE(mesh_covers_the_section_with_positive_triangles) {
   const auto s = geometry::read_wheelset_section(kSection);
   const auto m = mesh_section(s, coarse(kSection).mesh);

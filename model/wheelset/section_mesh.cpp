@@ -267,6 +267,19 @@ SectionMesh mesh_section(const geometry::WheelsetSection& section, const MeshOpt
       !(options.grading > 0.0))
     throw std::invalid_argument("mesh options must be positive: " + options.summary());
   const std::vector<V2>& poly = section.vertices;
+  // Options far finer than any modal model needs are refused, naming the keys that set them,
+  // before the size field (quadratic in its boundary samples, one per element_size_m / 8) or the
+  // insertion of the boundary points would run for hours.
+  const std::size_t max_points = 2000000, max_size_samples = 100000;
+  const auto too_fine = [&] {
+    return std::invalid_argument("the mesh of " + section.source + " (" + options.summary() +
+                                 ") is finer than the mesher builds (at most " + std::to_string(max_points) +
+                                 " points): raise wheelset.element_size_m or wheelset.corner_refinement, or lower "
+                                 "wheelset.elements_across_thickness");
+  };
+  double perimeter = 0.0;
+  for (std::size_t e = 0; e < poly.size(); ++e) perimeter += (poly[(e + 1) % poly.size()] - poly[e]).norm();
+  if (perimeter / (options.element_size_m / 8.0) > max_size_samples) throw too_fine();
   const SizeField size(poly, options);
   V2 lo = poly.front(), hi = poly.front();
   for (const V2& p : poly) {
@@ -284,15 +297,24 @@ SectionMesh mesh_section(const geometry::WheelsetSection& section, const MeshOpt
   h.assign(Triangulation::kSuper, options.element_size_m);
 
   // Boundary: each polygon edge divided evenly to the local size.
+  std::vector<double> divisions(poly.size());
+  double boundary_points = 0.0;
+  for (std::size_t e = 0; e < poly.size(); ++e) {
+    const V2& a = poly[e];
+    const V2& b = poly[(e + 1) % poly.size()];
+    double he = options.element_size_m;
+    for (int k = 0; k <= 4; ++k) he = std::min(he, size(a + (b - a) * (k / 4.0)));
+    divisions[e] = std::max(1.0, std::ceil((b - a).norm() / he - 1e-9));
+    boundary_points += divisions[e];
+  }
+  if (boundary_points > max_points) throw too_fine();
   std::vector<std::array<int, 2>> segments;
   std::vector<int> corner(poly.size());
   for (std::size_t e = 0; e < poly.size(); ++e) corner[e] = insert(poly[e]);
   for (std::size_t e = 0; e < poly.size(); ++e) {
     const V2& a = poly[e];
     const V2& b = poly[(e + 1) % poly.size()];
-    double he = options.element_size_m;
-    for (int k = 0; k <= 4; ++k) he = std::min(he, size(a + (b - a) * (k / 4.0)));
-    const int m = std::max(1, static_cast<int>(std::ceil((b - a).norm() / he - 1e-9)));
+    const int m = static_cast<int>(divisions[e]);
     int prev = corner[e];
     for (int k = 1; k <= m; ++k) {
       const int next = k == m ? corner[(e + 1) % poly.size()] : insert(a + (b - a) * (double(k) / m));
@@ -331,7 +353,6 @@ SectionMesh mesh_section(const geometry::WheelsetSection& section, const MeshOpt
   };
   // Delaunay refinement (Ruppert): circumcentres of large or badly shaped triangles, or the midpoint
   // of a boundary segment that the circumcentre would encroach.
-  const std::size_t max_points = 2000000;
   for (int pass = 0; pass < 80; ++pass) {
     struct Bad { int index; std::array<int, 3> v; V2 cc; double r2; };
     std::vector<Bad> bad;
@@ -364,7 +385,7 @@ SectionMesh mesh_section(const geometry::WheelsetSection& section, const MeshOpt
       }
     }
     recover();
-    if (dt.pts.size() > max_points) throw std::runtime_error("mesh: refinement did not converge");
+    if (dt.pts.size() > max_points) throw too_fine();
   }
 
   // Collect the triangles inside the outline, renumber, add the mid-edge nodes.

@@ -47,7 +47,7 @@ add_library(railvv_fccp INTERFACE)
 target_include_directories(railvv_fccp SYSTEM INTERFACE ${RAILVV_FCCP_INCLUDE})
 target_link_libraries(railvv_fccp INTERFACE Threads::Threads)
 # fccp copies file names with strncpy into a fixed buffer by design; GCC 12 flags it once inlined.
-target_compile_options(railvv_fccp INTERFACE -Wno-stringop-truncation)
+target_compile_options(railvv_fccp INTERFACE $<$<CXX_COMPILER_ID:GNU>:-Wno-stringop-truncation>)
 
 find_path(RAILVV_GNUPLOT_IOSTREAM_INCLUDE gnuplot-iostream.h)
 if(NOT RAILVV_GNUPLOT_IOSTREAM_INCLUDE)

@@ -13,6 +13,13 @@
 #pragma once
 
 #define RAILVV_ALWAYS_INLINE __attribute__((always_inline))
+// The target clones of a kernel template. Clang (14) does not multiversion templates, so its
+// builds (the sanitized one, build-sanitize/) compile such a kernel for the baseline only.
+#if defined(__clang__)
+#define RAILVV_TEMPLATE_TARGET_CLONES
+#else
+#define RAILVV_TEMPLATE_TARGET_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
 
 namespace railvv::simd {
 

@@ -48,7 +48,7 @@ constexpr int kLanes = 8;
 using Real = FastRail::Real;
 
 template <bool kRotation, bool kLoad, bool kCorrect, bool kAdvance, bool kSample>
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void segment(
+RAILVV_TEMPLATE_TARGET_CLONES void segment(
     int len, const Real* __restrict qq, const Real* __restrict qv, const Real* __restrict vq, const Real* __restrict vv,
     const Real* __restrict fq, const Real* __restrict fv, const Real* __restrict rq, const Real* __restrict rv,
     const Real* __restrict a_amp, const Real* __restrict b_amp, Real k_first, Real k_step, Real* __restrict qc, Real* __restrict qs,

@@ -6,6 +6,8 @@
 #   railvv_cases      verification/ validation/ calibration/ (+ harness/case.cpp, the case API)
 #   railvv_harness    harness/*.cpp       registry, runner, command line
 # and the executable build/railvv. Each tests/test_<part>.cpp is one Boost.Test executable.
+# With -DRAILVV_SANITIZE=ON (clang; cmake/RailvvSanitizers.cmake) everything is built under
+# ASan + UBSan and fuzz/ adds one libFuzzer executable per reader of outside data.
 cmake_minimum_required(VERSION 3.25)
 project(railvv LANGUAGES CXX)
 
@@ -18,6 +20,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 include(cmake/RailvvDependencies.cmake)
+include(cmake/RailvvSanitizers.cmake)
 
 # Warnings for our code only; third-party headers are included as SYSTEM by their imported targets.
 add_library(railvv_warnings INTERFACE)
@@ -54,6 +57,11 @@ list(REMOVE_ITEM RAILVV_HARNESS_SOURCES ${PROJECT_SOURCE_DIR}/harness/case.cpp
 add_library(railvv_harness STATIC ${RAILVV_HARNESS_SOURCES})
 target_link_libraries(railvv_harness PUBLIC railvv_cases CLI11::CLI11 Threads::Threads
   PRIVATE railvv_warnings)
+
+if(RAILVV_SANITIZE)
+  railvv_fuzz_instrument(railvv_model railvv_references)
+  add_subdirectory(fuzz)
+endif()
 
 add_executable(railvv harness/main.cpp)
 target_link_libraries(railvv PRIVATE railvv_harness railvv_warnings)

@@ -19,6 +19,12 @@ using Reader = io::CSVReader<4, io::trim_chars<' ', '\t'>, io::no_quote_escape<'
   throw DataError(file.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
 }
 
+double number(const std::filesystem::path& file, long line, const std::string& text, const char* column) {
+  const std::optional<double> v = parsing::parse_finite(text);
+  if (!v) fail(file, line, std::string("column '") + column + "': expected a finite number, got \"" + text + "\"");
+  return *v;
+}
+
 template <class F>
 void with_csv(const std::filesystem::path& file, F&& body) {
   if (!std::filesystem::is_regular_file(file)) fail(file, 0, "file not found");
@@ -55,11 +61,7 @@ BandSpectrum read_band_spectrum(const std::filesystem::path& file) {
     std::string w_cm, w_m, level, amplitude;
     while (csv.read_row(w_cm, w_m, level, amplitude)) {
       const long line = static_cast<long>(csv.get_file_line());
-      auto number = [&](const std::string& text, const char* column) {
-        const std::optional<double> v = parsing::parse_finite(text);
-        if (!v) fail(file, line, std::string("column '") + column + "': expected a finite number, got \"" + text + "\"");
-        return *v;
-      };
+      auto number = [&](const std::string& text, const char* column) { return excitation::number(file, line, text, column); };
       const double wavelength = cm ? number(w_cm, "wavelength_cm") * 1e-2 : number(w_m, "wavelength_m");
       if (!(wavelength > 0.0)) fail(file, line, "wavelength must be > 0");
       double r = 0.0;
@@ -93,10 +95,12 @@ BandSpectrum spectrum_of_profile(const std::filesystem::path& file, double short
                   io::single_and_empty_line_comment<'#'>>
         csv(file.string());
     csv.read_header(io::ignore_extra_column, "distance_m", "height_m");
-    double d = 0.0, h = 0.0;
-    while (csv.read_row(d, h)) {
+    // Cells are read as text: fccp's own number parser reads an empty cell as 0 and loops for
+    // ever on an exponent of -2^31.
+    std::string d_text, h_text;
+    while (csv.read_row(d_text, h_text)) {
       const long line = static_cast<long>(csv.get_file_line());
-      if (!std::isfinite(d) || !std::isfinite(h)) fail(file, line, "non-finite value");
+      const double d = number(file, line, d_text, "distance_m"), h = number(file, line, h_text, "height_m");
       if (!x.empty() && d <= x.back()) fail(file, line, "distance_m must be strictly increasing");
       if (x.size() >= 2) {
         const double step = x[1] - x[0];

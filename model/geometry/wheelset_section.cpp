@@ -8,6 +8,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "model/parsing/parse_number.hpp"
+
 namespace railvv::geometry {
 namespace {
 
@@ -116,10 +118,21 @@ WheelsetSection read_wheelset_section(const std::filesystem::path& csv_file) {
                   io::single_and_empty_line_comment<'#'>>
         in(name);
     in.read_header(io::ignore_no_column, "y_m", "r_m");
-    double y = 0.0, r = 0.0;
+    // Cells are read as text: fccp's own number parser reads an empty cell as 0 and loops for
+    // ever on an exponent of -2^31; parse_finite is the one rule for numbers in text.
+    std::string y, r;
     while (in.read_row(y, r)) {
-      points.emplace_back(y, r);
-      lines.push_back(static_cast<int>(in.get_file_line()));
+      const int line = static_cast<int>(in.get_file_line());
+      auto number = [&](const std::string& text, const char* column) {
+        const std::optional<double> v = parsing::parse_finite(text);
+        if (!v) {
+          throw SectionError(name + ":" + std::to_string(line) + ": column '" + column +
+                             "': expected a finite number, got \"" + text + "\"");
+        }
+        return *v;
+      };
+      points.emplace_back(number(y, "y_m"), number(r, "r_m"));
+      lines.push_back(line);
     }
   } catch (const io::error::base& e) {
     throw SectionError(name + ": " + e.what() + " (expected the header y_m,r_m and two numbers a row)");

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "model/deck/deck.hpp"
+#include "model/parsing/parse_number.hpp"
 
 namespace railvv::track {
 
@@ -20,13 +21,15 @@ RailSection RailSection::load(const std::filesystem::path& file) {
                   io::throw_on_overflow, io::single_and_empty_line_comment<'#'>>
         in(file.string());
     in.read_header(io::ignore_extra_column, "key", "value", "unit", "source");
-    std::string key, unit, source;
-    double value = 0.0;
+    // The value is read as text: fccp's own number parser reads an empty cell as 0 and loops
+    // for ever on an exponent of -2^31.
+    std::string key, value, unit, source;
     while (in.read_row(key, value, unit, source)) {
-      if (!std::isfinite(value))
+      const std::optional<double> v = parsing::parse_finite(value);
+      if (!v)
         throw std::runtime_error(file.string() + ":" + std::to_string(in.get_file_line()) +
-                                 ": value of '" + key + "' is not a finite number");
-      values[key] = {value, static_cast<int>(in.get_file_line())};
+                                 ": value of '" + key + "': expected a finite number, got \"" + value + "\"");
+      values[key] = {*v, static_cast<int>(in.get_file_line())};
     }
   } catch (const io::error::base& e) {
     throw std::runtime_error("rail section " + file.string() + ": " + e.what());

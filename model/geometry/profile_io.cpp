@@ -155,6 +155,10 @@ std::vector<RawPoint> read_simpack(const std::vector<Line>& lines, const std::st
     }
   }
   if (!saw_points) throw ProfileError(source + ": no point.begin ... point.end block");
+  if (keys["type"] != -1.0 && keys["type"] != 0.0 && keys["type"] != 1.0) {
+    throw ProfileError(source + ": header type = " + std::to_string(keys["type"]) +
+                       ", expected 0 (rail profile) or 1 (wheel profile)");
+  }
   const int type = static_cast<int>(keys["type"]);
   if ((kind == ProfileKind::wheel && type == 0) || (kind == ProfileKind::rail && type == 1)) {
     throw ProfileError(source + ": header type = " + std::to_string(type) + " (" +
@@ -359,6 +363,15 @@ Profile make_profile(const std::vector<RawPoint>& input, ProfileKind kind,
     while (hi - lo > 4 && steep(lo, lo + 1)) ++lo;
   }
   const double s_a = pts[lo].s, s_b = pts[hi].s;
+  // A wheel's tread and flange, or a rail's head, is about 0.15 m wide: a much wider contact range
+  // is a file in mm read as metres or a stray point, whose grid would not fit in memory.
+  constexpr double kMaxContactRange_m = 0.5;
+  if (s_b - s_a > kMaxContactRange_m) {
+    throw ProfileError(where(source, pts[hi].row) + "the contact range (rows " + std::to_string(pts[lo].row) + " to " +
+                       std::to_string(pts[hi].row) + ") spans " + std::to_string(s_b - s_a) +
+                       " m, expected at most " + std::to_string(kMaxContactRange_m) +
+                       " m for a wheel or rail profile (lengths in mm need the header y_mm,z_mm)");
+  }
   // The fit may use points beyond the wheel's crest (still single-valued) so that the crest
   // itself has a two-sided window.
   const int fit_lo = kind == ProfileKind::wheel ? i0 : lo;

@@ -97,3 +97,15 @@ BOOST_AUTO_TEST_CASE(simpack_header_type_outside_int) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(band_spectrum_levels)
+
+// Found in review of what fuzz_band_spectrum reads: a level of 1e308 dB gave an infinite rms,
+// accepted without an error (no crash, so not a fuzzer finding).
+BOOST_AUTO_TEST_CASE(level_without_a_finite_rms) {
+  const fs::path f = finding("band_spectrum", "level-1e308-dB.csv");
+  const std::string m = test::error_of<excitation::DataError>([&] { excitation::read_band_spectrum(f); });
+  BOOST_TEST(contains(m, f.string() + ":3: column 'L_dB_re_1um': 1e308 dB re 1 um gives no finite rms"), m);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

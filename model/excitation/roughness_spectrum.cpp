@@ -67,6 +67,7 @@ BandSpectrum read_band_spectrum(const std::filesystem::path& file) {
       double r = 0.0;
       if (db) {
         r = 1e-6 * std::pow(10.0, number(level, "L_dB_re_1um") / 20.0);
+        if (!std::isfinite(r)) fail(file, line, "column 'L_dB_re_1um': " + level + " dB re 1 um gives no finite rms");
       } else {
         r = number(amplitude, "rms_m");
         if (r < 0.0) fail(file, line, "column 'rms_m': an amplitude must be >= 0, got " + amplitude);

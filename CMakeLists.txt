@@ -39,7 +39,7 @@ target_link_libraries(railvv_references PUBLIC railvv_paths railvv_fccp PRIVATE 
 file(GLOB RAILVV_REPORT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reports/*.cpp)
 add_library(railvv_reports STATIC ${RAILVV_REPORT_SOURCES})
 target_link_libraries(railvv_reports PUBLIC railvv_paths nlohmann_json::nlohmann_json
-  PRIVATE railvv_gnuplot railvv_warnings)
+  PRIVATE railvv_model railvv_gnuplot railvv_warnings)
 
 file(GLOB_RECURSE RAILVV_CASE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/verification/*.cpp ${PROJECT_SOURCE_DIR}/validation/*.cpp

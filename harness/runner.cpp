@@ -1,5 +1,6 @@
 #include "harness/runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "harness/checks.hpp"
 #include "model/deck/deck.hpp"
 #include "references/check_table.hpp"
+#include "reports/number_format.hpp"
 #include "reports/plot.hpp"
 #include "reports/report.hpp"
 
@@ -43,12 +45,6 @@ void draw_figures(CaseResult& r, const std::vector<Figure>& figures, const RunOp
       r.error += (r.error.empty() ? "" : "; ") + std::string("figure '") + f.name + "': " + e.what();
     }
   }
-}
-
-std::string format_value(double v) {
-  std::ostringstream s;
-  s << std::setprecision(6) << v;
-  return s.str();
 }
 
 }  // namespace
@@ -87,6 +83,11 @@ CaseResult run_case(const Case& c, const RunOptions& o, const std::function<void
 
 BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  std::optional<reports::Baseline> baseline;
+  if (!o.baseline.empty()) {
+    baseline = reports::read_baseline(o.baseline);
+    baseline->require_mode(o.quick);
+  }
   const std::vector<const Case*> selected = registry.select(o.only, o.quick);
   BenchSummary summary;
   summary.cases.resize(selected.size());
@@ -106,7 +107,16 @@ BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
   worker();
   for (auto& t : threads) t.join();
   summary.duration_s = seconds_since(t0);
-  if (!o.report_dir.empty()) reports::write_report(summary.cases, summary.duration_s, o.report_dir);
+  if (baseline) {
+    const auto& all = registry.cases();
+    summary.regression = reports::compare_with_baseline(
+        summary.cases, *baseline, o.regression_tolerance, [&](const std::string& id) {
+          return std::any_of(all.begin(), all.end(), [&](const Case& c) { return c.id == id; });
+        });
+  }
+  if (!o.report_dir.empty()) {
+    reports::write_report(summary.cases, {summary.duration_s, o.quick, summary.regression}, o.report_dir);
+  }
   return summary;
 }
 
@@ -125,7 +135,8 @@ std::size_t BenchSummary::check_count(Status s) const {
 }
 
 int BenchSummary::exit_code() const {
-  return cases.empty() || count(Status::pass) != cases.size() ? 1 : 0;
+  const bool regressed = regression && regression->regressions() > 0;
+  return cases.empty() || count(Status::pass) != cases.size() || regressed ? 1 : 0;
 }
 
 std::string BenchSummary::table() const {
@@ -138,7 +149,7 @@ std::string BenchSummary::table() const {
       std::ostringstream margin;
       margin << std::fixed << std::setprecision(0) << 100.0 * k.margin << " %";
       rows.push_back({c.id, k.quantity + (k.unit.empty() ? "" : " [" + k.unit + "]"),
-                      format_value(k.measured), judged ? format_value(k.reference) : "-",
+                      reports::format_number(k.measured), judged ? reports::format_number(k.reference) : "-",
                       k.tolerance_text(), judged && std::isfinite(k.margin) ? margin.str() : "-",
                       std::string(to_string(k.status)) + (k.message.empty() ? "" : ": " + k.message)});
     }
@@ -164,6 +175,7 @@ std::string BenchSummary::totals() const {
   std::ostringstream s;
   s << "bench: " << count(Status::pass) << " passed, "
     << count(Status::fail) + count(Status::error) << " failed";
+  if (regression) s << "; " << regression->regressions() << " regressions against the baseline";
   return s.str();
 }
 

@@ -8,15 +8,22 @@
 //
 // A case that throws is an ERROR with its message; the others still run. Cases run on
 // `jobs` threads; results keep registration order.
+//
+// With `baseline` (an earlier run's results.json) every measured and reported quantity of the
+// cases that ran in both is compared with it (reports/regression.hpp); a regression makes the
+// exit code 1. A baseline that cannot be read, or that ran in the other quick mode, throws
+// reports::BaselineError before any case runs.
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "harness/case_registry.hpp"
 #include "harness/case_result.hpp"
 #include "harness/progress.hpp"
+#include "reports/regression.hpp"
 
 namespace railvv::harness {
 
@@ -28,18 +35,21 @@ struct RunOptions {
   std::filesystem::path source_dir;  // repository root (references/); empty: deck::source_dir()
   std::filesystem::path cache_dir;   // empty: <source_dir>/build/cache
   bool figures = true;               // draw figures (gnuplot) into the report
+  std::filesystem::path baseline;    // results.json of an earlier run to compare with; empty: none
+  double regression_tolerance = 1e-6;  // relative (reports/regression.hpp)
   ProgressOptions progress = ProgressOptions::for_stderr();
 };
 
 struct BenchSummary {
   std::vector<CaseResult> cases;
   double duration_s = 0.0;
+  std::optional<reports::RegressionComparison> regression;  // when run with a baseline
 
   std::size_t count(Status s) const;          // cases with that status
   std::size_t check_count(Status s) const;    // checks with that status
-  int exit_code() const;                      // 0 all pass, 1 otherwise (and when no case ran)
+  int exit_code() const;                      // 0 all pass and nothing regressed, 1 otherwise (and when no case ran)
   std::string table() const;                  // aligned: case, quantity, measured, ...
-  std::string totals() const;                 // "N passed, N failed" closing line
+  std::string totals() const;                 // "N passed, N failed[; N regressions]" closing line
 };
 
 // Runs one case and judges it (no figures drawn, nothing written).

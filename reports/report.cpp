@@ -1,10 +1,12 @@
 #include "reports/report.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <fstream>
-#include <iomanip>
 #include <sstream>
-#include <stdexcept>
+
+#include "model/io/atomic_file.hpp"
+#include "reports/number_format.hpp"
 
 namespace railvv::reports {
 
@@ -13,12 +15,6 @@ using harness::CheckResult;
 using harness::Status;
 
 namespace {
-
-std::string number(double v) {
-  std::ostringstream s;
-  s << std::setprecision(6) << v;
-  return s.str();
-}
 
 // Non-finite numbers are not JSON: they are written as null.
 nlohmann::json json_number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
@@ -53,17 +49,11 @@ std::size_t count(const std::vector<CaseResult>& results, Status s) {
   return n;
 }
 
-void write_file(const std::filesystem::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw std::runtime_error("cannot write " + file.string());
-}
-
 std::string check_detail(const CheckResult& k) {
   std::ostringstream s;
-  s << "measured " << number(k.measured) << " " << k.unit << ", reference " << number(k.reference)
+  s << "measured " << format_number(k.measured) << " " << k.unit << ", reference " << format_number(k.reference)
     << " " << k.unit << (k.closed_form ? " (closed form)" : "") << ", deviation "
-    << number(k.deviation) << ", tolerance " << k.tolerance_text() << " = " << number(k.allowed)
+    << format_number(k.deviation) << ", tolerance " << k.tolerance_text() << " = " << format_number(k.allowed)
     << " " << k.unit << ". Rationale: " << k.rationale << ". Provenance: " << k.provenance;
   return s.str();
 }
@@ -119,7 +109,253 @@ nlohmann::json to_json(const CaseResult& r) {
   return j;
 }
 
-std::string junit_xml(const std::vector<CaseResult>& results, double duration_s) {
+namespace {
+
+// A figure as the runner drew it: figures/<slug>/<name>.png and .svg, one entry per name.
+struct FigureFiles {
+  std::string name;
+  std::string svg, png;  // relative to the report; either may be empty
+};
+
+std::vector<FigureFiles> figures_of(const CaseResult& r) {
+  std::vector<FigureFiles> out;
+  for (const auto& f : r.figure_files) {
+    const std::filesystem::path p(f);
+    const std::string name = p.stem().string();
+    auto it = std::find_if(out.begin(), out.end(), [&](const FigureFiles& x) { return x.name == name; });
+    if (it == out.end()) it = out.insert(out.end(), FigureFiles{name, "", ""});
+    (p.extension() == ".svg" ? it->svg : it->png) = f;
+  }
+  return out;
+}
+
+std::string figure_anchor(const CaseResult& r, const FigureFiles& f) { return harness::slug(r.id) + "--" + f.name; }
+
+// SVG where the browser shows it, the PNG beside it otherwise; a click opens the SVG.
+void write_figure(std::ostringstream& h, const CaseResult& r, const FigureFiles& f) {
+  const std::string main = f.svg.empty() ? f.png : f.svg;
+  h << "<figure id=\"" << xml_escape(figure_anchor(r, f)) << "\"><a href=\"" << xml_escape(main) << "\"><picture>";
+  if (!f.svg.empty()) h << "<source srcset=\"" << xml_escape(f.svg) << "\" type=\"image/svg+xml\">";
+  h << "<img src=\"" << xml_escape(f.png.empty() ? f.svg : f.png) << "\" alt=\"" << xml_escape(f.name)
+    << "\"></picture></a><figcaption>" << xml_escape(f.name) << "</figcaption></figure>\n";
+}
+
+bool failing(Status s) { return s != Status::pass; }
+
+// A claim of the paper: a validation check whose reference is a published number.
+bool is_claim(const CaseResult& r, const CheckResult& k) {
+  return r.kind == harness::CaseKind::validation && !k.closed_form && k.status != Status::error;
+}
+
+std::string case_link(const CaseResult& r) {
+  return "<a href=\"#" + xml_escape(harness::slug(r.id)) + "\">" + xml_escape(r.id) + "</a>";
+}
+
+std::string figure_link(const CaseResult& r) {
+  const auto figures = figures_of(r);
+  if (figures.empty()) return "-";
+  return "<a href=\"#" + xml_escape(figure_anchor(r, figures.front())) + "\">" + xml_escape(figures.front().name) +
+         "</a>" + (figures.size() > 1 ? " (+" + std::to_string(figures.size() - 1) + ")" : "");
+}
+
+std::string margin_text(const CheckResult& k) {
+  return k.status != Status::error && std::isfinite(k.margin) ? format_number(100.0 * k.margin, 3) + " %" : "-";
+}
+
+std::string status_text(const CheckResult& k) {
+  return std::string(harness::to_string(k.status)) + (k.message.empty() ? "" : ": " + k.message);
+}
+
+void write_kind_summary(std::ostringstream& h, const std::vector<CaseResult>& results) {
+  h << "<table class=\"summary\"><tr><th rowspan=\"2\">kind</th><th colspan=\"4\">cases</th>"
+       "<th colspan=\"4\">checks</th></tr>\n<tr><th>all</th><th>passed</th><th>failed</th><th>errors</th>"
+       "<th>all</th><th>passed</th><th>failed</th><th>errors</th></tr>\n";
+  for (const auto kind : {harness::CaseKind::verification, harness::CaseKind::validation,
+                          harness::CaseKind::calibration}) {
+    std::array<std::size_t, 3> cases{}, checks{};
+    for (const auto& r : results) {
+      if (r.kind != kind) continue;
+      ++cases[static_cast<int>(r.status)];
+      for (const auto& k : r.checks) ++checks[static_cast<int>(k.status)];
+    }
+    const auto cell = [](std::size_t n, const char* cls) {
+      return std::string("<td class=\"num") + (n ? std::string(" ") + cls : "") + "\">" + std::to_string(n) + "</td>";
+    };
+    h << "<tr><th>" << harness::to_string(kind) << "</th>" << cell(cases[0] + cases[1] + cases[2], "")
+      << cell(cases[0], "pass") << cell(cases[1], "fail") << cell(cases[2], "error")
+      << cell(checks[0] + checks[1] + checks[2], "") << cell(checks[0], "pass") << cell(checks[1], "fail")
+      << cell(checks[2], "error") << "</tr>\n";
+  }
+  h << "</table>\n";
+}
+
+void write_regressions(std::ostringstream& h, const RegressionComparison& cmp) {
+  h << "<h2 id=\"regressions\">Regressions against the baseline</h2>\n<p>" << xml_escape(cmp.summary())
+    << ". A quantity moved when |current &minus; baseline| &gt; tolerance &middot; max(|baseline|, |current|, "
+       "the check's tolerance band).</p>\n";
+  if (cmp.changes.empty() && cmp.removed_cases.empty() && cmp.added_cases.empty()) {
+    h << "<p class=\"pass\">Nothing moved.</p>\n";
+    return;
+  }
+  h << "<table><tr><th>change</th><th>case</th><th>quantity</th><th>baseline</th><th>current</th>"
+       "<th>relative change</th></tr>\n";
+  for (const auto& c : cmp.changes) {
+    const int p = precision_to_tell(c.baseline.value, c.current.value);
+    const auto shown = [&](const RecordedQuantity& q, bool present) {
+      return present ? format_number(q.value, p) + " " + xml_escape(q.unit) + " (" + q.verdict + ")" : std::string("-");
+    };
+    const double rel = c.relative_change();
+    h << "<tr class=\"" << (c.kind == QuantityChange::Kind::added ? "" : "fail") << "\"><td>" << to_string(c.kind)
+      << "</td><td><a href=\"#" << xml_escape(harness::slug(c.case_id)) << "\">" << xml_escape(c.case_id)
+      << "</a></td><td>" << xml_escape(c.quantity()) << "</td><td class=\"num\">"
+      << shown(c.baseline, c.kind != QuantityChange::Kind::added) << "</td><td class=\"num\">"
+      << shown(c.current, c.kind != QuantityChange::Kind::removed) << "</td><td class=\"num\">"
+      << (std::isfinite(rel) ? format_number(rel, 3) : "-") << "</td></tr>\n";
+  }
+  for (const auto& id : cmp.removed_cases) {
+    h << "<tr class=\"fail\"><td>removed</td><td>" << xml_escape(id) << "</td><td colspan=\"4\">the whole case</td></tr>\n";
+  }
+  for (const auto& id : cmp.added_cases) {
+    h << "<tr><td>added</td><td>" << xml_escape(id) << "</td><td colspan=\"4\">not in the baseline</td></tr>\n";
+  }
+  h << "</table>\n";
+}
+
+void write_failing(std::ostringstream& h, const std::vector<CaseResult>& results) {
+  std::ostringstream rows;
+  std::size_t n = 0;
+  for (const auto& r : results) {
+    if (!r.error.empty()) {
+      ++n;
+      rows << "<tr class=\"error\"><td>" << case_link(r) << "</td><td colspan=\"5\">" << xml_escape(r.error)
+           << "</td><td>ERROR</td><td>" << figure_link(r) << "</td></tr>\n";
+    }
+    for (const auto& k : r.checks) {
+      if (!failing(k.status)) continue;
+      ++n;
+      rows << "<tr class=\"" << css_class(k.status) << "\"><td>" << case_link(r) << "</td><td>"
+           << xml_escape(k.quantity) << " [" << xml_escape(k.unit) << "]</td><td class=\"num\">"
+           << format_number(k.measured) << "</td><td class=\"num\">"
+           << (k.status != Status::error ? format_number(k.reference) : "-") << "</td><td>"
+           << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << margin_text(k) << "</td><td>"
+           << xml_escape(status_text(k)) << "</td><td>" << figure_link(r) << "</td></tr>\n";
+    }
+  }
+  h << "<h2 id=\"failing\">Failing checks (" << n << ")</h2>\n";
+  if (n == 0) {
+    h << "<p class=\"pass\">Every check passes.</p>\n";
+    return;
+  }
+  h << "<table><tr><th>case</th><th>quantity</th><th>measured</th><th>reference</th><th>tolerance</th>"
+       "<th>margin</th><th>status</th><th>figure</th></tr>\n"
+    << rows.str() << "</table>\n";
+}
+
+void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results) {
+  h << "<h2 id=\"claims\">The paper's claims</h2>\n";
+  std::ostringstream rows;
+  std::size_t n = 0;
+  for (const auto& r : results) {
+    for (const auto& k : r.checks) {
+      if (!is_claim(r, k)) continue;
+      ++n;
+      rows << "<tr class=\"" << css_class(k.status) << "\"><td>" << xml_escape(k.quantity) << " ["
+           << xml_escape(k.unit) << "]<br><span class=\"prov\">" << case_link(r) << ": "
+           << xml_escape(k.provenance) << "</span></td><td class=\"num\">" << format_number(k.reference) << " "
+           << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << format_number(k.measured)
+           << "</td><td>not swept yet</td><td>" << harness::to_string(k.status) << "</td><td>" << figure_link(r)
+           << "</td></tr>\n";
+    }
+  }
+  if (n == 0) {
+    h << "<p>No validation case ran in this selection.</p>\n";
+    return;
+  }
+  h << "<p>Each validation check with a published reference number. The model's value is at the nominal "
+       "reading of the paper's configuration; the band under uncertainty comes from parameter sweeps.</p>\n"
+    << "<table><tr><th>claim</th><th>paper</th><th>model (nominal)</th><th>band under uncertainty</th>"
+       "<th>verdict</th><th>figure</th></tr>\n"
+    << rows.str() << "</table>\n";
+}
+
+void write_all_checks(std::ostringstream& h, const std::vector<CaseResult>& results) {
+  h << "<h2 id=\"checks\">Every check</h2>\n<p>Margin is the fraction of the tolerance left: 100 % is an exact "
+       "match, below 0 a failure.</p>\n<table><tr><th>case</th><th>quantity</th><th>measured</th><th>reference</th>"
+       "<th>tolerance</th><th>margin</th><th>status</th></tr>\n";
+  for (const auto& r : results) {
+    if (!r.error.empty()) {
+      h << "<tr class=\"error\"><td>" << case_link(r) << "</td><td colspan=\"5\">" << xml_escape(r.error)
+        << "</td><td>ERROR</td></tr>\n";
+    }
+    for (const auto& k : r.checks) {
+      h << "<tr class=\"" << css_class(k.status) << "\"><td>" << case_link(r) << "</td><td>"
+        << xml_escape(k.quantity) << " [" << xml_escape(k.unit) << "]</td><td class=\"num\">"
+        << format_number(k.measured) << "</td><td class=\"num\">"
+        << (k.status != Status::error ? format_number(k.reference) : "-") << "</td><td>"
+        << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << margin_text(k) << "</td><td>"
+        << xml_escape(status_text(k)) << "</td></tr>\n";
+    }
+  }
+  h << "</table>\n";
+}
+
+void write_case_section(std::ostringstream& h, const CaseResult& r) {
+  h << "<section id=\"" << xml_escape(harness::slug(r.id)) << "\"><h2 class=\"" << css_class(r.status) << "\">"
+    << xml_escape(r.id) << " &mdash; " << harness::to_string(r.status) << "</h2>\n<p>" << xml_escape(r.title)
+    << " (" << harness::to_string(r.kind) << ", " << format_number(r.duration_s, 3) << " s)</p>\n";
+  if (!r.error.empty()) h << "<p class=\"error\">" << xml_escape(r.error) << "</p>\n";
+  if (!r.checks.empty()) {
+    h << "<table><tr><th>quantity</th><th>measured</th><th>reference</th><th>tolerance</th>"
+         "<th>status</th><th>rationale</th><th>provenance</th></tr>\n";
+    for (const auto& k : r.checks) {
+      h << "<tr class=\"" << css_class(k.status) << "\"><td>" << xml_escape(k.quantity) << " ["
+        << xml_escape(k.unit) << "]</td><td class=\"num\">" << format_number(k.measured) << "</td><td class=\"num\">"
+        << format_number(k.reference) << (k.closed_form ? " (closed form)" : "") << "</td><td>"
+        << xml_escape(k.tolerance_text()) << "</td><td>" << xml_escape(status_text(k)) << "</td><td>"
+        << xml_escape(k.rationale) << "</td><td class=\"prov\">" << xml_escape(k.provenance) << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  }
+  if (!r.reported.empty()) {
+    h << "<table><tr><th>reported (not checked)</th><th>value</th><th>unit</th></tr>\n";
+    for (const auto& p : r.reported) {
+      h << "<tr><td>" << xml_escape(p.quantity) << "</td><td class=\"num\">" << format_number(p.value) << "</td><td>"
+        << xml_escape(p.unit) << "</td></tr>\n";
+    }
+    h << "</table>\n";
+  }
+  for (const auto& t : r.tables) {
+    h << "<p><b>" << xml_escape(t.title) << "</b></p><table><tr>";
+    for (const auto& c : t.columns) h << "<th>" << xml_escape(c) << "</th>";
+    h << "</tr>\n";
+    for (const auto& row : t.rows) {
+      h << "<tr>";
+      for (const auto& cell : row) h << "<td class=\"num\">" << xml_escape(cell) << "</td>";
+      h << "</tr>\n";
+    }
+    h << "</table>\n";
+  }
+  for (const auto& f : figures_of(r)) write_figure(h, r, f);
+  for (const auto& n : r.notes) h << "<p>" << xml_escape(n) << "</p>\n";
+  if (!r.reference_header.empty()) {
+    h << "<p class=\"prov\">References: " << xml_escape(r.reference_file) << "<br>";
+    for (const auto& line : r.reference_header) h << xml_escape(line) << "<br>";
+    h << "</p>\n";
+  }
+  h << "</section>\n";
+}
+
+std::size_t check_count(const std::vector<CaseResult>& results, Status s) {
+  std::size_t n = 0;
+  for (const auto& r : results) {
+    for (const auto& k : r.checks) n += k.status == s;
+  }
+  return n;
+}
+
+}  // namespace
+
+std::string junit_xml(const std::vector<CaseResult>& results, const RunContext& run) {
   std::size_t tests = 0, failures = 0, errors = 0;
   for (const auto& r : results) {
     tests += r.checks.size() + (r.error.empty() ? 0 : 1);
@@ -129,10 +365,19 @@ std::string junit_xml(const std::vector<CaseResult>& results, double duration_s)
       errors += k.status == Status::error;
     }
   }
+  std::vector<const QuantityChange*> regressions;
+  if (run.regression) {
+    for (const auto& c : run.regression->changes) {
+      if (c.kind != QuantityChange::Kind::added) regressions.push_back(&c);
+    }
+    // One passing test case says that the comparison ran.
+    tests += 1 + regressions.size() + run.regression->removed_cases.size();
+    failures += regressions.size() + run.regression->removed_cases.size();
+  }
   std::ostringstream x;
   x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
     << "<testsuites name=\"railvv bench\" tests=\"" << tests << "\" failures=\"" << failures
-    << "\" errors=\"" << errors << "\" time=\"" << duration_s << "\">\n";
+    << "\" errors=\"" << errors << "\" time=\"" << run.duration_s << "\">\n";
   for (const auto& r : results) {
     std::size_t f = 0, e = r.error.empty() ? 0 : 1;
     for (const auto& k : r.checks) {
@@ -161,139 +406,134 @@ std::string junit_xml(const std::vector<CaseResult>& results, double duration_s)
     }
     x << "  </testsuite>\n";
   }
+  if (run.regression) {
+    const auto& cmp = *run.regression;
+    const std::size_t failed = regressions.size() + cmp.removed_cases.size();
+    x << "  <testsuite name=\"regression\" tests=\"" << 1 + failed << "\" failures=\"" << failed
+      << "\" errors=\"0\">\n    <testcase classname=\"regression\" name=\"regression/baseline\"><system-out>"
+      << xml_escape(cmp.summary()) << "</system-out></testcase>\n";
+    for (const QuantityChange* c : regressions) {
+      const int p = precision_to_tell(c->baseline.value, c->current.value);
+      const std::string detail =
+          c->kind == QuantityChange::Kind::removed
+              ? "removed: baseline " + format_number(c->baseline.value) + " " + c->baseline.unit + ", not in this run"
+              : "moved: baseline " + format_number(c->baseline.value, p) + " " + c->unit() + " (" +
+                    c->baseline.verdict + "), current " + format_number(c->current.value, p) + " " + c->unit() +
+                    " (" + c->current.verdict + "), relative change " + format_number(c->relative_change(), 3) +
+                    ", tolerance " + format_number(cmp.tolerance);
+      x << "    <testcase classname=\"regression\" name=\"" << xml_escape(c->test_name()) << "\">\n      <failure message=\""
+        << xml_escape(detail) << "\" type=\"" << to_string(c->kind) << "\">" << xml_escape(detail)
+        << "</failure>\n    </testcase>\n";
+    }
+    for (const auto& id : cmp.removed_cases) {
+      x << "    <testcase classname=\"regression\" name=\"" << xml_escape("regression/" + id)
+        << "\">\n      <failure message=\"removed: the case is in the baseline and no longer in the bench\" "
+           "type=\"removed\"/>\n    </testcase>\n";
+    }
+    x << "  </testsuite>\n";
+  }
   x << "</testsuites>\n";
   return x.str();
 }
 
-std::string markdown_summary(const std::vector<CaseResult>& results) {
+std::string markdown_summary(const std::vector<CaseResult>& results, const RunContext& run) {
   std::ostringstream m;
   m << "# railvv bench\n\n" << count(results, Status::pass) << " passed, "
     << count(results, Status::fail) << " failed, " << count(results, Status::error)
-    << " errors, of " << results.size() << " cases.\n\n"
-    << "| case | quantity | measured | reference | tolerance | margin | status |\n"
+    << " errors, of " << results.size() << " cases.\n\n";
+  if (run.regression) {
+    m << "Regressions " << md_escape(run.regression->summary()) << ".\n\n";
+    if (!run.regression->changes.empty()) {
+      m << "| change | case | quantity | baseline | current |\n|---|---|---|---|---|\n";
+      for (const auto& c : run.regression->changes) {
+        const int p = precision_to_tell(c.baseline.value, c.current.value);
+        m << "| " << to_string(c.kind) << " | " << c.case_id << " | " << md_escape(c.quantity()) << " | "
+          << (c.kind == QuantityChange::Kind::added ? "-" : format_number(c.baseline.value, p)) << " | "
+          << (c.kind == QuantityChange::Kind::removed ? "-" : format_number(c.current.value, p)) << " |\n";
+      }
+      m << "\n";
+    }
+  }
+  m << "| case | quantity | measured | reference | tolerance | margin | status |\n"
     << "|---|---|---|---|---|---|---|\n";
   for (const auto& r : results) {
     if (!r.error.empty()) m << "| " << r.id << " | - | - | - | - | - | ERROR: " << md_escape(r.error) << " |\n";
     for (const auto& k : r.checks) {
-      const bool judged = k.status != Status::error;
       m << "| " << r.id << " | " << md_escape(k.quantity) << " [" << md_escape(k.unit) << "] | "
-        << number(k.measured) << " | " << (judged ? number(k.reference) : "-") << " | "
-        << md_escape(k.tolerance_text()) << " | "
-        << (judged && std::isfinite(k.margin) ? number(100.0 * k.margin) + " %" : "-") << " | "
-        << harness::to_string(k.status) << (k.message.empty() ? "" : ": " + md_escape(k.message))
+        << format_number(k.measured) << " | " << (k.status != Status::error ? format_number(k.reference) : "-")
+        << " | " << md_escape(k.tolerance_text()) << " | " << margin_text(k) << " | " << md_escape(status_text(k))
         << " |\n";
     }
   }
   return m.str();
 }
 
-std::string html_index(const std::vector<CaseResult>& results, double duration_s) {
+std::string html_index(const std::vector<CaseResult>& results, const RunContext& run) {
   std::ostringstream h;
-  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>railvv bench</title>\n"
-    << "<style>body{font-family:sans-serif;margin:2em;max-width:1200px}table{border-collapse:collapse;"
-       "margin:0.5em 0}td,th{border:1px solid #bbb;padding:3px 8px;font-size:90%}th{background:#eee}"
-       "td.num{text-align:right;font-family:monospace}.pass{background:#dfd}.fail{background:#fdd}"
-       ".error{background:#fcb}img{max-width:100%;border:1px solid #ddd;margin:4px 0}"
-       ".prov{color:#555;font-size:85%}h2{border-top:2px solid #ccc;padding-top:0.6em}</style>\n"
-    << "</head><body>\n<h1>railvv bench</h1>\n<p>" << count(results, Status::pass) << " passed, "
-    << count(results, Status::fail) << " failed, " << count(results, Status::error) << " errors, of "
-    << results.size() << " cases, in " << number(duration_s) << " s. "
-    << "Margin is the fraction of the tolerance left: 100 % is an exact match, below 0 a failure.</p>\n"
-    << "<table><tr><th>case</th><th>quantity</th><th>measured</th><th>reference</th><th>tolerance</th>"
-       "<th>margin</th><th>status</th></tr>\n";
+  h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\"><title>railvv bench</title>\n"
+    << "<style>body{font-family:sans-serif;margin:1.5em auto;padding:0 1em;max-width:1100px;line-height:1.35}"
+       "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #bbb;padding:3px 8px;font-size:90%;"
+       "vertical-align:top}th{background:#eee;text-align:left}td.num{text-align:right;font-family:monospace;"
+       "white-space:nowrap}.pass{background:#dfd}.fail{background:#fdd}.error{background:#fcb}"
+       "figure{margin:0.8em 0;max-width:900px}figure img{width:100%;height:auto;border:1px solid #ddd}"
+       "figcaption{color:#555;font-size:85%}.prov{color:#555;font-size:85%}nav{margin:0.5em 0 1em}"
+       "nav a{margin-right:1em}section>h2{border-top:2px solid #ccc;padding-top:0.6em}"
+       "table.summary td.num{min-width:3em}</style>\n"
+    << "</head><body>\n<h1>railvv bench</h1>\n<p>" << results.size() << " cases" << (run.quick ? " (quick)" : "")
+    << ": " << count(results, Status::pass) << " passed, " << count(results, Status::fail) << " failed, "
+    << count(results, Status::error) << " errors; " << check_count(results, Status::pass) << " of "
+    << check_count(results, Status::pass) + check_count(results, Status::fail) + check_count(results, Status::error)
+    << " checks pass. Run in " << format_number(run.duration_s, 3) << " s.</p>\n<nav><a href=\"#failing\">failing checks</a>"
+    << (run.regression ? "<a href=\"#regressions\">regressions</a>" : "")
+    << "<a href=\"#claims\">the paper's claims</a><a href=\"#checks\">every check</a><a href=\"#cases\">cases</a></nav>\n";
+  write_kind_summary(h, results);
+  if (run.regression) write_regressions(h, *run.regression);
+  write_failing(h, results);
+  write_claims(h, results);
+  write_all_checks(h, results);
+  h << "<h2 id=\"cases\">Cases</h2>\n";
   for (const auto& r : results) {
-    const std::string anchor = harness::slug(r.id);
-    if (!r.error.empty()) {
-      h << "<tr class=\"error\"><td><a href=\"#" << anchor << "\">" << xml_escape(r.id)
-        << "</a></td><td colspan=\"5\">" << xml_escape(r.error) << "</td><td>ERROR</td></tr>\n";
-    }
-    for (const auto& k : r.checks) {
-      const bool judged = k.status != Status::error;
-      h << "<tr class=\"" << css_class(k.status) << "\"><td><a href=\"#" << anchor << "\">"
-        << xml_escape(r.id) << "</a></td><td>" << xml_escape(k.quantity) << " [" << xml_escape(k.unit)
-        << "]</td><td class=\"num\">" << number(k.measured) << "</td><td class=\"num\">"
-        << (judged ? number(k.reference) : "-") << "</td><td>" << xml_escape(k.tolerance_text())
-        << "</td><td class=\"num\">"
-        << (judged && std::isfinite(k.margin) ? number(100.0 * k.margin) + " %" : "-") << "</td><td>"
-        << harness::to_string(k.status) << (k.message.empty() ? "" : ": " + xml_escape(k.message))
-        << "</td></tr>\n";
-    }
+    if (failing(r.status)) write_case_section(h, r);
   }
-  h << "</table>\n";
   for (const auto& r : results) {
-    h << "<h2 id=\"" << harness::slug(r.id) << "\" class=\"" << css_class(r.status) << "\">"
-      << xml_escape(r.id) << " &mdash; " << harness::to_string(r.status) << "</h2>\n<p>"
-      << xml_escape(r.title) << " (" << harness::to_string(r.kind) << ", " << number(r.duration_s)
-      << " s)</p>\n";
-    if (!r.error.empty()) h << "<p class=\"error\">" << xml_escape(r.error) << "</p>\n";
-    if (!r.checks.empty()) {
-      h << "<table><tr><th>quantity</th><th>measured</th><th>reference</th><th>tolerance</th>"
-           "<th>status</th><th>rationale</th><th>provenance</th></tr>\n";
-      for (const auto& k : r.checks) {
-        h << "<tr class=\"" << css_class(k.status) << "\"><td>" << xml_escape(k.quantity) << " ["
-          << xml_escape(k.unit) << "]</td><td class=\"num\">" << number(k.measured)
-          << "</td><td class=\"num\">" << number(k.reference) << (k.closed_form ? " (closed form)" : "")
-          << "</td><td>" << xml_escape(k.tolerance_text()) << "</td><td>" << harness::to_string(k.status)
-          << (k.message.empty() ? "" : ": " + xml_escape(k.message)) << "</td><td>"
-          << xml_escape(k.rationale) << "</td><td class=\"prov\">" << xml_escape(k.provenance)
-          << "</td></tr>\n";
-      }
-      h << "</table>\n";
-    }
-    if (!r.reported.empty()) {
-      h << "<table><tr><th>reported (not checked)</th><th>value</th><th>unit</th></tr>\n";
-      for (const auto& p : r.reported) {
-        h << "<tr><td>" << xml_escape(p.quantity) << "</td><td class=\"num\">" << number(p.value)
-          << "</td><td>" << xml_escape(p.unit) << "</td></tr>\n";
-      }
-      h << "</table>\n";
-    }
-    for (const auto& t : r.tables) {
-      h << "<p><b>" << xml_escape(t.title) << "</b></p><table><tr>";
-      for (const auto& c : t.columns) h << "<th>" << xml_escape(c) << "</th>";
-      h << "</tr>\n";
-      for (const auto& row : t.rows) {
-        h << "<tr>";
-        for (const auto& cell : row) h << "<td class=\"num\">" << xml_escape(cell) << "</td>";
-        h << "</tr>\n";
-      }
-      h << "</table>\n";
-    }
-    for (const auto& f : r.figure_files) {
-      if (f.size() > 4 && f.substr(f.size() - 4) == ".svg") {
-        h << "<p><a href=\"" << xml_escape(f) << "\"><img src=\"" << xml_escape(f) << "\" alt=\""
-          << xml_escape(f) << "\"></a></p>\n";
-      }
-    }
-    for (const auto& n : r.notes) h << "<p>" << xml_escape(n) << "</p>\n";
-    if (!r.reference_header.empty()) {
-      h << "<p class=\"prov\">References: " << xml_escape(r.reference_file) << "<br>";
-      for (const auto& line : r.reference_header) h << xml_escape(line) << "<br>";
-      h << "</p>\n";
-    }
+    if (!failing(r.status)) write_case_section(h, r);
   }
   h << "</body></html>\n";
   return h.str();
 }
 
-void write_report(const std::vector<CaseResult>& results, double duration_s,
-                  const std::filesystem::path& dir) {
+void write_report(const std::vector<CaseResult>& results, const RunContext& run, const std::filesystem::path& dir) {
   std::filesystem::create_directories(dir / "cases");
   nlohmann::json all;
-  all["duration_s"] = duration_s;
+  all["duration_s"] = run.duration_s;
+  all["quick"] = run.quick;
   all["passed"] = count(results, Status::pass);
   all["failed"] = count(results, Status::fail);
   all["errors"] = count(results, Status::error);
   all["cases"] = nlohmann::json::array();
   for (const auto& r : results) {
     const nlohmann::json j = to_json(r);
-    write_file(dir / "cases" / (harness::slug(r.id) + ".json"), j.dump(2) + "\n");
+    io::write_file_atomically(dir / "cases" / (harness::slug(r.id) + ".json"), j.dump(2) + "\n");
     all["cases"].push_back(j);
   }
-  write_file(dir / "results.json", all.dump(2) + "\n");
-  write_file(dir / "junit.xml", junit_xml(results, duration_s));
-  write_file(dir / "summary.md", markdown_summary(results));
-  write_file(dir / "index.html", html_index(results, duration_s));
+  if (run.regression) {
+    nlohmann::json changes = nlohmann::json::array();
+    for (const auto& c : run.regression->changes) {
+      changes.push_back({{"change", to_string(c.kind)}, {"case", c.case_id}, {"quantity", c.quantity()},
+                         {"baseline", json_number(c.baseline.value)}, {"current", json_number(c.current.value)}});
+    }
+    all["regression"] = {{"baseline", run.regression->baseline_file.string()},
+                         {"tolerance", run.regression->tolerance},
+                         {"changes", changes},
+                         {"removed_cases", run.regression->removed_cases},
+                         {"added_cases", run.regression->added_cases},
+                         {"not_run", run.regression->not_run}};
+  }
+  io::write_file_atomically(dir / "results.json", all.dump(2) + "\n");
+  io::write_file_atomically(dir / "junit.xml", junit_xml(results, run));
+  io::write_file_atomically(dir / "summary.md", markdown_summary(results, run));
+  io::write_file_atomically(dir / "index.html", html_index(results, run));
 }
 
 }  // namespace railvv::reports

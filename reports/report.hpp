@@ -1,29 +1,46 @@
 // The report of a bench run, written into one directory, viewable offline:
-//   results.json        every case (the same records as cases/*.json, plus totals)
+//   results.json        every case (the same records as cases/*.json, plus totals, the mode
+//                       and the comparison with a baseline); `bench --baseline` reads it back
 //   cases/<slug>.json   one per case
 //   junit.xml           one <testcase> per check, as GitLab and Jenkins read it; a FAIL is a
-//                       <failure> with measured/reference/tolerance, an ERROR an <error>
+//                       <failure> with measured/reference/tolerance, an ERROR an <error>; with a
+//                       baseline, one failing `regression/<case id>/<quantity>` per regression
 //   summary.md          the bench table in Markdown
-//   index.html          the table and each case's figures, tables, reported values and notes
+//   index.html          first the summary per kind, the regressions, the failing checks and the
+//                       paper's claims (one table, linked to the cases' sections and figures);
+//                       then the table of every check and each case's section (figures inline
+//                       as SVG with a PNG fallback, tables, reported values and notes)
 // Figures are drawn beforehand (reports/plot.hpp) into figures/<slug>/.
+//
+//   reports::RunContext run{summary.duration_s, options.quick, comparison};
+//   reports::write_report(results, run, "build/report");
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "harness/case_result.hpp"
+#include "reports/regression.hpp"
 
 namespace railvv::reports {
 
-nlohmann::json to_json(const harness::CaseResult& result);
-std::string junit_xml(const std::vector<harness::CaseResult>& results, double duration_s);
-std::string markdown_summary(const std::vector<harness::CaseResult>& results);
-std::string html_index(const std::vector<harness::CaseResult>& results, double duration_s);
+// What the report says about the run beyond its cases' records.
+struct RunContext {
+  double duration_s = 0.0;
+  bool quick = false;                              // the cases ran in their quick mode
+  std::optional<RegressionComparison> regression;  // the comparison with a baseline, when given
+};
 
-void write_report(const std::vector<harness::CaseResult>& results, double duration_s,
+nlohmann::json to_json(const harness::CaseResult& result);
+std::string junit_xml(const std::vector<harness::CaseResult>& results, const RunContext& run);
+std::string markdown_summary(const std::vector<harness::CaseResult>& results, const RunContext& run);
+std::string html_index(const std::vector<harness::CaseResult>& results, const RunContext& run);
+
+void write_report(const std::vector<harness::CaseResult>& results, const RunContext& run,
                   const std::filesystem::path& dir);
 
 }  // namespace railvv::reports

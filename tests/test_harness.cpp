@@ -4,13 +4,19 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "harness/checks.hpp"
 #include "harness/runner.hpp"
 #include "references/check_table.hpp"
+#include "reports/number_format.hpp"
+#include "reports/regression.hpp"
 #include "reports/report.hpp"
+#include "tests/support.hpp"
 
 namespace fs = std::filesystem;
 using namespace railvv;
@@ -305,3 +311,245 @@ BOOST_AUTO_TEST_CASE(exit_codes) {
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(regression)
+
+harness::CaseResult result_of(const std::string& id, std::vector<std::pair<std::string, double>> checks,
+                              std::vector<std::pair<std::string, double>> reported) {
+  harness::CaseResult r;
+  r.id = id;
+  r.status = Status::pass;
+  for (const auto& [q, v] : checks) {
+    harness::CheckResult k;
+    k.quantity = q;
+    k.unit = "m";
+    k.measured = v;
+    k.allowed = 1e-9;
+    k.status = Status::pass;
+    r.checks.push_back(k);
+  }
+  for (const auto& [q, v] : reported) r.reported.push_back({q, v, "Hz"});
+  return r;
+}
+
+BOOST_AUTO_TEST_CASE(rule_is_relative_symmetric_and_exact_at_zero) {
+  using reports::moved;
+  BOOST_TEST(!moved(0.0, 0.0, 1e-6));
+  BOOST_TEST(moved(0.0, 1e-300, 1e-6));               // away from an exact zero
+  BOOST_TEST(!moved(100.0, 100.0 + 0.9e-4, 1e-6));    // within 1e-6 of the larger
+  BOOST_TEST(moved(100.0, 100.0 + 1.1e-4, 1e-6));
+  BOOST_TEST(moved(100.0 + 1.1e-4, 100.0, 1e-6));     // symmetric
+  BOOST_TEST(moved(-1.0, 1.0, 1.5));                  // a change of sign is a relative change of 2
+  BOOST_TEST(!moved(-1.0, 1.0, 2.0));
+  // A round-off residual is judged on its check's band (1e-9): a change of 4e-16 is below a
+  // millionth of it, one of 1e-14 above.
+  BOOST_TEST(!moved(1e-16, 5e-16, 1e-6, 1e-9));
+  BOOST_TEST(moved(1e-16, 1e-14, 1e-6, 1e-9));
+  BOOST_TEST(moved(1e-16, 5e-16, 1e-6, 0.0));         // a reported value has no band
+  BOOST_TEST(!moved(std::nan(""), std::nan(""), 1e-6));
+  BOOST_TEST(moved(std::nan(""), 1.0, 1e-6));
+  BOOST_TEST(moved(1.0, INFINITY, 1e-6));
+}
+
+BOOST_AUTO_TEST_CASE(moved_removed_added_and_not_run) {
+  reports::Baseline old;
+  old.file = "old/results.json";
+  for (const auto& r : {result_of("verification/a/one", {{"x", 1.0}, {"gone", 2.0}}, {{"f", 50.0}}),
+                        result_of("verification/a/unselected", {{"x", 1.0}}, {}),
+                        result_of("verification/a/deleted", {{"x", 1.0}}, {})}) {
+    old.cases[r.id] = reports::recorded_quantities(r);
+  }
+  const std::vector<harness::CaseResult> now = {
+      result_of("verification/a/one", {{"x", 1.0}, {"new", 3.0}}, {{"f", 50.001}}),
+      result_of("verification/a/fresh", {{"x", 1.0}}, {})};
+  const auto cmp = reports::compare_with_baseline(now, old, 1e-6, [](const std::string& id) {
+    return id != "verification/a/deleted";
+  });
+  BOOST_REQUIRE(cmp.changes.size() == 3u);
+  BOOST_TEST(cmp.changes[0].test_name() == "regression/verification/a/one/gone");
+  BOOST_TEST((cmp.changes[0].kind == reports::QuantityChange::Kind::removed));
+  BOOST_TEST(cmp.changes[1].test_name() == "regression/verification/a/one/f");
+  BOOST_TEST((cmp.changes[1].kind == reports::QuantityChange::Kind::moved));
+  BOOST_TEST(cmp.changes[1].relative_change() == 0.001 / 50.001, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(cmp.changes[2].quantity() == "new");
+  BOOST_TEST((cmp.changes[2].kind == reports::QuantityChange::Kind::added));
+  BOOST_TEST(cmp.compared_cases == 1u);
+  BOOST_TEST(cmp.compared_quantities == 2u);  // x and f; gone is removed
+  BOOST_TEST(cmp.not_run == std::vector<std::string>{"verification/a/unselected"});
+  BOOST_TEST(cmp.removed_cases == std::vector<std::string>{"verification/a/deleted"});
+  BOOST_TEST(cmp.added_cases == std::vector<std::string>{"verification/a/fresh"});
+  BOOST_TEST(cmp.regressions() == 3u);  // moved f, removed gone, removed case
+  BOOST_TEST(cmp.table().find("50.001 Hz (reported)") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(values_are_shown_with_the_digits_that_tell_them_apart) {
+  BOOST_TEST(reports::precision_to_tell(1.0, 1.0 + 3e-7) == 8);
+  BOOST_TEST(reports::format_number(1.0 + 3e-7, 8) == "1.0000003");
+  BOOST_TEST(reports::precision_to_tell(2.0, 2.0) == 17);
+}
+
+BOOST_AUTO_TEST_CASE(report_round_trips_and_records_regressions) {
+  ScratchRoot root;
+  root.write("verification/t/one.csv", std::string(kHeader) + "x,m,1,0.01,,r,p\n");
+  double x = 1.0;
+  harness::CaseRegistry reg;
+  reg.add(make_case("verification/t/one", [&](const harness::CaseContext&) {
+    harness::Outcome o;
+    o.measure("x", x);
+    o.report("r", 2.0 * x, "Hz");
+    o.report("fixed", 7.0, "-");
+    return o;
+  }));
+  auto opts = quiet_options(root);
+  opts.report_dir = root.dir / "base";
+  BOOST_REQUIRE(harness::run_cases(reg, opts).exit_code() == 0);
+
+  opts.baseline = root.dir / "base/results.json";
+  opts.report_dir = root.dir / "same";
+  const auto same = harness::run_cases(reg, opts);
+  BOOST_REQUIRE(same.regression.has_value());
+  BOOST_TEST(same.regression->compared_quantities == 3u);
+  BOOST_TEST(same.regression->changes.empty());
+  BOOST_TEST(same.exit_code() == 0);
+
+  x = 1.0 + 1e-5;  // still within the check's 0.01 m: only the comparison can see it
+  opts.report_dir = root.dir / "moved";
+  const auto s = harness::run_cases(reg, opts);
+  BOOST_REQUIRE(s.regression.has_value());
+  BOOST_REQUIRE(s.regression->changes.size() == 2u);
+  BOOST_TEST(s.regression->changes[0].quantity() == "x");
+  BOOST_TEST(s.regression->changes[1].quantity() == "r");
+  BOOST_TEST((s.cases[0].status == Status::pass));
+  BOOST_TEST(s.exit_code() == 1);
+  BOOST_TEST(s.totals() == "bench: 1 passed, 0 failed; 2 regressions against the baseline");
+  const std::string junit = slurp(opts.report_dir / "junit.xml");
+  BOOST_TEST(junit.find("name=\"regression/verification/t/one/x\">\n      <failure") != std::string::npos);
+  BOOST_TEST(junit.find("name=\"regression/verification/t/one/r\">\n      <failure") != std::string::npos);
+  BOOST_TEST(junit.find("regression/verification/t/one/fixed") == std::string::npos);
+  BOOST_TEST(slurp(opts.report_dir / "index.html").find("id=\"regressions\"") != std::string::npos);
+
+  opts.regression_tolerance = 1e-4;  // a wider tolerance accepts the change
+  BOOST_TEST(harness::run_cases(reg, opts).exit_code() == 0);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_baselines_are_named) {
+  ScratchRoot root;
+  const auto error_for = [&](const std::string& text) {
+    const fs::path f = root.write("results.json", text);
+    try {
+      reports::read_baseline(f);
+    } catch (const reports::BaselineError& e) {
+      const std::string m = e.what();
+      BOOST_TEST(m.find(f.string()) != std::string::npos, m);
+      return m;
+    }
+    BOOST_FAIL("no error for " + text);
+    return std::string();
+  };
+  BOOST_TEST(error_for("{").find("not JSON") != std::string::npos);
+  BOOST_TEST(error_for("[]").find("expected an object") != std::string::npos);
+  BOOST_TEST(error_for("{\"passed\": 1}").find("cases: missing") != std::string::npos);
+  BOOST_TEST(error_for("{\"cases\": [{\"id\": \"a\", \"checks\": [{\"quantity\": \"x\", \"measured\": \"1\"}], "
+                       "\"reported\": []}]}")
+                 .find("cases[0].checks[0].measured: expected a number or null, found string") != std::string::npos);
+  BOOST_TEST(error_for("{\"cases\": [{\"id\": \"a\", \"checks\": []}]}").find("cases[0].reported: missing") !=
+             std::string::npos);
+  BOOST_TEST((reports::read_baseline(root.write("ok.json", "{\"quick\": true, \"cases\": []}")).quick == true));
+  BOOST_TEST(test::error_of([] { reports::read_baseline("/nonexistent/results.json"); })
+                 .find("/nonexistent/results.json: cannot be read") != std::string::npos);
+  reports::Baseline quick;
+  quick.file = "q.json";
+  quick.quick = true;
+  BOOST_CHECK_NO_THROW(quick.require_mode(true));
+  BOOST_TEST(test::error_of([&] { quick.require_mode(false); }).find("q.json: the baseline ran with --quick") !=
+             std::string::npos);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The bench binary against a baseline on a copy of the repository's data (RAILVV_ROOT), with one
+// tabulated point of a reference profile moved by 3 um: exactly the two quantities computed from
+// that file move, the check still passes, and the exit code says a regression.
+BOOST_AUTO_TEST_SUITE(baseline_command)
+
+struct CopiedRoot {
+  fs::path dir = test::scratch_dir("harness") / "root";
+  CopiedRoot() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy(fs::path(RAILVV_SOURCE_DIR) / "references", dir / "references", fs::copy_options::recursive);
+  }
+  ~CopiedRoot() { fs::remove_all(dir.parent_path()); }
+
+  // Runs `railvv bench ARGS` on this root; returns the exit code, the output in `output`.
+  int bench(const std::string& args, std::string& output) const {
+    const fs::path log = dir / "bench.log";
+    const std::string cmd = "RAILVV_ROOT='" + dir.string() + "' " + RAILVV_BINARY + " bench --no-figures --jobs 1 " +
+                            args + " >'" + log.string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    output = slurp(log);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  }
+
+  void replace(const std::string& relative, const std::string& from, const std::string& to) const {
+    const fs::path f = dir / relative;
+    std::string text = slurp(f);
+    const auto at = text.find(from);
+    BOOST_REQUIRE_MESSAGE(at != std::string::npos, relative + " no longer holds '" + from + "'");
+    text.replace(at, from.size(), to);
+    std::ofstream(f) << text;
+  }
+};
+
+BOOST_AUTO_TEST_CASE(finds_exactly_what_moved) {
+  const CopiedRoot root;
+  const std::string two_cases = "--only 'verification/contact/[ph]*'";  // profiles and hertz
+  const std::string base = (root.dir / "base/results.json").string();
+  std::string out;
+  BOOST_REQUIRE_MESSAGE(root.bench(two_cases + " --report '" + (root.dir / "base").string() + "'", out) == 0, out);
+
+  // Unchanged data: the bench is deterministic, nothing moves at the default tolerance.
+  BOOST_TEST(root.bench(two_cases + " --report '" + (root.dir / "same").string() + "' --baseline '" + base + "'",
+                        out) == 0, out);
+  BOOST_TEST(out.find(" 0 moved, 0 removed, 0 added; 0 cases removed") != std::string::npos, out);
+
+  // One point of the MBench S1002 tabulation 3 um higher; only profiles runs (--only): hertz is
+  // not run, not removed.
+  root.replace("references/profiles/MBench_S1002_v3.prw", "9.6087544E+00\t4.9404526E-01",
+               "9.6087544E+00\t4.9704526E-01");
+  const fs::path moved = root.dir / "moved";
+  BOOST_TEST(root.bench("--only verification/contact/profiles --report '" + moved.string() + "' --baseline '" + base +
+                            "'", out) == 1, out);
+  const auto json = nlohmann::json::parse(slurp(moved / "results.json"));
+  BOOST_TEST(json["passed"] == 1);  // the check still passes: only the comparison sees the change
+  std::set<std::string> names;
+  for (const auto& c : json["regression"]["changes"]) {
+    BOOST_TEST(c["change"] == "moved");
+    BOOST_TEST(c["case"] == "verification/contact/profiles");
+    names.insert(c["quantity"].get<std::string>());
+  }
+  const std::set<std::string> expected = {"s1002_max_deviation_m", "s1002_max_deviation_whole_definition_m"};
+  BOOST_TEST(names == expected, boost::test_tools::per_element());
+  BOOST_TEST(json["regression"]["not_run"] == nlohmann::json::array({"verification/contact/hertz"}));
+  BOOST_TEST(json["regression"]["removed_cases"].empty());
+  const std::string junit = slurp(moved / "junit.xml");
+  for (const auto& q : expected) {
+    BOOST_TEST(junit.find("name=\"regression/verification/contact/profiles/" + q + "\">\n      <failure") !=
+               std::string::npos, q);
+    BOOST_TEST(out.find("moved   verification/contact/profiles  " + q) != std::string::npos, out);
+  }
+  BOOST_TEST(out.find("2 regressions against the baseline") != std::string::npos, out);
+}
+
+BOOST_AUTO_TEST_CASE(malformed_baseline_is_bad_input_naming_the_file) {
+  const CopiedRoot root;
+  const fs::path bad = root.dir / "bad.json";
+  std::ofstream(bad) << "{\"cases\": 3}";
+  std::string out;
+  BOOST_TEST(root.bench("--only verification/contact/hertz --report '" + (root.dir / "r").string() +
+                            "' --baseline '" + bad.string() + "'", out) == 2, out);
+  BOOST_TEST(out.find(bad.string() + ": cases: expected an array") != std::string::npos, out);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+

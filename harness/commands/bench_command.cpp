@@ -36,11 +36,18 @@ void add_bench_command(CLI::App& app) {
       ->default_val(std::max(1u, std::thread::hardware_concurrency()));
   cmd->add_option("--report", opts->report_dir, "Report directory")->default_val("build/report");
   cmd->add_flag("!--no-figures", opts->figures, "Skip drawing figures");
+  cmd->add_option("--baseline", opts->baseline,
+                  "results.json of an earlier run: list the quantities that moved (exit 1 on a regression)");
+  cmd->add_option("--regression-tolerance", opts->regression_tolerance,
+                  "Relative change beyond which a quantity moved (with --baseline)")
+      ->check(CLI::PositiveNumber)
+      ->default_val(1e-6);
   cmd->callback([opts] {
     const CaseRegistry registry = all_cases();
     if (opts->report_dir.is_relative()) opts->report_dir = std::filesystem::absolute(opts->report_dir);
     const BenchSummary summary = run_cases(registry, *opts);
     std::cout << summary.table() << "\n";
+    if (summary.regression) std::cout << summary.regression->table() << "\n";
     if (summary.cases.empty()) std::cout << "no case matches '" << opts->only << "'\n";
     if (!opts->report_dir.empty() && !summary.cases.empty()) {
       std::cout << "report: " << (opts->report_dir / "index.html").string() << "\n";

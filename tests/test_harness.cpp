@@ -553,3 +553,94 @@ BOOST_AUTO_TEST_CASE(malformed_baseline_is_bad_input_naming_the_file) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+// The report in a real browser: headless Chromium driven by tests/browser_check.mjs over a report
+// with a passing figure, a failing claim of the paper and a calibration case. The report and its
+// screenshot stay in <build>/browser-report for a reader to look at.
+BOOST_AUTO_TEST_SUITE(browser)
+
+bool browser_installed() {
+  return std::system("command -v chromium >/dev/null 2>&1 && command -v node >/dev/null 2>&1") == 0;
+}
+
+struct BrowserInstalled {
+  boost::test_tools::assertion_result operator()(boost::unit_test::test_unit_id) const {
+    boost::test_tools::assertion_result r(browser_installed());
+    r.message() << "chromium or node is not installed (./railvv test --browser installs them): skipped";
+    return r;
+  }
+};
+
+// Runs the check on `index`; returns its exit code, its output in `output`.
+int browser_check(const fs::path& index, const fs::path& screenshot, std::string& output) {
+  const fs::path log = index.parent_path() / "browser-check.log";
+  const std::string cmd = "node --experimental-websocket '" +
+                          (fs::path(RAILVV_SOURCE_DIR) / "tests/browser_check.mjs").string() + "' '" +
+                          index.string() + "' '" + screenshot.string() + "' >'" + log.string() + "' 2>&1";
+  const int rc = std::system(cmd.c_str());
+  output = slurp(log);
+  fs::remove(log);
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondition(BrowserInstalled{})) {
+  ScratchRoot root;
+  root.write("verification/t/figure.csv", std::string(kHeader) + "x,m,closed-form,,0.01,r,closed form\n");
+  root.write("validation/t/claim.csv", std::string(kHeader) + "peak_N,N,180000,,0.1,r,\"Fig. 13, p. 12\"\n");
+  root.write("calibration/t/fit.csv", std::string(kHeader) + "misfit,-,0,0.01,,r,p\n");
+  harness::CaseRegistry reg;
+  reg.add(make_case("verification/t/figure", [](const harness::CaseContext&) {
+    harness::Outcome o;
+    o.measure("x", 1.0, 1.0);
+    harness::Figure f;
+    f.name = "line";
+    f.title = "a line";
+    f.x_label = "x (m)";
+    f.y_label = "y (m)";
+    f.series.push_back({"y = x", {1, 2, 3}, {1, 2, 3}});
+    o.add_figure(f);
+    return o;
+  }));
+  auto claim = make_case("validation/t/claim", [](const harness::CaseContext&) {
+    harness::Outcome o;
+    o.measure("peak_N", 155000.0);
+    return o;
+  });
+  claim.kind = harness::CaseKind::validation;
+  reg.add(claim);
+  auto fit = make_case("calibration/t/fit", [](const harness::CaseContext&) {
+    harness::Outcome o;
+    o.measure("misfit", 0.001);
+    return o;
+  });
+  fit.kind = harness::CaseKind::calibration;
+  reg.add(fit);
+  auto opts = quiet_options(root);
+  opts.report_dir = fs::path(RAILVV_BINARY).parent_path() / "browser-report";
+  fs::remove_all(opts.report_dir);
+  harness::run_cases(reg, opts);
+  const std::string html = slurp(opts.report_dir / "index.html");
+  BOOST_TEST(html.find("<source srcset=\"figures/verification.t.figure/line.svg\" type=\"image/svg+xml\">") !=
+             std::string::npos);
+  BOOST_TEST(html.find("<td>not swept yet</td><td>FAIL</td>") != std::string::npos);
+
+  std::string out;
+  const fs::path screenshot = opts.report_dir / "first-screen.png";
+  BOOST_TEST(browser_check(opts.report_dir / "index.html", screenshot, out) == 0, out);
+  BOOST_TEST((fs::exists(screenshot) && fs::file_size(screenshot) > 0u));
+
+  // The check can fail: a copy of the report without one SVG, and one with a console error.
+  const fs::path broken = test::scratch_dir("harness") / "broken-report";
+  fs::remove_all(broken);
+  fs::copy(opts.report_dir, broken, fs::copy_options::recursive);
+  fs::remove(broken / "figures/verification.t.figure/line.svg");
+  BOOST_TEST(browser_check(broken / "index.html", broken / "shot.png", out) == 1, out);
+  BOOST_TEST(out.find("image without pixels: file://" + (broken / "figures/verification.t.figure/line.svg").string()) !=
+             std::string::npos, out);
+  fs::copy_file(opts.report_dir / "figures/verification.t.figure/line.svg", broken / "figures/verification.t.figure/line.svg");
+  std::ofstream(broken / "index.html", std::ios::app) << "<script>console.error('deliberate')</script>\n";
+  BOOST_TEST(browser_check(broken / "index.html", broken / "shot.png", out) == 1, out);
+  BOOST_TEST(out.find("console error: deliberate") != std::string::npos, out);
+  fs::remove_all(broken);
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -144,7 +144,9 @@ bool failing(Status s) { return s != Status::pass; }
 
 // A claim of the paper: a validation check whose reference is a published number.
 bool is_claim(const CaseResult& r, const CheckResult& k) {
-  return r.kind == harness::CaseKind::validation && !k.closed_form && k.status != Status::error;
+  // An ERROR without a rationale is a measurement without a row: no claim at all.
+  return r.kind == harness::CaseKind::validation && !k.closed_form &&
+         (k.status != Status::error || !k.rationale.empty());
 }
 
 std::string case_link(const CaseResult& r) {
@@ -262,8 +264,9 @@ void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results)
       rows << "<tr class=\"" << css_class(k.status) << "\"><td>" << xml_escape(k.quantity) << " ["
            << xml_escape(k.unit) << "]<br><span class=\"prov\">" << case_link(r) << ": "
            << xml_escape(k.provenance) << "</span></td><td class=\"num\">" << format_number(k.reference) << " "
-           << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << format_number(k.measured)
-           << "</td><td>not swept yet</td><td>" << harness::to_string(k.status) << "</td><td>" << figure_link(r)
+           << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">"
+           << (k.status != Status::error ? format_number(k.measured) : "-") << "</td><td>not swept yet</td><td>"
+           << xml_escape(status_text(k)) << "</td><td>" << figure_link(r)
            << "</td></tr>\n";
     }
   }

@@ -4,6 +4,7 @@
 #include <Eigen/LU>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -99,20 +100,21 @@ harness::Outcome mass_inertia(const harness::CaseContext& ctx) {
 }
 
 
-harness::Figure mode_shape_figure(const ModalBasis& b, const geometry::WheelsetSection& section,
-                                  const HarmonicShape& h, const std::string& name) {
-  const ModeSampler sampler(b);
+// Whether a shape is drawn by its circumferential displacement (torsion-like shapes have little else).
+bool drawn_circumferentially(const HarmonicShape& h) {
+  return h.amplitude.reshaped(3, h.amplitude.size() / 3).row(1).squaredNorm() > 0.5 * h.amplitude.squaredNorm();
+}
+
+// The meridian section at theta = 0, undeformed and deformed by one shape (its largest
+// displacement drawn as 6 cm), lifted by `lift` metres; the circumferential displacement of a
+// torsion-like shape is drawn radially.
+std::array<harness::Series, 2> section_outlines(const ModeSampler& sampler, const ModalBasis& b,
+                                                const geometry::WheelsetSection& section, const HarmonicShape& h,
+                                                double lift, const std::string& label) {
   const int shape = static_cast<int>(&h - b.shapes.data());
-  harness::Figure fig;
-  fig.name = name;
-  const bool torsion = h.amplitude.reshaped(3, h.amplitude.size() / 3).row(1).squaredNorm() >
-                       0.5 * h.amplitude.squaredNorm();
-  fig.title = "Mode shape: " + h.type + ", n = " + std::to_string(h.n) + ", " + fmt(h.frequency_Hz, 5) +
-              " Hz (meridian section at theta = 0" + (torsion ? "; circumferential displacement drawn radially" : "") + ")";
-  fig.x_label = "y (m)";
-  fig.y_label = "r (m)";
+  const bool torsion = drawn_circumferentially(h);
   harness::Series undeformed{"undeformed", {}, {}, harness::Series::Style::lines};
-  harness::Series deformed{"deformed (scaled)", {}, {}, harness::Series::Style::lines};
+  harness::Series deformed{label, {}, {}, harness::Series::Style::lines};
   std::vector<Eigen::Vector3d> a;
   double amax = 0.0;
   for (const auto& v : section.vertices) {
@@ -124,11 +126,53 @@ harness::Figure mode_shape_figure(const ModalBasis& b, const geometry::WheelsetS
     const std::size_t k = i % section.vertices.size();
     const auto& v = section.vertices[k];
     undeformed.x.push_back(v.x());
-    undeformed.y.push_back(v.y());
+    undeformed.y.push_back(v.y() + lift);
     deformed.x.push_back(v.x() + scale * a[k].z());
-    deformed.y.push_back(v.y() + scale * (torsion ? a[k].y() : a[k].x()));
+    deformed.y.push_back(v.y() + lift + scale * (torsion ? a[k].y() : a[k].x()));
   }
-  fig.series = {undeformed, deformed};
+  return {undeformed, deformed};
+}
+
+harness::Figure mode_shape_figure(const ModalBasis& b, const geometry::WheelsetSection& section,
+                                  const HarmonicShape& h, const std::string& name) {
+  harness::Figure fig;
+  fig.name = name;
+  fig.title = "Mode shape: " + h.type + ", n = " + std::to_string(h.n) + ", " + fmt(h.frequency_Hz, 5) +
+              " Hz (meridian section at theta = 0" +
+              (drawn_circumferentially(h) ? "; circumferential displacement drawn radially" : "") + ")";
+  fig.x_label = "y (m)";
+  fig.y_label = "r (m)";
+  const auto outlines = section_outlines(ModeSampler(b), b, section, h, 0.0, "deformed (scaled)");
+  fig.series = {outlines[0], outlines[1]};
+  return fig;
+}
+
+// The first `count` elastic shapes in order of frequency in one figure, each section lifted
+// 0.6 m above the one before: the lowest mode shapes at a glance.
+harness::Figure first_elastic_modes_figure(const ModalBasis& b, const geometry::WheelsetSection& section,
+                                           std::size_t count) {
+  std::vector<const HarmonicShape*> elastic;
+  for (const auto& h : b.shapes)
+    if (!h.rigid) elastic.push_back(&h);
+  std::sort(elastic.begin(), elastic.end(),
+            [](const HarmonicShape* x, const HarmonicShape* y) { return x->frequency_Hz < y->frequency_Hz; });
+  elastic.resize(std::min(count, elastic.size()));
+  harness::Figure fig;
+  fig.name = "first_elastic_modes";
+  fig.title = "The first " + std::to_string(elastic.size()) +
+              " elastic mode shapes (meridian section at theta = 0, each 0.6 m above the one before)";
+  fig.x_label = "y (m)";
+  fig.y_label = "r (m), lifted 0.6 m per mode";
+  const ModeSampler sampler(b);
+  for (std::size_t i = 0; i < elastic.size(); ++i) {
+    const HarmonicShape& h = *elastic[i];
+    auto outlines = section_outlines(sampler, b, section, h, 0.6 * static_cast<double>(i),
+                                     std::to_string(i + 1) + ": " + h.type + ", n = " + std::to_string(h.n) + ", " +
+                                         fmt(h.frequency_Hz, 4) + " Hz");
+    outlines[0].label = i == 0 ? "undeformed" : "";
+    fig.series.push_back(std::move(outlines[0]));
+    fig.series.push_back(std::move(outlines[1]));
+  }
   return fig;
 }
 
@@ -188,6 +232,7 @@ harness::Outcome rigid_modes(const harness::CaseContext& ctx) {
   out.measure("max_rigid_motion_residual", worst_residual);
   out.measure("max_elastic_rigid_coupling", worst_elastic);
   out.report("first_elastic_Hz", f1, "Hz");
+  out.add_figure(first_elastic_modes_figure(b, ws.section(), 4));
   add_mode_shape_figures(out, b, ws.section());
   out.note("Modes below 500 Hz on the default mesh (" + b.mesh.summary() + "). The solver's six near-zero "
            "eigenpairs are replaced by the exact rigid fields, mass-orthonormalised; the elastic modes are "

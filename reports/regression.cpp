@@ -180,7 +180,8 @@ std::size_t RegressionComparison::regressions() const {
 std::string RegressionComparison::summary() const {
   std::ostringstream s;
   s << "against " << baseline_file.string() << " (tolerance " << format_number(tolerance) << " relative): "
-    << compared_quantities << " quantities of " << compared_cases << " cases compared, "
+    << compared_quantities << " quantities of " << compared_cases << (compared_cases == 1 ? " case" : " cases")
+    << " compared, "
     << count(QuantityChange::Kind::moved) << " moved, " << count(QuantityChange::Kind::removed) << " removed, "
     << count(QuantityChange::Kind::added) << " added; " << removed_cases.size() << " cases removed, "
     << added_cases.size() << " not in the baseline, " << not_run.size() << " not run here (not compared)";

@@ -483,7 +483,8 @@ std::string html_index(const std::vector<CaseResult>& results, const RunContext&
        "figcaption{color:#555;font-size:85%}.prov{color:#555;font-size:85%}nav{margin:0.5em 0 1em}"
        "nav a{margin-right:1em}section>h2{border-top:2px solid #ccc;padding-top:0.6em}"
        "table.summary td.num{min-width:3em}</style>\n"
-    << "</head><body>\n<h1>railvv bench</h1>\n<p>" << results.size() << " cases" << (run.quick ? " (quick)" : "")
+    << "</head><body>\n<h1>railvv bench</h1>\n<p>" << results.size() << (results.size() == 1 ? " case" : " cases")
+    << (run.quick ? " (quick)" : "")
     << ": " << count(results, Status::pass) << " passed, " << count(results, Status::fail) << " failed, "
     << count(results, Status::error) << " errors; " << check_count(results, Status::pass) << " of "
     << check_count(results, Status::pass) + check_count(results, Status::fail) + check_count(results, Status::error)

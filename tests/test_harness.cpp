@@ -320,13 +320,8 @@ harness::CaseResult result_of(const std::string& id, std::vector<std::pair<std::
   r.id = id;
   r.status = Status::pass;
   for (const auto& [q, v] : checks) {
-    harness::CheckResult k;
-    k.quantity = q;
-    k.unit = "m";
-    k.measured = v;
-    k.allowed = 1e-9;
-    k.status = Status::pass;
-    r.checks.push_back(k);
+    r.checks.push_back({.quantity = q, .unit = "m", .measured = v, .allowed = 1e-9, .rationale = "r",
+                        .provenance = "p", .status = Status::pass, .message = ""});
   }
   for (const auto& [q, v] : reported) r.reported.push_back({q, v, "Hz"});
   return r;
@@ -603,6 +598,11 @@ BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondit
   auto claim = make_case("validation/t/claim", [](const harness::CaseContext&) {
     harness::Outcome o;
     o.measure("peak_N", 155000.0);
+    harness::Figure f;
+    f.name = "force";
+    f.title = "vertical force";
+    f.series.push_back({"model", {0, 1, 2}, {120e3, 155e3, 120e3}});
+    o.add_figure(f);
     return o;
   });
   claim.kind = harness::CaseKind::validation;
@@ -621,7 +621,8 @@ BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondit
   const std::string html = slurp(opts.report_dir / "index.html");
   BOOST_TEST(html.find("<source srcset=\"figures/verification.t.figure/line.svg\" type=\"image/svg+xml\">") !=
              std::string::npos);
-  BOOST_TEST(html.find("<td>not swept yet</td><td>FAIL</td>") != std::string::npos);
+  BOOST_TEST(html.find("<td>not swept yet</td><td>FAIL</td><td><a href=\"#validation.t.claim--force\">") !=
+             std::string::npos);  // the claim links its figure; the browser check follows the anchor
 
   std::string out;
   const fs::path screenshot = opts.report_dir / "first-screen.png";

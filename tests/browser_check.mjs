@@ -25,12 +25,13 @@ const browser = spawn(process.env.CHROMIUM || 'chromium', [
   `--user-data-dir=${profile}`, '--remote-debugging-port=0', '--window-size=1366,768', 'about:blank',
 ], { stdio: 'ignore' });
 
-// The profile is removed once the browser has exited: it writes into it until then.
+// The profile is removed once the browser has exited: it writes into it until then, and its
+// helper processes may still for a moment after, hence the retries.
 function finish(code, lines = []) {
   for (const line of lines) console.error(line);
   const remove = () => {
     try {
-      rmSync(profile, { recursive: true, force: true });
+      rmSync(profile, { recursive: true, force: true, maxRetries: 20, retryDelay: 100 });
     } catch {
       // a profile left in the temporary folder is only untidy
     }

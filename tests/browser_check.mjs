@@ -25,27 +25,29 @@ const browser = spawn(process.env.CHROMIUM || 'chromium', [
   `--user-data-dir=${profile}`, '--remote-debugging-port=0', '--window-size=1366,768', 'about:blank',
 ], { stdio: 'ignore' });
 
-// The profile is removed once the browser has exited: it writes into it until then, and its
-// helper processes may still for a moment after, hence the retries.
-function finish(code, lines = []) {
+// Closing the browser over the protocol lets it shut its helper processes down before the
+// profile they write into is removed; a kill is the fallback.
+let close_browser = async () => {};
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const exited = new Promise((r) => browser.on('exit', r));
+
+async function finish(code, lines = []) {
   for (const line of lines) console.error(line);
-  const remove = () => {
-    try {
-      rmSync(profile, { recursive: true, force: true, maxRetries: 20, retryDelay: 100 });
-    } catch {
-      // a profile left in the temporary folder is only untidy
-    }
-    process.exit(code);
-  };
-  if (browser.exitCode !== null || browser.signalCode !== null) remove();
-  browser.on('exit', remove);
-  browser.kill();
-  setTimeout(remove, 5000).unref();
+  await Promise.race([close_browser(), sleep(2000)]);
+  if (browser.exitCode === null && browser.signalCode === null) {
+    await Promise.race([exited, sleep(3000)]);
+    browser.kill();
+    await Promise.race([exited, sleep(2000)]);
+  }
+  try {
+    rmSync(profile, { recursive: true, force: true, maxRetries: 20, retryDelay: 100 });
+  } catch {
+    // a profile left in the temporary folder is only untidy
+  }
+  process.exit(code);
 }
 setTimeout(() => finish(2, ['browser_check: no result within 60 s']), 60000).unref();
 browser.on('error', (e) => finish(2, [`browser_check: cannot start the browser: ${e.message}`]));
-
-const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 // Chromium writes the port it chose into the profile once it listens.
 async function devtools_port() {
@@ -87,6 +89,7 @@ async function main() {
     ws.send(JSON.stringify({ id, method, params }));
   });
   const on = (method, f) => listeners.set(method, [...(listeners.get(method) || []), f]);
+  close_browser = () => send('Browser.close').catch(() => {});
 
   const problems = [];
   on('Runtime.consoleAPICalled', (p) => {

@@ -159,6 +159,11 @@ BOOST_AUTO_TEST_CASE(low_frequency_limit_is_the_rigid_body_plus_the_static_flexi
   // At 2 Hz, far below the first elastic mode (77 Hz), the free wheelset is a rigid body,
   // -(F/m + (J^-1 (d x F)) x d) / w^2 from the polygon's exact integrals (harmonics 0 and 1 carry
   // the translations and rotations), plus its elastic static flexibility to (2/77)^2 of the latter.
+  // Round-off: K - w^2 M at 2 Hz has a condition number of about (w_max / w)^2 > 1e9 on this mesh,
+  // so the LU's relative error is some 1e-7 of |H| ~ |rigid| (seen: reading the section's
+  // coordinates correctly rounded, a change in their last digit, took the residual from below
+  // 6.4e-13 to 7.7e-13, 1.7e-7 of |rigid|); 1e-6 |rigid| bounds it and still holds the elastic
+  // term (G ~ 1.4e-4 |rigid|) to about 1 %.
   const WheelsetModel& ws = coarse_model();
   const ModalBasis& b = ws.basis();
   verification::DirectHarmonicSolve direct(b.mesh, b.material, b.highest_harmonic, 0.0);
@@ -176,7 +181,7 @@ BOOST_AUTO_TEST_CASE(low_frequency_limit_is_the_rigid_body_plus_the_static_flexi
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector3d F = forces[k].direction, d = u - c;
       const double rigid = -forces[i].direction.dot(F / e.mass_kg + (d.cross(F)).cwiseQuotient(J).cross(d)) / (w * w);
-      BOOST_TEST(std::abs(H(i, k).real() - rigid - G(i, k)) <= 1e-3 * std::sqrt(G(i, i) * G(k, k)) + 1e-9 * std::abs(rigid));
+      BOOST_TEST(std::abs(H(i, k).real() - rigid - G(i, k)) <= 1e-3 * std::sqrt(G(i, i) * G(k, k)) + 1e-6 * std::abs(rigid));
     }
   // Reciprocity of the direct solve, to its round-off.
   BOOST_TEST(std::abs(H(0, 1) - H(1, 0)) <= 1e-6 * H.cwiseAbs().maxCoeff());

@@ -230,8 +230,13 @@ BOOST_AUTO_TEST_CASE(threaded_and_mpi_runs_give_the_same_points) {
   const std::string csv = read(dir / "threaded" / "points.csv");
   BOOST_TEST(lines_of(dir / "threaded" / "points.csv") == 7u);  // header, nominal, 5 speeds
   BOOST_TEST(csv.find("index,status,run.speed_kmh [km/h],") == 0u);
-  const std::string mpi = "mpirun --allow-run-as-root --oversubscribe -n 2 " + std::string(RAILVV_BINARY) + " " + kCheapSweep +
-                          cache + " --out " + (dir / "mpi").string() + " >/dev/null 2>&1";
+  // Under the sanitizers, LeakSanitizer reports what Open MPI allocates in MPI_Init and never frees
+  // (in libmpi and in the components it unloads at MPI_Finalize, so most frames have no module
+  // name to suppress by): leak checking is off for the ranks only. The same sweep code is leak-checked
+  // in the threaded runs of this module; MpiWorld holds no heap memory of its own past a call.
+  const std::string mpi = "ASAN_OPTIONS=${ASAN_OPTIONS:-}:detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 " +
+                          std::string(RAILVV_BINARY) + " " + kCheapSweep + cache + " --out " + (dir / "mpi").string() +
+                          " >/dev/null 2>&1";
   BOOST_REQUIRE_EQUAL(std::system(mpi.c_str()), 0);
   BOOST_TEST(without_wall_time(read(dir / "mpi" / "points.csv")) == without_wall_time(csv));
   const std::string description = read(dir / "mpi" / "sweep.json");

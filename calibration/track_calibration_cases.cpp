@@ -21,7 +21,7 @@ namespace {
 using namespace railvv::calibration;
 
 constexpr double kNoise = 0.05;      // the issue's 5 % multiplicative noise
-constexpr std::uint64_t kSeed = 8;   // issue 8
+constexpr std::uint64_t kSeed = 8;
 constexpr int kQuickPoints = 60;     // per position in --quick mode (the deck has 200)
 
 // The synthetic problem of both cases: the example deck is the (50 %-off) starting point, the

@@ -1,4 +1,4 @@
-// The track calibration cases (issue 8), ids calibration/track/<name>:
+// The track calibration cases, ids calibration/track/<name>:
 //   identifiability  synthetic receptances (Table 1 + 5 % noise) fitted from 50 %-off guesses
 //   round-trip       the fitted deck, written and read back, reproduces the data within the noise
 //   bad-data         faulty measured-data files are rejected naming the file and the line

@@ -1,4 +1,4 @@
-// Calibration benchmarks: a vertical track calibration over 200 frequencies (issue 8: <= 60 s on
+// Calibration benchmarks: a vertical track calibration over 200 frequencies (<= 60 s on
 // one core): the example deck's 50 %-off start, its [calibration] stages (GN_DIRECT_L 200
 // evaluations, then LN_BOBYQA to x_tolerance), on synthetic mid-span receptances at Table 1 values
 // with 5 % noise.

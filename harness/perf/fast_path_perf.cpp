@@ -1,5 +1,5 @@
 // `railvv perf --only 'fast-path/*'`: the fast integration path ([run] integrator = "fast") and
-// the reference path side by side on the paper's full model (issue 9): real-time factor, time per
+// the reference path side by side on the paper's full model: real-time factor, time per
 // step split into contact / wheelset / track, the speed-up, and the agreement of the two (peaks and
 // RMS of the six contact forces) on the tangent and the curve wheel flat
 // (validation/cases/tangent-wheel-flat.toml, curve-wheel-flat.toml, shortened to the impact).
@@ -116,7 +116,7 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   const simulation::Signals ref_at_fast = ref.signals.every(kDefaultMultiple);
 
   PerfResult out;
-  const std::string target_rtf = rigid ? ">= 10 (issue 9)" : ">= 1.0 (issue 9)";
+  const std::string target_rtf = rigid ? ">= 10" : ">= 1.0";
   const double rtf_target = rigid ? 10.0 : 1.0;
   const double ref_step_us = 1e6 * ref.wall_s / ref.steps, fast_step_us = 1e6 * fast.wall_s / fast.steps;
   const double ref_rtf = 1e6 * h_default / ref_step_us;
@@ -142,17 +142,17 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   out.figures.push_back({"fast: step budget of the target real-time factor", 1e6 * h_fast / rtf_target, "us", "", std::nullopt});
   out.figures.push_back({"fast: integrator set-up", 1e3 * fast.setup_s, "ms", "", std::nullopt});
   const double cached_s = model_and_steady_s + fast.setup_s;
-  out.figures.push_back({"fast: precomputation, cached (model, steady state, set-up)", cached_s, "s", "<= 1 s (issue 9)", cached_s <= 1.0});
+  out.figures.push_back({"fast: precomputation, cached (model, steady state, set-up)", cached_s, "s", "<= 1 s", cached_s <= 1.0});
   out.figures.push_back({"fast: time step", 1e6 * h_fast, "us", "", std::nullopt});
   out.figures.push_back({"fast: steps", static_cast<double>(fast.steps), "-", "", std::nullopt});
   const double speed_up = fast_rtf / ref_rtf;
-  out.figures.push_back({"speed-up", speed_up, "x", ">= 20 (issue 9)", speed_up >= 20.0});
+  out.figures.push_back({"speed-up", speed_up, "x", ">= 20", speed_up >= 20.0});
   for (const char* wheel : {"outer", "inner"}) {
     for (const char* force : {"vertical", "lateral", "longitudinal"}) {
       const std::string ch = std::string(wheel) + "_" + force + "_N";
       const simulation::ChannelAgreement a = simulation::agreement(ref_at_fast, fast.signals, ch);
-      out.figures.push_back({ch + " peak difference", 100.0 * a.peak_relative, "%", "<= 0.5 % (issue 9)", a.peak_relative <= 0.005});
-      out.figures.push_back({ch + " RMS difference", 100.0 * a.rms_relative, "%", "<= 1 % (issue 9)", a.rms_relative <= 0.01});
+      out.figures.push_back({ch + " peak difference", 100.0 * a.peak_relative, "%", "<= 0.5 %", a.peak_relative <= 0.005});
+      out.figures.push_back({ch + " RMS difference", 100.0 * a.rms_relative, "%", "<= 1 %", a.rms_relative <= 0.01});
       out.notes.push_back(a.summary());
     }
   }
@@ -164,8 +164,8 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
     std::ostringstream name;
     name << "fast at " << m << "x the reference's default step (" << 1e6 * h << " us): ";
     out.figures.push_back({name.str() + "real-time factor", larger.real_time_factor(), "x", "", std::nullopt});
-    out.figures.push_back({name.str() + "worst peak difference", 100.0 * peak, "%", "<= 0.5 % (issue 9)", peak <= 0.005});
-    out.figures.push_back({name.str() + "worst RMS difference", 100.0 * rms, "%", "<= 1 % (issue 9)", rms <= 0.01});
+    out.figures.push_back({name.str() + "worst peak difference", 100.0 * peak, "%", "<= 0.5 %", peak <= 0.005});
+    out.figures.push_back({name.str() + "worst RMS difference", 100.0 * rms, "%", "<= 1 %", rms <= 0.01});
   }
   out.notes.push_back(modes_note(model) + "; " + deck_name + ", " + std::to_string(s.run.duration_s) +
                       " s simulated per path; agreement against the reference at a quarter of its default step (" +
@@ -173,7 +173,7 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   return out;
 }
 
-// The scaling table (issue 9): the fast path's real-time factor and cost per step against
+// The scaling table: the fast path's real-time factor and cost per step against
 // wheelset modes, rail cut-off and sleepers (model/simulation/scaling.hpp), 10 ms per point.
 PerfResult scaling(const PerfContext& ctx) {
   const simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));

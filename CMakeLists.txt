@@ -22,13 +22,25 @@ endif()
 include(cmake/RailvvDependencies.cmake)
 include(cmake/RailvvSanitizers.cmake)
 
+# ccache, when installed (the launcher installs it): a clean checkout (CI, a second worktree)
+# then compiles only what changed since any checkout on this machine last compiled it. The base
+# folder makes the paths in each command relative, so one cache entry serves every checkout; for
+# that, no compile command holds an absolute path of the checkout (the source folder is given to
+# deck.cpp alone, and to the tests through their environment).
+find_program(RAILVV_CCACHE ccache)
+if(RAILVV_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=1
+    ${RAILVV_CCACHE})
+endif()
+
 # Warnings for our code only; third-party headers are included as SYSTEM by their imported targets.
 add_library(railvv_warnings INTERFACE)
 target_compile_options(railvv_warnings INTERFACE -Wall -Wextra)
 add_library(railvv_paths INTERFACE)
 target_include_directories(railvv_paths INTERFACE ${PROJECT_SOURCE_DIR})
 # Where decks find the shipped data (references/, validation/cases/): the source tree.
-target_compile_definitions(railvv_paths INTERFACE RAILVV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/model/deck/deck.cpp PROPERTIES
+  COMPILE_DEFINITIONS RAILVV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 file(GLOB_RECURSE RAILVV_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/model/*.cpp)
 add_library(railvv_model STATIC ${RAILVV_MODEL_SOURCES})
@@ -75,13 +87,14 @@ add_executable(railvv harness/main.cpp)
 target_link_libraries(railvv PRIVATE railvv_harness railvv_warnings)
 
 enable_testing()
+# What tests/support.hpp reads: the binary under test and the source tree (see ccache above).
+set(RAILVV_TEST_ENVIRONMENT "RAILVV_BINARY=$<TARGET_FILE:railvv>;RAILVV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 file(GLOB RAILVV_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.cpp)
 foreach(test_source ${RAILVV_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
   add_executable(${test_name} ${test_source})
   target_link_libraries(${test_name} PRIVATE railvv_harness Boost::unit_test_framework railvv_warnings)
-  target_compile_definitions(${test_name} PRIVATE BOOST_TEST_DYN_LINK
-    RAILVV_BINARY=\"$<TARGET_FILE:railvv>\")
+  target_compile_definitions(${test_name} PRIVATE BOOST_TEST_DYN_LINK)
   add_dependencies(${test_name} railvv)
   # One ctest test per top-level Boost.Test suite (written at the start of a line; nested suites
   # are indented), so that ctest lists every suite. Editing the file re-reads its suites.
@@ -91,8 +104,10 @@ foreach(test_source ${RAILVV_TEST_SOURCES})
     string(REGEX REPLACE "^BOOST_AUTO_TEST_SUITE\\(([A-Za-z0-9_]+).*" "\\1" suite "${line}")
     add_test(NAME ${test_name}/${suite}
       COMMAND ${test_name} --run_test=${suite} --log_level=test_suite --report_level=short)
+    set_tests_properties(${test_name}/${suite} PROPERTIES ENVIRONMENT "${RAILVV_TEST_ENVIRONMENT}")
   endforeach()
   if(NOT suite_lines)
     add_test(NAME ${test_name} COMMAND ${test_name} --log_level=test_suite --report_level=short)
+    set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${RAILVV_TEST_ENVIRONMENT}")
   endif()
 endforeach()

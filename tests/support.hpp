@@ -17,6 +17,7 @@
 //   std::ofstream(railvv::test::scratch_dir(kModule) / "bad.csv") << text;
 //
 //   railvv::test::Process run({"modes", deck, "--out", csv}, log);  // build/railvv, started now
+//   std::system((railvv::test::railvv_binary() + " modes " + deck).c_str());
 //   while (run.running()) { ... }                  // watch what it writes
 //   BOOST_TEST(run.exit_code() == 0);
 #pragma once
@@ -25,6 +26,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <functional>
@@ -46,6 +48,19 @@ std::string error_of(const std::function<void()>& f) {
   }
   return "";
 }
+
+// A path that ctest gives the test in its environment (CMakeLists.txt, RAILVV_TEST_ENVIRONMENT):
+// given at run time rather than compiled in, so that a compiled test serves every checkout.
+inline std::string environment_path(const char* name) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == '\0')
+    throw std::runtime_error(std::string(name) + " is not set: run the tests through ctest (./railvv test)");
+  return value;
+}
+
+// The railvv binary under test, and the source tree (its references/ and tests/).
+inline std::string railvv_binary() { return environment_path("RAILVV_BINARY"); }
+inline std::filesystem::path source_dir() { return environment_path("RAILVV_SOURCE_DIR"); }
 
 inline std::filesystem::path cache_dir(const std::string& module) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / ("railvv-test-" + module + "-cache");
@@ -74,12 +89,12 @@ struct RemoveScratchAtEnd {
   }
 };
 
-// The railvv binary (RAILVV_BINARY) run as a child process with `args`, stdout and stderr into
+// The railvv binary (railvv_binary()) run as a child process with `args`, stdout and stderr into
 // `log`, so that a test can watch it run, signal it and read how it ended. The destructor waits.
 class Process {
  public:
   Process(const std::vector<std::string>& args, const std::filesystem::path& log) {
-    std::vector<std::string> words{RAILVV_BINARY};
+    std::vector<std::string> words{railvv_binary()};
     words.insert(words.end(), args.begin(), args.end());
     std::vector<char*> argv;
     for (std::string& w : words) argv.push_back(w.data());

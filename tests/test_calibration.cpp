@@ -417,7 +417,7 @@ BOOST_AUTO_TEST_CASE(bad_data_exits_2_with_file_and_row) {
   const auto deck_file = temp_file("cmd.toml", "[calibration.global]\nmax_evaluations = 5\n");
   const auto data = temp_file("cmd.csv", "f_Hz,receptance_m_per_N\n100,1e-9\n90,1e-9\n");
   const auto log = test::scratch_dir(kModule) / "cmd.log";
-  const std::string cmd = std::string(RAILVV_BINARY) + " calibrate track " + deck_file.string() +
+  const std::string cmd = railvv::test::railvv_binary() + " calibrate track " + deck_file.string() +
                           " --data " + data.string() + " --out /dev/null >" + log.string() + " 2>&1";
   const int rc = std::system(cmd.c_str());
   BOOST_TEST(WEXITSTATUS(rc) == 2);

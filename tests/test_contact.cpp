@@ -427,7 +427,7 @@ BOOST_AUTO_TEST_SUITE(command)
 BOOST_AUTO_TEST_CASE(contact_table_csv) {
   const auto deck = temp_file("cli.toml", "[contact]\nlateral_min_m = -0.002\nlateral_max_m = 0.002\nlateral_step_m = 1e-4\n");
   const auto csv = test::scratch_dir(kModule) / "cli.csv";
-  const std::string cmd = std::string(RAILVV_BINARY) + " contact-table " + deck.string() + " --out " + csv.string() + " > /dev/null";
+  const std::string cmd = railvv::test::railvv_binary() + " contact-table " + deck.string() + " --out " + csv.string() + " > /dev/null";
   BOOST_REQUIRE_EQUAL(std::system(cmd.c_str()), 0);
   std::ifstream in(csv);
   std::string line, header;
@@ -443,7 +443,7 @@ BOOST_AUTO_TEST_CASE(contact_table_csv) {
   BOOST_TEST(header == "y_m,wheel,point,gamma_rad,dR_m,y_wheel_m,y_rail_m,delta_m,a_m,b_m,hertz_C_N_per_m1.5,approach_m");
   BOOST_TEST(rows >= 2 * 41);
   const auto bad = temp_file("cli_bad.toml", "[contact]\nfrction = 0.3\n");
-  const std::string cmd2 = std::string(RAILVV_BINARY) + " contact-table " + bad.string() + " --out " + csv.string() + " 2> /dev/null";
+  const std::string cmd2 = railvv::test::railvv_binary() + " contact-table " + bad.string() + " --out " + csv.string() + " 2> /dev/null";
   BOOST_TEST(std::system(cmd2.c_str()) != 0);
 }
 

@@ -309,7 +309,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(command_line)
 
 int run_binary(const std::string& args) {
-  const int rc = std::system((std::string(RAILVV_BINARY) + " " + args + " >/dev/null 2>&1").c_str());
+  const int rc = std::system((railvv::test::railvv_binary() + " " + args + " >/dev/null 2>&1").c_str());
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
 }
 
@@ -516,14 +516,14 @@ struct CopiedRoot {
   CopiedRoot() {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    fs::copy(fs::path(RAILVV_SOURCE_DIR) / "references", dir / "references", fs::copy_options::recursive);
+    fs::copy(railvv::test::source_dir() / "references", dir / "references", fs::copy_options::recursive);
   }
   ~CopiedRoot() { fs::remove_all(dir.parent_path()); }
 
   // Runs `railvv bench ARGS` on this root; returns the exit code, the output in `output`.
   int bench(const std::string& args, std::string& output) const {
     const fs::path log = dir / "bench.log";
-    const std::string cmd = "RAILVV_ROOT='" + dir.string() + "' " + RAILVV_BINARY + " bench --no-figures --jobs 1 " +
+    const std::string cmd = "RAILVV_ROOT='" + dir.string() + "' " + railvv::test::railvv_binary() + " bench --no-figures --jobs 1 " +
                             args + " >'" + log.string() + "' 2>&1";
     const int rc = std::system(cmd.c_str());
     output = slurp(log);
@@ -613,7 +613,7 @@ struct BrowserInstalled {
 int browser_check(const fs::path& index, const fs::path& screenshot, std::string& output) {
   const fs::path log = index.parent_path() / "browser-check.log";
   const std::string cmd = "node --experimental-websocket '" +
-                          (fs::path(RAILVV_SOURCE_DIR) / "tests/browser_check.mjs").string() + "' '" +
+                          (railvv::test::source_dir() / "tests/browser_check.mjs").string() + "' '" +
                           index.string() + "' '" + screenshot.string() + "' >'" + log.string() + "' 2>&1";
   const int rc = std::system(cmd.c_str());
   output = slurp(log);
@@ -659,7 +659,7 @@ BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondit
   fit.kind = harness::CaseKind::calibration;
   reg.add(fit);
   auto opts = quiet_options(root);
-  opts.report_dir = fs::path(RAILVV_BINARY).parent_path() / "browser-report";
+  opts.report_dir = fs::path(railvv::test::railvv_binary()).parent_path() / "browser-report";
   fs::remove_all(opts.report_dir);
   harness::run_cases(reg, opts);
   const std::string html = slurp(opts.report_dir / "index.html");

@@ -35,7 +35,7 @@ double number_of(const deck::Override::Value& v) { return std::get<double>(v); }
 // Runs the binary with `args`; returns its exit status and what it printed on stderr.
 std::pair<int, std::string> run_railvv(const std::string& args) {
   const fs::path err = test::scratch_dir(kModule) / "stderr.txt";
-  const int rc = std::system((std::string(RAILVV_BINARY) + " " + args + " >/dev/null 2>" + err.string()).c_str());
+  const int rc = std::system((railvv::test::railvv_binary() + " " + args + " >/dev/null 2>" + err.string()).c_str());
   std::ifstream in(err);
   std::stringstream s;
   s << in.rdbuf();
@@ -235,7 +235,7 @@ BOOST_AUTO_TEST_CASE(threaded_and_mpi_runs_give_the_same_points) {
   // name to suppress by): leak checking is off for the ranks only. The same sweep code is leak-checked
   // in the threaded runs of this module; MpiWorld holds no heap memory of its own past a call.
   const std::string mpi = "ASAN_OPTIONS=${ASAN_OPTIONS:-}:detect_leaks=0 mpirun --allow-run-as-root --oversubscribe -n 2 " +
-                          std::string(RAILVV_BINARY) + " " + kCheapSweep + cache + " --out " + (dir / "mpi").string() +
+                          railvv::test::railvv_binary() + " " + kCheapSweep + cache + " --out " + (dir / "mpi").string() +
                           " >/dev/null 2>&1";
   BOOST_REQUIRE_EQUAL(std::system(mpi.c_str()), 0);
   BOOST_TEST(without_wall_time(read(dir / "mpi" / "points.csv")) == without_wall_time(csv));
@@ -250,7 +250,7 @@ BOOST_AUTO_TEST_CASE(a_killed_sweep_resumes_to_the_uninterrupted_result) {
   const auto [rc, err] = run_railvv(kCheapSweep + cache + " --jobs 1 --out " + (dir / "whole").string());
   BOOST_REQUIRE_MESSAGE(rc == 0, err);
   const fs::path part = dir / "part";
-  const std::string start = std::string(RAILVV_BINARY) + " " + kCheapSweep + cache + " --jobs 1 --out " + part.string() +
+  const std::string start = railvv::test::railvv_binary() + " " + kCheapSweep + cache + " --jobs 1 --out " + part.string() +
                             " >/dev/null 2>&1 & echo $!";
   FILE* pipe = ::popen(start.c_str(), "r");
   BOOST_REQUIRE(pipe);

@@ -439,7 +439,7 @@ BOOST_AUTO_TEST_CASE(modes_command_writes_the_table_and_rejects_a_low_cut_off) {
   std::ofstream(deck) << "[wheelset]\nmax_frequency_Hz = 600.0\nelement_size_m = 0.05\nelements_across_thickness = 1.5\n"
                          "corner_refinement = 0.5\n";
   const auto csv = dir / "modes.csv", vtk = dir / "modes.vtk", log = dir / "modes.log";
-  const std::string run = std::string(RAILVV_BINARY) + " modes " + deck.string() + " --out " + csv.string() +
+  const std::string run = railvv::test::railvv_binary() + " modes " + deck.string() + " --out " + csv.string() +
                           " --cache '' --vtk " + vtk.string() + " --vtk-modes 3 > " + log.string() + " 2>&1";
   BOOST_REQUIRE(std::system(run.c_str()) == 0);
   std::ifstream in(csv);
@@ -452,7 +452,7 @@ BOOST_AUTO_TEST_CASE(modes_command_writes_the_table_and_rejects_a_low_cut_off) {
   BOOST_TEST(contains(seventh, ",0,torsion"));
   BOOST_TEST(std::filesystem::file_size(vtk) > 1000u);
   std::ofstream(deck) << "[wheelset]\nmax_frequency_Hz = 20.0\nelement_size_m = 0.05\n";
-  const std::string bad = std::string(RAILVV_BINARY) + " modes " + deck.string() + " --out " + csv.string() +
+  const std::string bad = railvv::test::railvv_binary() + " modes " + deck.string() + " --out " + csv.string() +
                           " --cache '' > " + log.string() + " 2>&1";
   const int rc = std::system(bad.c_str());
   BOOST_TEST(WEXITSTATUS(rc) == 2);

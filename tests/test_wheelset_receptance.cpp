@@ -289,7 +289,7 @@ BOOST_AUTO_TEST_CASE(receptance_command_writes_the_wheelset_table_and_names_bad_
                          "cross_direction = true\nspeed = \"run\"\nf_min_Hz = 100\nf_max_Hz = 1000\npoints = 5\n";
   const auto csv = dir / "wheelset_receptance.csv", log = dir / "wheelset_receptance.log";
   const std::string cache = " --cache " + test::cache_dir(kModule).string();
-  const std::string run = std::string(RAILVV_BINARY) + " receptance " + deck.string() + " --out " + csv.string() + cache +
+  const std::string run = railvv::test::railvv_binary() + " receptance " + deck.string() + " --out " + csv.string() + cache +
                           " > " + log.string() + " 2>&1";
   BOOST_REQUIRE(std::system(run.c_str()) == 0);
   std::ifstream in(csv);
@@ -300,7 +300,7 @@ BOOST_AUTO_TEST_CASE(receptance_command_writes_the_wheelset_table_and_names_bad_
   while (std::getline(in, line)) ++rows;
   BOOST_TEST(rows == 4 * 5);
   std::ofstream(deck) << wheelset << "[receptance]\nstructure = \"wheelset\"\nposition = \"mid_span\"\n";
-  const int rc = std::system((std::string(RAILVV_BINARY) + " receptance " + deck.string() + " --out " + csv.string() + cache +
+  const int rc = std::system((railvv::test::railvv_binary() + " receptance " + deck.string() + " --out " + csv.string() + cache +
                               " > " + log.string() + " 2>&1").c_str());
   BOOST_TEST(WEXITSTATUS(rc) == 2);
   std::ifstream l(log);

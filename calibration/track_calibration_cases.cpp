@@ -20,7 +20,7 @@ namespace {
 
 using namespace railvv::calibration;
 
-constexpr double kNoise = 0.05;      // the 5 % multiplicative noise
+constexpr double kNoise = 0.05;      // 5 % multiplicative noise on the synthetic data
 constexpr std::uint64_t kSeed = 8;
 constexpr int kQuickPoints = 60;     // per position in --quick mode (the deck has 200)
 

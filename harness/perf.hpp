@@ -26,7 +26,7 @@ struct PerfFigure {
   std::string name;   // e.g. "real-time factor"
   double value = 0.0;
   std::string unit;   // e.g. "s", "us", "x"
-  std::string target;  // e.g. "<= 1 s"; empty when the issue names none
+  std::string target;  // e.g. "<= 1 s"; empty when the project sets none
   std::optional<bool> meets_target;
 };
 

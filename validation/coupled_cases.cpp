@@ -219,7 +219,7 @@ harness::Outcome table2_prediction(const harness::CaseContext& ctx) {
   harness::Outcome out;
   harness::Table table;
   table.name = "table2";
-  table.title = "Steady state under the calibrated boundary (forces of the wheel on the rail, DESIGN.md signs)";
+  table.title = "Steady state under the calibrated boundary (forces of the wheel on the rail, docs/conventions.md signs)";
   table.columns = {"quantity", "flexible model [kN]", "rigid model [kN]"};
   std::array<simulation::SteadyState, 2> steady;
   for (int k = 0; k < 2; ++k) {

@@ -1,5 +1,6 @@
 // Validation of the coupled simulation under rail corrugation against the paper's Section 5.1
-// (issue 7): the harmonics of the contact force and the rigid/flexible difference. Long runs.
+// (docs/modelling.md#corrugation-and-roughness): the harmonics of the contact force and the
+// rigid/flexible difference. Long runs.
 #pragma once
 
 #include "harness/case_registry.hpp"

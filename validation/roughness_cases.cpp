@@ -17,8 +17,9 @@ namespace {
 
 using geometry::Wheel;
 
-// Seeds 1..kSeeds, each giving both rails their own realisation of eq. (42). Five is the issue's
-// minimum; each seed costs one flexible and one rigid run.
+// Seeds 1..kSeeds, each giving both rails their own realisation of eq. (42). Five seeds is the
+// fewest whose spread of extremes says whether the paper's ratios are met rather than one draw's
+// luck; each seed costs one flexible and one rigid run.
 constexpr int kSeeds = 5;
 // The run starts from the steady state of the even track, so the roughness under the wheels
 // switches on at t = 0; 30 ms (two periods of the ~70 Hz P2 resonance, at its damping a decay to

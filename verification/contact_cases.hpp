@@ -1,5 +1,5 @@
-// The wheel-rail contact's verification cases (issue 5), ids verification/contact/<name>:
-// profiles, geometry, flange-jump, hertz, creep, conicity.
+// The wheel-rail contact's verification cases (docs/modelling.md#contact), ids
+// verification/contact/<name>: profiles, geometry, flange-jump, hertz, creep, conicity.
 #pragma once
 
 #include "harness/case_registry.hpp"

@@ -1,5 +1,6 @@
-// Verification of the fast integration path (issue 9): it follows the reference path (the
-// paper-faithful substructured equations with central differences) through the wheel-flat impact.
+// Verification of the fast integration path (docs/modelling.md#fast-path): it follows the reference
+// path (the paper-faithful substructured equations with central differences) through the wheel-flat
+// impact.
 #pragma once
 
 #include "harness/case_registry.hpp"

@@ -1,6 +1,6 @@
-// Verification of the coupled simulation (issue 6): the steady state's equilibrium against the
-// closed-form load balance, and the integrator's convergence in the time step on the wheel-flat
-// impact.
+// Verification of the coupled simulation (docs/modelling.md#steady-state-first): the steady state's
+// equilibrium against the closed-form load balance, and the integrator's convergence in the time
+// step on the wheel-flat impact.
 #pragma once
 
 #include "harness/case_registry.hpp"

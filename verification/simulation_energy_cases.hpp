@@ -1,8 +1,9 @@
 // Verification of the coupled simulation against two conservation/linear-theory closed forms
-// (issue 6): the total mechanical energy of an undamped, frictionless free vibration of the
-// standing wheelset on the track (verification/simulation/energy), and the dynamic contact force
-// of a tiny harmonic rail irregularity against the receptance coupling of wheelset, Hertz spring
-// and track (verification/simulation/linear-limit).
+// (docs/modelling.md#incremental-penetration): the total mechanical energy of an undamped,
+// frictionless free vibration of the standing wheelset on the track
+// (verification/simulation/energy), and the dynamic contact force of a tiny harmonic rail
+// irregularity against the receptance coupling of wheelset, Hertz spring and track
+// (verification/simulation/linear-limit).
 #pragma once
 
 #include "harness/case_registry.hpp"

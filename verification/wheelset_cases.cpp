@@ -480,7 +480,7 @@ harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
            "not for in-plane and mixed modes (up to 28 %): the check uses Omega |n + beta| / 2 pi. The first axle torsion "
            "mode (n = 0) softens by the Omega^2 (A - C) term of eq. (26), omega^2 - Omega^2 int rho |L Phi|^2 (1.7 % at "
            "150 km/h): a property of the linear Eulerian model (no centrifugal prestress), checked against that closed form; "
-           "the n = 0 wheel modes are checked against the issue's 1 %.");
+           "the n = 0 wheel modes are checked against a 1 % shift.");
   return out;
 }
 

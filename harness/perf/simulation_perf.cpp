@@ -1,5 +1,6 @@
-// `railvv perf --only 'simulation/*'`: the real-time factor of the coupled simulation (issue 6:
-// at least 0.2 for the flexible wheelset on the full track), on the paper's curve deck.
+// `railvv perf --only 'simulation/*'`: the real-time factor of the coupled simulation (target: at
+// least 0.2 for the flexible wheelset on the full track; README "Performance"), on the paper's
+// curve deck.
 #include "harness/perf.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/simulation.hpp"
@@ -18,7 +19,7 @@ PerfResult real_time_factor(const PerfContext& ctx, const std::string& wheelset_
   const simulation::SimulationResult r = simulation::simulate(model, steady.state);
   PerfResult out;
   const double rtf = r.real_time_factor();
-  out.figures.push_back({"real-time factor", rtf, "x", wheelset_model == "rigid" ? "" : ">= 0.2 (issue 6)",
+  out.figures.push_back({"real-time factor", rtf, "x", wheelset_model == "rigid" ? "" : ">= 0.2",
                          wheelset_model == "rigid" ? std::optional<bool>() : std::optional<bool>(rtf >= 0.2)});
   out.figures.push_back({"time per step", 1e6 * r.wall_s / r.steps, "us", "", std::nullopt});
   out.figures.push_back({"time step", 1e6 * r.time_step_s, "us", "", std::nullopt});

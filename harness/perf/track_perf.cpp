@@ -1,5 +1,5 @@
 // Track benchmarks: building the Table 1 track model (modes of both rails, support station) and a
-// 1000-frequency receptance of the coupled track (issue 3: <= 1 s and <= 2 s on one core).
+// 1000-frequency receptance of the coupled track (targets <= 1 s and <= 2 s on one core).
 #include <sstream>
 
 #include "harness/perf.hpp"

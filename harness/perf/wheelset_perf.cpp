@@ -1,4 +1,4 @@
-// Wheelset benchmarks (issue 4): the cold modal model of the reference wheelset to 4.3 kHz (mesh, every
+// Wheelset benchmarks: the cold modal model of the reference wheelset to 4.3 kHz (mesh, every
 // harmonic's eigenproblem, the eq. (26) tensors; <= 60 s on one core), the cached load (<= 1 s), and what
 // the coupled simulation pays per step: eq. (26) assembly for a new frame motion and the contact-point
 // mode shapes from the tread table.

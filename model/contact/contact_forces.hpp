@@ -2,7 +2,7 @@
 // from the table's interpolated potential points and the wheel-rail relative motion, the
 // penetrations (eq. 38), Hertz normal forces (eq. 39), creepages (eqs. 40-41, spin included),
 // creep forces (Shen-Hedrick-Elkins or FASTSIM), and their sum in the trajectory frame.
-// Nothing allocates; one call for both wheels and three points each is well under 1 us (SHE).
+// Nothing allocates (it runs inside every time step; `railvv perf --only 'contact/*'` times it).
 //
 //   ContactTable table = ContactTable::build(options);
 //   ContactForceModel model(options);
@@ -68,7 +68,7 @@ struct PointForce {
 struct WheelForces {
   std::array<PointForce, kMaxContactPoints> points{};
   Eigen::Vector3d on_wheel_N = Eigen::Vector3d::Zero();  // sum, trajectory frame (for eq. 26's Q_c)
-  // The force the wheel exerts on the rail, DESIGN.md convention (frame.hpp).
+  // The force the wheel exerts on the rail (docs/conventions.md#reported-contact-forces).
   double vertical_N = 0.0;      // positive downwards
   double lateral_N = 0.0;       // positive along +Y_T, towards the outside of the curve
   double longitudinal_N = 0.0;  // positive along +X_T, the direction of travel

@@ -1,7 +1,7 @@
 // Everything that defines the wheel-rail contact model: profiles and their placement, materials,
 // friction, the creep law and the contact table's range. Filled from the deck's [contact] table by
 // model/deck/contact_deck.hpp; the defaults are the paper's case (S1002 on UIC60 1:40, standard
-// gauge) with the choices DESIGN.md records (friction 0.3).
+// gauge) with the choices the paper leaves open (friction 0.3: docs/modelling.md#friction).
 #pragma once
 
 #include <string>
@@ -20,7 +20,7 @@ struct ContactOptions {
 
   double youngs_modulus_Pa = 210e9;     // wheel and rail steel
   double poisson_ratio = 0.3;
-  double friction = 0.3;                // DESIGN.md: not given by the paper
+  double friction = 0.3;                // not given by the paper: docs/modelling.md#friction
   CreepLaw creep_law = CreepLaw::shen_hedrick_elkins;
   int fastsim_cells = 30;               // FASTSIM cells along x and strips along y
 

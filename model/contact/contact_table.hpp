@@ -9,7 +9,7 @@
 // so that interpolation in y never mixes two different points. A slot interpolates between two
 // rows only where it is active in both.
 //
-//   ContactTable table = ContactTable::build(options);          // ~0.1 s for 481 positions
+//   ContactTable table = ContactTable::build(options);          // 481 positions by default
 //   WheelContactGeometry g;
 //   table.interpolate(Wheel::outer, y_m, g);                    // no allocation
 //   for (int i = 0; i < g.count; ++i) if (g.points[i].active) ...

@@ -5,7 +5,8 @@
 //   simulation::Scenario s = deck::read_scenario(deck::Deck::load("case.toml"));
 //
 // [run]: speed_kmh or speed_m_s (not both; default 150 km/h), duration_s, time_step_s,
-// output_step_s, start_position_m. [primary_suspension] and [boundary]: the keys of DESIGN.md.
+// output_step_s, start_position_m. [primary_suspension] and [boundary]: README "Deck reference"
+// and docs/modelling.md#boundary-conditions-at-the-suspension-seats.
 // The nominal rolling radius is wheelset.nominal_radius_m; contact.nominal_radius_m may repeat it
 // but must not contradict it.
 #pragma once

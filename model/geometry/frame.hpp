@@ -9,7 +9,8 @@
 // The `outer` wheel and rail are at Y_T > 0, the `inner` ones at Y_T < 0 (on tangent track, outer
 // = left). The curve's centre lies at Y_T = -R, so the trajectory frame yaws at -V/R about Z_T;
 // the cant raises the outer rail (a positive rotation about X_T). The wheelset's spin about Y_T is
-// positive when rolling forward (spin velocity Omega*J*u, J as in wheelset-equations.md).
+// positive when rolling forward (spin velocity Omega*J*u, J as in
+// docs/modelling.md#wheelset-in-eulerian-modal-coordinates).
 // A lateral displacement y > 0 moves the wheelset towards the outer rail; a positive yaw angle of
 // attack turns its heading towards the outer rail (the flange of the leading wheelset attacks).
 //
@@ -17,9 +18,9 @@
 // distance from the track centre line, positive outwards (towards the field side of that rail).
 // Profiles themselves use their own frames (model/geometry/profile.hpp).
 //
-// Reported contact forces (DESIGN.md) are those the wheel exerts on the rail, in the trajectory
-// frame: vertical positive downwards, lateral positive along +Y_T (towards the outside of the
-// curve), longitudinal positive along +X_T (direction of travel).
+// Reported contact forces (docs/conventions.md#reported-contact-forces) are those the wheel exerts
+// on the rail, in the trajectory frame: vertical positive downwards, lateral positive along +Y_T
+// (towards the outside of the curve), longitudinal positive along +X_T (direction of travel).
 #pragma once
 
 #include <array>

@@ -3,9 +3,9 @@
 // (FastIntegrator), whose off-diagonal stiffness and damping couple a wheelset mode only to modes
 // of its own circumferential harmonic n on tangent track, and to n +- 1, n +- 2 in a curve.
 //
-// Why: the dense 126 x 252 product streamed 254 kB per step, 3 us of a flexible step (11 % of
-// it). Grouped by (harmonic, set) the blocks that carry anything are 8 % of the matrix on the
-// tangent and about 30 % in the curve.
+// Why: the dense 126 x 252 product streamed 254 kB per step, a tenth of a flexible fast step
+// (`railvv perf --only 'fast-path/*'`). Grouped by (harmonic, set) the blocks that carry anything
+// are 8 % of the matrix on the tangent and about 30 % in the curve.
 //
 // A block is dropped when every entry is at most zero_tolerance times the largest |entry| of
 // the matrix. The default 1e-12 drops round-off only: eq. (26)'s integrals of two different

@@ -109,7 +109,8 @@ class CoupledModel {
   // removed. Linearising the finite spin rotation in Eulerian coordinates leaves two artefacts
   // that grow with the spin angle: a convective velocity Omega (L Phi_s) q_s at the contact
   // points and a negative stiffness Omega^2 (A - C)_ss = -Omega^2 on the spin (identity 1 of
-  // wheelset-equations.md makes every other entry of its row and column of A - C vanish). The
+  // docs/modelling.md#terms-of-eq-26 makes every other entry of its row and column of A - C
+  // vanish; docs/modelling.md#the-spin-coordinate-is-cyclic). The
   // stiffness row and column of the spin mode are therefore zero, and every position-dependent
   // term reads configuration(q).
   Eigen::VectorXd configuration(const Eigen::VectorXd& q) const;

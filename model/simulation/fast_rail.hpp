@@ -13,12 +13,12 @@
 // distribute, correct) become one. The arithmetic is that of ExactOscillators, RailPointSampler
 // and BlochSupports mode by mode (tests/test_fast_path.cpp checks it against them).
 //
-// The pass is in single precision (Real): it is the largest part of a fast step (on the paper's
-// model ~7.5 of ~17-21 us in double; `railvv perf --only 'fast-path/*'`, "the rails' passes") and
-// bound by its arithmetic, so twice the lanes per vector make it about a third cheaper (the track's
-// part of a step 10.5 -> 8.2 us). Its round-off, ~1e-7 of each sum and of each step's correction,
-// is four orders below what the fast step itself differs from the converged reference (1e-3 of
-// the forces, issue 9's agreement; no agreement figure of the perf moves by more than 1e-4 %).
+// The pass is in single precision (Real): it is the largest part of a fast step (`railvv perf
+// --only 'fast-path/*'`, "the rails' passes"; figures in the README's Performance section) and
+// bound by its arithmetic, so twice the lanes per vector make it about a third cheaper. Its
+// round-off, ~1e-7 of each sum and of each step's correction, is four orders below what the fast
+// step itself differs from the converged reference (1e-3 of the forces, the fast path's agreement
+// target, docs/modelling.md#fast-path; no agreement figure of the perf moves by more than 1e-4 %).
 // The coefficients are computed in double and rounded once; the interface (states, motions,
 // station harmonics, loads) stays double. A mode's rounded step decays within 1e-7 of its exact
 // e^{-zeta omega h}: the slowest free-rail modes (0.5 Hz, 4e-7 per 13.9 us step) keep little of

@@ -1,4 +1,4 @@
-// How the fast path's cost grows with the model's size (issue 9's scaling figures): the
+// How the fast path's cost grows with the model's size (`railvv perf`'s scaling figures): the
 // real-time factor of FastIntegrator against the number of wheelset modes (wheelset
 // max_frequency_Hz, rigid included), the rails' cut-off frequency (track max_frequency_Hz, hence
 // rail modes) and the number of sleepers, each swept from a base scenario with the others kept.

@@ -5,7 +5,7 @@
 //   s.append("outer_vertical_N", value);        // the unit is the name's suffix: N
 //   s.write_csv("out/forces.csv");               // header t_s,outer_vertical_N,...; SI values
 //
-// Names follow the CSV convention of DESIGN.md: the unit is the last '_' suffix (t_s, f_Hz,
+// Names follow docs/conventions.md#units-and-names: the unit is the last '_' suffix (t_s, f_Hz,
 // outer_vertical_N, penetration_m; 1 for a ratio). A non-finite sample is refused where it is
 // appended, with the channel and time named, so a diverging run never reaches a CSV as NaN.
 #pragma once

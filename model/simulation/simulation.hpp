@@ -1,7 +1,7 @@
 // One coupled run: integrates the CoupledModel from a starting state over the run's duration and
-// records the outputs of DESIGN.md as Signals (forces the wheel exerts on the rail, per wheel:
-// vertical positive downwards, lateral towards the outside of the curve, longitudinal along the
-// direction of travel).
+// records the outputs of docs/conventions.md#signals as Signals (forces the wheel exerts on the
+// rail, per wheel: vertical positive downwards, lateral towards the outside of the curve,
+// longitudinal along the direction of travel).
 //
 //   CoupledModel model = CoupledModel::build(scenario, cache_dir);
 //   SimulationResult r = simulate(model, model.initial_state(), {}, [](double f) { ... });
@@ -49,7 +49,8 @@ struct SimulationResult {
 double default_time_step_s(const CoupledModel& model);
 // The fast path's step (FastIntegrator): three times the reference's default (about 13.9 us on
 // the paper's model, 3/8 of the explicit stability limit), the largest whole multiple at which the
-// fast path stays within the 0.5 % on peaks and 1 % RMS of the reference run at a quarter
+// fast path stays within its agreement target (docs/modelling.md#fast-path: 0.5 % on peaks and
+// 1 % RMS) of the reference run at a quarter
 // of its default step on the full tangent wheel flat (0.2 s; longitudinal force RMS 0.69 %) and
 // the curve wheel flat (vertical, lateral, longitudinal, both wheels). The error is second order
 // in the step: on the curve wheel flat's impact (0.07 s) the worst RMS difference is 0.33 / 0.59 /

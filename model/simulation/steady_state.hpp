@@ -1,8 +1,8 @@
-// The steady state of the coupled system in the moving frame (Section 2.2, DESIGN.md "static
-// equilibrium first"): the wheelset's modal coordinates under gravity, the frame's inertial
-// loads, the boundary forces and the contact forces, with the track statically deflected under
-// those contact forces and every acceleration zero. Every run starts from it, so that no
-// start-up transient of the wheelset or the track reaches a checked window.
+// The steady state of the coupled system in the moving frame (Section 2.2 of the paper;
+// docs/modelling.md#steady-state-first): the wheelset's modal coordinates under gravity, the
+// frame's inertial loads, the boundary forces and the contact forces, with the track statically
+// deflected under those contact forces and every acceleration zero. Every run starts from it, so
+// that no start-up transient of the wheelset or the track reaches a checked window.
 //
 //   SteadyState ss = solve_steady_state(model);   // throws SteadyStateError with a diagnostic
 //   SimulationResult r = simulate(model, ss.state);

@@ -14,7 +14,8 @@
 //   Eigen::MatrixXd V = integ.integrate({Eigen::Matrix3d::Identity(), Operator::L});   // eq. (14)
 //
 // L = sum_i u~_i d/du_i is d/dtheta; sum_ij u~_i u~_j d2/du_i du_j = L^2 + r d/dr and
-// sum_{i=1,3} u_i d/du_i = r d/dr (see wheelset-equations.md), so A = L^2 + radial, C = radial.
+// sum_{i=1,3} u_i d/du_i = r d/dr (docs/modelling.md#terms-of-eq-26), so A = L^2 + radial,
+// C = radial.
 #pragma once
 
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
 // Every matrix and vector of eq. (26), the wheelset's equation of motion in Eulerian modal
-// coordinates q (see wheelset-equations.md for the derivation and the property of each term):
+// coordinates q (docs/modelling.md#terms-of-eq-26 gives the origin and the property of each term):
 //
 //   q'' + (2 Omega V + 2 P) q' + (Omega^2 (A - C) + 2 Omega S + R - B + D) q
 //       = Omega^2 c - 2 Omega U - H + N - G + Q_c + Q_s

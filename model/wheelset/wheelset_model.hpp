@@ -2,7 +2,7 @@
 // the eq. (26) tensors, built once and cached on disk.
 //
 //   WheelsetOptions opts = ...;                       // model/deck/wheelset_deck.hpp reads [wheelset]
-//   WheelsetModel ws = WheelsetModel::build(opts, cache_dir);   // cold: seconds; cached: < 1 s
+//   WheelsetModel ws = WheelsetModel::build(opts, cache_dir);   // once, then from the cache
 //   Eq26 e = ws.equations(FrameMotion::steady_curve(V, R, cant, opts.nominal_radius_m));
 //   SurfaceModeTable outer = ws.surface_table(+1);    // Phi, L Phi on the outer wheel (+Y_T, theta = pi)
 //   PointModes box = ws.sampler().axle_box(+opts.axle_box_y_m);

@@ -1,0 +1,86 @@
+# The layer and citation check (ctest: `layers`), run as
+#   cmake -DSOURCE_DIR=<checkout> -P tests/check_layers.cmake
+# It fails, printing file:line of every offence, when
+#  - a file under model/ includes a project header outside model/ (`#include "..."` whose path does
+#    not start with model/): the physics knows nothing above it (docs/architecture.md#layers);
+#    third-party headers (`#include <...>`) are fine;
+#  - the code cites a ticket or an outside document ("issue <n>", "issue #", "the issue's",
+#    DESIGN.md, wheelset-equations.md) instead of docs/ or the paper: a clone of the repository
+#    has neither (docs/architecture.md#citations).
+# Scanned for citations: model/ harness/ reports/ verification/ validation/ calibration/ tests/
+# fuzz/ cmake/ .ci/, the *.cpp, *.hpp and *.py files of references/, CMakeLists.txt and railvv.
+# Not scanned: docs/ and README.md (which tell the history) and the data of references/ (check
+# tables, profiles), whose provenance may name where a value came from.
+if(NOT SOURCE_DIR)
+  message(FATAL_ERROR "check_layers.cmake: pass -DSOURCE_DIR=<the repository root>")
+endif()
+
+set(offences 0)
+
+# Appends "file:line: what: text" for every line of `file` that matches `regex` and, when
+# `exclude` is not empty, does not match `exclude`.
+function(scan file regex exclude what)
+  file(STRINGS "${file}" hits REGEX "${regex}" ENCODING UTF-8)
+  if(NOT hits)
+    return()
+  endif()
+  file(READ "${file}" rest)
+  set(consumed 0)
+  foreach(hit IN LISTS hits)
+    # A line holding ';' arrives as several list items; each is searched on its own.
+    if(NOT hit MATCHES "${regex}")
+      continue()
+    endif()
+    if(NOT exclude STREQUAL "" AND hit MATCHES "${exclude}")
+      continue()
+    endif()
+    string(FIND "${rest}" "${hit}" at)
+    set(line "?")
+    if(at GREATER_EQUAL 0)
+      string(SUBSTRING "${rest}" 0 ${at} before)
+      string(REGEX MATCHALL "\n" newlines "${before}")
+      list(LENGTH newlines n)
+      math(EXPR line "${consumed} + ${n} + 1")
+      math(EXPR consumed "${consumed} + ${n}")
+      string(LENGTH "${hit}" len)
+      math(EXPR cut "${at} + ${len}")
+      string(SUBSTRING "${rest}" ${cut} -1 rest)
+    endif()
+    file(RELATIVE_PATH relative "${SOURCE_DIR}" "${file}")
+    string(STRIP "${hit}" shown)
+    message("${relative}:${line}: ${what}: ${shown}")
+    math(EXPR offences "${offences} + 1")
+  endforeach()
+  set(offences ${offences} PARENT_SCOPE)
+endfunction()
+
+# 1. model/ includes nothing of the project outside model/.
+file(GLOB_RECURSE model_files "${SOURCE_DIR}/model/*.hpp" "${SOURCE_DIR}/model/*.cpp"
+  "${SOURCE_DIR}/model/*.h")
+foreach(f IN LISTS model_files)
+  scan("${f}" "^[ \t]*#[ \t]*include[ \t]*\"" "^[ \t]*#[ \t]*include[ \t]*\"model/"
+    "model/ includes a header outside model/")
+endforeach()
+
+# 2. No citation of tickets or outside design documents in the code.
+set(cited "[Ii]ssue [0-9]|[Ii]ssue #|[Tt]he issue's|DESIGN\\.md|wheelset-equations\\.md")
+set(code_files "${SOURCE_DIR}/CMakeLists.txt" "${SOURCE_DIR}/railvv")
+foreach(dir model harness reports verification validation calibration tests fuzz cmake .ci)
+  file(GLOB_RECURSE in_dir "${SOURCE_DIR}/${dir}/*")
+  list(APPEND code_files ${in_dir})
+endforeach()
+file(GLOB_RECURSE reference_code "${SOURCE_DIR}/references/*.cpp" "${SOURCE_DIR}/references/*.hpp"
+  "${SOURCE_DIR}/references/*.py")
+list(APPEND code_files ${reference_code})
+foreach(f IN LISTS code_files)
+  if(EXISTS "${f}" AND NOT IS_DIRECTORY "${f}" AND NOT f MATCHES "/check_layers\\.cmake$")
+    scan("${f}" "${cited}" "" "cites an issue or an outside document (cite docs/ or the paper)")
+  endif()
+endforeach()
+
+if(offences GREATER 0)
+  message(FATAL_ERROR "check_layers: ${offences} offence(s) above")
+endif()
+list(LENGTH model_files n_model)
+list(LENGTH code_files n_code)
+message("check_layers: ${n_model} model/ files include only model/ headers; ${n_code} files cite no issue or outside document")

@@ -6,11 +6,13 @@
 #    third-party headers (`#include <...>`) are fine;
 #  - the code cites a ticket or an outside document ("issue <n>", "issue #", "the issue's",
 #    DESIGN.md, wheelset-equations.md) instead of docs/ or the paper: a clone of the repository
-#    has neither (docs/architecture.md#citations).
+#    has neither (docs/architecture.md#citations);
+#  - the code cites a section of docs/ (`docs/modelling.md#wheel-flat`) that no heading there has.
 # Scanned for citations: model/ harness/ reports/ verification/ validation/ calibration/ tests/
 # fuzz/ cmake/ .ci/, the *.cpp, *.hpp and *.py files of references/, CMakeLists.txt and railvv.
 # Not scanned: docs/ and README.md (which tell the history) and the data of references/ (check
 # tables, profiles), whose provenance may name where a value came from.
+cmake_minimum_required(VERSION 3.25)
 if(NOT SOURCE_DIR)
   message(FATAL_ERROR "check_layers.cmake: pass -DSOURCE_DIR=<the repository root>")
 endif()
@@ -78,9 +80,46 @@ foreach(f IN LISTS code_files)
   endif()
 endforeach()
 
+# 3. Every docs/<page>.md#<anchor> the code cites names a heading of that page (GitHub's anchors:
+# lower case, punctuation dropped, spaces as hyphens), so that a renamed section is caught.
+set(anchors "")
+file(GLOB pages "${SOURCE_DIR}/docs/*.md")
+foreach(page IN LISTS pages)
+  get_filename_component(page_name "${page}" NAME)
+  file(STRINGS "${page}" headings REGEX "^#+ " ENCODING UTF-8)
+  foreach(heading IN LISTS headings)
+    string(REGEX REPLACE "^#+ +" "" anchor "${heading}")
+    string(STRIP "${anchor}" anchor)
+    string(TOLOWER "${anchor}" anchor)
+    string(REGEX REPLACE "[^a-z0-9 _-]" "" anchor "${anchor}")
+    string(REPLACE " " "-" anchor "${anchor}")
+    list(APPEND anchors "docs/${page_name}#${anchor}")
+  endforeach()
+endforeach()
+set(cite "docs/[a-z_]+\\.md#[a-z0-9_-]+")
+foreach(f IN LISTS code_files)
+  if(EXISTS "${f}" AND NOT IS_DIRECTORY "${f}")
+    file(STRINGS "${f}" lines REGEX "${cite}" ENCODING UTF-8)
+    set(missing "")
+    foreach(line IN LISTS lines)
+      string(REGEX MATCHALL "${cite}" refs "${line}")
+      foreach(ref IN LISTS refs)
+        if(NOT ref IN_LIST anchors AND NOT ref IN_LIST missing)
+          list(APPEND missing "${ref}")
+        endif()
+      endforeach()
+    endforeach()
+    foreach(ref IN LISTS missing)
+      string(REPLACE "." "\\." ref_regex "${ref}")
+      scan("${f}" "${ref_regex}([^a-z0-9_-]|$)" "" "cites a docs/ section that does not exist")
+    endforeach()
+  endif()
+endforeach()
+
 if(offences GREATER 0)
   message(FATAL_ERROR "check_layers: ${offences} offence(s) above")
 endif()
 list(LENGTH model_files n_model)
 list(LENGTH code_files n_code)
-message("check_layers: ${n_model} model/ files include only model/ headers; ${n_code} files cite no issue or outside document")
+list(LENGTH anchors n_anchors)
+message("check_layers: ${n_model} model/ files include only model/ headers; ${n_code} files cite no issue or outside document and only existing docs/ sections (${n_anchors} headings)")

@@ -9,8 +9,8 @@
 // The `outer` wheel and rail are at Y_T > 0, the `inner` ones at Y_T < 0 (on tangent track, outer
 // = left). The curve's centre lies at Y_T = -R, so the trajectory frame yaws at -V/R about Z_T;
 // the cant raises the outer rail (a positive rotation about X_T). The wheelset's spin about Y_T is
-// positive when rolling forward (spin velocity Omega*J*u, J as in
-// docs/modelling.md#wheelset-in-eulerian-modal-coordinates).
+// positive when rolling forward (spin velocity Omega*J*u, J as in eq. (2) of the paper;
+// docs/conventions.md#wheelset-coordinates-and-angles).
 // A lateral displacement y > 0 moves the wheelset towards the outer rail; a positive yaw angle of
 // attack turns its heading towards the outer rail (the flange of the leading wheelset attacks).
 //

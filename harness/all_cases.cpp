@@ -11,6 +11,7 @@
 #include "verification/fast_path_cases.hpp"
 #include "verification/track_cases.hpp"
 #include "verification/wheelset_cases.hpp"
+#include "verification/wheelset_cutoff_cases.hpp"
 #include "verification/wheelset_receptance_cases.hpp"
 
 namespace railvv::harness {
@@ -22,6 +23,7 @@ CaseRegistry all_cases() {
   verification::add_track_cases(registry);
   verification::add_wheelset_cases(registry);
   verification::add_wheelset_receptance_cases(registry);
+  verification::add_wheelset_cutoff_cases(registry);
   verification::add_simulation_cases(registry);
   verification::add_simulation_energy_cases(registry);
   verification::add_fast_path_cases(registry);

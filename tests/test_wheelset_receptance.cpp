@@ -15,6 +15,9 @@
 #include "model/deck/scenario_deck.hpp"
 #include "model/deck/track_deck.hpp"
 #include "model/deck/wheelset_deck.hpp"
+#include "model/contact/contact_table.hpp"
+#include "model/simulation/contact_patches.hpp"
+#include "model/wheelset/contact_patch.hpp"
 #include "model/wheelset/harmonic_field.hpp"
 #include "model/wheelset/modal_receptance.hpp"
 #include "model/wheelset/wheelset_model.hpp"
@@ -210,7 +213,118 @@ BOOST_AUTO_TEST_CASE(static_flexibility_holds_more_than_the_kept_modes) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+BOOST_AUTO_TEST_SUITE(contact_patch)
+
+// Means over the unit disc with the Hertz weight sqrt(1 - rho^2): int rho^(2k+1) sqrt(1 - rho^2) drho
+// = B(k + 1, 3/2) / 2, so <rho^2> = (4/15) / (2/3) = 2/5 and <rho^4> = (16/105) / (2/3) = 8/35; with
+// <cos^2> = 1/2, <cos^4> = 3/8, <cos^2 sin^2> = 1/8: <xi^2> = 1/5, <xi^4> = 3/35, <xi^2 eta^2> = 1/35.
+// (A uniform mean would give <xi^2> = 1/4: the checks tell the pressure weighting from it.)
+BOOST_AUTO_TEST_CASE(hertz_mean_of_polynomials_against_the_closed_forms) {
+  const ContactPatch e{0.007, 0.004};
+  const double a = e.a_m, b = e.b_m;
+  auto mean = [&](auto f) { return hertz_mean(e, f); };
+  BOOST_TEST(mean([](double, double) { return 1.0; }) == 1.0, boost::test_tools::tolerance(1e-14));
+  // A shape linear across the ellipse averages to its centre value.
+  BOOST_TEST(std::abs(mean([](double x, double s) { return 2.5 + 300.0 * x - 700.0 * s; }) - 2.5) <= 1e-14);
+  // A quadratic: c + (k_xx a^2 + k_ss b^2) / 5; the x s term and the odd ones average out.
+  const double c = 1.0, kxx = 4.0e4, kxs = -3.0e5, kss = 9.0e4;
+  const double quadratic = mean([&](double x, double s) { return c + 50.0 * x + 20.0 * s + kxx * x * x + kxs * x * s + kss * s * s; });
+  BOOST_TEST(std::abs(quadratic - (c + (kxx * a * a + kss * b * b) / 5.0)) <= 1e-14);
+  // Degree 4 and 5, where the 12-node rule is still exact.
+  BOOST_TEST(mean([](double x, double) { return x * x * x * x; }) == 3.0 * std::pow(a, 4) / 35.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(mean([](double x, double s) { return x * x * s * s; }) == a * a * b * b / 35.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(std::abs(mean([&](double x, double s) { return x * x * x * s * s / (a * a * a * b * b); })) <= 1e-14);
+  // Beyond polynomials: the pressure's marginal along x is 3/4 (1 - u^2) (u = x / a), so
+  // <cos(k x)> = 3 (sin z - z cos z) / z^3, z = k a; the rule's error starts at z^6 / 15120 (4e-6 at z = 0.5).
+  for (double z : {0.2, 0.5}) {
+    const double k = z / a, exact = 3.0 * (std::sin(z) - z * std::cos(z)) / (z * z * z);
+    BOOST_TEST(std::abs(mean([&](double x, double) { return std::cos(k * x); }) - exact) <= 5e-6 * std::pow(z / 0.5, 6));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(contact_modes_over_the_ellipse_of_a_real_wheel) {
+  const WheelsetModel& ws = coarse_model();
+  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const PointModes point = contact_modes(ws.sampler(), ws.section(), p.y_m, std::numbers::pi, nullptr);
+  BOOST_TEST((point.phi - ws.sampler().at_meridian(p.y_m, p.r_m, std::numbers::pi).phi).norm() == 0.0);
+  const ContactPatch none{0.0, 0.0}, e{0.0065, 0.0045};
+  const PointModes collapsed = contact_modes(ws.sampler(), ws.section(), p.y_m, std::numbers::pi, &none);
+  BOOST_TEST((collapsed.phi - point.phi).norm() <= 1e-14 * point.phi.norm());
+  const PointModes mean = contact_modes(ws.sampler(), ws.section(), p.y_m, std::numbers::pi, &e);
+  // An independent mean: a 40 x 64 polar midpoint grid with the Hertz weight, the ellipse laid on
+  // the outline by arc length (the outline is straight on the tread at this scale) and on the
+  // wheel's circle by angle x / r. Its own error is O(1 / 40^2) of the shapes' curvature term.
+  const double h = 0.5e-4;
+  const double slope = (ws.section().outer_radius_at(p.y_m + h) - ws.section().outer_radius_at(p.y_m - h)) / (2.0 * h);
+  Eigen::Matrix3Xd reference = Eigen::Matrix3Xd::Zero(3, ws.mode_count());
+  double total = 0.0;
+  for (int i = 0; i < 40; ++i)
+    for (int k = 0; k < 64; ++k) {
+      const double rho = (i + 0.5) / 40.0, phi = kTwoPi * (k + 0.5) / 64.0;
+      const double w = rho * std::sqrt(1.0 - rho * rho);
+      const double y = p.y_m + e.b_m * rho * std::sin(phi) / std::sqrt(1.0 + slope * slope);
+      reference += w * ws.sampler().at_meridian(y, ws.section().outer_radius_at(y), std::numbers::pi + e.a_m * rho * std::cos(phi) / p.r_m).phi;
+      total += w;
+    }
+  reference /= total;
+  // Rigid translations are uniform fields (the same vector at the tread and at the axle-box seat).
+  const Eigen::Matrix3Xd seat = ws.sampler().axle_box(1.0).phi;
+  int changed = 0, translations = 0;
+  for (int m = 0; m < ws.mode_count(); ++m) {
+    const double scale = std::max(point.phi.col(m).norm(), reference.col(m).norm());
+    BOOST_TEST((mean.phi.col(m) - reference.col(m)).norm() <= 2e-4 * scale, "mode " << m);
+    if ((mean.phi.col(m) - point.phi.col(m)).norm() > 1e-6 * scale) ++changed;
+    if (ws.basis().modes[m].rigid && (seat.col(m) - point.phi.col(m)).norm() <= 1e-9 * scale) {
+      ++translations;  // a uniform field's mean is its value
+      BOOST_TEST((mean.phi.col(m) - point.phi.col(m)).norm() <= 1e-12 * scale, "mode " << m);
+    }
+  }
+  BOOST_TEST(translations == 3);
+  // The averaging changes the elastic shapes (it is not the point value under another name).
+  BOOST_TEST(changed > 0);
+  // The coupled model's table rows are these means.
+  const double y_row = p.y_m;
+  const SurfaceModeTable table(ws.basis(), ws.section(), y_row - 0.01, y_row + 0.01, 0.5e-3, std::numbers::pi,
+                               [&](double) { return e; });
+  Eigen::Matrix3Xd phi(3, ws.mode_count()), L_phi(3, ws.mode_count());
+  table.evaluate(y_row, phi, L_phi);
+  BOOST_TEST((phi - mean.phi).norm() <= 1e-12 * mean.phi.norm());
+  BOOST_TEST((L_phi - mean.L_phi).norm() <= 1e-12 * mean.L_phi.norm());
+}
+
+BOOST_AUTO_TEST_CASE(nominal_patches_are_the_tables_ellipses_at_the_wheel_load) {
+  const contact::ContactTable table = contact::ContactTable::build(contact::ContactOptions{});
+  const double load_N = 0.5 * 120e3, scale = std::cbrt(load_N / table.options().reference_load_N);
+  const simulation::NominalContactPatches patches(table, geometry::Wheel::outer, load_N);
+  // The centred wheelset's geometric point on the outer wheel.
+  contact::WheelContactGeometry g;
+  table.interpolate(geometry::Wheel::outer, 0.0, g);
+  const contact::ContactPoint& c = g.points[contact::primary_point(g)];
+  const ContactPatch at = patches.at(c.y_wheel_m);
+  BOOST_TEST(at.a_m == scale * c.a_ref_m, boost::test_tools::tolerance(1e-9));
+  BOOST_TEST(at.b_m == scale * c.b_ref_m, boost::test_tools::tolerance(1e-9));
+  // By the section's y on the outer wheel: y = taping half distance + y_wheel.
+  const double s_w = table.options().layout.taping_half_distance_m();
+  const ContactPatch by_y = patches.by_surface_y(geometry::Wheel::outer, s_w)(s_w + c.y_wheel_m);
+  BOOST_TEST(by_y.a_m == at.a_m);
+  // A few-millimetre ellipse on the tread of a 920 mm wheel at 60 kN.
+  BOOST_TEST(at.a_m > 3e-3);
+  BOOST_TEST(at.a_m < 1e-2);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
 BOOST_AUTO_TEST_SUITE(deck_keys)
+
+BOOST_AUTO_TEST_CASE(wheelset_contact_shape_key) {
+  auto read = [](const std::string& text) { return deck::read_wheelset_options(deck::Deck::parse(text, "w.toml").root()); };
+  BOOST_TEST((read("").contact_shape == ContactShape::point));
+  BOOST_TEST((read("[wheelset]\ncontact_shape = \"patch\"\n").contact_shape == ContactShape::patch));
+  const std::string e = test::error_of<deck::DeckError>([&] { read("[wheelset]\ncontact_shape = \"ellipse\"\n"); });
+  BOOST_TEST(contains(e, "w.toml:2"));
+  BOOST_TEST(contains(e, "wheelset.contact_shape"));
+  BOOST_TEST(contains(e, "\"point\", \"patch\""));
+}
 
 BOOST_AUTO_TEST_CASE(wheelset_receptance_keys) {
   const deck::Deck d = deck::Deck::parse(R"(

@@ -4,7 +4,8 @@
 //     [track.lateral], [curve]; columns f_Hz,position,direction,receptance_m_per_N,phase_deg.
 //   structure = "wheelset": the deck's [wheelset] at its contact points, the modal sum the coupled
 //     model integrates (at rest, or at the [run] speed in the [curve]); columns f_Hz,position,
-//     direction,response,response_direction,receptance_m_per_N,phase_deg,real_m_per_N,imag_m_per_N.
+//     direction,response,response_direction,receptance_m_per_N,phase_deg,real_m_per_N,imag_m_per_N;
+//     [wheelset] contact_shape = "patch" averages the shapes over the deck's contact ellipses.
 #include <CLI/CLI.hpp>
 
 #include <cmath>
@@ -20,6 +21,7 @@
 #include "model/deck/scenario_deck.hpp"
 #include "model/deck/track_deck.hpp"
 #include "model/io/atomic_file.hpp"
+#include "model/simulation/contact_patches.hpp"
 #include "model/track/receptance_curve.hpp"
 #include "model/track/track.hpp"
 #include "model/wheelset/wheelset_receptance.hpp"
@@ -63,7 +65,17 @@ void wheelset_receptance(const deck::Deck& d, const std::string& deck_file, cons
       motion = wheelset::FrameMotion::steady_curve(s.run.speed_m_s, radius, s.cant_angle_rad(), s.wheelset.nominal_radius_m);
     }
     const wheelset::ModalDynamics dynamics = wheelset::ModalDynamics::of(model, motion);
-    const auto rows = wheelset::wheelset_receptance_curve(model, dynamics, request.options);
+    wheelset::WheelsetReceptanceOptions options = request.options;
+    if (s.wheelset.contact_shape == wheelset::ContactShape::patch) {
+      // The coupled model's ellipses: the deck's contact table at the nominal wheel load.
+      const auto table = std::make_shared<const contact::ContactTable>(contact::ContactTable::build(s.contact));
+      const double load_N = 0.5 * s.wheelset.axle_load_N, y_wheel = options.contact_y_m;
+      options.patch = [table, load_N, y_wheel](int side) {
+        const geometry::Wheel w = side > 0 ? geometry::Wheel::outer : geometry::Wheel::inner;
+        return simulation::NominalContactPatches(*table, w, load_N).at(y_wheel);
+      };
+    }
+    const auto rows = wheelset::wheelset_receptance_curve(model, dynamics, options);
     io::AtomicFile out(out_file);
     out.stream() << "f_Hz,position,direction,response,response_direction,receptance_m_per_N,phase_deg,real_m_per_N,"
                     "imag_m_per_N\n"

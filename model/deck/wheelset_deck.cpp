@@ -13,6 +13,8 @@ wheelset::WheelsetOptions read_wheelset_options(Table root) {
   o.axle_load_N = t.number("axle_load_N", 120e3, Range::positive("N"));
   o.axle_box_y_m = t.number("axle_box_y_m", 1.0, Range::positive("m"));
   o.rolling_circle_y_m = t.number("rolling_circle_y_m", 0.75, Range::positive("m"));
+  o.contact_shape = t.choice("contact_shape", "point", {"point", "patch"}) == "patch" ? wheelset::ContactShape::patch
+                                                                                       : wheelset::ContactShape::point;
   o.material.youngs_modulus_Pa = t.number("youngs_modulus_Pa", 210e9, Range::positive("Pa"));
   o.material.poisson_ratio = t.number("poisson_ratio", 0.3, {0.0, 0.5, true, false, ""});
   o.material.density_kg_per_m3 = t.number("density_kg_per_m3", 7850.0, Range::positive("kg/m3"));

@@ -71,7 +71,7 @@ PointModes ModeSampler::at(const Eigen::Vector3d& u) const {
 }
 
 SurfaceModeTable::SurfaceModeTable(const ModalBasis& basis, const geometry::WheelsetSection& section,
-                                   double y_from, double y_to, double step, double theta)
+                                   double y_from, double y_to, double step, double theta, const PatchAt& patch_at)
     : y0_(y_from), theta_(theta) {
   if (!(y_to > y_from) || !(step > 0.0)) throw std::invalid_argument("SurfaceModeTable: empty y range");
   const int n = static_cast<int>(std::ceil((y_to - y_from) / step - 1e-9)) + 1;
@@ -79,7 +79,9 @@ SurfaceModeTable::SurfaceModeTable(const ModalBasis& basis, const geometry::Whee
   const ModeSampler sampler(basis);
   for (int k = 0; k < n; ++k) {
     const double y = y_from + k * step_;
-    const PointModes p = sampler.at_meridian(y, section.outer_radius_at(y), theta);
+    ContactPatch patch;
+    if (patch_at) patch = patch_at(y);
+    const PointModes p = contact_modes(sampler, section, y, theta, patch_at ? &patch : nullptr);
     phi_.push_back(p.phi.transpose());
     L_phi_.push_back(p.L_phi.transpose());
   }

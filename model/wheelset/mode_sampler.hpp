@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "model/geometry/wheelset_section.hpp"
+#include "model/wheelset/contact_patch.hpp"
 #include "model/wheelset/modal_analysis.hpp"
 
 namespace railvv::wheelset {
@@ -53,11 +54,12 @@ class ModeSampler {
 };
 
 // Phi and L Phi tabulated on the outer surface r(y) of the section (a wheel's tread and flange) for
-// y in [y_from, y_to], at angle theta.
+// y in [y_from, y_to], at angle theta: at each row the shapes at a contact there (contact_modes),
+// the point itself when patch_at is empty, else their mean over the ellipse patch_at(y).
 class SurfaceModeTable {
  public:
   SurfaceModeTable(const ModalBasis& basis, const geometry::WheelsetSection& section, double y_from_m,
-                   double y_to_m, double step_m, double theta_rad);
+                   double y_to_m, double step_m, double theta_rad, const PatchAt& patch_at = {});
   // Linear interpolation in y; throws std::out_of_range outside [y_from, y_to].
   void evaluate(double y_m, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const;
   // Phi(y) alone, modes x 3 (the table's own layout: no transpose), for a step's implicit contact.

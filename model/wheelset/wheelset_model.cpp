@@ -183,6 +183,7 @@ std::string WheelsetOptions::summary() const {
   s << (rigid ? "rigid" : "flexible") << " wheelset, section " << section.string() << ", modes below "
     << max_frequency_Hz << " Hz, E " << material.youngs_modulus_Pa << " Pa, nu " << material.poisson_ratio
     << ", rho " << material.density_kg_per_m3 << " kg/m3, mesh: " << mesh.summary();
+  if (contact_shape == ContactShape::patch) s << ", shapes at a contact averaged over its Hertz ellipse";
   return s.str();
 }
 
@@ -273,9 +274,9 @@ WheelsetModel WheelsetModel::build(const geometry::WheelsetSection& section, con
   return model;
 }
 
-SurfaceModeTable WheelsetModel::surface_table(int side, double step_m) const {
+SurfaceModeTable WheelsetModel::surface_table(int side, double step_m, const PatchAt& patch_at) const {
   const auto [lo, hi] = running_surface_m(side);
-  return SurfaceModeTable(*basis_, *section_, lo, hi, step_m, std::numbers::pi);
+  return SurfaceModeTable(*basis_, *section_, lo, hi, step_m, std::numbers::pi, patch_at);
 }
 
 std::pair<double, double> WheelsetModel::running_surface_m(int side) const {

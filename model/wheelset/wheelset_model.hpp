@@ -35,6 +35,9 @@ struct WheelsetOptions {
   double axle_load_N = 120e3;         // wheelset.axle_load_N (Table 1)
   double axle_box_y_m = 1.0;          // wheelset.axle_box_y_m: journal centres at +-y
   double rolling_circle_y_m = 0.75;   // wheelset.rolling_circle_y_m: taping lines at +-y
+  // wheelset.contact_shape: the shapes at a contact at its point or over its Hertz ellipse
+  // (contact_patch.hpp); not in the cache key (the modes do not depend on it).
+  ContactShape contact_shape = ContactShape::point;
   Material material;                  // wheelset.youngs_modulus_Pa, poisson_ratio, density_kg_per_m3
   MeshOptions mesh;                   // wheelset.element_size_m, elements_across_thickness, ...
 
@@ -64,7 +67,8 @@ class WheelsetModel {
   // Phi, L Phi on the running surface (tread and flange) of the outer (+1, at +Y_T) or inner (-1) wheel,
   // at the contact (theta = pi, the bottom): the lateral range is where the outline stays above 0.9 R0
   // around the taping line at side * rolling_circle_y_m (an error when the outline there is not near R0).
-  SurfaceModeTable surface_table(int side, double step_m = 0.5e-3) const;
+  // patch_at: the contact ellipse by y, for contact_shape = patch (empty: the point's shapes).
+  SurfaceModeTable surface_table(int side, double step_m = 0.5e-3, const PatchAt& patch_at = {}) const;
   // The lateral range [from, to] of that running surface (same rule, same error).
   std::pair<double, double> running_surface_m(int side) const;
   // 2 zeta omega_i per mode (0 for the rigid modes): modal damping of eq. (26)'s left side.

@@ -41,14 +41,20 @@ TreadPoint tread_point(const WheelsetModel& wheelset, int side, double contact_y
 }
 
 Eigen::RowVectorXd tread_projection(const WheelsetModel& wheelset, const TreadPoint& p, const Eigen::Vector3d& e) {
-  return e.transpose() * wheelset.sampler().at_meridian(p.y_m, p.r_m, std::numbers::pi).phi;
+  return e.transpose() * contact_modes(wheelset.sampler(), wheelset.section(), p.y_m, std::numbers::pi,
+                                      p.patch ? &*p.patch : nullptr).phi;
 }
 
 std::vector<WheelsetReceptanceRow> wheelset_receptance_curve(const WheelsetModel& wheelset, const ModalDynamics& dynamics,
                                                              const WheelsetReceptanceOptions& o) {
   const bool cross_wheel = o.response == WheelReceptanceResponse::cross_wheel;
-  const TreadPoint loaded = tread_point(wheelset, o.side, o.contact_y_m);
-  const TreadPoint responding = cross_wheel ? tread_point(wheelset, -o.side, o.contact_y_m) : loaded;
+  TreadPoint loaded = tread_point(wheelset, o.side, o.contact_y_m);
+  if (o.patch) loaded.patch = o.patch(o.side);
+  TreadPoint responding = loaded;
+  if (cross_wheel) {
+    responding = tread_point(wheelset, -o.side, o.contact_y_m);
+    if (o.patch) responding.patch = o.patch(-o.side);
+  }
   const std::vector<ReceptanceAxis> forces = axes_of(o.direction);
   const std::vector<ReceptanceAxis> responses =
       axes_of(o.cross_direction ? ReceptanceAxis::both : o.direction);

@@ -14,10 +14,13 @@
 // (towards the outside of the curve) on both wheels. A receptance is the displacement along the
 // response direction per unit force along the force direction: a positive real part is motion along
 // the force. The mode shapes are sampled exactly at the point (the coupled model's SurfaceModeTable
-// interpolates them linearly over 0.5 mm of tread).
+// interpolates them linearly over 0.5 mm of tread), or averaged over the contact's Hertz ellipse
+// when `patch` is set (contact_modes, the coupled model's code path for contact_shape = "patch").
 #pragma once
 
 #include <complex>
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +41,9 @@ struct WheelsetReceptanceOptions {
   double f_min_Hz = 10.0;        // > 0: the free wheelset has rigid modes
   double f_max_Hz = 3000.0;
   int points = 500;              // logarithmically spaced, both ends included
+  // wheelset.contact_shape = "patch": the Hertz ellipse at the contact on the wheel of side +1 / -1
+  // (empty: the shapes at the point).
+  std::function<ContactPatch(int side)> patch;
 };
 
 struct WheelsetReceptanceRow {
@@ -52,12 +58,14 @@ struct WheelsetReceptanceRow {
 // A point on a wheel's running surface at the bottom of the wheel, in meridian coordinates.
 struct TreadPoint {
   double y_m = 0.0, r_m = 0.0;
+  std::optional<ContactPatch> patch;  // set: the shapes there are the mean over this ellipse
 };
 // Throws WheelsetError naming receptance.contact_y_m where the point is off the wheel's running
 // surface (outside the outline's part above 0.9 R0 around the taping line).
 TreadPoint tread_point(const WheelsetModel& wheelset, int side, double contact_y_m);
 
-// e^T Phi at a tread point (theta = pi) for the unit vector e: 1 x modes.
+// e^T Phi at a tread point (theta = pi) for the unit vector e: 1 x modes (contact_modes: at the
+// point, or over its patch).
 Eigen::RowVectorXd tread_projection(const WheelsetModel& wheelset, const TreadPoint& p, const Eigen::Vector3d& e);
 
 // The unit vector of an axis (vertical or lateral, not both).

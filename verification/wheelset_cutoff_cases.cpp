@@ -151,7 +151,7 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
                           fmt(1e-3 * p.p2p_N[0]), fmt(1e-3 * p.harmonic_N[0]), fmt(1e-3 * p.sleeper_N[0]), fmt(1e-3 * p.p2p_N[1]),
                           fmt(1e-3 * p.harmonic_N[1]), fmt(1e-3 * p.sleeper_N[1]), fmt(p.wall_s, 3)});
   };
-  std::array<harness::Series, 2> vertical, lateral, p2p, harmonic;
+  std::array<harness::Series, 2> vertical, lateral, p2p, harmonic, sleeper;
   for (const Point& p : points) {
     const std::string shape = p.patch ? "patch" : "point";
     row(p, "flexible, " + fmt(p.cut_off_Hz) + " Hz", shape);
@@ -163,7 +163,7 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
     out.report(tag + "_inner_p2p_N", p.p2p_N[1], "N");
     out.report(tag + "_inner_694Hz_amplitude_N", p.harmonic_N[1], "N");
     const int k = p.patch ? 1 : 0;
-    for (auto* series : {&vertical[k], &lateral[k], &p2p[k], &harmonic[k]}) {
+    for (auto* series : {&vertical[k], &lateral[k], &p2p[k], &harmonic[k], &sleeper[k]}) {
       series->label = shape;
       series->style = harness::Series::Style::linespoints;
       series->x.push_back(p.cut_off_Hz);
@@ -172,6 +172,7 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
     lateral[k].y.push_back(p.lateral_694.real());
     p2p[k].y.push_back(1e-3 * p.p2p_N[0]);
     harmonic[k].y.push_back(1e-3 * p.harmonic_N[0]);
+    sleeper[k].y.push_back(1e-3 * p.sleeper_N[0]);
   }
   row(rigid, "rigid", "point");
   row(smooth, "flexible, 4300 Hz, smooth rails", "point");
@@ -231,10 +232,17 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
                   {lateral[0], lateral[1], rigid_line(rigid.lateral_694.real(), "rigid")}, {}});
   for (auto& series : p2p) series.label += ", peak-to-peak";
   for (auto& series : harmonic) series.label += ", 694 Hz amplitude";
-  out.add_figure({"corrugation_force", "Outer vertical contact force on the corrugated curve against the cut-off",
+  for (auto& series : sleeper) series.label += ", 69.4 Hz (sleeper passing) amplitude";
+  // The peak-to-peak with its dominant part, the sleeper-passing harmonic; the corrugation's own
+  // harmonic, 1 kN, apart on its own scale.
+  out.add_figure({"corrugation_force", "Outer vertical contact force on the corrugated curve against the cut-off: peak-to-peak and sleeper passing",
                   "wheelset.max_frequency_Hz (Hz)", "kN", harness::Figure::Axes::linear,
-                  {p2p[0], p2p[1], harmonic[0], harmonic[1], rigid_line(1e-3 * rigid.p2p_N[0], "rigid, peak-to-peak"),
-                   rigid_line(1e-3 * rigid.harmonic_N[0], "rigid, 694 Hz amplitude")},
+                  {p2p[0], p2p[1], sleeper[0], sleeper[1], rigid_line(1e-3 * rigid.p2p_N[0], "rigid, peak-to-peak"),
+                   rigid_line(1e-3 * rigid.sleeper_N[0], "rigid, 69.4 Hz amplitude")},
+                  {}});
+  out.add_figure({"corrugation_harmonic", "Outer vertical contact force at V / lambda = 694 Hz (Hann-windowed harmonic) against the cut-off",
+                  "wheelset.max_frequency_Hz (Hz)", "kN", harness::Figure::Axes::linear,
+                  {harmonic[0], harmonic[1], rigid_line(1e-3 * rigid.harmonic_N[0], "rigid, 694 Hz amplitude")},
                   {}});
   out.note("Patch: the Hertz ellipse of the contact table at half of wheelset.axle_load_N; at the outer tread a = " +
            fmt(1e3 * default_patch.ellipse.a_m) + " mm, b = " + fmt(1e3 * default_patch.ellipse.b_m) + " mm.");

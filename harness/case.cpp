@@ -1,7 +1,13 @@
 #include "harness/case.hpp"
 
+#include "harness/case_result.hpp"
+
 #include <algorithm>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include <toml++/toml.h>
 
 namespace railvv::harness {
 
@@ -14,17 +20,68 @@ const char* to_string(CaseKind kind) {
   return "?";
 }
 
+const char* to_string(Configuration configuration) {
+  switch (configuration) {
+    case Configuration::paper: return "paper";
+    case Configuration::user: return "user";
+    case Configuration::paper_only: return "paper configuration only";
+    case Configuration::own: return "own (reads no deck)";
+  }
+  return "?";
+}
+
+void KeptKeys::add(const std::string& key) {
+  const std::lock_guard lock(mutex_);
+  keys_.insert(key);
+}
+
+std::vector<std::string> KeptKeys::sorted() const {
+  const std::lock_guard lock(mutex_);
+  return {keys_.begin(), keys_.end()};
+}
+
+namespace {
+
+// The keys of `configuration` that the TOML text does not set itself (as a value or a table of
+// that name); the others go to `kept`. Text that is not TOML sets nothing: Deck::parse reports it.
+deck::Overrides unset_keys(std::string_view text, const std::string& name, const deck::Overrides& configuration,
+                           KeptKeys& kept) {
+  toml::table document;
+  try {
+    document = toml::parse(text, name);
+  } catch (const toml::parse_error&) {
+    return configuration;
+  }
+  deck::Overrides out;
+  for (const deck::Override& o : configuration) {
+    if (document.at_path(o.key).node() != nullptr) {
+      kept.add(o.key);
+    } else {
+      out.push_back(o);
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 deck::Deck CaseContext::load_deck(const std::string& relative) const {
   if (std::find(declared_decks.begin(), declared_decks.end(), relative) == declared_decks.end()) {
     throw std::logic_error("the case reads the deck " + relative + " without listing it in its Case::decks");
   }
-  ++*decks_read;
-  return deck::Deck::load(source_dir / relative, overrides);
+  const std::filesystem::path file = source_dir / relative;
+  std::ifstream in(file);
+  if (!in) throw deck::DeckError(file.string() + ": cannot open the deck file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_deck(text.str(), file.string());
 }
 
 deck::Deck CaseContext::parse_deck(std::string_view text, const std::string& name) const {
   ++*decks_read;
-  return deck::Deck::parse(text, name, overrides);
+  deck::Overrides all = configuration.empty() ? deck::Overrides{} : unset_keys(text, name, configuration, *kept_keys);
+  all.insert(all.end(), overrides.begin(), overrides.end());
+  return deck::Deck::parse(text, name, all);
 }
 
 void Outcome::measure(std::string quantity, double value) {

@@ -24,7 +24,9 @@
 // (`ctx.load_deck("validation/cases/x.toml")`, `ctx.parse_deck(text, name)` for a deck written in
 // code), so that `railvv sweep` can vary any of their keys: the context applies its overrides to
 // every deck the case reads, and the sweep checks the overrides against the listed files before
-// any run starts.
+// any run starts. A case with no deck file of its own reads its configuration from an empty deck
+// (`ctx.parse_deck("", c.id)` and the part's reader, e.g. deck::read_track), so that the defaults
+// are the paper's and `railvv bench --deck USER.toml` reaches it.
 //
 // A quantity whose reference row says `closed-form` must be measured with the reference value that
 // an independent closed form gives (the row's provenance names the formula); a quantity whose row
@@ -36,7 +38,9 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -119,6 +123,18 @@ class Outcome {
   std::vector<std::string> notes_;
 };
 
+// The configuration keys that a case's own decks set and so kept (safe to fill from the case's
+// threads).
+class KeptKeys {
+ public:
+  void add(const std::string& key);
+  std::vector<std::string> sorted() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::set<std::string> keys_;
+};
+
 // What a run may use. Paths are absolute. `progress(fraction)` reports 0..1 for long runs.
 struct CaseContext {
   std::filesystem::path source_dir;  // repository root: references/, validation/cases/
@@ -126,10 +142,17 @@ struct CaseContext {
   bool quick = false;                // the case runs in --quick mode (may shorten itself)
   std::function<void(double)> progress = [](double) {};
   deck::Overrides overrides;               // applied to every deck the case reads (railvv sweep)
+  // The user's configuration (`bench --deck USER.toml`, harness/user_deck.hpp): set on every key
+  // that the deck being read does not set itself, because a key a case's deck sets is a choice
+  // its check depends on (linear-limit's track without residual flexibility); `overrides` are
+  // applied after it, over everything.
+  deck::Overrides configuration;
   std::vector<std::string> declared_decks;  // the case's `decks`
   // How many decks the run has read through load_deck / parse_deck (shared by the context's
   // copies): a sweep point whose case read none had overrides that changed nothing.
   std::shared_ptr<std::atomic<int>> decks_read = std::make_shared<std::atomic<int>>(0);
+  // The keys of `configuration` that a deck of the case set itself and so kept (shared as above).
+  std::shared_ptr<KeptKeys> kept_keys = std::make_shared<KeptKeys>();
 
   std::filesystem::path reference(const std::string& relative) const {
     return source_dir / "references" / relative;

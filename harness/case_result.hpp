@@ -34,6 +34,15 @@ struct CheckResult {
   std::string tolerance_text() const;  // "±0.5 %", "±50 N", "±max(50 N, 1 %)"
 };
 
+// On which configuration a case ran. Without `bench --deck` every case runs on its own decks (the
+// paper's configuration); with it (README, "Accepting your own configuration") a case whose
+// references are analytic runs on the user's configuration, one whose references are the paper's
+// (or measured on the paper's configuration) on the paper's decks, and an analytic case that reads
+// no deck, its configuration being part of what it checks (a steel cylinder), on its own.
+enum class Configuration { paper, user, paper_only, own };
+// "paper", "user", "paper configuration only", "own (reads no deck)".
+const char* to_string(Configuration configuration);
+
 struct CaseResult {
   std::string id;
   std::string title;
@@ -47,6 +56,9 @@ struct CaseResult {
   std::vector<std::string> notes;
   std::vector<std::string> figure_files;  // relative to the report directory (PNG, SVG)
   int decks_read = 0;  // decks the run read through its context (0: its configuration is in code)
+  std::string reference_kind;  // of its check table: "analytic", "paper" or "measured"
+  Configuration configuration = Configuration::paper;
+  std::vector<std::string> kept_keys;  // keys of the user's configuration its own decks set and kept
   std::vector<std::string> reference_header;  // provenance block of the check table
   std::string reference_file;                 // relative to the repository root
 };

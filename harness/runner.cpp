@@ -62,21 +62,35 @@ CaseResult run_case(const Case& c, const RunOptions& o, const std::function<void
   try {
     const auto table = references::read_check_table(source / r.reference_file);
     r.reference_header = table.header_comments;
+    r.reference_kind = references::to_string(table.kind);
+    // Published or measured numbers hold for the configuration they came from only.
+    const bool paper_only = table.kind != references::ReferenceKind::analytic;
     CaseContext ctx;
     ctx.source_dir = source;
     ctx.cache_dir = cache_dir_of(o);
     ctx.quick = o.quick;
     ctx.overrides = o.overrides;
+    if (!paper_only) ctx.configuration = o.configuration;
     ctx.declared_decks = c.decks;
     ctx.progress = progress;
     std::filesystem::create_directories(ctx.cache_dir);
     const Outcome outcome = c.run(ctx);
     r.decks_read = *ctx.decks_read;
+    if (!o.user_deck.empty()) {
+      r.configuration = paper_only ? Configuration::paper_only : r.decks_read > 0 ? Configuration::user : Configuration::own;
+      r.kept_keys = ctx.kept_keys->sorted();
+    }
     r.checks = evaluate_checks(table, outcome);
     r.status = overall_status(r.checks);
     r.reported = outcome.reported();
     r.tables = outcome.tables();
     r.notes = outcome.notes();
+    if (!r.kept_keys.empty()) {
+      std::string keys;
+      for (const auto& k : r.kept_keys) keys += (keys.empty() ? "" : ", ") + k;
+      r.notes.push_back("The case's own decks set " + keys + " for what it checks, so " + o.user_deck.filename().string() +
+                        "'s values of these keys do not reach it.");
+    }
     if (o.figures && !o.report_dir.empty()) draw_figures(r, outcome.figures(), o);
   } catch (const std::exception& e) {
     r.status = Status::error;
@@ -112,6 +126,7 @@ BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
   worker();
   for (auto& t : threads) t.join();
   summary.duration_s = seconds_since(t0);
+  summary.user_deck = o.user_deck;
   if (baseline) {
     const auto& all = registry.cases();
     summary.regression = reports::compare_with_baseline(
@@ -123,7 +138,7 @@ BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
     for (const std::string& line : sweep::attach_sweep_figures(summary.cases, o.sweeps, o.report_dir)) {
       std::cerr << "bench: " << line << "\n";
     }
-    reports::write_report(summary.cases, {summary.duration_s, o.quick, summary.regression}, o.report_dir);
+    reports::write_report(summary.cases, {summary.duration_s, o.quick, summary.regression, o.user_deck}, o.report_dir);
   }
   return summary;
 }
@@ -148,21 +163,28 @@ int BenchSummary::exit_code() const {
 }
 
 std::string BenchSummary::table() const {
-  std::vector<std::array<std::string, 7>> rows;
-  rows.push_back({"case", "quantity", "measured", "reference", "tolerance", "margin", "status"});
+  const bool user = !user_deck.empty();
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"case", "quantity", "measured", "reference", "tolerance", "margin", "references", "status"});
+  if (user) rows.back().insert(rows.back().end() - 1, "configuration");
   for (const auto& c : cases) {
-    if (!c.error.empty()) rows.push_back({c.id, "-", "-", "-", "-", "-", "ERROR: " + c.error});
+    auto add = [&](std::vector<std::string> row) {
+      row.insert(row.end() - 1, c.reference_kind.empty() ? "-" : c.reference_kind);
+      if (user) row.insert(row.end() - 1, to_string(c.configuration));
+      rows.push_back(std::move(row));
+    };
+    if (!c.error.empty()) add({c.id, "-", "-", "-", "-", "-", "ERROR: " + c.error});
     for (const auto& k : c.checks) {
       const bool judged = k.status != Status::error;
       std::ostringstream margin;
       margin << std::fixed << std::setprecision(0) << 100.0 * k.margin << " %";
-      rows.push_back({c.id, k.quantity + (k.unit.empty() ? "" : " [" + k.unit + "]"),
-                      reports::format_number(k.measured), judged ? reports::format_number(k.reference) : "-",
-                      k.tolerance_text(), judged && std::isfinite(k.margin) ? margin.str() : "-",
-                      std::string(to_string(k.status)) + (k.message.empty() ? "" : ": " + k.message)});
+      add({c.id, k.quantity + (k.unit.empty() ? "" : " [" + k.unit + "]"), reports::format_number(k.measured),
+           judged ? reports::format_number(k.reference) : "-", k.tolerance_text(),
+           judged && std::isfinite(k.margin) ? margin.str() : "-",
+           std::string(to_string(k.status)) + (k.message.empty() ? "" : ": " + k.message)});
     }
   }
-  std::array<std::size_t, 7> width{};
+  std::vector<std::size_t> width(rows.front().size(), 0);
   for (const auto& r : rows) {
     for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
   }
@@ -184,6 +206,13 @@ std::string BenchSummary::totals() const {
   s << "bench: " << count(Status::pass) << " passed, "
     << count(Status::fail) + count(Status::error) << " failed";
   if (regression) s << "; " << regression->regressions() << " regressions against the baseline";
+  if (!user_deck.empty()) {
+    std::size_t n[4] = {};
+    for (const auto& c : cases) ++n[static_cast<int>(c.configuration)];
+    s << "; on " << user_deck.filename().string() << ": " << n[static_cast<int>(Configuration::user)]
+      << " cases on the user's configuration, " << n[static_cast<int>(Configuration::paper_only)]
+      << " paper configuration only, " << n[static_cast<int>(Configuration::own)] << " on their own (read no deck)";
+  }
   return s.str();
 }
 

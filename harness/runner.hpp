@@ -36,6 +36,8 @@ struct RunOptions {
   std::filesystem::path cache_dir;   // empty: <source_dir>/build/cache
   bool figures = true;               // draw figures (gnuplot) into the report
   deck::Overrides overrides;         // set over every deck the cases read (railvv sweep)
+  std::filesystem::path user_deck;   // bench --deck: the user's configuration file; empty: none
+  deck::Overrides configuration;     // that file's values (harness/user_deck.hpp)
   std::vector<std::filesystem::path> sweeps;  // finished sweeps whose figures join their case's section
   std::filesystem::path baseline;    // results.json of an earlier run to compare with; empty: none
   double regression_tolerance = 1e-6;  // relative (reports/regression.hpp)
@@ -46,12 +48,14 @@ struct BenchSummary {
   std::vector<CaseResult> cases;
   double duration_s = 0.0;
   std::optional<reports::RegressionComparison> regression;  // when run with a baseline
+  std::filesystem::path user_deck;                          // bench --deck, when given
 
   std::size_t count(Status s) const;          // cases with that status
   std::size_t check_count(Status s) const;    // checks with that status
   int exit_code() const;                      // 0 all pass and nothing regressed, 1 otherwise (and when no case ran)
   std::string table() const;                  // aligned: case, quantity, measured, ...
-  std::string totals() const;                 // "N passed, N failed[; N regressions]" closing line
+  // "N passed, N failed[; N regressions][; on USER.toml: ...]" closing line
+  std::string totals() const;
 };
 
 // Runs one case and judges it (no figures drawn, nothing written).

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <string_view>
 
 namespace railvv::references {
 
@@ -22,10 +23,31 @@ std::optional<double> parse_optional_number(const std::string& text, const std::
   return v;
 }
 
+constexpr std::string_view kKindPrefix = "# references: ";
+
+// The first line, "# references: analytic|paper|measured".
+ReferenceKind read_kind(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (line.rfind(kKindPrefix, 0) == 0) {
+    const std::string_view kind = std::string_view(line).substr(kKindPrefix.size());
+    for (const ReferenceKind k : {ReferenceKind::analytic, ReferenceKind::paper, ReferenceKind::measured}) {
+      if (kind == to_string(k)) return k;
+    }
+  }
+  throw ReferenceError(file.string() + ":1: expected the first line '# references: analytic', "
+                       "'# references: paper' or '# references: measured' (the kind of the table's "
+                       "references, see references/check_table.hpp), got \"" + line + "\"");
+}
+
+// The comment lines after the kind line.
 std::vector<std::string> read_header_comments(const std::filesystem::path& file) {
   std::vector<std::string> out;
   std::ifstream in(file);
   std::string line;
+  std::getline(in, line);  // the kind line
   while (std::getline(in, line) && !line.empty() && line[0] == '#') {
     out.push_back(line.substr(line.find_first_not_of("# ") == std::string::npos
                                   ? line.size()
@@ -35,6 +57,15 @@ std::vector<std::string> read_header_comments(const std::filesystem::path& file)
 }
 
 }  // namespace
+
+const char* to_string(ReferenceKind kind) {
+  switch (kind) {
+    case ReferenceKind::analytic: return "analytic";
+    case ReferenceKind::paper: return "paper";
+    case ReferenceKind::measured: return "measured";
+  }
+  return "?";
+}
 
 double CheckRow::allowed_deviation(double reference_value) const {
   return std::max(abs_tol, rel_tol * std::abs(reference_value));
@@ -53,6 +84,7 @@ CheckTable read_check_table(const std::filesystem::path& file) {
   }
   CheckTable table;
   table.file = file;
+  table.kind = read_kind(file);
   table.header_comments = read_header_comments(file);
   try {
     io::CSVReader<7, io::trim_chars<' ', '\t'>, io::double_quote_escape<',', '"'>,

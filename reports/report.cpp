@@ -80,6 +80,9 @@ nlohmann::json to_json(const CaseResult& r) {
   j["error"] = r.error;
   j["reference_file"] = r.reference_file;
   j["reference_header"] = r.reference_header;
+  j["references"] = r.reference_kind;
+  j["configuration"] = harness::to_string(r.configuration);
+  if (!r.kept_keys.empty()) j["kept_keys"] = r.kept_keys;
   j["checks"] = nlohmann::json::array();
   for (const auto& k : r.checks) {
     j["checks"].push_back({{"quantity", k.quantity},
@@ -143,10 +146,11 @@ void write_figure(std::ostringstream& h, const CaseResult& r, const FigureFiles&
 
 bool failing(Status s) { return s != Status::pass; }
 
-// A claim of the paper: a validation check whose reference is a published number.
+// A claim of the paper: a check whose reference is a number the paper published (its check table's
+// references are the paper's).
 bool is_claim(const CaseResult& r, const CheckResult& k) {
   // An ERROR without a rationale is a measurement without a row: no claim at all.
-  return r.kind == harness::CaseKind::validation && !k.closed_form &&
+  return r.reference_kind == "paper" && !k.closed_form &&
          (k.status != Status::error || !k.rationale.empty());
 }
 
@@ -272,24 +276,36 @@ void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results)
     }
   }
   if (n == 0) {
-    h << "<p>No validation case ran in this selection.</p>\n";
+    h << "<p>No case with the paper's references ran in this selection.</p>\n";
     return;
   }
-  h << "<p>Each validation check with a published reference number. The model's value is at the nominal "
+  h << "<p>Each check with a reference number the paper published. The model's value is at the nominal "
        "reading of the paper's configuration; the band under uncertainty comes from parameter sweeps.</p>\n"
     << "<table><tr><th>claim</th><th>paper</th><th>model (nominal)</th><th>band under uncertainty</th>"
        "<th>verdict</th><th>figure</th></tr>\n"
     << rows.str() << "</table>\n";
 }
 
+// "analytic", or "paper, paper configuration only" where `bench --deck` kept the case on the
+// paper's decks.
+std::string references_text(const CaseResult& r) {
+  std::string s = r.reference_kind.empty() ? "-" : r.reference_kind;
+  if (r.configuration == harness::Configuration::paper_only || r.configuration == harness::Configuration::own) {
+    s += std::string(", ") + harness::to_string(r.configuration);
+  }
+  return s;
+}
+
 void write_all_checks(std::ostringstream& h, const std::vector<CaseResult>& results) {
   h << "<h2 id=\"checks\">Every check</h2>\n<p>Margin is the fraction of the tolerance left: 100 % is an exact "
-       "match, below 0 a failure.</p>\n<table><tr><th>case</th><th>quantity</th><th>measured</th><th>reference</th>"
-       "<th>tolerance</th><th>margin</th><th>status</th></tr>\n";
+       "match, below 0 a failure. References: analytic (closed forms and exact properties of the configuration "
+       "the case ran), paper (the paper's published numbers) or measured (on a given configuration).</p>\n"
+       "<table><tr><th>case</th><th>quantity</th><th>measured</th><th>reference</th>"
+       "<th>tolerance</th><th>margin</th><th>references</th><th>status</th></tr>\n";
   for (const auto& r : results) {
     if (!r.error.empty()) {
       h << "<tr class=\"error\"><td>" << case_link(r) << "</td><td colspan=\"5\">" << xml_escape(r.error)
-        << "</td><td>ERROR</td></tr>\n";
+        << "</td><td>" << xml_escape(references_text(r)) << "</td><td>ERROR</td></tr>\n";
     }
     for (const auto& k : r.checks) {
       h << "<tr class=\"" << css_class(k.status) << "\"><td>" << case_link(r) << "</td><td>"
@@ -297,7 +313,7 @@ void write_all_checks(std::ostringstream& h, const std::vector<CaseResult>& resu
         << format_number(k.measured) << "</td><td class=\"num\">"
         << (k.status != Status::error ? format_number(k.reference) : "-") << "</td><td>"
         << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << margin_text(k) << "</td><td>"
-        << xml_escape(status_text(k)) << "</td></tr>\n";
+        << xml_escape(references_text(r)) << "</td><td>" << xml_escape(status_text(k)) << "</td></tr>\n";
     }
   }
   h << "</table>\n";
@@ -306,7 +322,17 @@ void write_all_checks(std::ostringstream& h, const std::vector<CaseResult>& resu
 void write_case_section(std::ostringstream& h, const CaseResult& r) {
   h << "<section id=\"" << xml_escape(harness::slug(r.id)) << "\"><h2 class=\"" << css_class(r.status) << "\">"
     << xml_escape(r.id) << " &mdash; " << harness::to_string(r.status) << "</h2>\n<p>" << xml_escape(r.title)
-    << " (" << harness::to_string(r.kind) << ", " << format_number(r.duration_s, 3) << " s)</p>\n";
+    << " (" << harness::to_string(r.kind) << ", " << format_number(r.duration_s, 3) << " s; references: "
+    << xml_escape(r.reference_kind.empty() ? "-" : r.reference_kind) << ")</p>\n";
+  if (r.configuration == harness::Configuration::paper_only) {
+    h << "<p><b>paper configuration only</b>: its references hold for the paper's configuration, so it ran on the "
+         "paper's decks, not on the user's.</p>\n";
+  } else if (r.configuration == harness::Configuration::own) {
+    h << "<p><b>own configuration</b>: the case reads no deck (what it checks fixes its configuration), so the "
+         "user's deck does not change it.</p>\n";
+  } else if (r.configuration == harness::Configuration::user) {
+    h << "<p>Ran on the user's configuration.</p>\n";
+  }
   if (!r.error.empty()) h << "<p class=\"error\">" << xml_escape(r.error) << "</p>\n";
   if (!r.checks.empty()) {
     h << "<table><tr><th>quantity</th><th>measured</th><th>reference</th><th>tolerance</th>"
@@ -347,6 +373,21 @@ void write_case_section(std::ostringstream& h, const CaseResult& r) {
     h << "</p>\n";
   }
   h << "</section>\n";
+}
+
+// With `bench --deck`: which cases ran on the user's configuration and which did not.
+std::string user_deck_line(const std::vector<CaseResult>& results, const RunContext& run) {
+  if (run.user_deck.empty()) return "";
+  std::size_t user = 0, paper_only = 0, own = 0;
+  for (const auto& r : results) {
+    user += r.configuration == harness::Configuration::user;
+    paper_only += r.configuration == harness::Configuration::paper_only;
+    own += r.configuration == harness::Configuration::own;
+  }
+  return "<p>Configuration: " + xml_escape(run.user_deck.string()) + " over the cases' decks: " +
+         std::to_string(user) + " on it (analytic references), " + std::to_string(paper_only) +
+         " paper configuration only (the paper's or measured references, run on the paper's decks), " +
+         std::to_string(own) + " on their own configuration (they read no deck).</p>\n";
 }
 
 std::size_t check_count(const std::vector<CaseResult>& results, Status s) {
@@ -445,6 +486,10 @@ std::string markdown_summary(const std::vector<CaseResult>& results, const RunCo
   m << "# railvv bench\n\n" << count(results, Status::pass) << " passed, "
     << count(results, Status::fail) << " failed, " << count(results, Status::error)
     << " errors, of " << results.size() << " cases.\n\n";
+  if (!run.user_deck.empty()) {
+    m << "Configuration: " << md_escape(run.user_deck.string()) << "; cases marked \"paper configuration only\" ran on "
+      << "the paper's decks.\n\n";
+  }
   if (run.regression) {
     m << "Regressions " << md_escape(run.regression->summary()) << ".\n\n";
     if (!run.regression->changes.empty()) {
@@ -458,15 +503,18 @@ std::string markdown_summary(const std::vector<CaseResult>& results, const RunCo
       m << "\n";
     }
   }
-  m << "| case | quantity | measured | reference | tolerance | margin | status |\n"
-    << "|---|---|---|---|---|---|---|\n";
+  m << "| case | quantity | measured | reference | tolerance | margin | references | status |\n"
+    << "|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : results) {
-    if (!r.error.empty()) m << "| " << r.id << " | - | - | - | - | - | ERROR: " << md_escape(r.error) << " |\n";
+    if (!r.error.empty()) {
+      m << "| " << r.id << " | - | - | - | - | - | " << md_escape(references_text(r)) << " | ERROR: " << md_escape(r.error)
+        << " |\n";
+    }
     for (const auto& k : r.checks) {
       m << "| " << r.id << " | " << md_escape(k.quantity) << " [" << md_escape(k.unit) << "] | "
         << format_number(k.measured) << " | " << (k.status != Status::error ? format_number(k.reference) : "-")
-        << " | " << md_escape(k.tolerance_text()) << " | " << margin_text(k) << " | " << md_escape(status_text(k))
-        << " |\n";
+        << " | " << md_escape(k.tolerance_text()) << " | " << margin_text(k) << " | " << md_escape(references_text(r))
+        << " | " << md_escape(status_text(k)) << " |\n";
     }
   }
   return m.str();
@@ -489,7 +537,8 @@ std::string html_index(const std::vector<CaseResult>& results, const RunContext&
     << ": " << count(results, Status::pass) << " passed, " << count(results, Status::fail) << " failed, "
     << count(results, Status::error) << " errors; " << check_count(results, Status::pass) << " of "
     << check_count(results, Status::pass) + check_count(results, Status::fail) + check_count(results, Status::error)
-    << " checks pass. Run in " << format_number(run.duration_s, 3) << " s.</p>\n<nav><a href=\"#failing\">failing checks</a>"
+    << " checks pass. Run in " << format_number(run.duration_s, 3) << " s.</p>\n"
+    << user_deck_line(results, run) << "<nav><a href=\"#failing\">failing checks</a>"
     << (run.regression ? "<a href=\"#regressions\">regressions</a>" : "")
     << "<a href=\"#claims\">the paper's claims</a><a href=\"#checks\">every check</a><a href=\"#cases\">cases</a></nav>\n";
   write_kind_summary(h, results);
@@ -513,6 +562,7 @@ void write_report(const std::vector<CaseResult>& results, const RunContext& run,
   nlohmann::json all;
   all["duration_s"] = run.duration_s;
   all["quick"] = run.quick;
+  if (!run.user_deck.empty()) all["deck"] = run.user_deck.string();
   all["passed"] = count(results, Status::pass);
   all["failed"] = count(results, Status::fail);
   all["errors"] = count(results, Status::error);

@@ -33,6 +33,7 @@ struct RunContext {
   double duration_s = 0.0;
   bool quick = false;                              // the cases ran in their quick mode
   std::optional<RegressionComparison> regression;  // the comparison with a baseline, when given
+  std::filesystem::path user_deck;                 // bench --deck USER.toml, when given
 };
 
 nlohmann::json to_json(const harness::CaseResult& result);

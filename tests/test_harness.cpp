@@ -50,7 +50,9 @@ struct ScratchRoot {
   }
 };
 
-const char* kHeader = "quantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n";
+const char* kColumns = "quantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n";
+const std::string kHeader = std::string("# references: analytic\n") + kColumns;
+const std::string kPaperHeader = std::string("# references: paper\n") + kColumns;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p);
@@ -83,10 +85,11 @@ BOOST_AUTO_TEST_SUITE(check_tables)
 
 BOOST_AUTO_TEST_CASE(reads_rows_provenance_and_closed_form) {
   ScratchRoot root;
-  const auto f = root.write("t.csv", std::string("# Source: a closed form\n# second line\n") + kHeader +
+  const auto f = root.write("t.csv", std::string("# references: paper\n# Source: a closed form\n# second line\n") + kColumns +
                                          "f_Hz,Hz,closed-form,,0.005,\"mesh converged, 0.1 %\",\"Timoshenko, eq. 3\"\n"
                                          "F_N,N,69570,50,,target,\"Table 2, p. 10\"\n");
   const auto t = references::read_check_table(f);
+  BOOST_TEST((t.kind == references::ReferenceKind::paper));
   BOOST_TEST(t.header_comments.size() == 2u);
   BOOST_TEST(t.header_comments[0] == "Source: a closed form");
   BOOST_REQUIRE(t.rows.size() == 2u);
@@ -94,6 +97,41 @@ BOOST_AUTO_TEST_CASE(reads_rows_provenance_and_closed_form) {
   BOOST_TEST(t.rows[0].rationale == "mesh converged, 0.1 %");
   BOOST_TEST(*t.rows[1].reference == 69570.0);
   BOOST_TEST(t.rows[1].allowed_deviation(69570.0) == 50.0);
+}
+
+BOOST_AUTO_TEST_CASE(kind_line_is_required_and_named) {
+  ScratchRoot root;
+  for (const std::string first : {"# Source: a closed form\n", "# references: closed form\n", "# references: paper \n",
+                                  ""}) {
+    const auto f = root.write("k.csv", first + kColumns + "q,Hz,1,0.1,,r,p\n");
+    try {
+      references::read_check_table(f);
+      BOOST_ERROR("no error for a table starting with '" + first + "'");
+    } catch (const references::ReferenceError& e) {
+      const std::string what = e.what();
+      BOOST_TEST(what.find(f.string() + ":1: expected the first line '# references: analytic'") != std::string::npos, what);
+    }
+  }
+  for (const auto& [line, kind] : {std::pair{"analytic", references::ReferenceKind::analytic},
+                                   std::pair{"paper", references::ReferenceKind::paper},
+                                   std::pair{"measured", references::ReferenceKind::measured}}) {
+    const auto f = root.write("k.csv", std::string("# references: ") + line + "\r\n" + kColumns + "q,Hz,1,0.1,,r,p\n");
+    BOOST_TEST((references::read_check_table(f).kind == kind));
+    BOOST_TEST(references::to_string(kind) == std::string(line));
+  }
+}
+
+// Every check table of the repository says the kind of its references.
+BOOST_AUTO_TEST_CASE(every_repository_table_has_its_kind) {
+  int tables = 0;
+  for (const char* top : {"verification", "validation", "calibration"}) {
+    for (const auto& e : fs::recursive_directory_iterator(railvv::test::source_dir() / "references" / top)) {
+      if (e.path().extension() != ".csv") continue;
+      BOOST_CHECK_NO_THROW(references::read_check_table(e.path()));
+      ++tables;
+    }
+  }
+  BOOST_TEST(tables > 30);
 }
 
 BOOST_AUTO_TEST_CASE(missing_file_is_named) {
@@ -107,7 +145,7 @@ BOOST_AUTO_TEST_CASE(missing_file_is_named) {
 
 BOOST_AUTO_TEST_CASE(missing_column_is_named) {
   ScratchRoot root;
-  const auto f = root.write("t.csv", "quantity,unit,reference,abs_tol,rel_tol,provenance\nq,Hz,1,0.1,,p\n");
+  const auto f = root.write("t.csv", "# references: analytic\nquantity,unit,reference,abs_tol,rel_tol,provenance\nq,Hz,1,0.1,,p\n");
   try {
     references::read_check_table(f);
     BOOST_FAIL("no error");
@@ -124,7 +162,8 @@ BOOST_AUTO_TEST_CASE(bad_number_names_line) {
     BOOST_FAIL("no error");
   } catch (const references::ReferenceError& e) {
     const std::string m = e.what();
-    BOOST_TEST(m.find(":3:") != std::string::npos);
+    // line 4: the kind line, the column names, the good row, then the bad one
+    BOOST_TEST(m.find(":4:") != std::string::npos);
     BOOST_TEST(m.find("abc") != std::string::npos);
   }
 }
@@ -624,7 +663,7 @@ int browser_check(const fs::path& index, const fs::path& screenshot, std::string
 BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondition(BrowserInstalled{})) {
   ScratchRoot root;
   root.write("verification/t/figure.csv", std::string(kHeader) + "x,m,closed-form,,0.01,r,closed form\n");
-  root.write("validation/t/claim.csv", std::string(kHeader) + "peak_N,N,180000,,0.1,r,\"Fig. 13, p. 12\"\n");
+  root.write("validation/t/claim.csv", kPaperHeader + "peak_N,N,180000,,0.1,r,\"Fig. 13, p. 12\"\n");
   root.write("calibration/t/fit.csv", std::string(kHeader) + "misfit,-,0,0.01,,r,p\n");
   harness::CaseRegistry reg;
   reg.add(make_case("verification/t/figure", [](const harness::CaseContext&) {
@@ -686,6 +725,135 @@ BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondit
   BOOST_TEST(browser_check(broken / "index.html", broken / "shot.png", out) == 1, out);
   BOOST_TEST(out.find("console error: deliberate") != std::string::npos, out);
   fs::remove_all(broken);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// `railvv bench --deck USER.toml`: the user's configuration over the cases with analytic references.
+BOOST_AUTO_TEST_SUITE(user_deck_command)
+
+struct UserDeck {
+  fs::path dir = test::scratch_dir("harness") / "user-deck";
+  UserDeck() {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+  }
+  ~UserDeck() { fs::remove_all(dir); }
+
+  // Runs `railvv bench ARGS` on the repository; returns the exit code, the output in `output`.
+  int bench(const std::string& args, std::string& output) const {
+    const fs::path log = dir / "bench.log";
+    const std::string cmd = railvv::test::railvv_binary() + " bench --no-figures --jobs 2 " + args + " >'" +
+                            log.string() + "' 2>&1";
+    const int rc = std::system(cmd.c_str());
+    output = slurp(log);
+    return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  }
+};
+
+// The shipped section scaled by `factor` in y and r (the header comments dropped).
+void write_scaled_section(const fs::path& out, double factor) {
+  std::ifstream in(railvv::test::source_dir() / "references/wheelsets/trailer_920_s1002.csv");
+  std::ofstream o(out);
+  std::string line;
+  o.precision(17);
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const auto comma = line.find(',');
+    if (line.rfind("y_m", 0) == 0) {
+      o << line << "\n";
+      continue;
+    }
+    o << factor * std::stod(line.substr(0, comma)) << "," << factor * std::stod(line.substr(comma + 1)) << "\n";
+  }
+}
+
+std::map<std::string, double> measured_values(const nlohmann::json& results) {
+  std::map<std::string, double> out;
+  for (const auto& c : results["cases"]) {
+    for (const auto& k : c["checks"]) {
+      if (k["measured"].is_number()) out[c["id"].get<std::string>() + "/" + k["quantity"].get<std::string>()] = k["measured"];
+    }
+  }
+  return out;
+}
+
+BOOST_AUTO_TEST_CASE(analytic_cases_pass_on_the_users_track_and_wheelset) {
+  const UserDeck u;
+  // Pads of 300 MN/m instead of 1 GN/m; the shipped wheelset 2 % larger in every direction, its
+  // rolling circle and radius with it (a path beside the deck, resolved against its folder).
+  write_scaled_section(u.dir / "scaled_section.csv", 1.02);
+  std::ofstream(u.dir / "USER.toml") << "[track]\npad_stiffness_N_per_m = 3e8\n"
+                                        "[wheelset]\nsection = \"scaled_section.csv\"\n"
+                                        "nominal_radius_m = 0.4692\nrolling_circle_y_m = 0.765\n";
+  // Track and wheelset cases, the analytic ones and verification/wheelset/table1-mass (the paper's),
+  // chosen to keep the two runs to a minute or two: continuous-limit, modal-truncation, p2-resonance,
+  // pinned-pinned; cylinder, energy, mass-inertia, matrix-structure, table1-mass.
+  const std::string only = "--quick --only 'verification/[tw]*/[cempt]*'";
+  std::string out;
+  const fs::path nominal = u.dir / "nominal", user = u.dir / "user";
+  BOOST_REQUIRE_MESSAGE(u.bench(only + " --report '" + nominal.string() + "'", out) == 0, out);
+  BOOST_TEST(u.bench(only + " --report '" + user.string() + "' --deck '" + (u.dir / "USER.toml").string() + "'", out) == 0,
+             out);
+  BOOST_TEST(out.find("paper configuration only") != std::string::npos, out);
+  BOOST_TEST(out.find("; on USER.toml: ") != std::string::npos, out);
+
+  const auto a = nlohmann::json::parse(slurp(nominal / "results.json"));
+  const auto b = nlohmann::json::parse(slurp(user / "results.json"));
+  BOOST_TEST(b["deck"] == (u.dir / "USER.toml").string());
+  std::map<std::string, std::string> configuration;
+  for (const auto& c : b["cases"]) {
+    const std::string id = c["id"];
+    configuration[id] = c["configuration"];
+    BOOST_TEST(c["status"] == "PASS", id);
+    if (c["references"] == "analytic") {
+      BOOST_TEST((c["configuration"] == "user" || c["configuration"] == "own (reads no deck)"), id);
+    } else {
+      BOOST_TEST(c["configuration"] == "paper configuration only", id);
+    }
+  }
+  BOOST_TEST(configuration["verification/wheelset/table1-mass"] == "paper configuration only");
+  BOOST_TEST(configuration.size() == 9u);
+  for (const char* id : {"verification/track/pinned-pinned", "verification/track/p2-resonance",
+                         "verification/track/continuous-limit", "verification/track/modal-truncation",
+                         "verification/wheelset/mass-inertia", "verification/wheelset/matrix-structure",
+                         "verification/wheelset/energy"}) {
+    BOOST_TEST(configuration[id] == "user", id);
+  }
+  BOOST_TEST(configuration["verification/wheelset/cylinder"] == "own (reads no deck)");
+
+  // The user's configuration reached them: what they measure moved, and the paper case's did not.
+  const auto va = measured_values(a), vb = measured_values(b);
+  BOOST_REQUIRE(va.size() == vb.size());
+  for (const char* q : {"verification/track/pinned-pinned/table1_over_sleeper_antiresonance_Hz",
+                        "verification/track/p2-resonance/p2_mid_span_Hz",
+                        "verification/wheelset/mass-inertia/fe_mass_kg",
+                        "verification/wheelset/mass-inertia/fe_axial_inertia_kg_m2"}) {
+    BOOST_TEST(std::abs(vb.at(q) / va.at(q) - 1.0) > 0.01, q << ": " << va.at(q) << " -> " << vb.at(q));
+  }
+  // Mass scales as 1.02^3 (volume), the axial inertia as 1.02^5.
+  BOOST_TEST(vb.at("verification/wheelset/mass-inertia/fe_mass_kg") / va.at("verification/wheelset/mass-inertia/fe_mass_kg") ==
+             std::pow(1.02, 3), boost::test_tools::tolerance(1e-6));
+  BOOST_TEST(vb.at("verification/wheelset/table1-mass/table1_mass_kg") == va.at("verification/wheelset/table1-mass/table1_mass_kg"));
+  const std::string html = slurp(user / "index.html");
+  BOOST_TEST(html.find("<b>paper configuration only</b>") != std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(a_bad_key_is_bad_input_naming_the_deck_and_the_key) {
+  const UserDeck u;
+  const fs::path deck = u.dir / "USER.toml";
+  std::string out;
+  std::ofstream(deck) << "[track]\npad_stiffness_N_per_m = 3e8\npad_stifness_N_per_m = 3e8\n";
+  BOOST_TEST(u.bench("--only verification/track/p2-resonance --report '" + (u.dir / "r").string() + "' --deck '" +
+                         deck.string() + "'", out) == 2, out);
+  BOOST_TEST(out.find(deck.string() + ":3:24: unknown key 'track.pad_stifness_N_per_m' in [track]") != std::string::npos, out);
+  BOOST_TEST(!fs::exists(u.dir / "r" / "results.json"));  // rejected before any case ran
+
+  std::ofstream(deck) << "[track]\npad_stiffness_N_per_m = -1\n";
+  BOOST_TEST(u.bench("--only verification/track/p2-resonance --report '" + (u.dir / "r").string() + "' --deck '" +
+                         deck.string() + "'", out) == 2, out);
+  BOOST_TEST(out.find(deck.string() + ":2:25: key 'track.pad_stiffness_N_per_m': expected a number > 0 N/m, got -1") !=
+             std::string::npos, out);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

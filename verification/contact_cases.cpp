@@ -11,6 +11,7 @@
 #include "model/contact/contact_table.hpp"
 #include "model/contact/creep_force.hpp"
 #include "model/contact/hertz.hpp"
+#include "model/deck/scenario_deck.hpp"
 #include "model/geometry/profile_io.hpp"
 #include "model/geometry/s1002.hpp"
 #include "model/geometry/uic60_rail.hpp"
@@ -362,10 +363,18 @@ harness::Outcome flange_jump(const harness::CaseContext&) {
 
 // --- 4. Hertz against closed forms -------------------------------------------------------------
 
-harness::Outcome hertz(const harness::CaseContext&) {
+// The configured contact: [contact] (and the rolling radius of [wheelset]) of the user's deck over
+// the paper's defaults, read from an empty deck of the case so that `bench --deck` reaches it.
+contact::ContactOptions configured_contact(const harness::CaseContext& ctx, const std::string& name) {
+  return deck::read_scenario(ctx.parse_deck("", name)).contact;
+}
+
+harness::Outcome hertz(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const double E = 210e9, nu = 0.3, N = 60e3;
-  const double es = contact::plane_strain_modulus(E, nu);
+  // The configured steel and reference load; the shapes are the closed forms' own.
+  const contact::ContactOptions o = configured_contact(ctx, "verification/contact/hertz");
+  const double N = o.reference_load_N;
+  const double es = contact::plane_strain_modulus(o.youngs_modulus_Pa, o.poisson_ratio);
   // Sphere of radius R on a plane: a = (3 N R / (4 E*))^(1/3), p = a^2 / R, C = (4/3) E* sqrt(R).
   {
     const double R = 0.3, A = 0.5 / R;
@@ -403,8 +412,10 @@ harness::Outcome hertz(const harness::CaseContext&) {
   }
   out.measure("ellipse_ratio_max_relative_error", worst_ratio);
   out.measure("hertz_C_max_relative_error", worst_c);
-  // The worked example of contact_formulas.md (R_w 0.46, crown 0.30, 100 kN).
-  const auto we = contact::hertz_contact(contact::hertz_shape(0.5 / 0.46, 0.5 / 0.3), 0.5 / 0.46, 0.5 / 0.3, es, 100e3);
+  // The worked example of contact_formulas.md, with its own inputs (R_w 0.46, crown 0.30, 100 kN,
+  // E 210 GPa, nu 0.3).
+  const auto we = contact::hertz_contact(contact::hertz_shape(0.5 / 0.46, 0.5 / 0.3), 0.5 / 0.46, 0.5 / 0.3,
+                                         contact::plane_strain_modulus(210e9, 0.3), 100e3);
   out.measure("worked_example_C", we.stiffness_C);
   out.add_table(std::move(table));
   return out;
@@ -412,9 +423,9 @@ harness::Outcome hertz(const harness::CaseContext&) {
 
 // --- 5. Kalker, saturation and FASTSIM ---------------------------------------------------------
 
-harness::Outcome creep(const harness::CaseContext&) {
+harness::Outcome creep(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const ContactTable& t = paper_table();
+  const ContactTable t = ContactTable::build(configured_contact(ctx, "verification/contact/creep"));
   const auto& o = t.options();
   const auto& row = t.rows()[t.rows().size() / 2];
   const auto& p = row.wheels[0].points[row.primary[0]];

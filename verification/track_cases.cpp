@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
+#include "model/deck/track_deck.hpp"
 #include "model/track/coupled_receptance.hpp"
 #include "model/track/receptance_curve.hpp"
 #include "model/track/track.hpp"
@@ -20,9 +23,18 @@ using namespace railvv::track;
 using cd = std::complex<double>;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
-const RailSection& uic60() {
-  static const RailSection s = RailSection::builtin("UIC60");
-  return s;
+// The configured track: [track] of the user's deck over the paper's defaults (Table 1), read from
+// an empty deck of the case so that `bench --deck` reaches it; tangent, as every closed form here is
+// for a straight rail.
+struct ConfiguredTrack {
+  TrackOptions options;
+  RailSection rail;
+};
+
+ConfiguredTrack configured_track(const harness::CaseContext& ctx, const std::string& name) {
+  TrackOptions o = deck::read_track(ctx.parse_deck("", name).root());
+  RailSection rail = o.rail == "UIC60" ? RailSection::builtin(o.rail) : RailSection::load(o.rail);
+  return {std::move(o), std::move(rail)};
 }
 
 track_cf::Beam vertical_beam(const RailSection& s) {
@@ -31,20 +43,22 @@ track_cf::Beam vertical_beam(const RailSection& s) {
           s.density_kg_per_m3 * s.area_m2, s.density_kg_per_m3 * s.second_moment_vertical_m4};
 }
 
-// Table 1's foundation per metre of one rail (both rails loaded in phase: half a sleeper per rail).
-track_cf::Foundation table1_foundation_per_metre() {
-  const TrackOptions o;
+// The track's foundation per metre of one rail (both rails loaded in phase: half a sleeper per rail).
+track_cf::Foundation foundation_per_metre(const TrackOptions& o) {
   const double d = o.sleeper_spacing_m;
   return {o.pad_stiffness_N_per_m / d, o.pad_damping_Ns_per_m / d, 0.5 * o.sleeper_mass_kg / d,
           o.ballast_stiffness_N_per_m / d, o.ballast_damping_Ns_per_m / d};
 }
 
-// The closed-form vertical point receptance of UIC60 on Table 1's foundation smeared per metre
+// The closed-form vertical point receptance of the rail on the track's foundation smeared per metre
 // (the continuous two-layer model), m/N at f Hz.
-std::complex<double> continuous_vertical_receptance(double f_Hz) {
-  const double w = kTwoPi * f_Hz;
-  return track_cf::timoshenko_foundation_receptance(vertical_beam(uic60()), table1_foundation_per_metre().stiffness(w),
-                                                    w, 0.0);
+std::function<cd(double)> continuous_vertical_receptance(const ConfiguredTrack& t) {
+  const track_cf::Beam beam = vertical_beam(t.rail);
+  const track_cf::Foundation foundation = foundation_per_metre(t.options);
+  return [beam, foundation](double f_Hz) {
+    const double w = kTwoPi * f_Hz;
+    return track_cf::timoshenko_foundation_receptance(beam, foundation.stiffness(w), w, 0.0);
+  };
 }
 
 // The model's receptance at one position and direction, as a function of f.
@@ -78,11 +92,12 @@ harness::Figure receptance_figure(std::string name, std::string title) {
 }
 
 // 1. Free cyclic rail.
-harness::Outcome free_rail(const harness::CaseContext&) {
+harness::Outcome free_rail(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const RailSection& s = uic60();
-  const double L = 70 * 0.6;
-  const CyclicRail rail(s, L, 8000.0, 0.01);
+  const ConfiguredTrack track = configured_track(ctx, "verification/track/free-rail-modes");
+  const RailSection& s = track.rail;
+  const double L = track.options.sleepers * track.options.sleeper_spacing_m;
+  const CyclicRail rail(s, L, track.options.max_frequency_Hz, track.options.rail_modal_damping);
   const double G = s.youngs_modulus_Pa / (2.0 * (1.0 + s.poisson_ratio));
   const track_cf::Beam beams[2] = {
       {s.youngs_modulus_Pa * s.second_moment_lateral_m4, s.shear_coefficient_lateral * G * s.area_m2,
@@ -136,10 +151,9 @@ harness::Outcome free_rail(const harness::CaseContext&) {
   return out;
 }
 
-// Table 1's discrete support seen by one rail when both rails are loaded in phase: pad on half the
+// The discrete support seen by one rail when both rails are loaded in phase: pad on half the
 // sleeper on its ballast seat (the sleeper does not roll).
-track_cf::Foundation table1_support_per_rail() {
-  const TrackOptions o;
+track_cf::Foundation support_per_rail(const TrackOptions& o) {
   return {o.pad_stiffness_N_per_m, o.pad_damping_Ns_per_m, 0.5 * o.sleeper_mass_kg,
           o.ballast_stiffness_N_per_m, o.ballast_damping_Ns_per_m};
 }
@@ -148,23 +162,25 @@ track_cf::Foundation table1_support_per_rail() {
 // peak and of the Table 1 mid-span peak (the pinned-pinned mode has nodes at the supports, so the
 // supports do not shift it); the over-sleeper anti-resonance is not that mode and is checked
 // against the infinite Timoshenko beam on periodic discrete supports (track_cf) instead.
-harness::Outcome pinned_pinned(const harness::CaseContext&) {
+harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const TrackOptions table1;
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/pinned-pinned");
+  const TrackOptions& table1 = configured.options;
+  const RailSection& rail = configured.rail;
   const double d = table1.sleeper_spacing_m;
-  const track_cf::Beam beam = vertical_beam(uic60());
+  const track_cf::Beam beam = vertical_beam(rail);
   const double f_pp = track_cf::simply_supported_first_Hz(beam, d);
   TrackOptions rigid = table1;
   rigid.pad_stiffness_N_per_m = 1e13;
   rigid.ballast_stiffness_N_per_m = 1e13;
-  const Track rigid_track(rigid, Curve{}, uic60());
-  const Track track(table1, Curve{}, uic60());
+  const Track rigid_track(rigid, Curve{}, rail);
+  const Track track(table1, Curve{}, rail);
   const ModelReceptance rigid_mid(rigid_track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
   const ModelReceptance mid(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
   const ModelReceptance over(track, ReceptancePosition::over_sleeper, ReceptanceDirection::vertical);
   // The independent reference: the rail's loss factor is the model's modal damping at resonance.
   const double eta = 2.0 * table1.rail_modal_damping;
-  const track_cf::Foundation support = table1_support_per_rail();
+  const track_cf::Foundation support = support_per_rail(table1);
   auto periodic = [&](double x, int ring_supports = 0) {
     return [&, x, ring_supports](double f) {
       const double w = kTwoPi * f;
@@ -216,14 +232,15 @@ harness::Outcome pinned_pinned(const harness::CaseContext&) {
 }
 
 // 3. Continuous-support limit.
-harness::Outcome continuous_limit(const harness::CaseContext&) {
+harness::Outcome continuous_limit(const harness::CaseContext& ctx) {
   harness::Outcome out;
   constexpr int factor = 8;
-  TrackOptions o = track_cf::smeared_supports(factor);
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/continuous-limit");
+  TrackOptions o = track_cf::smeared_supports(factor, configured.options);
   o.rail_modal_damping = 0.0;  // the closed form has no rail damping
-  const Track track(o, Curve{}, uic60());
+  const Track track(o, Curve{}, configured.rail);
   const ModelReceptance model(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
-  const auto closed = continuous_vertical_receptance;
+  const auto closed = continuous_vertical_receptance(configured);
   const auto f = log_frequencies(50.0, 1500.0, 300);
   double worst = 0.0, worst_f = 0.0;
   for (double x : f) {
@@ -241,16 +258,17 @@ harness::Outcome continuous_limit(const harness::CaseContext&) {
 }
 
 // 4. Static deflection.
-harness::Outcome static_deflection(const harness::CaseContext&) {
+harness::Outcome static_deflection(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const track_cf::Beam beam = vertical_beam(uic60());
-  const track_cf::Foundation fnd = table1_foundation_per_metre();
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/static-deflection");
+  const track_cf::Beam beam = vertical_beam(configured.rail);
+  const track_cf::Foundation fnd = foundation_per_metre(configured.options);
   const double s = 1.0 / (1.0 / fnd.pad_stiffness + 1.0 / fnd.ballast_stiffness);
   const double closed = track_cf::timoshenko_foundation_receptance(beam, s, 0.0, 0.0).real();
-  const Track dense(track_cf::smeared_supports(8), Curve{}, uic60());
+  const Track dense(track_cf::smeared_supports(8, configured.options), Curve{}, configured.rail);
   const double model = ModelReceptance(dense, ReceptancePosition::mid_span, ReceptanceDirection::vertical)(0.0).real();
   out.measure("smeared_static_receptance_m_per_N", model, closed);
-  const Track track(TrackOptions{}, Curve{}, uic60());
+  const Track track(configured.options, Curve{}, configured.rail);
   out.report("table1_mid_span_static_m_per_N",
              ModelReceptance(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical)(0.0).real(), "m/N");
   out.report("table1_over_sleeper_static_m_per_N",
@@ -264,13 +282,15 @@ harness::Outcome static_deflection(const harness::CaseContext&) {
 }
 
 // 5. P2 resonance.
-harness::Outcome p2(const harness::CaseContext&) {
+harness::Outcome p2(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  constexpr double wheel_mass_kg = 1375.0 / 2.0;  // Table 1 wheelset mass per wheel
-  const Track track(TrackOptions{}, Curve{}, uic60());
+  // Table 1's wheelset mass per wheel: the P2 check is of the track, the mass a parameter of it.
+  constexpr double wheel_mass_kg = 1375.0 / 2.0;
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/p2-resonance");
+  const Track track(configured.options, Curve{}, configured.rail);
   const ModelReceptance mid(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
   const ModelReceptance over(track, ReceptancePosition::over_sleeper, ReceptanceDirection::vertical);
-  const auto closed = continuous_vertical_receptance;
+  const auto closed = continuous_vertical_receptance(configured);
   // The P2 peak is a local maximum below the track anti-resonance (~450 Hz), where the force
   // response rises again: search 20-150 Hz.
   const double f_closed = track_cf::p2_resonance_Hz(closed, wheel_mass_kg, 20.0, 150.0);
@@ -300,13 +320,15 @@ harness::Outcome p2(const harness::CaseContext&) {
 }
 
 // 6. Modal truncation.
-harness::Outcome truncation(const harness::CaseContext&) {
+harness::Outcome truncation(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  auto worst_change = [](bool residual) {
-    TrackOptions lo, hi;
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/modal-truncation");
+  // The configured cut-off (default 8 kHz) against 1.5 times it (12 kHz).
+  auto worst_change = [&](bool residual) {
+    TrackOptions lo = configured.options, hi = configured.options;
     lo.residual_flexibility = hi.residual_flexibility = residual;
-    hi.max_frequency_Hz = 12000.0;
-    const Track a(lo, Curve{}, uic60()), b(hi, Curve{}, uic60());
+    hi.max_frequency_Hz = 1.5 * lo.max_frequency_Hz;
+    const Track a(lo, Curve{}, configured.rail), b(hi, Curve{}, configured.rail);
     const auto f = log_frequencies(10.0, 1500.0, 250);
     double worst = 0.0;
     for (auto pos : {ReceptancePosition::mid_span, ReceptancePosition::over_sleeper})
@@ -326,11 +348,12 @@ harness::Outcome truncation(const harness::CaseContext&) {
 // 7. Sleeper passing.
 harness::Outcome sleeper_passing(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  TrackOptions o;
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/sleeper-passing");
+  TrackOptions o = configured.options;
   o.max_frequency_Hz = 1500.0;  // the validity range of the track model; keeps the step cheap
-  const Track track(o, Curve{}, uic60());
+  const Track track(o, Curve{}, configured.rail);
   const TrackDynamics dyn(track);
-  const double V = 150.0 / 3.6, load_N = 60e3, z_head = uic60().head_top_offset_m();
+  const double V = 150.0 / 3.6, load_N = 60e3, z_head = configured.rail.head_top_offset_m();
   const double dt = dyn.stable_time_step_s();
   const double ramp_s = 0.05, settle_s = 0.25, record_s = ctx.quick ? 0.2 : 0.4;
   TrackState s = dyn.rest_state();

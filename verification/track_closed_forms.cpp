@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace railvv::verification::track_cf {
 
@@ -187,8 +188,8 @@ double p2_resonance_Hz(const std::function<cd(double)>& alpha, double m, double 
       lo, hi);
 }
 
-track::TrackOptions smeared_supports(int factor) {
-  track::TrackOptions o;
+track::TrackOptions smeared_supports(int factor, track::TrackOptions base) {
+  track::TrackOptions o = std::move(base);
   o.sleepers *= factor;
   o.sleeper_spacing_m /= factor;
   o.pad_stiffness_N_per_m /= factor;

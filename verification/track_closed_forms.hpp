@@ -87,9 +87,9 @@ double p2_resonance_Hz(const std::function<std::complex<double>(double)>& alpha_
 // Extremum of g(f) on [f_lo, f_hi]: grid of `points` then golden-section refinement.
 double argmax(const std::function<double(double)>& g, double f_lo, double f_hi, int points = 400);
 
-// Table 1 with the supports smeared: `factor` times as many sleepers, each carrying 1/factor of
-// Table 1's stiffness, damping and mass (same values per metre, same ring length), vertical and
-// lateral: the discrete model's route to the continuous-foundation closed forms.
-track::TrackOptions smeared_supports(int factor);
+// A track (default Table 1) with the supports smeared: `factor` times as many sleepers, each
+// carrying 1/factor of its stiffness, damping and mass (same values per metre, same ring length),
+// vertical and lateral: the discrete model's route to the continuous-foundation closed forms.
+track::TrackOptions smeared_supports(int factor, track::TrackOptions base = {});
 
 }  // namespace railvv::verification::track_cf

@@ -10,6 +10,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "model/deck/wheelset_deck.hpp"
 #include "model/wheelset/eulerian_integrals.hpp"
 #include "model/wheelset/fe_assembly.hpp"
 #include "model/wheelset/wheelset_model.hpp"
@@ -27,15 +28,23 @@ constexpr double kCurveRadius_m = 1000.0;
 const double kCant_rad = std::asin(0.150 / 1.5);
 constexpr double kRollingRadius_m = 0.46;
 
-WheelsetOptions default_options(const harness::CaseContext& ctx) {
+// The paper's wheelset: the shipped section with the defaults of the README's [wheelset].
+WheelsetOptions paper_options(const harness::CaseContext& ctx) {
   WheelsetOptions o;
   o.section = ctx.reference("wheelsets/trailer_920_s1002.csv");
   return o;
 }
 
+// The configured wheelset: [wheelset] of the user's deck over the paper's (section, material,
+// mesh, damping), read from an empty deck of the case so that `bench --deck` reaches it. What a
+// case sets after it (its cut-off, a coarse mesh) is part of what it checks.
+WheelsetOptions configured_options(const harness::CaseContext& ctx, const std::string& name) {
+  return deck::read_wheelset_options(ctx.parse_deck("", name).root());
+}
+
 // Quick cases check properties that hold on any mesh: a coarse one keeps them to seconds.
-WheelsetOptions coarse_options(const harness::CaseContext& ctx, double f_max) {
-  WheelsetOptions o = default_options(ctx);
+WheelsetOptions coarse_options(const harness::CaseContext& ctx, const std::string& name, double f_max) {
+  WheelsetOptions o = configured_options(ctx, name);
   o.max_frequency_Hz = f_max;
   o.mesh.element_size_m = 0.05;
   o.mesh.elements_across_thickness = 1.5;
@@ -72,12 +81,13 @@ FieldSet rigid_motions(const SectionMesh& mesh, double y_c) {
 }
 
 // 1. Mass, centre and inertia from the FE mass matrices of harmonics 0 and 1.
-harness::Outcome mass_inertia(const harness::CaseContext& ctx) {
-  harness::Outcome out;
-  const WheelsetOptions o = default_options(ctx);
-  const auto section = geometry::read_wheelset_section(o.section);
+struct FeMassProperties {
+  double mass_kg = 0.0, centre_y_m = 0.0, axial_inertia_kg_m2 = 0.0, diametral_inertia_kg_m2 = 0.0;
+  std::string mesh_summary;
+};
+
+FeMassProperties fe_mass_properties(const geometry::WheelsetSection& section, const WheelsetOptions& o) {
   const auto mesh = mesh_section(section, o.mesh);
-  const auto exact = section.integrals(o.material.density_kg_per_m3);
   const auto m0 = harmonic_matrices(mesh, o.material, 0).M, m1 = harmonic_matrices(mesh, o.material, 1).M;
   const int nodes = static_cast<int>(mesh.nodes.size());
   Eigen::VectorXd ey = Eigen::VectorXd::Zero(3 * nodes), y = ey, spin = ey, roll = ey;
@@ -89,14 +99,34 @@ harness::Outcome mass_inertia(const harness::CaseContext& ctx) {
     roll.segment<3>(3 * p) << yy, -yy, -r;
   }
   const double mass = ey.dot(m0 * ey), yc = ey.dot(m0 * y) / mass;
-  out.measure("fe_mass_kg", mass, exact.mass_kg);
-  out.measure("fe_centre_y_m", yc, exact.centre_y_m);
-  out.measure("fe_axial_inertia_kg_m2", spin.dot(m0 * spin), exact.axial_inertia_kg_m2);
-  out.measure("fe_diametral_inertia_kg_m2", roll.dot(m1 * roll) - mass * yc * yc, exact.diametral_inertia_kg_m2);
-  out.measure("table1_mass_kg", mass);
+  return {mass, yc, spin.dot(m0 * spin), roll.dot(m1 * roll) - mass * yc * yc, mesh.summary()};
+}
+
+harness::Outcome mass_inertia(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const WheelsetOptions o = configured_options(ctx, "verification/wheelset/mass-inertia");
+  const auto section = geometry::read_wheelset_section(o.section);
+  const auto exact = section.integrals(o.material.density_kg_per_m3);
+  const FeMassProperties fe = fe_mass_properties(section, o);
+  out.measure("fe_mass_kg", fe.mass_kg, exact.mass_kg);
+  out.measure("fe_centre_y_m", fe.centre_y_m, exact.centre_y_m);
+  out.measure("fe_axial_inertia_kg_m2", fe.axial_inertia_kg_m2, exact.axial_inertia_kg_m2);
+  out.measure("fe_diametral_inertia_kg_m2", fe.diametral_inertia_kg_m2, exact.diametral_inertia_kg_m2);
   out.report("meridian_area_m2", exact.meridian_area_m2, "m2");
-  out.note("Mesh: " + mesh.summary() + ". FE values from the consistent mass matrices of harmonics n = 0 "
+  out.note("Mesh: " + fe.mesh_summary + ". FE values from the consistent mass matrices of harmonics n = 0 "
            "(translation along the axle, spin) and n = 1 (rotation about X_T).");
+  return out;
+}
+
+// 1b. The shipped section is the paper's wheelset: its mass is Table 1's (its reference holds for
+// the paper's configuration only, so it reads no deck).
+harness::Outcome table1_mass(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const WheelsetOptions o = paper_options(ctx);
+  const FeMassProperties fe = fe_mass_properties(geometry::read_wheelset_section(o.section), o);
+  out.measure("table1_mass_kg", fe.mass_kg);
+  out.note("Mesh: " + fe.mesh_summary + ". The FE mass of harmonic n = 0 (exact for the polygon: "
+           "verification/wheelset/mass-inertia).");
   return out;
 }
 
@@ -194,7 +224,7 @@ void add_mode_shape_figures(harness::Outcome& out, const ModalBasis& b, const ge
 // 2. Rigid-body modes: near-zero eigenvalues, exact rigid motions, no strain energy.
 harness::Outcome rigid_modes(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  WheelsetOptions o = default_options(ctx);
+  WheelsetOptions o = configured_options(ctx, "verification/wheelset/rigid-modes");
   o.max_frequency_Hz = 500.0;  // the first elastic modes of each family (figures below)
   const auto ws = WheelsetModel::build(o, ctx.cache_dir);
   const ModalBasis& b = ws.basis();
@@ -258,7 +288,7 @@ std::map<ShapeKey, const HarmonicShape*> elastic_shapes(const ModalBasis& b) {
 // 3. Mesh convergence: default mesh against the mesh refined twice in each direction.
 harness::Outcome mesh_convergence(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const WheelsetOptions o = default_options(ctx);
+  const WheelsetOptions o = configured_options(ctx, "verification/wheelset/mesh-convergence");
   const auto section = geometry::read_wheelset_section(o.section);
   const ModalAnalysisOptions mo{o.max_frequency_Hz, false};
   const ModalBasis coarse = free_free_modes(section, mesh_section(section, o.mesh), o.material, mo);
@@ -294,7 +324,7 @@ harness::Outcome mesh_convergence(const harness::CaseContext& ctx) {
 harness::Outcome cylinder(const harness::CaseContext& ctx) {
   harness::Outcome out;
   const wheelset_cf::Cylinder c{0.05, 1.0, 210e9, 0.3, 7850.0};
-  WheelsetOptions o = default_options(ctx);
+  WheelsetOptions o = paper_options(ctx);  // the cylinder's own steel: the closed forms use c
   o.max_frequency_Hz = 3500.0;
   o.mesh.element_size_m = 0.01;
   const auto ws = WheelsetModel::build(geometry::cylinder_section(c.radius_m, c.length_m), o, ctx.cache_dir);
@@ -330,7 +360,7 @@ FrameMotion paper_curve(double speed_kmh) {
 // 5. Structure of the eq. (26) matrices.
 harness::Outcome matrix_structure(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const auto ws = WheelsetModel::build(coarse_options(ctx, 4300.0), ctx.cache_dir);
+  const auto ws = WheelsetModel::build(coarse_options(ctx, "verification/wheelset/matrix-structure", 4300.0), ctx.cache_dir);
   FrameMotion m = paper_curve(150.0);
   m.angular_acceleration_rad_s2 << 0.01, -0.02, 0.03;  // R and H vanish in a constant curve: exercise them
   const Eq26 e = ws.equations(m);
@@ -371,7 +401,7 @@ harness::Outcome matrix_structure(const harness::CaseContext& ctx) {
 // 6. Gyroscopic splitting of the wheel modes in the paper's curve at 150 and 300 km/h.
 harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const auto ws = WheelsetModel::build(coarse_options(ctx, 3000.0), ctx.cache_dir);
+  const auto ws = WheelsetModel::build(coarse_options(ctx, "verification/wheelset/gyroscopic-splitting", 3000.0), ctx.cache_dir);
   const ModalBasis& b = ws.basis();
   const Eigen::SparseMatrix<double> meridian = assemble(b.mesh, MeridianMass(b.material.density_kg_per_m3));
   std::map<int, Eigen::SparseMatrix<double>> mass_of_harmonic;
@@ -487,7 +517,7 @@ harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
 // 7. Energy conservation of the undamped, unforced elastic modes in a constant curve.
 harness::Outcome energy(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const auto ws = WheelsetModel::build(coarse_options(ctx, 3000.0), ctx.cache_dir);
+  const auto ws = WheelsetModel::build(coarse_options(ctx, "verification/wheelset/energy", 3000.0), ctx.cache_dir);
   const Eq26 e = ws.equations(paper_curve(150.0));
   std::vector<int> el;
   for (int i = 0; i < ws.mode_count(); ++i)
@@ -539,7 +569,7 @@ harness::Outcome energy(const harness::CaseContext& ctx) {
 // 8. The rigid wheelset of Section 5: six rigid-body modes whose mass matrix is the rigid-body one.
 harness::Outcome rigid_option(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  WheelsetOptions o = default_options(ctx);
+  WheelsetOptions o = configured_options(ctx, "verification/wheelset/rigid-option");
   o.rigid = true;
   const auto ws = WheelsetModel::build(o, ctx.cache_dir);
   const ModalBasis& b = ws.basis();
@@ -582,6 +612,7 @@ void add_wheelset_cases(harness::CaseRegistry& registry) {
     registry.add(std::move(c));
   };
   add("mass-inertia", "Mass, centre of mass and inertia from the FE mass matrices against the exact polygon integrals", true, mass_inertia);
+  add("table1-mass", "The shipped wheelset section's mass against Table 1 of the paper", true, table1_mass);
   add("rigid-modes", "Six rigid-body modes: near-zero eigenvalues, exact translations and rotations", true, rigid_modes);
   add("mesh-convergence", "First 30 elastic frequencies: default mesh against the mesh refined twice in each direction", false, mesh_convergence);
   add("cylinder", "Free-free cylinder: Timoshenko bending, Love axial and Saint-Venant torsion modes", true, cylinder);

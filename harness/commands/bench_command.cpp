@@ -8,6 +8,7 @@
 #include "harness/all_cases.hpp"
 #include "harness/commands.hpp"
 #include "harness/runner.hpp"
+#include "harness/user_deck.hpp"
 
 namespace railvv::harness {
 
@@ -40,6 +41,10 @@ void add_bench_command(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--baseline", opts->baseline,
                   "results.json of an earlier run: list the quantities that moved (exit 1 on a regression)");
+  cmd->add_option("--deck", opts->user_deck,
+                  "Your configuration (a run deck: [track], [wheelset], [contact], [curve], [run], ...): the cases "
+                  "with analytic references run on it, those with the paper's on the paper's decks")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--regression-tolerance", opts->regression_tolerance,
                   "Relative change beyond which a quantity moved (with --baseline)")
       ->check(CLI::PositiveNumber)
@@ -47,6 +52,7 @@ void add_bench_command(CLI::App& app) {
   cmd->callback([opts] {
     const CaseRegistry registry = all_cases();
     if (opts->report_dir.is_relative()) opts->report_dir = std::filesystem::absolute(opts->report_dir);
+    if (!opts->user_deck.empty()) opts->configuration = read_user_deck(opts->user_deck);  // bad input: exit 2
     const BenchSummary summary = run_cases(registry, *opts);
     std::cout << summary.table() << "\n";
     if (summary.regression) std::cout << summary.regression->table() << "\n";

@@ -209,8 +209,9 @@ std::string BenchSummary::totals() const {
   if (!user_deck.empty()) {
     std::size_t n[4] = {};
     for (const auto& c : cases) ++n[static_cast<int>(c.configuration)];
-    s << "; on " << user_deck.filename().string() << ": " << n[static_cast<int>(Configuration::user)]
-      << " cases on the user's configuration, " << n[static_cast<int>(Configuration::paper_only)]
+    const std::size_t user = n[static_cast<int>(Configuration::user)];
+    s << "; on " << user_deck.filename().string() << ": " << user << (user == 1 ? " case" : " cases")
+      << " on the user's configuration, " << n[static_cast<int>(Configuration::paper_only)]
       << " paper configuration only, " << n[static_cast<int>(Configuration::own)] << " on their own (read no deck)";
   }
   return s.str();

@@ -778,6 +778,63 @@ std::map<std::string, double> measured_values(const nlohmann::json& results) {
   return out;
 }
 
+// In process: the configuration fills the keys a case's deck leaves open, keeps those it sets, and
+// does not reach a case whose references are the paper's.
+BOOST_AUTO_TEST_CASE(configuration_fills_open_keys_and_keeps_the_cases_own) {
+  ScratchRoot root;
+  root.write("verification/t/own.csv", kHeader + "pads,N/m,1,,10,r,p\nsleepers,-,1,,100,r,p\n");
+  root.write("validation/t/paper.csv", kPaperHeader + "pads,N/m,1,,10,r,p\nsleepers,-,1,,100,r,p\n");
+  root.write("verification/t/none.csv", kHeader + "x,-,1,0.1,,r,p\n");
+  const auto run = [](const harness::CaseContext& ctx) {
+    const deck::Deck d = ctx.parse_deck("[track]\nsleepers = 20\n", "own.toml");
+    deck::Table track = d.root().table("track");
+    harness::Outcome o;
+    o.measure("pads", track.number("pad_stiffness_N_per_m", 1e9, deck::Range::positive("N/m")));
+    o.measure("sleepers", static_cast<double>(track.integer("sleepers", 70, 2, 1000)));
+    return o;
+  };
+  harness::CaseRegistry reg;
+  reg.add(make_case("verification/t/own", run));
+  auto paper = make_case("validation/t/paper", run);
+  paper.kind = harness::CaseKind::validation;
+  reg.add(paper);
+  reg.add(make_case("verification/t/none", [](const harness::CaseContext&) {
+    harness::Outcome o;
+    o.measure("x", 1.0);
+    return o;
+  }));
+  auto opts = quiet_options(root);
+  opts.user_deck = root.dir / "USER.toml";
+  opts.configuration = {{"track.pad_stiffness_N_per_m", 3e8, "USER.toml:2:1"}, {"track.sleepers", 30L, "USER.toml:3:1"}};
+  const auto s = harness::run_cases(reg, opts);
+  BOOST_REQUIRE(s.cases.size() == 3u);
+  const auto& own = s.cases[0];
+  BOOST_TEST((own.configuration == harness::Configuration::user));
+  BOOST_TEST(own.checks[0].measured == 3e8);  // open key: the user's
+  BOOST_TEST(own.checks[1].measured == 20.0);  // the case's own deck sets it: kept
+  BOOST_TEST(own.kept_keys == std::vector<std::string>{"track.sleepers"}, boost::test_tools::per_element());
+  BOOST_TEST(own.notes.back().find("track.sleepers") != std::string::npos);
+  BOOST_TEST(own.reference_kind == "analytic");
+  const auto& p = s.cases[1];
+  BOOST_TEST((p.configuration == harness::Configuration::paper_only));
+  BOOST_TEST(p.checks[0].measured == 1e9);  // the paper's deck: no user value
+  BOOST_TEST(p.reference_kind == "paper");
+  BOOST_TEST((s.cases[2].configuration == harness::Configuration::own));
+  const std::string table = s.table();
+  BOOST_TEST(table.find("references  configuration") != std::string::npos, table);
+  BOOST_TEST(table.find("paper       paper configuration only  PASS") != std::string::npos, table);
+  BOOST_TEST(s.totals().find("on USER.toml: 1 case on the user's configuration, 1 paper configuration only, 1 on "
+                             "their own") != std::string::npos, s.totals());
+
+  // Without a user deck every case is on its own decks and the table has no configuration column.
+  opts.user_deck.clear();
+  opts.configuration.clear();
+  const auto nominal = harness::run_cases(reg, opts);
+  BOOST_TEST(nominal.cases[0].checks[0].measured == 1e9);
+  BOOST_TEST((nominal.cases[0].configuration == harness::Configuration::paper));
+  BOOST_TEST(nominal.table().find("configuration") == std::string::npos);
+}
+
 BOOST_AUTO_TEST_CASE(analytic_cases_pass_on_the_users_track_and_wheelset) {
   const UserDeck u;
   // Pads of 300 MN/m instead of 1 GN/m; the shipped wheelset 2 % larger in every direction, its

@@ -310,10 +310,11 @@ BOOST_AUTO_TEST_CASE(each_varied_key_has_its_column_and_the_others_read_nominal)
 }
 
 BOOST_AUTO_TEST_CASE(a_point_that_fails_is_recorded_and_counted_in_the_exit_code) {
-  // The pinned-pinned case builds its track in code: an override reaches no deck, so the two
-  // varied points fail (the nominal one runs) and the exit code counts them.
+  // The conicity case's configuration is what it checks (a conical wheelset, the built-in
+  // profiles): it reads no deck, so an override reaches nothing, the two varied points fail (the
+  // nominal one runs) and the exit code counts them.
   const fs::path out = test::scratch_dir(kModule) / "failing";
-  const auto [rc, err] = run_railvv("sweep --case verification/track/pinned-pinned --vary track.sleepers=20,30 --no-figures --out " +
+  const auto [rc, err] = run_railvv("sweep --case verification/contact/conicity --vary track.sleepers=20,30 --no-figures --out " +
                                 out.string());
   BOOST_TEST(rc == 102, err);
   const std::string csv = read(out / "points.csv");

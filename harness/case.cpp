@@ -1,13 +1,13 @@
 #include "harness/case.hpp"
 
-#include "harness/case_result.hpp"
-
 #include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
 #include <toml++/toml.h>
+
+#include "harness/case_result.hpp"
 
 namespace railvv::harness {
 

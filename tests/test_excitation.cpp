@@ -250,6 +250,124 @@ BOOST_AUTO_TEST_CASE(flat_longer_than_a_tenth_of_the_circumference) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
+BOOST_AUTO_TEST_SUITE(rolling_drop)
+
+// The brute-force envelope, independent of RollingDrop's scan and refinement: the whole outline
+// sampled densely in polar form, r_i = R0 + z(R0 θ_i) at 2^18 angles (2.4e-5 rad apart: a
+// sampled maximum is within R0 Δθ²/8 ~ 3e-11 m of the true one), as Cartesian points; with the
+// material point at arc s under the centre, point i lies at θ_i - s/R0 from the downward vertical
+// and r_i cos(θ_i - s/R0) below the centre, and the lowest point sets the centre's height.
+struct BruteForceEnvelope {
+  explicit BruteForceEnvelope(const excitation::RoundedWheelFlat& flat) : R0(flat.radius_m()) {
+    for (int i = 0; i < kPoints; ++i) {
+      const double theta = 2.0 * M_PI * i / kPoints;
+      const double r = R0 + flat.radial_deviation_m(R0 * theta);
+      cos_part.push_back(r * std::cos(theta));
+      sin_part.push_back(r * std::sin(theta));
+    }
+  }
+  double drop_m(double s) const {
+    const double phi = s / R0, c = std::cos(phi), sn = std::sin(phi);
+    double lowest = -INFINITY;
+    for (int i = 0; i < kPoints; ++i) lowest = std::max(lowest, cos_part[i] * c + sin_part[i] * sn);
+    return R0 - lowest;
+  }
+  static constexpr int kPoints = 1 << 18;
+  double R0;
+  std::vector<double> cos_part, sin_part;
+};
+
+BOOST_AUTO_TEST_CASE(matches_the_brute_force_envelope) {
+  for (double depth_m : {excitation::RoundedWheelFlat::rounded_depth_m(0.05, 0.46), 0.2e-3, 0.6e-3}) {
+    const excitation::RoundedWheelFlat flat(0.05, 0.46, 1.0, depth_m);
+    const excitation::RollingDrop drop(flat);
+    const BruteForceEnvelope brute(flat);
+    const double s0 = flat.first_impact_distance_m();
+    double worst = 0.0;
+    // 397 positions over the flat and 5 mm beyond, not on the table's nodes (step 0.151 mm).
+    for (double c = -0.030; c <= 0.030; c += 1.51e-4) worst = std::max(worst, std::abs(-drop.deviation_m(s0 + c) - brute.drop_m(s0 + c)));
+    BOOST_TEST_MESSAGE("depth " << depth_m << " m: worst |D - brute force| " << worst << " m");
+    // 1 um is the bound the input needs (three orders below the drop); the table's interpolation
+    // (~2e-10 m, RollingDrop's header) and the brute force's sampling (3e-11 m) allow 1 nm.
+    BOOST_TEST(worst < 1e-9);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(closed_form_limits) {
+  const excitation::RoundedWheelFlat flat(0.05, 0.46, M_PI);
+  const excitation::RollingDrop drop(flat);
+  const double s0 = flat.first_impact_distance_m(), C = 2 * M_PI * 0.46;
+  // Off the flat the wheel is round: no drop, exactly, at the edges and half a revolution away.
+  for (double c : {-0.025, 0.025, 0.026, -0.1, 0.5 * C}) BOOST_TEST(drop.deviation_m(s0 + c) == 0.0);
+  BOOST_TEST(drop.deviation_m(s0 + C + 0.01) == drop.deviation_m(s0 + 0.01), tt::tolerance(1e-12));
+  // The drop never exceeds the radial deviation (θ = φ is one of the points the max runs over);
+  // linear interpolation between nodes may exceed it by its own error, ~2e-10 m.
+  double excess = -INFINITY;
+  for (double c = -0.025; c <= 0.025; c += 1e-5) excess = std::max(excess, flat.radial_deviation_m(s0 + c) - drop.deviation_m(s0 + c));
+  BOOST_TEST(excess < 1e-9);
+  // ... and it is non-negative: the outline lies within the round wheel (r <= R0, cos <= 1).
+  double highest = -INFINITY;
+  for (double c = -0.025; c <= 0.025; c += 1e-5) highest = std::max(highest, drop.deviation_m(s0 + c));
+  BOOST_TEST(highest <= 0.0);
+  // Depth under the centre. Small angles (θ ~ 0.05 rad: r cos θ ~ R0 + z - R0 θ²/2 to
+  // R0 θ⁴/24 + |z| θ²/2 ~ 2e-8 m): D(0) = -max over c of [z(c) - c²/(2 R0)], whose maximum is at c = 0
+  // while the dip curves less than the wheel, d <= l²/(2π² R0), and on the shoulders beyond.
+  const double l = 0.05, R0 = 0.46, k = 2 * M_PI / l, critical_m = l * l / (2 * M_PI * M_PI * R0);
+  BOOST_TEST(critical_m == 0.2753e-3, tt::tolerance(1e-3));
+  auto small_angle_depth_m = [&](double d) {
+    // f'(c) = -c/R0 + (d k / 2) sin(k c) = 0 on (0, l/2) by bisection; none there below critical.
+    auto fp = [&](double c) { return -c / R0 + 0.5 * d * k * std::sin(k * c); };
+    if (d <= critical_m) return d;
+    double a = 1e-9, b = 0.5 * l;
+    for (int i = 0; i < 200; ++i) (fp(0.5 * (a + b)) > 0 ? a : b) = 0.5 * (a + b);
+    const double c = 0.5 * (a + b);
+    return 0.5 * d * (1 + std::cos(k * c)) + c * c / (2 * R0);
+  };
+  for (double d : {0.1e-3, 0.2e-3, critical_m, flat.depth_m(), 0.46e-3, 0.6e-3}) {
+    const excitation::RollingDrop dd(excitation::RoundedWheelFlat(l, R0, M_PI, d));
+    BOOST_TEST_MESSAGE("d " << d << " m: D(0) " << dd.depth_m() << " m, small-angle " << small_angle_depth_m(d) << " m");
+    BOOST_TEST(std::abs(dd.depth_m() - small_angle_depth_m(d)) < 1e-7);
+    // Below the critical depth (less 1 %: the exact r cos θ moves it by l²/(2π² R0²) ~ 6e-4) the
+    // lowest point is under the centre.
+    if (d < 0.99 * critical_m) BOOST_TEST(std::abs(dd.depth_m() - d) < 1e-15);
+    if (d > 1.01 * critical_m) BOOST_TEST(dd.depth_m() < d - 1e-7);          // it bridges the hollow
+  }
+  // The default flat: 0.330 mm under 0.340 mm, and markedly less on the flanks (D ~ |z| - R0 z'²/2).
+  BOOST_TEST(drop.depth_m() == 0.3301e-3, tt::tolerance(1e-3));
+  const double z10 = -flat.radial_deviation_m(s0 + 0.01), zp = flat.slope(s0 + 0.01);
+  BOOST_TEST(-drop.deviation_m(s0 + 0.01) == z10 - R0 * zp * zp / 2, tt::tolerance(0.05));
+  // The slope is the table's secant: a central difference within one cell.
+  const double s = s0 + 0.0101234, h = 1e-7;
+  BOOST_TEST(drop.slope(s) == (drop.deviation_m(s + h) - drop.deviation_m(s - h)) / (2 * h), tt::tolerance(1e-6));
+}
+
+BOOST_AUTO_TEST_CASE(deck_key_and_default) {
+  const auto parse = [](const std::string& extra) {
+    return deck::read_excitation(deck::Deck::parse("[excitation]\nkind = \"wheel_flat\"\n" + extra, "f.toml").root());
+  };
+  const auto paper = excitation::build_excitation(parse(""), 0.46);
+  const auto rolled = excitation::build_excitation(parse("flat_form = \"rolling_drop\"\n"), 0.46);
+  BOOST_TEST(!paper.rolling_drop().has_value());
+  BOOST_TEST_REQUIRE(rolled.rolling_drop().has_value());
+  const double s0 = paper.flat()->first_impact_distance_m();
+  for (double c = -0.03; c <= 0.03; c += 1e-3) {
+    // Default: the radial deviation itself, bitwise.
+    BOOST_TEST(paper.wheel_radial_deviation_m(s0 + c) == paper.flat()->radial_deviation_m(s0 + c));
+    BOOST_TEST(rolled.wheel_radial_deviation_m(s0 + c) == rolled.rolling_drop()->deviation_m(s0 + c));
+    BOOST_TEST(rolled.wheel_radial_slope(s0 + c) == rolled.rolling_drop()->slope(s0 + c));
+  }
+  // No flat: nothing to drop into, whatever the form.
+  const auto none = deck::read_excitation(deck::Deck::parse("[excitation]\nflat_form = \"rolling_drop\"\n", "n.toml").root());
+  const auto e = excitation::build_excitation(none, 0.46);
+  BOOST_TEST(!e.rolling_drop().has_value());
+  BOOST_TEST(e.wheel_radial_deviation_m(0.3) == 0.0);
+  const std::string m = error_of([&] { parse("flat_form = \"envelope\"\n"); });
+  BOOST_TEST(m.find("'excitation.flat_form'") != std::string::npos, m);
+  BOOST_TEST(m.find("f.toml:3:") != std::string::npos, m);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
 BOOST_AUTO_TEST_SUITE(excitation_deck)
 
 BOOST_AUTO_TEST_CASE(defaults_corrugation_and_random) {

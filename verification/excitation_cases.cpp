@@ -6,6 +6,7 @@
 
 #include "model/deck/scenario_deck.hpp"
 #include "model/excitation/random_roughness.hpp"
+#include "model/excitation/rolling_drop.hpp"
 #include "model/signal/third_octave.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
@@ -189,6 +190,106 @@ harness::Outcome determinism(const harness::CaseContext& ctx) {
   return out;
 }
 
+// The rolling drop of the Section 5.3 flat (50 mm, l²/(16 R0) on R0 = 0.46 m) against an
+// independent brute-force envelope, with its closed-form limits, and its depth and shape beside
+// the radial deviation z that the paper's reading feeds to the contact.
+harness::Outcome wheel_flat_rolling_drop(const harness::CaseContext& ctx) {
+  const double R0 = 0.46, l = 0.05;
+  const excitation::RoundedWheelFlat flat(l, R0, M_PI);
+  const excitation::RollingDrop drop(flat);
+  const double s0 = flat.first_impact_distance_m(), half_angle = 0.5 * l / R0;
+  ctx.progress(0.2);
+
+  // Brute force: the outline r(θ) = R0 + z(R0 θ) at 2^16 material angles over three flat lengths
+  // around the centre (5e-6 rad apart: a sampled maximum is within R0 Δθ²/8 ~ 1.5e-12 m of the
+  // true one; the round wheel beyond cannot be lowest, its points are lower the further from the
+  // flat), and with the material angle φ under the centre the height h = max r cos(θ - φ).
+  const int samples = 1 << 16;
+  std::vector<double> theta(samples), r(samples);
+  for (int i = 0; i < samples; ++i) {
+    theta[i] = 3.0 * half_angle * (2.0 * i / (samples - 1) - 1.0);
+    r[i] = R0 + flat.deviation_at_offset_m(R0 * theta[i]);
+  }
+  auto brute_drop_m = [&](double c) {
+    double h = -INFINITY;
+    for (int i = 0; i < samples; ++i) h = std::max(h, r[i] * std::cos(theta[i] - c / R0));
+    return R0 - h;
+  };
+  double worst = 0.0, excess = -INFINITY, off_flat = 0.0;
+  harness::Figure fig{"flat_and_rolling_drop", "Rounded 50 mm flat on R0 = 0.46 m: radial deviation z and rolling drop -D",
+                      "distance from the flat's centre [mm]", "wheel centre offset [mm]", harness::Figure::Axes::linear, {}, {}};
+  harness::Series zs{"radial deviation z (flat_form = radial_deviation)", {}, {}, harness::Series::Style::lines};
+  harness::Series ds{"rolling drop -D (flat_form = rolling_drop)", {}, {}, harness::Series::Style::lines};
+  harness::Series bs{"brute-force envelope", {}, {}, harness::Series::Style::points};
+  // 241 positions 0.25 mm apart over the flat and 5 mm beyond; none on the table's 25 um nodes but the centre.
+  for (int k = -120; k <= 120; ++k) {
+    const double c = k * 0.25e-3;
+    const double D = -drop.deviation_m(s0 + c), z = -flat.radial_deviation_m(s0 + c), B = brute_drop_m(c);
+    worst = std::max(worst, std::abs(D - B));
+    if (std::abs(c) <= 0.5 * l) excess = std::max(excess, D - z);
+    if (std::abs(c) >= 0.5 * l) off_flat = std::max(off_flat, std::abs(D));
+    zs.x.push_back(c * 1e3);
+    zs.y.push_back(-z * 1e3);
+    ds.x.push_back(c * 1e3);
+    ds.y.push_back(-D * 1e3);
+    if (k % 4 == 0) {
+      bs.x.push_back(c * 1e3);
+      bs.y.push_back(-B * 1e3);
+    }
+  }
+  for (double c : {0.5 * l, 0.03, 0.1, M_PI * R0}) off_flat = std::max({off_flat, std::abs(drop.deviation_m(s0 + c)), std::abs(drop.deviation_m(s0 - c))});
+  ctx.progress(0.8);
+
+  // Closed form of the centre depth: at φ = 0 the height is the maximum of (R0 + z(c)) cos(c/R0)
+  // over c; by symmetry c = 0 or the pair ±c* where its derivative
+  //   z'(c) cos(c/R0) - (R0 + z(c)) sin(c/R0) / R0,   z'(c) = (d/2) k sin(k c),  k = 2π/l,
+  // vanishes on (0, l/2), found by bisection: present exactly when that derivative is positive
+  // just right of 0, i.e. when the dip curves more than the wheel.
+  const double d = flat.depth_m(), kw = 2.0 * M_PI / l;
+  auto height = [&](double c) { return (R0 + flat.deviation_at_offset_m(c)) * std::cos(c / R0); };
+  auto dheight = [&](double c) {
+    return 0.5 * d * kw * std::sin(kw * c) * std::cos(c / R0) - (R0 + flat.deviation_at_offset_m(c)) * std::sin(c / R0) / R0;
+  };
+  double a = 1e-7, b = 0.5 * l;
+  const bool bridges = dheight(a) > 0.0;
+  if (bridges) {
+    for (int i = 0; i < 200; ++i) (dheight(0.5 * (a + b)) > 0.0 ? a : b) = 0.5 * (a + b);
+  }
+  const double contact_c = bridges ? 0.5 * (a + b) : 0.0;
+  const double closed_depth = R0 - std::max(height(0.0), height(contact_c));
+
+  // Widths at half depth (where the drop and z fall to half their own depth), from the table.
+  auto half_depth_width_m = [&](const std::function<double(double)>& depth_at, double depth) {
+    double lo = 0.0, hi = 0.5 * l;  // depth_at falls from its centre value to 0 at l/2
+    for (int i = 0; i < 100; ++i) (depth_at(0.5 * (lo + hi)) > 0.5 * depth ? lo : hi) = 0.5 * (lo + hi);
+    return 2.0 * 0.5 * (lo + hi);
+  };
+  const double drop_width = half_depth_width_m([&](double c) { return -drop.deviation_m(s0 + c); }, drop.depth_m());
+  const double z_width = half_depth_width_m([&](double c) { return -flat.radial_deviation_m(s0 + c); }, d);
+
+  harness::Outcome out;
+  out.measure("rolling_drop_max_difference_from_brute_force_m", worst);
+  out.measure("rolling_drop_excess_over_radial_deviation_m", excess);
+  out.measure("rolling_drop_off_the_flat_m", off_flat);
+  out.measure("rolling_drop_centre_depth_m", drop.depth_m(), closed_depth);
+  out.report("radial_deviation_depth_m", d, "m");
+  out.report("rolling_drop_depth_m", drop.depth_m(), "m");
+  out.report("rolling_drop_depth_over_radial_deviation_depth", drop.depth_m() / d, "-");
+  out.report("critical_depth_m", l * l / (2.0 * M_PI * M_PI * R0), "m");
+  out.report("centre_bridge_contact_offset_m", contact_c, "m");
+  out.report("radial_deviation_width_at_half_depth_m", z_width, "m");
+  out.report("rolling_drop_width_at_half_depth_m", drop_width, "m");
+  out.report("radial_deviation_at_10mm_m", -flat.radial_deviation_m(s0 + 0.01), "m");
+  out.report("rolling_drop_at_10mm_m", -drop.deviation_m(s0 + 0.01), "m");
+  fig.series = {std::move(zs), std::move(ds), std::move(bs)};
+  out.add_figure(std::move(fig));
+  out.note("The radial deviation z is the outline's depth under the wheel centre; the rolling drop D is how far the centre falls "
+           "when that outline rolls over a rigid straight rail (model/excitation/rolling_drop.hpp), the input of "
+           "[excitation] flat_form = \"rolling_drop\". The wheel bridges the hollow's centre on two points and rests on the "
+           "flanks further along than the nominal contact point, so D is shallower and narrower than z.");
+  return out;
+}
+
 }  // namespace
 
 void add_excitation_cases(harness::CaseRegistry& registry) {
@@ -202,6 +303,10 @@ void add_excitation_cases(harness::CaseRegistry& registry) {
                 "Random roughness runs: the same seed gives bitwise the same signals; another seed another realisation "
                 "with the same band levels",
                 harness::CaseKind::verification, true, determinism});
+  registry.add({"verification/excitation/wheel-flat-rolling-drop",
+                "Rolling drop of the Section 5.3 flat: equals a brute-force envelope of its outline over a rigid rail, "
+                "never deeper than the radial deviation, zero off the flat; its depth and shape beside z",
+                harness::CaseKind::verification, true, wheel_flat_rolling_drop});
 }
 
 }  // namespace railvv::verification

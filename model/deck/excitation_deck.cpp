@@ -44,6 +44,9 @@ excitation::ExcitationOptions read_excitation(Table root) {
   o.flat_length_m = t.number("flat_length_m", o.flat_length_m, Range::positive("m"));
   o.flat_angle_rad = t.number("flat_angle_rad", o.flat_angle_rad, Range::any("rad"));
   o.flat_depth_m = t.optional_number("flat_depth_m", Range::positive("m"));
+  o.flat_form = t.choice("flat_form", "radial_deviation", {"radial_deviation", "rolling_drop"}) == "rolling_drop"
+                    ? excitation::FlatForm::rolling_drop
+                    : excitation::FlatForm::radial_deviation;
   t.finish();
   return o;
 }

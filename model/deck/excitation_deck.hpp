@@ -7,7 +7,7 @@
 //
 // Keys (README "[excitation]"): kind, wavelength_m, amplitude_m, outer_phase_rad, inner_phase_rad,
 // spectrum, profile, shortest_wavelength_m, longest_wavelength_m, seed, components_per_band,
-// wheel_spectrum, flat_length_m, flat_angle_rad.
+// wheel_spectrum, flat_length_m, flat_angle_rad, flat_depth_m, flat_form.
 #pragma once
 
 #include "model/deck/deck.hpp"

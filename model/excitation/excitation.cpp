@@ -17,7 +17,8 @@ std::string ExcitationOptions::summary() const {
         << random.summary();
       break;
     case ExcitationKind::wheel_flat:
-      s << "rounded wheel flat " << flat_length_m * 1e3 << " mm, centre at " << flat_angle_rad << " rad";
+      s << "rounded wheel flat " << flat_length_m * 1e3 << " mm, centre at " << flat_angle_rad << " rad"
+        << (flat_form == FlatForm::rolling_drop ? ", its rolling drop" : "");
       break;
   }
   if (!wheel_spectrum_file.empty()) s << "; wheel roughness from " << wheel_spectrum_file.string();
@@ -28,17 +29,18 @@ double Excitation::rail_height_m(Rail rail, double x) const { return rail_profil
 double Excitation::rail_slope(Rail rail, double x) const { return rail_profile(rail).slope(x); }
 
 double Excitation::wheel_radial_deviation_m(double s) const {
-  return wheel_.height_m(s) + (flat_ ? flat_->radial_deviation_m(s) : 0.0);
+  return wheel_.height_m(s) + (drop_ ? drop_->deviation_m(s) : flat_ ? flat_->radial_deviation_m(s) : 0.0);
 }
 
 double Excitation::wheel_radial_slope(double s) const {
-  return wheel_.slope(s) + (flat_ ? flat_->slope(s) : 0.0);
+  return wheel_.slope(s) + (drop_ ? drop_->slope(s) : flat_ ? flat_->slope(s) : 0.0);
 }
 
 std::string Excitation::summary() const {
   std::ostringstream s;
   s << "outer rail: " << outer_.summary() << "; inner rail: " << inner_.summary() << "; wheel: "
-    << wheel_.summary() << (flat_ ? "; " + flat_->summary() : std::string());
+    << wheel_.summary() << (flat_ ? "; " + flat_->summary() : std::string())
+    << (drop_ ? ", rolling drop " + std::to_string(drop_->depth_m() * 1e3) + " mm deep" : std::string());
   return s.str();
 }
 
@@ -61,6 +63,7 @@ Excitation build_excitation(const ExcitationOptions& o, double wheel_radius_m) {
     }
     case ExcitationKind::wheel_flat:
       e.flat_.emplace(o.flat_length_m, wheel_radius_m, o.flat_angle_rad, o.flat_depth_m);
+      if (o.flat_form == FlatForm::rolling_drop) e.drop_.emplace(*e.flat_);
       break;
   }
   if (!o.wheel_spectrum_file.empty()) {

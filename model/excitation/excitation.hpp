@@ -17,11 +17,15 @@
 
 #include "model/excitation/cosine_profile.hpp"
 #include "model/excitation/random_roughness.hpp"
+#include "model/excitation/rolling_drop.hpp"
 #include "model/excitation/wheel_flat.hpp"
 
 namespace railvv::excitation {
 
 enum class ExcitationKind { none, corrugation, random, wheel_flat };
+// What of a wheel flat reaches the contact: its radial deviation z at the nominal contact point
+// (the paper's reading) or the rolling drop of its outline over a rigid rail (RollingDrop).
+enum class FlatForm { radial_deviation, rolling_drop };
 enum class Rail { outer, inner };
 
 struct ExcitationOptions {
@@ -43,6 +47,7 @@ struct ExcitationOptions {
   double flat_length_m = 0.050;
   std::optional<double> flat_depth_m;  // empty: l²/(16 R0) (RoundedWheelFlat)
   double flat_angle_rad = M_PI;  // flat centre half a revolution away at t = 0
+  FlatForm flat_form = FlatForm::radial_deviation;
 
   std::string summary() const;
 };
@@ -52,19 +57,21 @@ class Excitation {
   double rail_height_m(Rail rail, double x_m) const;
   double rail_slope(Rail rail, double x_m) const;
   // Radial deviation of the wheel's running surface at the contact point after rolling s metres
-  // (both wheels in phase, as in the paper).
+  // (both wheels in phase, as in the paper); with FlatForm::rolling_drop the flat's part is -D.
   double wheel_radial_deviation_m(double rolled_distance_m) const;
   double wheel_radial_slope(double rolled_distance_m) const;
 
   const CosineProfile& rail_profile(Rail rail) const { return rail == Rail::outer ? outer_ : inner_; }
   const CosineProfile& wheel_profile() const { return wheel_; }  // random wheel roughness (no flat)
   const std::optional<RoundedWheelFlat>& flat() const { return flat_; }
+  const std::optional<RollingDrop>& rolling_drop() const { return drop_; }  // rolling_drop form only
   std::string summary() const;
 
  private:
   friend Excitation build_excitation(const ExcitationOptions&, double);
   CosineProfile outer_, inner_, wheel_;
   std::optional<RoundedWheelFlat> flat_;
+  std::optional<RollingDrop> drop_;
 };
 
 Excitation build_excitation(const ExcitationOptions& options, double wheel_radius_m);

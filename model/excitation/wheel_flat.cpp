@@ -42,8 +42,9 @@ double RoundedWheelFlat::circumferential_offset_m(double s) const {
   return c;
 }
 
-double RoundedWheelFlat::radial_deviation_m(double s) const {
-  const double c = circumferential_offset_m(s);
+double RoundedWheelFlat::radial_deviation_m(double s) const { return deviation_at_offset_m(circumferential_offset_m(s)); }
+
+double RoundedWheelFlat::deviation_at_offset_m(double c) const {
   if (std::abs(c) > 0.5 * length_m_) return 0.0;
   return -0.5 * depth_m_ * (1.0 + std::cos(2.0 * M_PI * c / length_m_));
 }

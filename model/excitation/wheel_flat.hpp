@@ -28,15 +28,19 @@ class RoundedWheelFlat {
   static double rounded_depth_m(double length_m, double wheel_radius_m);
   double length_m() const { return length_m_; }
   double depth_m() const { return depth_m_; }
+  double radius_m() const { return radius_m_; }
   double radial_deviation_m(double rolled_distance_m) const;
+  // The deviation at circumferential distance c from the flat's centre (0 for |c| > l/2).
+  double deviation_at_offset_m(double offset_m) const;
   // d/ds of the deviation, for the rate of change of the penetration (1/m·m = dimensionless).
   double slope(double rolled_distance_m) const;
   // Rolled distance at which the flat's centre first meets the rail.
   double first_impact_distance_m() const;
   std::string summary() const;
+  // Circumferential distance of the contact point from the flat's centre, in [-C/2, C/2).
+  double circumferential_offset_m(double rolled_distance_m) const;
 
  private:
-  double circumferential_offset_m(double rolled_distance_m) const;  // in [-C/2, C/2)
   double length_m_;
   double radius_m_;
   double centre_m_;  // circumferential position of the centre at t = 0

@@ -20,12 +20,15 @@ fs::path cache_dir() { return test::cache_dir("simulation"); }
 
 // The small fast scenario of tests/test_simulation.cpp (rigid wheelset, 20 bays, rail modes to
 // 2 kHz), standing, frictionless and undamped: a conservative system.
-simulation::Scenario conservative_scenario(bool rigid = true) {
-  return verification::undamped_standing_scenario(harness::CaseContext{}, rigid, 20, 2000.0);
+simulation::Scenario conservative_scenario(bool rigid, contact::PenetrationIncrement penetration) {
+  simulation::Scenario s = verification::undamped_standing_scenario(harness::CaseContext{}, rigid, 20, 2000.0);
+  s.contact.penetration = penetration;
+  return s;
 }
 
 struct Fixture {
-  explicit Fixture(bool rigid = true) : scenario(conservative_scenario(rigid)) {}
+  explicit Fixture(bool rigid = true, contact::PenetrationIncrement penetration = contact::PenetrationIncrement::paper)
+      : scenario(conservative_scenario(rigid, penetration)) {}
   simulation::Scenario scenario;
   simulation::CoupledModel model = simulation::CoupledModel::build(scenario, cache_dir());
   simulation::SteadyState steady = simulation::solve_steady_state(model);
@@ -157,6 +160,75 @@ BOOST_AUTO_TEST_CASE(gradient_less_eq38_geometry_terms_is_the_models_force_on_ev
     ++checked;
   }
   BOOST_TEST(checked > 0);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+struct MaterialPointsFixture : Fixture {
+  MaterialPointsFixture() : Fixture(false, contact::PenetrationIncrement::material_points) {}
+};
+
+// With [contact] penetration = "material_points" eq. (38)'s increments are the material's
+// displacement at the current points, the work-conjugate of the force applied there: the budget's
+// gradient less the table's terms alone is the model's force, with no ContactPointMotion term; the
+// paper's form, on the same modes, needs that term (the check can tell the two apart).
+BOOST_FIXTURE_TEST_SUITE(energy_budget_material_points, MaterialPointsFixture)
+
+BOOST_AUTO_TEST_CASE(gradient_less_table_terms_is_the_models_force_on_every_wheelset_mode) {
+  const simulation::Scenario paper_scenario = conservative_scenario(false, contact::PenetrationIncrement::paper);
+  const simulation::CoupledModel paper = simulation::CoupledModel::build(paper_scenario, cache_dir());
+  const double h = 1e-10;
+  // The largest |dV/dq + Q| / scale over the modes, without removing any contact-point travel.
+  auto worst_mismatch = [&](const simulation::CoupledModel& m, const simulation::CoupledState& s, int& checked) {
+    simulation::CoupledState tmp = s;
+    simulation::Evaluation e;
+    m.evaluate(tmp, e);
+    const double scale = e.qdd.cwiseAbs().maxCoeff();
+    auto moved = [&](int mode, double dq, double& source) {
+      simulation::CoupledState x = s;
+      x.q(mode) += dq;
+      simulation::Evaluation ex;
+      m.evaluate(x, ex);
+      source = verification::table_geometry_energy_J(e, ex);
+      const verification::EnergyBudget b = verification::energy_budget(m, x, ex);
+      return b.total_J() - b.wheelset_kinetic_J - b.rail_kinetic_J - b.sleeper_kinetic_J;
+    };
+    double worst = 0.0;
+    checked = 0;
+    for (int mode = 0; mode < m.wheelset_modes(); ++mode) {
+      const double force = e.qdd(mode);
+      if (std::abs(force) < 1e-3 * scale) continue;
+      double source_plus = 0.0, source_minus = 0.0;
+      const double V_plus = moved(mode, h, source_plus), V_minus = moved(mode, -h, source_minus);
+      const double gradient = (V_plus - V_minus - (source_plus - source_minus)) / (2.0 * h);
+      worst = std::max(worst, std::abs(gradient + force) / scale);
+      ++checked;
+    }
+    return worst;
+  };
+  int checked = 0, checked_paper = 0;
+  const double material_worst = worst_mismatch(model, off(), checked);
+  simulation::CoupledState paper_off = simulation::solve_steady_state(paper).state;
+  paper_off.q += 2e-6 * paper.wheelset().tensors().translation.col(2);
+  for (int j = 0; j < 2; ++j) paper_off.track.q[j] *= 1.01;
+  paper_off.track.sleeper *= 0.99;
+  simulation::Evaluation e;
+  paper.evaluate(paper_off, e);
+  const double paper_worst = worst_mismatch(paper, paper_off, checked_paper);
+  BOOST_TEST(checked > 0);
+  BOOST_TEST(checked == checked_paper);
+  BOOST_TEST(material_worst <= 1e-4, "material_points: worst |dV/dq + Q| / max |Q| " << material_worst);
+  BOOST_TEST(paper_worst > 1e-3, "paper: worst |dV/dq + Q| / max |Q| " << paper_worst);
+}
+
+BOOST_AUTO_TEST_CASE(a_state_without_the_last_configuration_is_refused) {
+  // A state that this model never evaluated (here: started, but from a model with the paper's
+  // form, which keeps no previous configuration) cannot take material increments.
+  simulation::CoupledState s = steady.state;
+  s.previous_configuration = {};
+  s.penetration_started = true;
+  simulation::Evaluation e;
+  BOOST_CHECK_THROW(model.evaluate(s, e), std::logic_error);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -49,8 +49,13 @@ struct EnergyRun {
   double wall_s = 0.0;
 };
 
+// `point_motion_in_increments`: whether the model's eq. (38) increments hold the contact points'
+// travel over the deformed wheel and rail (penetration = "paper"), which the corrected budget then
+// removes with ContactPointMotion; with "material_points" they hold none, and only the table's
+// terms are removed.
 EnergyRun free_vibration(const simulation::CoupledModel& model, const simulation::CoupledState& start, const EnergyBudget& steady, double h, double T,
                          const std::function<void(double)>& progress) {
+  const bool point_motion_in_increments = model.scenario().contact.penetration == contact::PenetrationIncrement::paper;
   const auto t0 = std::chrono::steady_clock::now();
   simulation::CentralDifference integ(model, h, start);
   const EnergyBudget e0 = energy_budget(model, integ.state(), integ.evaluation());
@@ -66,8 +71,8 @@ EnergyRun free_vibration(const simulation::CoupledModel& model, const simulation
   for (long k = 0; k <= steps; ++k) {
     if (k > 0) {
       integ.step();
-      table_source += table_geometry_energy_J(previous, integ.evaluation()) +
-                      motion.energy_J(previous_state, previous, integ.state(), integ.evaluation());
+      table_source += table_geometry_energy_J(previous, integ.evaluation());
+      if (point_motion_in_increments) table_source += motion.energy_J(previous_state, previous, integ.state(), integ.evaluation());
       previous = integ.evaluation();
       previous_state = integ.state();
     }
@@ -118,9 +123,25 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
 
   const double h_default = simulation::default_time_step_s(model);
   const double h = h_default / 4.0;
-  const EnergyRun fine = free_vibration(model, start, steady, h, duration_s, [&](double f) { ctx.progress(0.67 * f); });
+  const EnergyRun fine = free_vibration(model, start, steady, h, duration_s, [&](double f) { ctx.progress(0.4 * f); });
   const EnergyRun coarse =
-      free_vibration(model, start, steady, 2.0 * h, duration_s, [&](double f) { ctx.progress(0.67 + 0.33 * f); });
+      free_vibration(model, start, steady, 2.0 * h, duration_s, [&](double f) { ctx.progress(0.4 + 0.2 * f); });
+
+  // The same release with [contact] penetration = "material_points" (contact::PenetrationIncrement):
+  // eq. (38)'s increments taken on the material at each step's contact points, so that the points'
+  // travel over the deformed wheel and rail adds nothing to the penetration. Its budget has no
+  // ContactPointMotion term to remove; the table's delta and C changes stay (both forms share them).
+  simulation::Scenario s_material = s;
+  s_material.contact.penetration = contact::PenetrationIncrement::material_points;
+  const simulation::CoupledModel material = simulation::CoupledModel::build(s_material, ctx.cache_dir);
+  const simulation::SteadyState ss_material = simulation::solve_steady_state(material);
+  const EnergyBudget steady_material = energy_budget(material, ss_material.state, ss_material.evaluation);
+  simulation::CoupledState start_material = ss_material.state;
+  start_material.q += lift_m * material.wheelset().tensors().translation.col(2);
+  const EnergyRun fine_m = free_vibration(material, start_material, steady_material, h, duration_s,
+                                          [&](double f) { ctx.progress(0.6 + 0.27 * f); });
+  const EnergyRun coarse_m = free_vibration(material, start_material, steady_material, 2.0 * h, duration_s,
+                                            [&](double f) { ctx.progress(0.87 + 0.13 * f); });
 
   harness::Outcome out;
   out.measure("energy_drift_rel", fine.drift_rel);
@@ -133,6 +154,12 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   out.measure("energy_drift_less_eq38_geometry_rel", fine.table_corrected_rel);
   out.report("energy_drift_less_eq38_geometry_double_step_rel", coarse.table_corrected_rel, "1");
   out.report("eq38_geometry_drift_ratio_double_step", coarse.table_corrected_rel / fine.table_corrected_rel, "1");
+  out.measure("energy_drift_material_points_rel", fine_m.drift_rel);
+  out.report("energy_drift_material_points_double_step_rel", coarse_m.drift_rel, "1");
+  out.report("material_points_drift_ratio_double_step", coarse_m.drift_rel / fine_m.drift_rel, "1");
+  out.measure("energy_drift_material_points_less_table_rel", fine_m.table_corrected_rel);
+  out.report("energy_drift_material_points_less_table_double_step_rel", coarse_m.table_corrected_rel, "1");
+  out.report("steady_total_difference_material_points_J", steady_material.total_J() - steady.total_J(), "J");
   out.report("time_step_s", h, "s");
   out.report("default_time_step_s", h_default, "s");
   out.report("vibration_energy_J", fine.budgets.front().total_J(), "J");
@@ -178,6 +205,8 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   err.series.push_back({"h = " + fixed(h * 1e6, 3) + " us", fine.t_s, fine.error_rel, harness::Series::Style::lines});
   err.series.push_back({"h = " + fixed(2 * h * 1e6, 3) + " us", coarse.t_s, coarse.error_rel, harness::Series::Style::lines});
   err.series.push_back({"less eq. (38)'s geometry terms, h = " + fixed(h * 1e6, 3) + " us", fine.t_s, fine.corrected_rel,
+                        harness::Series::Style::lines});
+  err.series.push_back({"penetration = material_points, h = " + fixed(h * 1e6, 3) + " us", fine_m.t_s, fine_m.error_rel,
                         harness::Series::Style::lines});
   err.bands.push_back({"+-1e-4", {0.0, duration_s}, {-1e-4, -1e-4}, {1e-4, 1e-4}});
   out.add_figure(std::move(err));

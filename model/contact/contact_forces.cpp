@@ -77,7 +77,8 @@ void PenetrationState::reset(Wheel wheel, const WheelContactGeometry& g,
 }
 
 void PenetrationState::update(Wheel wheel, const WheelContactGeometry& g,
-                              const Displacements& rel) {
+                              const Displacements& rel, const Displacements* previous_at_these_points) {
+  const Displacements& before = previous_at_these_points ? *previous_at_these_points : r_;
   double approach = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < kMaxContactPoints; ++i) {
     if (active_[i]) approach = std::max(approach, p_[i] + delta_[i]);
@@ -89,7 +90,7 @@ void PenetrationState::update(Wheel wheel, const WheelContactGeometry& g,
       continue;
     }
     if (active_[i]) {
-      p_[i] += normal_into_rail(wheel, 0.5 * (q.gamma_rad + gamma_[i])).dot(rel[i] - r_[i]) - (q.delta_m - delta_[i]);
+      p_[i] += normal_into_rail(wheel, 0.5 * (q.gamma_rad + gamma_[i])).dot(rel[i] - before[i]) - (q.delta_m - delta_[i]);
     } else {
       // Born this step: the wheel's approach (from the other points) less its own distance.
       p_[i] = std::isfinite(approach) ? approach - q.delta_m : -q.delta_m;

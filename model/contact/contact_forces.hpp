@@ -103,8 +103,12 @@ class PenetrationState {
   // Every active point at approach_m - delta; `relative_displacement` is r_w - r_r at each point.
   void reset(geometry::Wheel wheel, const WheelContactGeometry& g,
              const Displacements& relative_displacement, double approach_m);
+  // Eq. (38). `previous_at_these_points` empty: the increment from the last update's own
+  // relative displacements (PenetrationIncrement::paper); given: from those, the previous step's
+  // deformation taken at this step's points (PenetrationIncrement::material_points).
   void update(geometry::Wheel wheel, const WheelContactGeometry& g,
-              const Displacements& relative_displacement);
+              const Displacements& relative_displacement,
+              const Displacements* previous_at_these_points = nullptr);
   double penetration(int i) const { return active_[i] ? p_[i] : 0.0; }
 
  private:

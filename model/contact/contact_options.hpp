@@ -11,6 +11,21 @@
 
 namespace railvv::contact {
 
+// How eq. (38) advances the penetration from one step to the next (PenetrationState::update).
+//   paper            n . ((r_w - r_r)(t) - (r_w - r_r)(t - dt)), each term at its own step's contact
+//                    points: as the paper writes it. When a point moves across the deformed tread or
+//                    rail head, the increment holds n . dr/ds ds, on which the normal force does no
+//                    work (README, "Modelling decisions": verification/simulation/energy).
+//   material_points  both terms at this step's points on the tread and the rail head: the previous
+//                    step's deformation taken there, so that the increment is the material's
+//                    displacement under the point, the work-conjugate of the force applied there.
+//                    The rolling direction stays the paper's: the rail's previous motion is that at
+//                    the previous step's x, and the irregularities are geometry the contact runs
+//                    over (taking them, or the rail at this step's x, on fixed material would let a
+//                    steady rolling contact drift by V dt dw/dx per step and keep every
+//                    irregularity out of the penetration).
+enum class PenetrationIncrement { paper, material_points };
+
 struct ContactOptions {
   std::string wheel_profile = "S1002";  // built-in name or a profile file (profile_io.hpp)
   std::string rail_profile = "UIC60";   // built-in name or a profile file (as laid: inclined)
@@ -23,6 +38,7 @@ struct ContactOptions {
   double friction = 0.3;                // DESIGN.md: not given by the paper
   CreepLaw creep_law = CreepLaw::shen_hedrick_elkins;
   int fastsim_cells = 30;               // FASTSIM cells along x and strips along y
+  PenetrationIncrement penetration = PenetrationIncrement::paper;
 
   double reference_load_N = 60e3;       // for the table's a, b, approach columns
   double lateral_min_m = -0.012;        // contact table range and step

@@ -42,7 +42,8 @@ std::string ContactOptions::summary() const {
     << layout.flange_back_m << " m, taping radius " << layout.taping_radius_m << " m, E "
     << youngs_modulus_Pa << " Pa, nu " << poisson_ratio << ", friction " << friction << ", law "
     << (creep_law == CreepLaw::fastsim ? "fastsim" : "shen-hedrick-elkins") << ", table y "
-    << lateral_min_m << " .. " << lateral_max_m << " step " << lateral_step_m << " m";
+    << lateral_min_m << " .. " << lateral_max_m << " step " << lateral_step_m << " m"
+    << (penetration == PenetrationIncrement::material_points ? ", penetration increments on material points" : "");
   return s.str();
 }
 

@@ -23,6 +23,9 @@ contact::ContactOptions read_contact_options(Table root) {
                     ? contact::CreepLaw::fastsim
                     : contact::CreepLaw::shen_hedrick_elkins;
   o.fastsim_cells = static_cast<int>(t.integer("fastsim_cells", o.fastsim_cells, 4, 400));
+  o.penetration = t.choice("penetration", "paper", {"paper", "material_points"}) == "material_points"
+                      ? contact::PenetrationIncrement::material_points
+                      : contact::PenetrationIncrement::paper;
   o.youngs_modulus_Pa = t.number("youngs_modulus_Pa", o.youngs_modulus_Pa, Range::positive("Pa"));
   o.poisson_ratio = t.number("poisson_ratio", o.poisson_ratio, {0.0, 0.5, true, false, ""});
   o.reference_load_N = t.number("reference_load_N", o.reference_load_N, Range::positive("N"));

@@ -189,8 +189,27 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
                                       table_->roll(y_rel) * Eigen::Vector3d(0.0, pp.rolling_radius_m, Y);
     const double approach = contact::normal_into_rail(wheel, pp.gamma_rad).dot(rel[primary] - kinematic);
     state.penetration[j].reset(wheel, out.geometry, rel, approach);
+  } else if (scenario_->contact.penetration == contact::PenetrationIncrement::material_points) {
+    // The previous step's deformation at this step's points (contact::PenetrationIncrement).
+    const CoupledState::PreviousConfiguration& before = state.previous_configuration[j];
+    if (before.q.size() != q.size()) {
+      throw std::logic_error("penetration = \"material_points\": the state's last evaluation was not this model's");
+    }
+    contact::PenetrationState::Displacements rel_before{};
+    for (int i = 0; i < contact::kMaxContactPoints; ++i) {
+      if (!out.geometry.points[i].active) continue;
+      rel_before[i] = surface_[j]->motion(y_surface[i], before.q, before.q).displacement -
+                      track::offset_matrix(offset[i]) * before.rail_axis - Eigen::Vector3d(0.0, 0.0, before.irregularity_m);
+    }
+    state.penetration[j].update(wheel, out.geometry, rel, &rel_before);
   } else {
     state.penetration[j].update(wheel, out.geometry, rel);
+  }
+  if (scenario_->contact.penetration == contact::PenetrationIncrement::material_points) {
+    CoupledState::PreviousConfiguration& now = state.previous_configuration[j];
+    now.q = q;
+    now.rail_axis = rail.axis;
+    now.irregularity_m = wheel_deviation + rail_height;
   }
   contact::WheelInput in;
   // The yaw's lateral creepage is already in the relative velocity: the convective term

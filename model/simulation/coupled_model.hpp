@@ -50,6 +50,14 @@ struct CoupledState {
   // false: the next evaluation starts eq. (38) from the total approach beyond the table's rigid
   // kinematics; true: it advances the penetrations by their increments (eq. 38).
   bool penetration_started = false;
+  // [contact] penetration = "material_points" only, per wheel: the last evaluation's configuration,
+  // from which eq. (38)'s previous relative displacement is taken at this step's contact points.
+  struct PreviousConfiguration {
+    Eigen::VectorXd q;                                        // configuration(q)
+    track::AxisVector rail_axis = track::AxisVector::Zero();  // the wheel's rail at its x then
+    double irregularity_m = 0.0;                              // wheel deviation + rail height then
+  };
+  std::array<PreviousConfiguration, 2> previous_configuration{};
 };
 
 // What one wheel-rail pair does at an evaluation, for outputs and checks.

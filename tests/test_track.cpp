@@ -290,6 +290,69 @@ BOOST_AUTO_TEST_CASE(condensed_static_stiffness_is_pads_in_series_with_ballast) 
   BOOST_TEST((Z - Z.transpose()).cwiseAbs().maxCoeff() < 1e-6);
 }
 
+// [track] table1_values = "per_sleeper": Table 1's pad and track-bed values are the whole
+// sleeper's, so each rail seat's vertical pad and each bed element take half of them; the sleeper's
+// inertia and the lateral and roll supports are unchanged.
+BOOST_AUTO_TEST_CASE(per_sleeper_halves_each_rail_seats_vertical_pad_and_bed) {
+  TrackOptions seat, sleeper;
+  sleeper.table1_values = Table1Values::per_sleeper;
+  const SupportStation a(seat, uic60()), b(sleeper, uic60());
+  const Matrix9d dK = b.stiffness() - a.stiffness(), dC = b.damping() - a.damping();
+  // Vertical rail seat (w_z of the outer rail, dof 1): its pad, halved.
+  BOOST_TEST(b.stiffness()(1, 1) == 0.5 * seat.pad_stiffness_N_per_m);
+  BOOST_TEST(b.damping()(1, 1) == 0.5 * seat.pad_damping_Ns_per_m);
+  // Sleeper vertical (dof 7): both pads and both bed elements, halved: the bed alone now gives
+  // the Table 1 value.
+  BOOST_TEST(b.stiffness()(7, 7) == seat.pad_stiffness_N_per_m + seat.ballast_stiffness_N_per_m);
+  BOOST_TEST(a.stiffness()(7, 7) == 2.0 * (seat.pad_stiffness_N_per_m + seat.ballast_stiffness_N_per_m));
+  // Lateral (rail w_y dof 0, sleeper y dof 6) and roll (rail psi_x dof 2): unchanged.
+  for (int k : {0, 2, 6}) {
+    BOOST_TEST(dK.row(k).cwiseAbs().maxCoeff() == 0.0);
+    BOOST_TEST(dC.row(k).cwiseAbs().maxCoeff() == 0.0);
+  }
+  // Both rails pushed down together at 0 Hz: pad in series with bed per seat, both halved.
+  Eigen::Matrix<cd, 6, 1> u = Eigen::Matrix<cd, 6, 1>::Zero();
+  u(1) = u(4) = 1.0;
+  const double series = 1.0 / (1.0 / seat.pad_stiffness_N_per_m + 1.0 / seat.ballast_stiffness_N_per_m);
+  BOOST_TEST((b.condensed_dynamic_stiffness(0.0) * u)(1).real() == 0.5 * series, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(sleeper.summary().find("(per sleeper)") != std::string::npos, sleeper.summary());
+}
+
+BOOST_AUTO_TEST_CASE(per_sleeper_softens_the_tracks_static_stiffness_as_a_winkler_beam) {
+  // Static mid-span receptance, both rails loaded in phase. per_sleeper is the per_rail_seat track
+  // with the four values halved, exactly; and the support per metre halves, so a rail on a
+  // continuous Winkler bed (deflection F beta / (2 k), beta = (k / 4EI)^(1/4), so ~ k^(-3/4);
+  // the decay length 1/beta ~ 0.55 m is about the 0.6 m bay, so the discrete supports depart from
+  // it by a few per cent) deflects 2^(3/4) = 1.68 times as far.
+  auto alpha0 = [](const TrackOptions& o) {
+    const Track t(o, Curve{}, uic60());
+    const auto s = receptance_setup(t, ReceptanceOptions{}, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
+    return CoupledReceptance(t, s.loads, {s.probe}).solve(0.0)[0].real();
+  };
+  TrackOptions seat = small_options(20, 3000.0), sleeper = seat, halved = seat;
+  sleeper.table1_values = Table1Values::per_sleeper;
+  halved.pad_stiffness_N_per_m *= 0.5;
+  halved.ballast_stiffness_N_per_m *= 0.5;
+  halved.pad_damping_Ns_per_m *= 0.5;
+  halved.ballast_damping_Ns_per_m *= 0.5;
+  const double a_seat = alpha0(seat), a_sleeper = alpha0(sleeper);
+  BOOST_TEST(a_sleeper == alpha0(halved), boost::test_tools::tolerance(1e-12));
+  BOOST_TEST_MESSAGE("static receptance per rail seat " << a_seat << " m/N, per sleeper " << a_sleeper << " m/N, ratio "
+                                                        << a_sleeper / a_seat);
+  BOOST_TEST(a_sleeper / a_seat == std::pow(2.0, 0.75), boost::test_tools::tolerance(0.05));
+}
+
+BOOST_AUTO_TEST_CASE(table1_values_deck_key) {
+  auto read = [](const std::string& text) { return deck::read_track(deck::Deck::parse(text, "t.toml").root()); };
+  BOOST_TEST((read("").table1_values == Table1Values::per_rail_seat));
+  BOOST_TEST((read("[track]\ntable1_values = \"per_sleeper\"\n").table1_values == Table1Values::per_sleeper));
+  // The values stay as the deck gives them (a fitted deck writes them back in the same reading).
+  BOOST_TEST(read("[track]\ntable1_values = \"per_sleeper\"\npad_stiffness_N_per_m = 2e9\n").pad_stiffness_N_per_m == 2e9);
+  const std::string m = test::error_of([&] { read("[track]\ntable1_values = \"per_pad\"\n"); });
+  BOOST_TEST(m.find("'track.table1_values'") != std::string::npos, m);
+  BOOST_TEST(m.find("t.toml:2:") != std::string::npos, m);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 // The independent reference of the pinned-pinned case: the infinite Timoshenko beam on periodic

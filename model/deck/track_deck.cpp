@@ -19,6 +19,9 @@ track::TrackOptions read_track(Table root) {
       t.number("ballast_stiffness_N_per_m", o.ballast_stiffness_N_per_m, Range::positive("N/m"));
   o.ballast_damping_Ns_per_m =
       t.number("ballast_damping_Ns_per_m", o.ballast_damping_Ns_per_m, Range::non_negative("Ns/m"));
+  o.table1_values = t.choice("table1_values", "per_rail_seat", {"per_rail_seat", "per_sleeper"}) == "per_sleeper"
+                        ? track::Table1Values::per_sleeper
+                        : track::Table1Values::per_rail_seat;
   o.max_frequency_Hz = t.number("max_frequency_Hz", o.max_frequency_Hz, Range::positive("Hz"));
   o.rail_modal_damping = t.number("rail_modal_damping", o.rail_modal_damping,
                                   {0.0, 1.0, true, false, ""});

@@ -12,7 +12,8 @@ SupportStation::SupportStation(const TrackOptions& o, const RailSection& section
     const int j = index_of(side);
     const double seat_y = side_sign(side) * s;
     const std::string name = to_string(side);
-    SupportElement pad_v{name + " pad vertical", o.pad_stiffness_N_per_m, o.pad_damping_Ns_per_m};
+    SupportElement pad_v{name + " pad vertical", o.per_rail_seat(o.pad_stiffness_N_per_m),
+                         o.per_rail_seat(o.pad_damping_Ns_per_m)};
     pad_v.b(rail_dof(j, 1)) = 1.0;  // w_z
     pad_v.b(sz) = -1.0;
     pad_v.b(sphi) = -seat_y;  // seat moves z = z_s + phi * y
@@ -25,8 +26,8 @@ SupportStation::SupportStation(const TrackOptions& o, const RailSection& section
                          o.lateral.pad_roll_damping_Nms_per_rad};
     pad_r.b(rail_dof(j, 2)) = 1.0;
     pad_r.b(sphi) = -1.0;
-    SupportElement bal_v{name + " ballast vertical", o.ballast_stiffness_N_per_m,
-                         o.ballast_damping_Ns_per_m};
+    SupportElement bal_v{name + " ballast vertical", o.per_rail_seat(o.ballast_stiffness_N_per_m),
+                         o.per_rail_seat(o.ballast_damping_Ns_per_m)};
     bal_v.b(sz) = 1.0;
     bal_v.b(sphi) = seat_y;
     SupportElement bal_l{name + " ballast lateral", o.lateral.ballast_stiffness_N_per_m,

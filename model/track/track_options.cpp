@@ -53,7 +53,8 @@ std::string TrackOptions::summary() const {
   o << "track: rail " << rail << ", " << sleepers << " sleepers at " << sleeper_spacing_m
     << " m, sleeper " << sleeper_mass_kg << " kg; pad " << pad_stiffness_N_per_m << " N/m "
     << pad_damping_Ns_per_m << " Ns/m; ballast " << ballast_stiffness_N_per_m << " N/m "
-    << ballast_damping_Ns_per_m << " Ns/m (per rail seat); lateral pad "
+    << ballast_damping_Ns_per_m << (table1_values == Table1Values::per_sleeper ? " Ns/m (per sleeper); lateral pad "
+                                                                                : " Ns/m (per rail seat); lateral pad ")
     << lateral.pad_stiffness_N_per_m << " N/m, ballast " << lateral.ballast_stiffness_N_per_m
     << " N/m; modes to " << max_frequency_Hz << " Hz, rail damping " << rail_modal_damping;
   return o.str();

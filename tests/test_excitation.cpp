@@ -297,8 +297,10 @@ BOOST_AUTO_TEST_CASE(closed_form_limits) {
   const excitation::RoundedWheelFlat flat(0.05, 0.46, M_PI);
   const excitation::RollingDrop drop(flat);
   const double s0 = flat.first_impact_distance_m(), C = 2 * M_PI * 0.46;
-  // Off the flat the wheel is round: no drop, exactly, at the edges and half a revolution away.
-  for (double c : {-0.025, 0.025, 0.026, -0.1, 0.5 * C}) BOOST_TEST(drop.deviation_m(s0 + c) == 0.0);
+  // Off the flat the wheel is round: no drop, exactly, beyond the edges and half a revolution
+  // away; at the edges to round-off (s0 + l/2 may land a round-off inside the flat).
+  for (double c : {0.026, -0.026, -0.1, 0.5 * C}) BOOST_TEST(drop.deviation_m(s0 + c) == 0.0);
+  for (double c : {-0.025, 0.025}) BOOST_TEST(std::abs(drop.deviation_m(s0 + c)) < 1e-15);
   BOOST_TEST(drop.deviation_m(s0 + C + 0.01) == drop.deviation_m(s0 + 0.01), tt::tolerance(1e-12));
   // The drop never exceeds the radial deviation (θ = φ is one of the points the max runs over);
   // linear interpolation between nodes may exceed it by its own error, ~2e-10 m.
@@ -309,28 +311,35 @@ BOOST_AUTO_TEST_CASE(closed_form_limits) {
   double highest = -INFINITY;
   for (double c = -0.025; c <= 0.025; c += 1e-5) highest = std::max(highest, drop.deviation_m(s0 + c));
   BOOST_TEST(highest <= 0.0);
-  // Depth under the centre. Small angles (θ ~ 0.05 rad: r cos θ ~ R0 + z - R0 θ²/2 to
-  // R0 θ⁴/24 + |z| θ²/2 ~ 2e-8 m): D(0) = -max over c of [z(c) - c²/(2 R0)], whose maximum is at c = 0
-  // while the dip curves less than the wheel, d <= l²/(2π² R0), and on the shoulders beyond.
+  // Depth under the centre. Small angles: r cos θ = R0 + z - c²/(2 R0) + e, c = R0 θ, with
+  // e = -z θ²/2 + R0 θ⁴/24 > 0 neglected, so D(0) ~ -max over c of [z(c) - c²/(2 R0)], to within e at
+  // the maximiser c*. The maximum is at c = 0 while the dip curves less than the wheel,
+  // d <= l²/(2π² R0), and on the shoulders beyond.
   const double l = 0.05, R0 = 0.46, k = 2 * M_PI / l, critical_m = l * l / (2 * M_PI * M_PI * R0);
   BOOST_TEST(critical_m == 0.2753e-3, tt::tolerance(1e-3));
-  auto small_angle_depth_m = [&](double d) {
+  struct SmallAngle {
+    double depth_m, neglected_m;
+  };
+  auto small_angle = [&](double d) {
     // f'(c) = -c/R0 + (d k / 2) sin(k c) = 0 on (0, l/2) by bisection; none there below critical.
     auto fp = [&](double c) { return -c / R0 + 0.5 * d * k * std::sin(k * c); };
-    if (d <= critical_m) return d;
+    if (d <= critical_m) return SmallAngle{d, 0.0};
     double a = 1e-9, b = 0.5 * l;
     for (int i = 0; i < 200; ++i) (fp(0.5 * (a + b)) > 0 ? a : b) = 0.5 * (a + b);
-    const double c = 0.5 * (a + b);
-    return 0.5 * d * (1 + std::cos(k * c)) + c * c / (2 * R0);
+    const double c = 0.5 * (a + b), z = 0.5 * d * (1 + std::cos(k * c)), th = c / R0;
+    return SmallAngle{z + c * c / (2 * R0), z * th * th / 2 + R0 * std::pow(th, 4) / 24};
   };
-  for (double d : {0.1e-3, 0.2e-3, critical_m, flat.depth_m(), 0.46e-3, 0.6e-3}) {
+  for (double d : {0.1e-3, 0.2e-3, 0.98 * critical_m, flat.depth_m(), 0.46e-3, 0.6e-3}) {
     const excitation::RollingDrop dd(excitation::RoundedWheelFlat(l, R0, M_PI, d));
-    BOOST_TEST_MESSAGE("d " << d << " m: D(0) " << dd.depth_m() << " m, small-angle " << small_angle_depth_m(d) << " m");
-    BOOST_TEST(std::abs(dd.depth_m() - small_angle_depth_m(d)) < 1e-7);
+    const SmallAngle sa = small_angle(d);
+    BOOST_TEST_MESSAGE("d " << d << " m: D(0) " << dd.depth_m() << " m, small-angle " << sa.depth_m << " m, neglected " << sa.neglected_m);
+    // Above the exact D by at most the neglected terms (10 % for their own next order).
+    BOOST_TEST(sa.depth_m - dd.depth_m() >= -1e-12);
+    BOOST_TEST(sa.depth_m - dd.depth_m() <= 1.1 * sa.neglected_m + 1e-12);
     // Below the critical depth (less 1 %: the exact r cos θ moves it by l²/(2π² R0²) ~ 6e-4) the
-    // lowest point is under the centre.
+    // point under the centre is the lowest.
     if (d < 0.99 * critical_m) BOOST_TEST(std::abs(dd.depth_m() - d) < 1e-15);
-    if (d > 1.01 * critical_m) BOOST_TEST(dd.depth_m() < d - 1e-7);          // it bridges the hollow
+    if (d > 1.01 * critical_m) BOOST_TEST(dd.depth_m() < d - 1e-7);  // it bridges the hollow
   }
   // The default flat: 0.330 mm under 0.340 mm, and markedly less on the flanks (D ~ |z| - R0 z'²/2).
   BOOST_TEST(drop.depth_m() == 0.3301e-3, tt::tolerance(1e-3));

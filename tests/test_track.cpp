@@ -318,30 +318,6 @@ BOOST_AUTO_TEST_CASE(per_sleeper_halves_each_rail_seats_vertical_pad_and_bed) {
   BOOST_TEST(sleeper.summary().find("(per sleeper)") != std::string::npos, sleeper.summary());
 }
 
-BOOST_AUTO_TEST_CASE(per_sleeper_softens_the_tracks_static_stiffness_as_a_winkler_beam) {
-  // Static mid-span receptance, both rails loaded in phase. per_sleeper is the per_rail_seat track
-  // with the four values halved, exactly; and the support per metre halves, so a rail on a
-  // continuous Winkler bed (deflection F beta / (2 k), beta = (k / 4EI)^(1/4), so ~ k^(-3/4);
-  // the decay length 1/beta ~ 0.55 m is about the 0.6 m bay, so the discrete supports depart from
-  // it by a few per cent) deflects 2^(3/4) = 1.68 times as far.
-  auto alpha0 = [](const TrackOptions& o) {
-    const Track t(o, Curve{}, uic60());
-    const auto s = receptance_setup(t, ReceptanceOptions{}, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
-    return CoupledReceptance(t, s.loads, {s.probe}).solve(0.0)[0].real();
-  };
-  TrackOptions seat = small_options(20, 3000.0), sleeper = seat, halved = seat;
-  sleeper.table1_values = Table1Values::per_sleeper;
-  halved.pad_stiffness_N_per_m *= 0.5;
-  halved.ballast_stiffness_N_per_m *= 0.5;
-  halved.pad_damping_Ns_per_m *= 0.5;
-  halved.ballast_damping_Ns_per_m *= 0.5;
-  const double a_seat = alpha0(seat), a_sleeper = alpha0(sleeper);
-  BOOST_TEST(a_sleeper == alpha0(halved), boost::test_tools::tolerance(1e-12));
-  BOOST_TEST_MESSAGE("static receptance per rail seat " << a_seat << " m/N, per sleeper " << a_sleeper << " m/N, ratio "
-                                                        << a_sleeper / a_seat);
-  BOOST_TEST(a_sleeper / a_seat == std::pow(2.0, 0.75), boost::test_tools::tolerance(0.05));
-}
-
 BOOST_AUTO_TEST_CASE(table1_values_deck_key) {
   auto read = [](const std::string& text) { return deck::read_track(deck::Deck::parse(text, "t.toml").root()); };
   BOOST_TEST((read("").table1_values == Table1Values::per_rail_seat));
@@ -390,6 +366,44 @@ BOOST_AUTO_TEST_CASE(model_support_per_rail_in_phase_is_pad_on_half_sleeper_on_b
     const cd ref = table1_support().stiffness(w);
     BOOST_TEST(std::abs(model - ref) < 1e-9 * std::abs(ref));
   }
+}
+
+BOOST_AUTO_TEST_CASE(per_sleeper_softens_the_track_as_the_periodic_beam_on_halved_supports) {
+  // Quasi-static (1 Hz) mid-span receptance, both rails loaded in phase. per_sleeper is the
+  // per_rail_seat track with its four vertical values halved, exactly; and the deflection grows as
+  // that of the infinite Timoshenko beam on periodic supports of half the stiffness (the reference
+  // above). Not the Winkler beam's 2^(3/4) = 1.68: at mid-span the rail's own bending between the
+  // supports (and its shear), which does not scale with them, is about a sixth of the deflection
+  // (1.68 x 5/6 + 1/6 ~ 1.56).
+  const double w = 2.0 * std::numbers::pi * 1.0;
+  auto alpha = [&](const TrackOptions& o) {
+    const Track t(o, Curve{}, uic60());
+    const auto s = receptance_setup(t, ReceptanceOptions{}, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
+    return std::abs(CoupledReceptance(t, s.loads, {s.probe}).solve(1.0)[0]);
+  };
+  TrackOptions seat = small_options(20, 3000.0), sleeper = seat, halved = seat;
+  sleeper.table1_values = Table1Values::per_sleeper;
+  halved.pad_stiffness_N_per_m *= 0.5;
+  halved.ballast_stiffness_N_per_m *= 0.5;
+  halved.pad_damping_Ns_per_m *= 0.5;
+  halved.ballast_damping_Ns_per_m *= 0.5;
+  const double a_seat = alpha(seat), a_sleeper = alpha(sleeper);
+  BOOST_TEST(a_sleeper == alpha(halved), boost::test_tools::tolerance(1e-12));
+  cf::Foundation half = table1_support();
+  half.pad_stiffness *= 0.5;
+  half.pad_damping *= 0.5;
+  half.ballast_stiffness *= 0.5;
+  half.ballast_damping *= 0.5;
+  const cf::Beam b = uic60_vertical();
+  const double cf_seat = std::abs(cf::periodic_support_receptance(b, kEta, 0.6, table1_support().stiffness(w), w, 0.3, 0.3));
+  const double cf_sleeper = std::abs(cf::periodic_support_receptance(b, kEta, 0.6, half.stiffness(w), w, 0.3, 0.3));
+  BOOST_TEST_MESSAGE("1 Hz mid-span receptance per rail seat " << a_seat << " m/N, per sleeper " << a_sleeper << " m/N: ratio "
+                                                              << a_sleeper / a_seat << " against the periodic beam's " << cf_sleeper / cf_seat);
+  // The 20-bay ring with modes to 3 kHz and their residual flexibility against the infinite
+  // beam: each within ~0.2 % (residual_flexibility_converges_the_point_receptance), their ratio
+  // closer still; 1 %.
+  BOOST_TEST(a_sleeper / a_seat == cf_sleeper / cf_seat, boost::test_tools::tolerance(0.01));
+  BOOST_TEST(a_sleeper / a_seat > 1.4);  // far from unchanged: the supports carry most of the deflection
 }
 
 BOOST_AUTO_TEST_CASE(rigid_supports_give_the_simply_supported_span) {

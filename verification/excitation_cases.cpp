@@ -217,7 +217,7 @@ harness::Outcome wheel_flat_rolling_drop(const harness::CaseContext& ctx) {
   };
   double worst = 0.0, excess = -INFINITY, off_flat = 0.0;
   harness::Figure fig{"flat_and_rolling_drop", "Rounded 50 mm flat on R0 = 0.46 m: radial deviation z and rolling drop -D",
-                      "distance from the flat's centre [mm]", "wheel centre offset [mm]", harness::Figure::Axes::linear, {}, {}};
+                      "distance from the flat's centre [mm]", "z and -D [mm]", harness::Figure::Axes::linear, {}, {}};
   harness::Series zs{"radial deviation z (flat_form = radial_deviation)", {}, {}, harness::Series::Style::lines};
   harness::Series ds{"rolling drop -D (flat_form = rolling_drop)", {}, {}, harness::Series::Style::lines};
   harness::Series bs{"brute-force envelope", {}, {}, harness::Series::Style::points};

@@ -112,6 +112,9 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   // n . dr/ds ds, on which the normal force does no work (and the table's delta and C change with
   // the lateral position). energy_drift_less_eq38_geometry_rel removes exactly those terms
   // (verification/simulation_energy.hpp) and is what the coupling and integrator conserve.
+  // With penetration = "material_points" the travel term is gone from the dynamics (the budget less
+  // the table's terms alone is conserved to ~6e-5), but the plain budget moves by ~14 %: the table's
+  // Hertz C and delta changing with the lateral position, which the paper's travel term partly cancels.
   const simulation::Scenario s = undamped_standing_scenario(ctx, false, 70, std::nullopt);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);

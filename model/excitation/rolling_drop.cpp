@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace railvv::excitation {
 
@@ -16,7 +17,9 @@ constexpr int kScanSamples = 1001;
 template <class F>
 double golden_maximum(F f, double a, double b) {
   const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  const double tolerance = 1e-13 * (b - a);
+  // Never below a few ulps of the angle, so that the loop ends whatever the bracket.
+  const double tolerance =
+      std::max(1e-13 * (b - a), 8.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(a), std::abs(b)));
   double x1 = b - g * (b - a), x2 = a + g * (b - a);
   double f1 = f(x1), f2 = f(x2);
   while (b - a > tolerance) {

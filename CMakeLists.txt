@@ -4,6 +4,7 @@
 #   railvv_references references/*.cpp   reference-table reader (check tables with provenance)
 #   railvv_reports    reports/*.cpp       gnuplot-iostream figures, JSON, JUnit, Markdown, HTML
 #   railvv_cases      verification/ validation/ calibration/ (+ harness/case.cpp, the case API)
+#                     and uncertainty/ (sweep designs, input ranges, the cases' bands)
 #   railvv_harness    harness/*.cpp       registry, runner, sweeps (Open MPI), command line
 # and the executable build/railvv. Each tests/test_<part>.cpp is one Boost.Test executable.
 # With -DRAILVV_SANITIZE=ON (clang; cmake/RailvvSanitizers.cmake) everything is built under
@@ -58,7 +59,7 @@ target_link_libraries(railvv_reports PUBLIC railvv_paths railvv_model nlohmann_j
 
 file(GLOB_RECURSE RAILVV_CASE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/verification/*.cpp ${PROJECT_SOURCE_DIR}/validation/*.cpp
-  ${PROJECT_SOURCE_DIR}/calibration/*.cpp)
+  ${PROJECT_SOURCE_DIR}/calibration/*.cpp ${PROJECT_SOURCE_DIR}/uncertainty/*.cpp)
 add_library(railvv_cases STATIC ${PROJECT_SOURCE_DIR}/harness/case.cpp ${RAILVV_CASE_SOURCES})
 target_link_libraries(railvv_cases PUBLIC railvv_model railvv_references railvv_reports
   Ceres::ceres NLopt::nlopt PRIVATE railvv_warnings)

@@ -13,6 +13,7 @@
 #include "harness/sweep/sweep_report.hpp"
 #include "model/deck/deck.hpp"
 #include "references/check_table.hpp"
+#include "reports/claim_bands.hpp"
 #include "reports/number_format.hpp"
 #include "reports/plot.hpp"
 #include "reports/report.hpp"
@@ -173,6 +174,39 @@ std::string BenchSummary::table() const {
       const bool right = i == 2 || i == 3 || i == 5;
       s << (right ? std::right : std::left) << std::setw(static_cast<int>(i + 1 < r.size() ? width[i] : 0))
         << r[i] << (i + 1 < r.size() ? "  " : "");
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
+std::string BenchSummary::bands() const {
+  std::vector<std::array<std::string, 6>> rows;
+  rows.push_back({"case", "failing check", "model (nominal)", "paper", "band under uncertainty", "paper inside / verdict"});
+  for (const auto& c : cases) {
+    if (c.kind != CaseKind::validation) continue;
+    for (const auto& k : c.checks) {
+      if (k.status == Status::pass) continue;
+      const auto band = reports::find_claim_band(c, k.quantity);
+      if (!band && k.quantity.ends_with("_paper_inside_band")) continue;  // shown with its claim
+      rows.push_back({c.id, k.quantity, reports::format_number(k.measured), k.status != Status::error ? reports::format_number(k.reference) : "-",
+                      band ? band->band_text() : "not swept",
+                      band ? std::string(band->paper_inside ? "yes: " : "no: ") + reports::claim_verdict(k, band) : "-"});
+    }
+  }
+  if (rows.size() == 1) return "";
+  std::array<std::size_t, 6> width{};
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  }
+  std::ostringstream s;
+  s << "bands under uncertainty of the failing validation checks (the model's range over "
+       "references/validation/input_ranges.csv, not a tolerance):\n";
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const bool right = i == 2 || i == 3;
+      s << (right ? std::right : std::left) << std::setw(static_cast<int>(i + 1 < r.size() ? width[i] : 0)) << r[i]
+        << (i + 1 < r.size() ? "  " : "");
     }
     s << "\n";
   }

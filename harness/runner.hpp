@@ -51,6 +51,9 @@ struct BenchSummary {
   std::size_t check_count(Status s) const;    // checks with that status
   int exit_code() const;                      // 0 all pass and nothing regressed, 1 otherwise (and when no case ran)
   std::string table() const;                  // aligned: case, quantity, measured, ...
+  // Each failing check of a validation case: the model's band under uncertainty, whether the
+  // paper's value lies in it, the verdict (reports/claim_bands.hpp); empty when none fails.
+  std::string bands() const;
   std::string totals() const;                 // "N passed, N failed[; N regressions]" closing line
 };
 

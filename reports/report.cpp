@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "model/io/atomic_file.hpp"
+#include "reports/claim_bands.hpp"
 #include "reports/number_format.hpp"
 
 namespace railvv::reports {
@@ -146,7 +147,11 @@ bool failing(Status s) { return s != Status::pass; }
 // A claim of the paper: a validation check whose reference is a published number.
 bool is_claim(const CaseResult& r, const CheckResult& k) {
   // An ERROR without a rationale is a measurement without a row: no claim at all.
-  return r.kind == harness::CaseKind::validation && !k.closed_form &&
+  // A band check (reports/claim_bands.hpp) is about a claim, not one of the paper's.
+  const std::string band_suffix = "_paper_inside_band";
+  const bool band_check = k.quantity.size() > band_suffix.size() &&
+                          k.quantity.compare(k.quantity.size() - band_suffix.size(), band_suffix.size(), band_suffix) == 0;
+  return r.kind == harness::CaseKind::validation && !k.closed_form && !band_check &&
          (k.status != Status::error || !k.rationale.empty());
 }
 
@@ -266,9 +271,16 @@ void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results)
            << xml_escape(k.unit) << "]<br><span class=\"prov\">" << case_link(r) << ": "
            << xml_escape(k.provenance) << "</span></td><td class=\"num\">" << format_number(k.reference) << " "
            << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">"
-           << (k.status != Status::error ? format_number(k.measured) : "-") << "</td><td>not swept yet</td><td>"
-           << xml_escape(status_text(k)) << "</td><td>" << figure_link(r)
-           << "</td></tr>\n";
+           << (k.status != Status::error ? format_number(k.measured) : "-") << "</td><td>";
+      const auto band = find_claim_band(r, k.quantity);
+      if (band) {
+        rows << xml_escape(band->band_text()) << " (" << band->points << " of " << band->points_total << " points; paper "
+             << (band->paper_inside ? "inside" : "outside") << "; dominant " << xml_escape(band->dominant_input) << ")";
+      } else {
+        rows << "not swept";
+      }
+      rows << "</td><td>" << xml_escape(status_text(k)) << ": " << xml_escape(claim_verdict(k, band)) << "</td><td>"
+           << figure_link(r) << "</td></tr>\n";
     }
   }
   if (n == 0) {
@@ -276,7 +288,11 @@ void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results)
     return;
   }
   h << "<p>Each validation check with a published reference number. The model's value is at the nominal "
-       "reading of the paper's configuration; the band under uncertainty comes from parameter sweeps.</p>\n"
+       "reading of the paper's configuration. The band under uncertainty is the model's range (fast integrator) over "
+       "the readings of the inputs the paper leaves open (references/validation/input_ranges.csv: each input one at a "
+       "time and a Latin hypercube over all of them), computed by the failing cases; it is not a tolerance. Verdict: "
+       "met (the nominal check passes), explained by the input whose readings alone reach the paper's value, or not "
+       "reachable within the ranges.</p>\n"
     << "<table><tr><th>claim</th><th>paper</th><th>model (nominal)</th><th>band under uncertainty</th>"
        "<th>verdict</th><th>figure</th></tr>\n"
     << rows.str() << "</table>\n";

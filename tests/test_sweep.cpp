@@ -14,15 +14,15 @@
 #include <sstream>
 #include <thread>
 
-#include "harness/sweep/design.hpp"
+#include "uncertainty/design.hpp"
 #include "model/deck/deck.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "support.hpp"
 
 namespace fs = std::filesystem;
 using namespace railvv;
-using harness::sweep::Design;
-using harness::sweep::Factor;
+using uncertainty::Design;
+using uncertainty::Factor;
 
 namespace {
 
@@ -206,7 +206,7 @@ BOOST_AUTO_TEST_CASE(sobol_points_are_boosts_sequence) {
 
 BOOST_AUTO_TEST_CASE(bad_specs_name_the_argument) {
   using test::error_of;
-  using harness::sweep::SweepError;
+  using uncertainty::SweepError;
   BOOST_TEST(error_of<SweepError>([] { Factor::parse("run.speed_kmh="); }).find("empty") != std::string::npos);
   BOOST_TEST(error_of<SweepError>([] { Factor::parse("wheelset.model=rigid:flexible"); }).find("takes numbers") !=
              std::string::npos);

@@ -8,6 +8,7 @@
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
+#include "validation/bands.hpp"
 
 namespace railvv::validation {
 
@@ -54,6 +55,35 @@ FlatRun run_flat(const harness::CaseContext& ctx, const char* deck, bool rigid) 
   return r;
 }
 
+// The flat's impact comes half a turn after the start (flat_angle_rad = pi: 35.7 ms at 150 km/h),
+// its peak within a millisecond after it whatever the depth, position, friction or wheelset; the
+// band study's runs stop at 50 ms instead of the decks' 70 ms, before the next turn's impact.
+const deck::Overrides kFlatBandRun = {{"run.duration_s", 0.05, "band study: the first impact"}};
+
+// Hypercube points: 64 for the flats' own peaks; 32 for the ratios, whose points are two runs each,
+// so that the whole bench stays within its 10 minutes on two cores (README, "Bands under uncertainty").
+constexpr int kFlatLhsPoints = 64, kRatioLhsPoints = 32;
+
+uncertainty::Quantities tangent_claims(const FlatRun& r) { return {{"peak_vertical_N", r.peak("outer", "vertical")}}; }
+
+uncertainty::Quantities curve_claims(const FlatRun& r) {
+  return {{"outer_peak_vertical_N", r.peak("outer", "vertical")},
+          {"outer_peak_over_steady", r.peak("outer", "vertical") / r.steady_vertical("outer")},
+          {"inner_peak_over_steady", r.peak("inner", "vertical") / r.steady_vertical("inner")}};
+}
+
+uncertainty::Quantities curve_tangent_claims(const FlatRun& curve, const FlatRun& tangent) {
+  return {{"peak_vertical_curve_over_tangent", curve.peak("outer", "vertical") / tangent.peak("outer", "vertical")}};
+}
+
+uncertainty::Quantities rigid_flexible_claims(const FlatRun& rigid, const FlatRun& flexible) {
+  uncertainty::Quantities q;
+  for (const char* component : {"vertical", "longitudinal", "lateral"}) {
+    q[std::string("outer_peak_") + component + "_rigid_over_flexible"] = rigid.peak("outer", component) / flexible.peak("outer", component);
+  }
+  return q;
+}
+
 harness::Figure flat_figure(const std::vector<std::pair<std::string, const FlatRun*>>& runs, const char* component,
                             const std::string& name, const std::string& title) {
   harness::Figure f;
@@ -78,7 +108,7 @@ harness::Figure flat_figure(const std::vector<std::pair<std::string, const FlatR
 harness::Outcome wheel_flat_tangent(const harness::CaseContext& ctx) {
   const FlatRun r = run_flat(ctx, "tangent-wheel-flat.toml", false);
   harness::Outcome out;
-  out.measure("peak_vertical_N", r.peak("outer", "vertical"));
+  for (const auto& [q, v] : tangent_claims(r)) out.measure(q, v);
   out.measure("contact_lost_before_impact", r.lost_contact_before_peak("outer") ? 1.0 : 0.0);
   out.report("steady_vertical_N", r.steady_vertical("outer"), "N");
   out.report("peak_over_steady", r.peak("outer", "vertical") / r.steady_vertical("outer"), "-");
@@ -87,15 +117,15 @@ harness::Outcome wheel_flat_tangent(const harness::CaseContext& ctx) {
                              "Vertical contact forces, 50 mm wheel flat, tangent track, 150 km/h (cf. Fig. 13)"));
   out.note(r.steady.summary());
   out.note(r.result.summary());
+  validation::add_bands(out, ctx, {"validation/coupled/wheel-flat-tangent", {"peak_vertical_N"}, kFlatLhsPoints, kFlatBandRun},
+                        [](const harness::CaseContext& c) { return tangent_claims(run_flat(c, "tangent-wheel-flat.toml", false)); });
   return out;
 }
 
 harness::Outcome wheel_flat_curve(const harness::CaseContext& ctx) {
   const FlatRun r = run_flat(ctx, "curve-wheel-flat.toml", false);
   harness::Outcome out;
-  out.measure("outer_peak_vertical_N", r.peak("outer", "vertical"));
-  out.measure("outer_peak_over_steady", r.peak("outer", "vertical") / r.steady_vertical("outer"));
-  out.measure("inner_peak_over_steady", r.peak("inner", "vertical") / r.steady_vertical("inner"));
+  for (const auto& [q, v] : curve_claims(r)) out.measure(q, v);
   out.measure("lateral_peak_larger_on_outer", r.peak("outer", "lateral") > r.peak("inner", "lateral") ? 1.0 : 0.0);
   out.measure("contact_lost_both_wheels",
               r.lost_contact_before_peak("outer") && r.lost_contact_before_peak("inner") ? 1.0 : 0.0);
@@ -113,6 +143,10 @@ harness::Outcome wheel_flat_curve(const harness::CaseContext& ctx) {
                              "Longitudinal contact forces, 50 mm wheel flat, R 1000 m, 150 km/h (cf. Fig. 12)"));
   out.note(r.steady.summary());
   out.note(r.result.summary());
+  validation::add_bands(out, ctx,
+                        {"validation/coupled/wheel-flat-curve", {"outer_peak_vertical_N", "outer_peak_over_steady", "inner_peak_over_steady"},
+                         kFlatLhsPoints, kFlatBandRun},
+                        [](const harness::CaseContext& c) { return curve_claims(run_flat(c, "curve-wheel-flat.toml", false)); });
   return out;
 }
 
@@ -120,7 +154,7 @@ harness::Outcome curve_against_tangent(const harness::CaseContext& ctx) {
   const FlatRun curve = run_flat(ctx, "curve-wheel-flat.toml", false);
   const FlatRun tangent = run_flat(ctx, "tangent-wheel-flat.toml", false);
   harness::Outcome out;
-  out.measure("peak_vertical_curve_over_tangent", curve.peak("outer", "vertical") / tangent.peak("outer", "vertical"));
+  for (const auto& [q, v] : curve_tangent_claims(curve, tangent)) out.measure(q, v);
   out.report("curve_outer_peak_vertical_N", curve.peak("outer", "vertical"), "N");
   out.report("tangent_peak_vertical_N", tangent.peak("outer", "vertical"), "N");
   harness::Figure f = flat_figure({{"curve", &curve}}, "vertical", "curve_and_tangent",
@@ -129,6 +163,11 @@ harness::Outcome curve_against_tangent(const harness::CaseContext& ctx) {
   for (double v : tangent.channel("outer", "vertical")) t.y.push_back(1e-3 * v);
   f.series.push_back(std::move(t));
   out.add_figure(std::move(f));
+  validation::add_bands(out, ctx, {"validation/coupled/curve-against-tangent", {"peak_vertical_curve_over_tangent"}, kRatioLhsPoints, kFlatBandRun},
+                        [](const harness::CaseContext& c) {
+                          return curve_tangent_claims(run_flat(c, "curve-wheel-flat.toml", false),
+                                                      run_flat(c, "tangent-wheel-flat.toml", false));
+                        });
   return out;
 }
 
@@ -136,9 +175,8 @@ harness::Outcome rigid_against_flexible(const harness::CaseContext& ctx) {
   const FlatRun flexible = run_flat(ctx, "curve-wheel-flat.toml", false);
   const FlatRun rigid = run_flat(ctx, "curve-wheel-flat.toml", true);
   harness::Outcome out;
+  for (const auto& [q, v] : rigid_flexible_claims(rigid, flexible)) out.measure(q, v);
   for (const char* component : {"vertical", "longitudinal", "lateral"}) {
-    out.measure(std::string("outer_peak_") + component + "_rigid_over_flexible",
-                rigid.peak("outer", component) / flexible.peak("outer", component));
     out.report(std::string("outer_peak_") + component + "_rigid_N", rigid.peak("outer", component), "N");
     out.report(std::string("outer_peak_") + component + "_flexible_N", flexible.peak("outer", component), "N");
   }
@@ -147,6 +185,12 @@ harness::Outcome rigid_against_flexible(const harness::CaseContext& ctx) {
     out.add_figure(flat_figure(runs, component, std::string(component) + "_force",
                                std::string(component) + " contact forces, rigid and flexible wheelset, curve wheel flat (cf. Figs. 10-12)"));
   }
+  validation::add_bands(out, ctx,
+                        {"validation/coupled/rigid-against-flexible",
+                         {"outer_peak_longitudinal_rigid_over_flexible", "outer_peak_lateral_rigid_over_flexible"}, kRatioLhsPoints, kFlatBandRun},
+                        [](const harness::CaseContext& c) {
+                          return rigid_flexible_claims(run_flat(c, "curve-wheel-flat.toml", true), run_flat(c, "curve-wheel-flat.toml", false));
+                        });
   return out;
 }
 

@@ -9,6 +9,7 @@
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
+#include "validation/bands.hpp"
 
 namespace railvv::validation {
 
@@ -35,6 +36,24 @@ double peak_frequency_Hz(const std::vector<double>& x, double fs, double lo, dou
                c = std::log(std::abs(spectrum[best + 1]));
   const double shift = 0.5 * (a - c) / (a - 2.0 * b + c);
   return (best + shift) * fs / m;
+}
+
+// The amplitude of the harmonic at f of x: the single-frequency DFT of the Hann-windowed record,
+// its mean removed, 2 |sum w x exp(-i 2 pi f t)| / sum w. At a known frequency (V / lambda) this
+// reads the corrugation-synchronous component alone; the sleeper passing's lines, a decade below,
+// leak through the window's sidelobes far below a per cent.
+double harmonic_amplitude(const std::vector<double>& x, double fs, double f_Hz) {
+  const std::size_t n = x.size();
+  double mean = 0.0;
+  for (double v : x) mean += v / n;
+  std::complex<double> sum = 0.0;
+  double weights = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double w = 0.5 - 0.5 * std::cos(2.0 * M_PI * (i + 0.5) / n);
+    sum += w * (x[i] - mean) * std::polar(1.0, -2.0 * M_PI * f_Hz * i / fs);
+    weights += w;
+  }
+  return 2.0 * std::abs(sum) / weights;
 }
 
 struct CorrugationRun {
@@ -66,6 +85,28 @@ double peak_to_peak(const std::vector<double>& v) {
   return *hi - *lo;
 }
 
+// The start from the steady state of the even track is left out of every measure: 50 ms, over
+// three periods of the P2 resonance.
+constexpr double kSkip_s = 0.05;
+
+// Section 5.1's rigid over flexible peak-to-peak of the whole vertical force, per wheel.
+uncertainty::Quantities corrugation_claims(const CorrugationRun& flexible, const CorrugationRun& rigid) {
+  uncertainty::Quantities q;
+  for (const char* wheel : {"outer", "inner"}) {
+    const std::string channel = std::string(wheel) + "_vertical_N";
+    q[std::string(wheel) + "_rigid_over_flexible_p2p"] =
+        peak_to_peak(after(rigid.signals, channel, kSkip_s)) / peak_to_peak(after(flexible.signals, channel, kSkip_s));
+  }
+  return q;
+}
+
+uncertainty::Quantities corrugation_point(const harness::CaseContext& ctx) {
+  simulation::Scenario s = deck::read_scenario(ctx.load_deck("validation/cases/curve-corrugation.toml"));
+  const CorrugationRun flexible = run(s, ctx);
+  s.wheelset.rigid = true;
+  return corrugation_claims(flexible, run(s, ctx));
+}
+
 harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
   simulation::Scenario s = deck::read_scenario(ctx.load_deck("validation/cases/curve-corrugation.toml"));
   const CorrugationRun flexible = run(s, ctx);
@@ -73,7 +114,7 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
   s.wheelset.rigid = true;
   const CorrugationRun rigid = run(s, ctx);
   ctx.progress(1.0);
-  const double skip = 0.05;
+  const double skip = kSkip_s;
   const double fs = flexible.signals.sample_rate_Hz();
   const double V = s.run.speed_m_s;
   const double f_corrugation = V / s.excitation.wavelength_m, f_sleeper = V / s.track.sleeper_spacing_m;
@@ -86,12 +127,18 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
     out.measure(w + "_vertical_sleeper_passing_Hz", peak_frequency_Hz(fv, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), f_sleeper);
     out.measure(w + "_lateral_corrugation_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_corrugation, 1.2 * f_corrugation), f_corrugation);
     out.measure(w + "_lateral_sleeper_passing_Hz", peak_frequency_Hz(fl, fs, 0.8 * f_sleeper, 1.2 * f_sleeper), f_sleeper);
+    const auto rv = after(rigid.signals, w + "_vertical_N", skip);
     const double p2p_flexible = peak_to_peak(fv);
-    const double p2p_rigid = peak_to_peak(after(rigid.signals, w + "_vertical_N", skip));
-    out.measure(w + "_rigid_over_flexible_p2p", p2p_rigid / p2p_flexible);
+    const double p2p_rigid = peak_to_peak(rv);
     out.report(w + "_flexible_p2p_N", p2p_flexible, "N");
     out.report(w + "_rigid_p2p_N", p2p_rigid, "N");
+    // The other reading of Section 5.1: the peak-to-peak of the corrugation-synchronous component alone.
+    const double h_flexible = harmonic_amplitude(fv, fs, f_corrugation), h_rigid = harmonic_amplitude(rv, fs, f_corrugation);
+    out.report(w + "_flexible_corrugation_harmonic_p2p_N", 2.0 * h_flexible, "N");
+    out.report(w + "_rigid_corrugation_harmonic_p2p_N", 2.0 * h_rigid, "N");
+    out.report(w + "_rigid_over_flexible_corrugation_harmonic", h_rigid / h_flexible, "-");
   }
+  for (const auto& [q, v] : corrugation_claims(flexible, rigid)) out.measure(q, v);
   out.report("outer_steady_vertical_N", flexible.steady_outer_N, "N");
   out.report("inner_steady_vertical_N", flexible.steady_inner_N, "N");
   harness::Figure fig;
@@ -112,6 +159,16 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
     }
   }
   out.add_figure(std::move(fig));
+  out.note("Two readings of Section 5.1's peak-to-peak: the whole vertical force (checked; in this model its swing is the "
+           "sleeper passing's, about +-8 kN in the curve) and the component at V / lambda alone (reported: the Hann-windowed "
+           "harmonic's peak-to-peak, *_corrugation_harmonic_*); the rationale of the check table argues which the paper's "
+           "words support.");
+  // 0.15 s per run in the band study: 0.1 s after the start, seven periods of the sleeper passing
+  // (the whole force is periodic in the bay, 14.4 ms, since V / lambda is ten times V / d).
+  validation::add_bands(out, ctx,
+                        {"validation/excitation/harmonic-corrugation", {"outer_rigid_over_flexible_p2p", "inner_rigid_over_flexible_p2p"},
+                         32, {{"run.duration_s", 0.15, "band study: 0.1 s after the start"}}},
+                        corrugation_point);
   return out;
 }
 

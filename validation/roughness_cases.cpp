@@ -10,6 +10,7 @@
 #include "model/signal/third_octave.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
+#include "validation/bands.hpp"
 
 namespace railvv::validation {
 
@@ -190,7 +191,8 @@ harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun
 // Figs. 8-9: band levels of the vertical force (dB re 1 kN) of both models and of the roughness
 // under the wheel (dB re 1 um), all against frequency.
 harness::Figure band_spectrum_figure(Wheel w, const std::vector<signal::Band>& bands, const std::vector<double>& flexible,
-                                     const std::vector<double>& rigid, const std::vector<double>& roughness) {
+                                     const std::vector<double>& flexible_added, const std::vector<double>& rigid,
+                                     const std::vector<double>& roughness) {
   const std::string wheel(geometry::name(w));
   harness::Figure fig;
   fig.name = wheel + "_band_spectrum";
@@ -199,8 +201,11 @@ harness::Figure band_spectrum_figure(Wheel w, const std::vector<signal::Band>& b
   fig.x_label = "third-octave band [Hz]";
   fig.y_label = "force [dB re 1 kN], roughness [dB re 1 um]";
   fig.axes = harness::Figure::Axes::log_x;
-  const std::array<std::pair<std::string, const std::vector<double>*>, 3> curves{
-      {{"flexible wheelset", &flexible}, {"rigid wheelset", &rigid}, {wheel + " rail roughness", &roughness}}};
+  const std::array<std::pair<std::string, const std::vector<double>*>, 4> curves{
+      {{"flexible wheelset", &flexible},
+       {"flexible, rough run minus smooth run", &flexible_added},
+       {"rigid wheelset", &rigid},
+       {wheel + " rail roughness", &roughness}}};
   for (const auto& [label, levels] : curves) {
     harness::Series s{label, {}, {}, harness::Series::Style::linespoints};
     for (std::size_t b = 0; b < bands.size(); ++b) {
@@ -213,12 +218,68 @@ harness::Figure band_spectrum_figure(Wheel w, const std::vector<signal::Band>& b
   return fig;
 }
 
+const std::vector<double>& vertical_of(const RoughnessRun& r, Wheel w) { return r.signals[vertical(w)]; }
+
+double peak_band_Hz(const std::vector<double>& levels, const std::vector<signal::Band>& bands) {
+  return bands[std::max_element(levels.begin(), levels.end()) - levels.begin()].nominal();
+}
+
+// The checked quantities of Section 5.2 from the seeds' runs of both wheelsets.
+uncertainty::Quantities roughness_claims(const std::vector<RoughnessRun>& flexible, const std::vector<RoughnessRun>& rigid) {
+  const auto bands = signal::third_octave_bands(kLowestBand_Hz, kHighestBand_Hz);
+  uncertainty::Quantities q;
+  for (Wheel w : geometry::kWheels) {
+    std::vector<double> ratios;
+    for (const RoughnessRun& run : flexible) ratios.push_back(extreme_over_steady(run, w));
+    q[w == Wheel::outer ? "outer_max_over_steady" : "inner_min_over_steady"] = spread_of(ratios).mean;
+    const auto force = [w](const RoughnessRun& r) -> const std::vector<double>& { return vertical_of(r, w); };
+    const auto lf = mean_band_levels(flexible, force, bands, 1e3);
+    const auto lr = mean_band_levels(rigid, force, bands, 1e3);
+    const std::string wheel(geometry::name(w));
+    q[wheel + "_peak_band_Hz"] = peak_band_Hz(lf, bands);
+    q[wheel + "_models_differ_mainly_above_1kHz"] =
+        mean_abs_difference_dB(lf, lr, bands, false) < mean_abs_difference_dB(lf, lr, bands, true) ? 1.0 : 0.0;
+  }
+  return q;
+}
+
+// One run of the even rail (no roughness) from the same steady state: its force is the
+// deterministic response to the discrete supports (sleeper passing) that every seed shares.
+RoughnessRun smooth_run(simulation::Scenario s, bool rigid, const harness::CaseContext& ctx) {
+  s.wheelset.rigid = rigid;
+  s.excitation.kind = excitation::ExcitationKind::none;
+  const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
+  const simulation::SteadyState ss = simulation::solve_steady_state(model);
+  RoughnessRun run;
+  run.signals = simulation::simulate(model, ss.state).signals;
+  return run;
+}
+
+// The seeds' runs less the smooth run, sample by sample (the same time steps): the force that
+// the roughness adds.
+std::vector<RoughnessRun> minus(const std::vector<RoughnessRun>& runs, const RoughnessRun& smooth) {
+  std::vector<RoughnessRun> out;
+  for (const RoughnessRun& r : runs) {
+    RoughnessRun d;
+    d.steady_vertical_N = r.steady_vertical_N;
+    const std::size_t n = std::min(r.signals.samples(), smooth.signals.samples());
+    for (std::size_t i = 0; i < n; ++i) {
+      d.signals.append_time(r.signals.time_s()[i]);
+      for (Wheel w : geometry::kWheels) d.signals.append(vertical(w), r.signals[vertical(w)][i] - smooth.signals[vertical(w)][i]);
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 harness::Outcome random_roughness(const harness::CaseContext& ctx) {
   const simulation::Scenario s =
       deck::read_scenario(ctx.load_deck("validation/cases/curve-random-roughness.toml"));
   const std::vector<RoughnessRun> flexible = run_seeds(s, false, ctx, 0, 2 * kSeeds);
   const std::vector<RoughnessRun> rigid = run_seeds(s, true, ctx, kSeeds, 2 * kSeeds);
   const auto bands = signal::third_octave_bands(kLowestBand_Hz, kHighestBand_Hz);
+  const uncertainty::Quantities claims = roughness_claims(flexible, rigid);
+  const std::vector<RoughnessRun> flexible_added = minus(flexible, smooth_run(s, false, ctx));
 
   harness::Outcome out;
   harness::Table per_seed{"extremes", "Extreme vertical force over the steady force, per seed",
@@ -239,7 +300,7 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
     const int k = geometry::index(w);
     const std::string quantity = w == Wheel::outer ? "outer_max_over_steady" : "inner_min_over_steady";
     const Spread f = spread_of(ratio_flexible[k]), r = spread_of(ratio_rigid[k]);
-    out.measure(quantity, f.mean);
+    out.measure(quantity, claims.at(quantity));
     out.report(quantity + "_std", f.std, "-");
     out.report(quantity + "_seed_min", f.min, "-");
     out.report(quantity + "_seed_max", f.max, "-");
@@ -264,20 +325,24 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
     const auto lf = mean_band_levels(flexible, force, bands, 1e3);
     const auto lr = mean_band_levels(rigid, force, bands, 1e3);
     const auto lz = mean_band_levels(flexible, height, bands, 1e-6);
-    const auto peak = [&](const std::vector<double>& l) { return bands[std::max_element(l.begin(), l.end()) - l.begin()].nominal(); };
-    out.measure(wheel + "_peak_band_Hz", peak(lf));
-    out.report("rigid_" + wheel + "_peak_band_Hz", peak(lr), "Hz");
+    // Figs. 8-9 may show the rough run's force or the part the roughness adds: both are read.
+    const auto ld = mean_band_levels(flexible_added, force, bands, 1e3);
+    out.measure(wheel + "_peak_band_Hz", claims.at(wheel + "_peak_band_Hz"));
+    out.report("rigid_" + wheel + "_peak_band_Hz", peak_band_Hz(lr, bands), "Hz");
+    out.report(wheel + "_rough_minus_smooth_peak_band_Hz", peak_band_Hz(ld, bands), "Hz");
     const double below = mean_abs_difference_dB(lf, lr, bands, false), above = mean_abs_difference_dB(lf, lr, bands, true);
     out.report(wheel + "_rigid_flexible_difference_below_1kHz_dB", below, "dB");
     out.report(wheel + "_rigid_flexible_difference_above_1kHz_dB", above, "dB");
-    out.measure(wheel + "_models_differ_mainly_above_1kHz", below < above ? 1.0 : 0.0);
+    out.measure(wheel + "_models_differ_mainly_above_1kHz", claims.at(wheel + "_models_differ_mainly_above_1kHz"));
     harness::Table levels{wheel + "_bands", "Third-octave levels, " + wheel + " wheel (mean of the seeds' band mean squares)",
-                          {"band_Hz", "flexible_dB_re_1kN", "rigid_dB_re_1kN", "roughness_dB_re_1um"}, {}};
+                          {"band_Hz", "flexible_dB_re_1kN", "flexible_rough_minus_smooth_dB_re_1kN", "rigid_dB_re_1kN",
+                           "roughness_dB_re_1um"},
+                          {}};
     for (std::size_t b = 0; b < bands.size(); ++b) {
-      levels.rows.push_back({fixed(bands[b].nominal(), 1), fixed(lf[b], 2), fixed(lr[b], 2), fixed(lz[b], 2)});
+      levels.rows.push_back({fixed(bands[b].nominal(), 1), fixed(lf[b], 2), fixed(ld[b], 2), fixed(lr[b], 2), fixed(lz[b], 2)});
     }
     out.add_table(std::move(levels));
-    out.add_figure(band_spectrum_figure(w, bands, lf, lr, lz));
+    out.add_figure(band_spectrum_figure(w, bands, lf, ld, lr, lz));
   }
   out.add_table(std::move(per_seed));
   out.add_figure(force_histories(flexible.front(), rigid.front(), "vertical",
@@ -303,6 +368,20 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
   out.note("The deck carries no [boundary]: the uncalibrated defaults (each seat half the axle load less the weight, no lateral "
            "force, no bogie offsets), so the steady state is not Table 2's; the checked quantities are ratios to the model's own "
            "steady state.");
+  out.note("The band spectra of the flexible wheelset are read twice: the rough run's force (checked, as Figs. 8-9 are labelled) "
+           "and the rough run less the smooth run of the same wheelset (reported, *_rough_minus_smooth_peak_band_Hz): the force the "
+           "roughness adds, without the sleeper passing's deterministic response.");
+  // Each point is the case's ten runs; one at a time only (13 points), since a hypercube of 64
+  // would be 640 runs, beyond the bench's budget.
+  validation::add_bands(out, ctx,
+                        {"validation/excitation/random-roughness",
+                         {"outer_max_over_steady", "inner_min_over_steady", "outer_peak_band_Hz", "inner_peak_band_Hz",
+                          "outer_models_differ_mainly_above_1kHz"},
+                         0, {}},
+                        [](const harness::CaseContext& c) {
+                          const simulation::Scenario p = deck::read_scenario(c.load_deck("validation/cases/curve-random-roughness.toml"));
+                          return roughness_claims(run_seeds(p, false, c, 0, 2 * kSeeds), run_seeds(p, true, c, kSeeds, 2 * kSeeds));
+                        });
   return out;
 }
 

@@ -49,6 +49,7 @@ void add_bench_command(CLI::App& app) {
     if (opts->report_dir.is_relative()) opts->report_dir = std::filesystem::absolute(opts->report_dir);
     const BenchSummary summary = run_cases(registry, *opts);
     std::cout << summary.table() << "\n";
+    if (const std::string bands = summary.bands(); !bands.empty()) std::cout << bands << "\n";
     if (summary.regression) std::cout << summary.regression->table() << "\n";
     if (summary.cases.empty()) std::cout << "no case matches '" << opts->only << "'\n";
     if (!opts->report_dir.empty() && !summary.cases.empty()) {

@@ -36,9 +36,17 @@
 
 #include "harness/case_registry.hpp"
 #include "harness/case_result.hpp"
-#include "harness/sweep/design.hpp"
+#include "uncertainty/design.hpp"
 
 namespace railvv::harness::sweep {
+
+// The factors and designs live below the harness, where the cases' own bands use them too.
+using uncertainty::Design;
+using uncertainty::Factor;
+using uncertainty::make_points;
+using uncertainty::Point;
+using uncertainty::SweepError;
+using uncertainty::unit_of_key;
 
 class MpiWorld;
 

@@ -136,23 +136,12 @@ std::vector<Figure> scatter_figures(const SweepOptions& o, const std::vector<Poi
 std::vector<Swing> oat_swings(const SweepOptions& o, const std::vector<PointResult>& results, const std::string& quantity) {
   const auto factor_of = oat_factor_of_point(o);
   const PointResult* nom = nominal(results);
-  const auto v0 = nom ? value_of(*nom, quantity) : std::nullopt;
-  std::vector<Swing> swings;
-  for (std::size_t k = 0; k < o.factors.size(); ++k) {
-    std::optional<Swing> s;
-    if (v0) s = Swing{k, *v0, *v0};
-    for (const PointResult& r : results) {
-      if (r.index == 0 || !r.ok || static_cast<std::size_t>(r.index) >= factor_of.size() || factor_of[r.index] != k) continue;
-      if (auto v = value_of(r, quantity)) {
-        if (!s) s = Swing{k, *v, *v};
-        s->low = std::min(s->low, *v);
-        s->high = std::max(s->high, *v);
-      }
-    }
-    if (s) swings.push_back(*s);
+  std::vector<std::pair<std::size_t, double>> values;
+  for (const PointResult& r : results) {
+    if (r.index == 0 || !r.ok || static_cast<std::size_t>(r.index) >= factor_of.size()) continue;
+    if (auto v = value_of(r, quantity)) values.emplace_back(factor_of[r.index], *v);
   }
-  std::stable_sort(swings.begin(), swings.end(), [](const Swing& a, const Swing& b) { return a.swing() > b.swing(); });
-  return swings;
+  return uncertainty::oat_swings(o.factors.size(), nom ? value_of(*nom, quantity) : std::nullopt, values);
 }
 
 std::vector<Figure> sweep_figures(const SweepOptions& o, const std::vector<PointResult>& results) {

@@ -11,18 +11,14 @@
 
 #include "harness/case.hpp"
 #include "harness/sweep/sweep.hpp"
+#include "uncertainty/band_study.hpp"
 
 namespace railvv::harness::sweep {
 
 std::vector<Figure> sweep_figures(const SweepOptions& options, const std::vector<PointResult>& results);
 
 // The swing of each factor of an oat sweep for one quantity, largest first.
-struct Swing {
-  std::size_t factor = 0;
-  double low = 0.0;
-  double high = 0.0;
-  double swing() const { return high - low; }
-};
+using uncertainty::Swing;
 std::vector<Swing> oat_swings(const SweepOptions& options, const std::vector<PointResult>& results,
                               const std::string& quantity);
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <fstream>
 
-#include "harness/sweep/design.hpp"
+#include "harness/sweep/sweep.hpp"
 
 namespace railvv::harness::sweep {
 

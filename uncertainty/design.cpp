@@ -1,4 +1,4 @@
-#include "harness/sweep/design.hpp"
+#include "uncertainty/design.hpp"
 
 #include <boost/random/mersenne_twister.hpp>
 #include <boost/random/sobol.hpp>
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <utility>
 
-namespace railvv::harness::sweep {
+namespace railvv::uncertainty {
 
 namespace {
 
@@ -247,4 +247,4 @@ std::string unit_of_key(const std::string& key) {
   return "-";
 }
 
-}  // namespace railvv::harness::sweep
+}  // namespace railvv::uncertainty

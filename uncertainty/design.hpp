@@ -1,10 +1,12 @@
-// What a sweep varies and where: the factors of `railvv sweep --vary KEY=SPEC` and the designs
-// that turn them into points, each point a set of deck overrides.
+// What a sweep varies and where: the factors (deck keys over a range or a list of readings) and
+// the designs that turn them into points, each point a set of deck overrides. `railvv sweep
+// --vary KEY=SPEC` (harness/sweep) and the validation cases' bands under uncertainty
+// (uncertainty/band_study.hpp) both use it.
 //
-//   std::vector<sweep::Factor> f{sweep::Factor::parse("excitation.flat_length_m=0.03:0.07:5"),
-//                                sweep::Factor::parse("run.speed_kmh=100,150,200")};
-//   sweep::Design d = sweep::Design::parse("oat");
-//   std::vector<sweep::Point> points = sweep::make_points(f, d);  // point 0: the nominal decks
+//   std::vector<uncertainty::Factor> f{uncertainty::Factor::parse("excitation.flat_length_m=0.03:0.07:5"),
+//                                      uncertainty::Factor::parse("run.speed_kmh=100,150,200")};
+//   uncertainty::Design d = uncertainty::Design::parse("oat");
+//   std::vector<uncertainty::Point> points = uncertainty::make_points(f, d);  // point 0: the nominal decks
 //
 // SPEC is a list `v1,v2,...` (numbers, true/false or strings: deck::Override::parse_value) or a
 // range `lo:hi` of numbers, optionally `lo:hi:N`. Designs:
@@ -31,7 +33,7 @@
 
 #include "model/deck/deck.hpp"
 
-namespace railvv::harness::sweep {
+namespace railvv::uncertainty {
 
 // Bad input to a sweep (a spec, a design, a command that does not match its output folder).
 class SweepError : public std::runtime_error {
@@ -81,4 +83,4 @@ std::vector<Point> make_points(const std::vector<Factor>& factors, const Design&
 // for a dimensionless or a string key.
 std::string unit_of_key(const std::string& key);
 
-}  // namespace railvv::harness::sweep
+}  // namespace railvv::uncertainty

@@ -73,7 +73,7 @@ std::optional<ClaimBand> find_claim_band(const harness::CaseResult& result, cons
 
 std::string claim_verdict(const harness::CheckResult& check, const std::optional<ClaimBand>& band) {
   if (check.status == harness::Status::pass) return "met";
-  if (!band) return std::string(harness::to_string(check.status)) + ", not swept";
+  if (!band) return check.status == harness::Status::fail ? "not swept" : "not judged, not swept";
   if (band->paper_inside) return "explained by " + band->explained_by + " (band " + band->band_text() + ")";
   return "not reachable within the ranges (band " + band->band_text() + ")";
 }

@@ -279,7 +279,7 @@ void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results)
       } else {
         rows << "not swept";
       }
-      rows << "</td><td>" << xml_escape(status_text(k)) << ": " << xml_escape(claim_verdict(k, band)) << "</td><td>"
+      rows << "</td><td>" << xml_escape(status_text(k)) << (band ? ": " + xml_escape(claim_verdict(k, band)) : "") << "</td><td>"
            << figure_link(r) << "</td></tr>\n";
     }
   }

@@ -665,7 +665,7 @@ BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondit
   const std::string html = slurp(opts.report_dir / "index.html");
   BOOST_TEST(html.find("<source srcset=\"figures/verification.t.figure/line.svg\" type=\"image/svg+xml\">") !=
              std::string::npos);
-  BOOST_TEST(html.find("<td>not swept yet</td><td>FAIL</td><td><a href=\"#validation.t.claim--force\">") !=
+  BOOST_TEST(html.find("<td>not swept</td><td>FAIL</td><td><a href=\"#validation.t.claim--force\">") !=
              std::string::npos);  // the claim links its figure; the browser check follows the anchor
 
   std::string out;

@@ -102,9 +102,12 @@ void add_claim_bands(harness::Outcome& out, const Study& s, const references::Ch
     for (const Swing& w : swings) {
       if (w.low <= b.paper && b.paper <= w.high) reaches += (reaches.empty() ? "" : ", ") + s.factors[w.factor].key;
     }
-    if (!swings.empty()) {
+    // An input that moves nothing dominates nothing.
+    if (!swings.empty() && swings.front().swing() > 0.0) {
       b.dominant_input = s.factors[swings.front().factor].key;
       b.dominant_swing = swings.front().swing();
+    } else {
+      b.dominant_input = "none (no input moves it)";
     }
     if (b.paper_inside) b.explained_by = reaches.empty() ? "the inputs together (dominant " + b.dominant_input + ")" : reaches;
     out.measure(q + "_paper_inside_band", b.paper_inside ? 1.0 : 0.0);
@@ -119,7 +122,7 @@ void add_claim_bands(harness::Outcome& out, const Study& s, const references::Ch
          << ")" << (reaches.empty() ? "; no input alone reaches the paper's value" : "; alone reaching the paper's value: " + reaches);
     out.note(note.str());
     out.add_figure(tornado(s, q, b.unit, b.paper));
-    if (!swings.empty()) out.add_figure(against_input(s, q, b.unit, b.paper, swings.front().factor));
+    if (b.dominant_swing > 0.0) out.add_figure(against_input(s, q, b.unit, b.paper, swings.front().factor));
     bands.push_back(std::move(b));
   }
   out.add_table(reports::claim_bands_table(bands));

@@ -55,6 +55,7 @@ void add_bench_command(CLI::App& app) {
     if (!opts->user_deck.empty()) opts->configuration = read_user_deck(opts->user_deck);  // bad input: exit 2
     const BenchSummary summary = run_cases(registry, *opts);
     std::cout << summary.table() << "\n";
+    if (const std::string bands = summary.bands(); !bands.empty()) std::cout << bands << "\n";
     if (summary.regression) std::cout << summary.regression->table() << "\n";
     if (summary.cases.empty()) std::cout << "no case matches '" << opts->only << "'\n";
     if (!opts->report_dir.empty() && !summary.cases.empty()) {

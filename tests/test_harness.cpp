@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "harness/all_cases.hpp"
 #include "harness/checks.hpp"
 #include "harness/runner.hpp"
 #include <nlohmann/json.hpp>
@@ -121,15 +122,16 @@ BOOST_AUTO_TEST_CASE(kind_line_is_required_and_named) {
   }
 }
 
-// Every check table of the repository says the kind of its references.
+// Every case's check table (references/<id>.csv) says the kind of its references. The other CSV
+// files under references/ (input ranges, spectra, profiles) are data, not check tables.
 BOOST_AUTO_TEST_CASE(every_repository_table_has_its_kind) {
   int tables = 0;
-  for (const char* top : {"verification", "validation", "calibration"}) {
-    for (const auto& e : fs::recursive_directory_iterator(railvv::test::source_dir() / "references" / top)) {
-      if (e.path().extension() != ".csv") continue;
-      BOOST_CHECK_NO_THROW(references::read_check_table(e.path()));
-      ++tables;
-    }
+  const harness::CaseRegistry registry = harness::all_cases();
+  for (const harness::Case& c : registry.cases()) {
+    const fs::path table = railvv::test::source_dir() / "references" / (c.id + ".csv");
+    BOOST_TEST_INFO(table.string());
+    BOOST_CHECK_NO_THROW(references::read_check_table(table));
+    ++tables;
   }
   BOOST_TEST(tables > 30);
 }

@@ -160,7 +160,7 @@ BOOST_AUTO_TEST_SUITE(claims)
 BOOST_AUTO_TEST_CASE(inside_check_table_and_verdicts) {
   // The synthetic study: q from 1 to 11 over m.a_m; the paper's values 7 (inside) and 20 (outside).
   std::ofstream(test::scratch_dir(kModule) / "checks.csv")
-      << "quantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n"
+      << "# references: paper\nquantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n"
          "q,N,7,0.5,,r,p\nq_paper_inside_band,-,1,0,,r,p\nr,N,20,0.5,,r,p\nr_paper_inside_band,-,1,0,,r,p\n";
   const auto checks = references::read_check_table(test::scratch_dir(kModule) / "checks.csv");
   uncertainty::StudyOptions o;

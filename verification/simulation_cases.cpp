@@ -64,11 +64,13 @@ harness::Outcome time_step_convergence(const harness::CaseContext& ctx) {
   // The tangent-track wheel flat (validation/cases/tangent-wheel-flat.toml) at h, h/2 and h/4
   // (h: the step a run of the deck takes, at most an eighth of the stability limit): the impact peak must change by less
   // than 0.5 % from h to h/2; the observed order is log2 of the ratio of successive changes.
-  const simulation::Scenario s =
-      deck::read_scenario(ctx.load_deck("validation/cases/tangent-wheel-flat.toml"));
+  simulation::Scenario s = deck::read_scenario(ctx.load_deck("validation/cases/tangent-wheel-flat.toml"));
+  // The reference integrator's convergence: the deck runs the fast path, which
+  // verification/simulation/fast-path-agreement holds to this reference at a quarter of its step.
+  s.run.integrator = simulation::Integrator::reference;
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
-  // The step the validation runs of this deck take (the default, divided into the output step).
+  // The reference's default step on this deck (the default, divided into the output step).
   const double h = simulation::run_time_step_s(model);
   std::array<double, 3> peaks{};
   harness::Figure fig;

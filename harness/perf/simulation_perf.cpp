@@ -13,6 +13,7 @@ namespace {
 PerfResult real_time_factor(const PerfContext& ctx, const std::string& wheelset_model) {
   simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/paper-curve.toml"));
   s.wheelset.rigid = wheelset_model == "rigid";
+  s.run.integrator = simulation::Integrator::reference;  // the fast path has its own, fast-path/*
   s.run.duration_s = 0.01;
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState steady = simulation::solve_steady_state(model);

@@ -66,6 +66,30 @@ BOOST_AUTO_TEST_CASE(non_finite_samples_are_refused_with_channel_and_time) {
   BOOST_TEST(m.find("t = 0.25 s") != std::string::npos, m);
 }
 
+// A resolved channel appends to the same channel as its name, in creation order, refuses a
+// non-finite sample naming it, survives a move, and within the reserved samples never reallocates.
+BOOST_AUTO_TEST_CASE(resolved_channels_append_without_reallocating) {
+  simulation::Signals s;
+  s.reserve(4);
+  const simulation::Signals::Channel lateral = s.channel("outer_lateral_N");
+  const simulation::Signals::Channel vertical = s.channel("outer_vertical_N");
+  BOOST_TEST(s.names() == (std::vector<std::string>{"outer_lateral_N", "outer_vertical_N"}));
+  const double* storage = nullptr;
+  for (int i = 0; i < 4; ++i) {
+    s.append_time(i * 1e-3);
+    s.append(lateral, -1.0 * i);
+    s.append("outer_vertical_N", 2.0 * i);
+    if (i == 0) storage = s["outer_lateral_N"].data();
+  }
+  BOOST_TEST(s["outer_lateral_N"].data() == storage);
+  BOOST_TEST(s["outer_lateral_N"] == (std::vector<double>{0.0, -1.0, -2.0, -3.0}));
+  simulation::Signals moved = std::move(s);
+  moved.append(vertical, 8.0);
+  BOOST_TEST(moved["outer_vertical_N"].back() == 8.0);
+  const auto m = error_of([&] { moved.append(lateral, std::numeric_limits<double>::infinity()); });
+  BOOST_TEST(m.find("'outer_lateral_N'") != std::string::npos, m);
+}
+
 BOOST_AUTO_TEST_CASE(csv_has_units_in_the_header) {
   simulation::Signals s;
   for (int i = 0; i < 3; ++i) {

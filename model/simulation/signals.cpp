@@ -19,16 +19,31 @@ void Signals::append_time(double t_s) {
   time_s_.push_back(t_s);
 }
 
-void Signals::append(const std::string& name, double value) {
+Signals::Channel Signals::channel(const std::string& name) {
   auto [it, created] = channels_.try_emplace(name);
-  if (created) order_.push_back(name);
+  if (created) {
+    order_.push_back(name);
+    it->second.reserve(reserved_);
+  }
+  return Channel(&it->first, &it->second);
+}
+
+void Signals::append(Channel channel, double value) {
   if (!std::isfinite(value)) {
     std::ostringstream s;
-    s << "channel '" << name << "' is not finite (" << value << ") at t = " << (time_s_.empty() ? 0.0 : time_s_.back())
-      << " s";
+    s << "channel '" << *channel.name_ << "' is not finite (" << value << ") at t = "
+      << (time_s_.empty() ? 0.0 : time_s_.back()) << " s";
     throw NonFiniteSample(s.str());
   }
-  it->second.push_back(value);
+  channel.values_->push_back(value);
+}
+
+void Signals::append(const std::string& name, double value) { append(channel(name), value); }
+
+void Signals::reserve(std::size_t samples) {
+  reserved_ = samples;
+  time_s_.reserve(samples);
+  for (auto& [name, values] : channels_) values.reserve(samples);
 }
 
 const std::vector<double>& Signals::operator[](const std::string& name) const {

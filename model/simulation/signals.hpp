@@ -30,9 +30,29 @@ class SignalsFileError : public std::runtime_error {
 
 class Signals {
  public:
+  // A channel resolved once: what a run appends to at every output sample without building or
+  // looking up its name. It points into this Signals' storage, so it stays valid while the Signals
+  // lives, a move included (not in a copy).
+  class Channel {
+   public:
+    Channel() = default;
+
+   private:
+    friend class Signals;
+    Channel(const std::string* name, std::vector<double>* values) : name_(name), values_(values) {}
+    const std::string* name_ = nullptr;
+    std::vector<double>* values_ = nullptr;
+  };
+
   void append_time(double t_s);
   // Appends to a channel (created on first use, kept in creation order); throws NonFiniteSample.
   void append(const std::string& name, double value);
+  void append(Channel channel, double value);
+  // The channel of that name, created (empty) on first use.
+  Channel channel(const std::string& name);
+  // Room for this many samples in the time base and every channel, those created later included,
+  // so that appending them allocates nothing.
+  void reserve(std::size_t samples);
 
   const std::vector<double>& time_s() const { return time_s_; }
   const std::vector<double>& operator[](const std::string& name) const;
@@ -54,8 +74,9 @@ class Signals {
 
  private:
   std::vector<double> time_s_;
-  std::map<std::string, std::vector<double>> channels_;
+  std::map<std::string, std::vector<double>> channels_;  // map nodes: stable for Channel
   std::vector<std::string> order_;
+  std::size_t reserved_ = 0;
 };
 
 }  // namespace railvv::simulation

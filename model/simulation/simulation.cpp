@@ -1,6 +1,7 @@
 #include "model/simulation/simulation.hpp"
 
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -30,32 +31,68 @@ double default_time_step_s(const CoupledModel& model) { return model.stable_time
 
 double fast_time_step_s(const CoupledModel& model) { return 3.0 * default_time_step_s(model); }
 
-void record(const CoupledModel& model, const CoupledState& state, const Evaluation& e, Signals& signals) {
-  signals.append_time(state.t_s);
-  for (Wheel w : geometry::kWheels) {
-    const WheelRail& r = e.wheels[geometry::index(w)];
-    const std::string p(geometry::name(w));
-    signals.append(p + "_vertical_N", r.forces.vertical_N);
-    signals.append(p + "_lateral_N", r.forces.lateral_N);
-    signals.append(p + "_longitudinal_N", r.forces.longitudinal_N);
-    for (int i = 0; i < contact::kMaxContactPoints; ++i) {
-      signals.append(p + "_normal_" + std::to_string(i + 1) + "_N", r.forces.points[i].normal_N);
-    }
-    const contact::Creepage& xi = r.forces.points[r.primary].creepage;
-    signals.append(p + "_creepage_x_1", xi.longitudinal);
-    signals.append(p + "_creepage_y_1", xi.lateral);
-    signals.append(p + "_spin_creepage_1_per_m", xi.spin_per_m);
-    signals.append(p + "_contact_lateral_m", r.lateral_relative_m);
-    signals.append(p + "_penetration_m", r.penetration_m[r.primary]);
-    signals.append(p + "_wheel_vertical_m", r.wheel_vertical_m);
-    signals.append(p + "_rail_vertical_m", r.rail_vertical_m);
-  }
-  signals.append("wheelset_lateral_m", 0.5 * (model.lateral_displacement_m(Wheel::outer, state.q) +
-                                              model.lateral_displacement_m(Wheel::inner, state.q)));
-  signals.append("wheelset_yaw_rad", model.yaw_rad(state.q));
-}
-
 namespace {
+
+// The run's output channels, resolved before the first step: recording a sample builds no name,
+// looks none up and, with the samples reserved, allocates nothing.
+class Recorder {
+ public:
+  Recorder(const CoupledModel& model, Signals& signals, std::size_t samples) : model_(model), signals_(signals) {
+    signals_.reserve(samples);
+    for (Wheel w : geometry::kWheels) {
+      const std::string p(geometry::name(w));
+      WheelChannels& c = wheels_[geometry::index(w)];
+      c.vertical = signals_.channel(p + "_vertical_N");
+      c.lateral = signals_.channel(p + "_lateral_N");
+      c.longitudinal = signals_.channel(p + "_longitudinal_N");
+      for (int i = 0; i < contact::kMaxContactPoints; ++i) c.normal[i] = signals_.channel(p + "_normal_" + std::to_string(i + 1) + "_N");
+      c.creepage_x = signals_.channel(p + "_creepage_x_1");
+      c.creepage_y = signals_.channel(p + "_creepage_y_1");
+      c.spin = signals_.channel(p + "_spin_creepage_1_per_m");
+      c.contact_lateral = signals_.channel(p + "_contact_lateral_m");
+      c.penetration = signals_.channel(p + "_penetration_m");
+      c.wheel_vertical = signals_.channel(p + "_wheel_vertical_m");
+      c.rail_vertical = signals_.channel(p + "_rail_vertical_m");
+    }
+    wheelset_lateral_ = signals_.channel("wheelset_lateral_m");
+    wheelset_yaw_ = signals_.channel("wheelset_yaw_rad");
+  }
+
+  // One sample of every channel at the integrator's current state.
+  void operator()(const CoupledState& state, const Evaluation& e) {
+    signals_.append_time(state.t_s);
+    for (Wheel w : geometry::kWheels) {
+      const WheelRail& r = e.wheels[geometry::index(w)];
+      const WheelChannels& c = wheels_[geometry::index(w)];
+      signals_.append(c.vertical, r.forces.vertical_N);
+      signals_.append(c.lateral, r.forces.lateral_N);
+      signals_.append(c.longitudinal, r.forces.longitudinal_N);
+      for (int i = 0; i < contact::kMaxContactPoints; ++i) signals_.append(c.normal[i], r.forces.points[i].normal_N);
+      const contact::Creepage& xi = r.forces.points[r.primary].creepage;
+      signals_.append(c.creepage_x, xi.longitudinal);
+      signals_.append(c.creepage_y, xi.lateral);
+      signals_.append(c.spin, xi.spin_per_m);
+      signals_.append(c.contact_lateral, r.lateral_relative_m);
+      signals_.append(c.penetration, r.penetration_m[r.primary]);
+      signals_.append(c.wheel_vertical, r.wheel_vertical_m);
+      signals_.append(c.rail_vertical, r.rail_vertical_m);
+    }
+    signals_.append(wheelset_lateral_, 0.5 * (model_.lateral_displacement_m(Wheel::outer, state.q) +
+                                              model_.lateral_displacement_m(Wheel::inner, state.q)));
+    signals_.append(wheelset_yaw_, model_.yaw_rad(state.q));
+  }
+
+ private:
+  struct WheelChannels {
+    Signals::Channel vertical, lateral, longitudinal;
+    std::array<Signals::Channel, contact::kMaxContactPoints> normal;
+    Signals::Channel creepage_x, creepage_y, spin, contact_lateral, penetration, wheel_vertical, rail_vertical;
+  };
+  const CoupledModel& model_;
+  Signals& signals_;
+  std::array<WheelChannels, 2> wheels_;
+  Signals::Channel wheelset_lateral_, wheelset_yaw_;
+};
 
 // The state the outputs read: the fast integrator's without its sleepers' transform.
 template <class Integrator>
@@ -79,10 +116,11 @@ SimulationResult run_with(const CoupledModel& model, double h, double output_ste
   result.time_step_s = h;
   const long steps = std::lround(run.duration_s / h);
   const long every = std::max(1L, std::lround(output_step_s / h));
-  record(model, integ.state(), integ.evaluation(), result.signals);
+  Recorder record(model, result.signals, static_cast<std::size_t>(steps / every + 1));
+  record(integ.state(), integ.evaluation());
   for (long k = 1; k <= steps; ++k) {
     integ.step();
-    if (k % every == 0) record(model, output_state(integ), integ.evaluation(), result.signals);
+    if (k % every == 0) record(output_state(integ), integ.evaluation());
     if (k % 2000 == 0) progress(static_cast<double>(k) / steps);
   }
   result.steps = integ.steps();

@@ -64,9 +64,6 @@ double fast_time_step_s(const CoupledModel& model);
 // integrator's default shortened to divide the output step.
 double run_time_step_s(const CoupledModel& model, const SimulationOptions& options = {});
 
-// Records one sample of every channel at the integrator's current state.
-void record(const CoupledModel& model, const CoupledState& state, const Evaluation& e, Signals& signals);
-
 SimulationResult simulate(const CoupledModel& model, CoupledState initial, const SimulationOptions& options = {},
                           const std::function<void(double)>& progress = [](double) {});
 

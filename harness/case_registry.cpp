@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include <stdexcept>
+#include <utility>
 
 namespace railvv::harness {
 
@@ -28,6 +29,19 @@ void CaseRegistry::add(Case c) {
     if (existing.id == c.id) throw std::logic_error("duplicate case id '" + c.id + "'");
   }
   cases_.push_back(std::move(c));
+}
+
+void CaseRegistry::add(const std::string& id, const std::string& title, bool quick,
+                       std::function<Outcome(const CaseContext&)> run) {
+  Case c;
+  c.id = id;
+  c.title = title;
+  c.quick = quick;
+  c.run = std::move(run);
+  for (CaseKind kind : {CaseKind::verification, CaseKind::validation, CaseKind::calibration}) {
+    if (id.rfind(std::string(to_string(kind)) + "/", 0) == 0) c.kind = kind;
+  }
+  add(std::move(c));  // an id of no kind fails there, against the default kind's prefix
 }
 
 std::vector<const Case*> CaseRegistry::select(const std::string& glob, bool quick_only) const {

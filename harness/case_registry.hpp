@@ -6,6 +6,7 @@
 // Ids are validated when added (kind prefix, lower case, unique), so a typo fails at start-up.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,8 @@ namespace railvv::harness {
 class CaseRegistry {
  public:
   void add(Case c);
+  // A case that lists no decks, its kind read from the id's first part ("verification/...").
+  void add(const std::string& id, const std::string& title, bool quick, std::function<Outcome(const CaseContext&)> run);
   const std::vector<Case>& cases() const { return cases_; }
   // Cases whose id matches `glob` (shell-style: *, ?, [...]; empty matches all).
   std::vector<const Case*> select(const std::string& glob, bool quick_only) const;

@@ -407,15 +407,8 @@ harness::Outcome sleeper_passing(const harness::CaseContext& ctx) {
 }  // namespace
 
 void add_track_cases(harness::CaseRegistry& registry) {
-  auto add = [&](const char* name, const char* title, bool quick,
-                 std::function<harness::Outcome(const harness::CaseContext&)> run) {
-    harness::Case c;
-    c.id = std::string("verification/track/") + name;
-    c.title = title;
-    c.kind = harness::CaseKind::verification;
-    c.quick = quick;
-    c.run = std::move(run);
-    registry.add(std::move(c));
+  const auto add = [&](const char* name, const char* title, bool quick, auto run) {
+    registry.add(std::string("verification/track/") + name, title, quick, run);
   };
   add("free-rail-modes", "Free cyclic rail: Timoshenko dispersion and mass orthonormality", true, free_rail);
   add("pinned-pinned", "Pinned-pinned frequency against the simply supported Timoshenko span", true, pinned_pinned);

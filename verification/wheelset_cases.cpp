@@ -601,15 +601,8 @@ harness::Outcome rigid_option(const harness::CaseContext& ctx) {
 }  // namespace
 
 void add_wheelset_cases(harness::CaseRegistry& registry) {
-  auto add = [&](const char* name, const char* title, bool quick,
-                 std::function<harness::Outcome(const harness::CaseContext&)> run) {
-    harness::Case c;
-    c.id = std::string("verification/wheelset/") + name;
-    c.title = title;
-    c.kind = harness::CaseKind::verification;
-    c.quick = quick;
-    c.run = std::move(run);
-    registry.add(std::move(c));
+  const auto add = [&](const char* name, const char* title, bool quick, auto run) {
+    registry.add(std::string("verification/wheelset/") + name, title, quick, run);
   };
   add("mass-inertia", "Mass, centre of mass and inertia from the FE mass matrices against the exact polygon integrals", true, mass_inertia);
   add("table1-mass", "The shipped wheelset section's mass against Table 1 of the paper", true, table1_mass);

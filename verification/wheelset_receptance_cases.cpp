@@ -489,15 +489,8 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
 }  // namespace
 
 void add_wheelset_receptance_cases(harness::CaseRegistry& registry) {
-  auto add = [&](const char* name, const char* title, bool quick,
-                 std::function<harness::Outcome(const harness::CaseContext&)> run) {
-    harness::Case c;
-    c.id = std::string("verification/wheelset/") + name;
-    c.title = title;
-    c.kind = harness::CaseKind::verification;
-    c.quick = quick;
-    c.run = std::move(run);
-    registry.add(std::move(c));
+  const auto add = [&](const char* name, const char* title, bool quick, auto run) {
+    registry.add(std::string("verification/wheelset/") + name, title, quick, run);
   };
   add("receptance-direct", "Wheelset point receptances: modal sum against a direct harmonic FE solve; the difference is the dropped modes' static residual", false, receptance_direct);
   add("receptance-rigid", "Rigid wheelset receptances at the treads against the rigid-body closed form", true, receptance_rigid);

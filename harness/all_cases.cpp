@@ -8,6 +8,7 @@
 #include "verification/excitation_cases.hpp"
 #include "verification/simulation_cases.hpp"
 #include "verification/simulation_energy_cases.hpp"
+#include "verification/sleeper_passing_cases.hpp"
 #include "verification/fast_path_cases.hpp"
 #include "verification/track_cases.hpp"
 #include "verification/wheelset_cases.hpp"
@@ -27,6 +28,7 @@ CaseRegistry all_cases() {
   verification::add_simulation_cases(registry);
   verification::add_simulation_energy_cases(registry);
   verification::add_fast_path_cases(registry);
+  verification::add_sleeper_passing_cases(registry);
   calibration_cases::add_track_calibration_cases(registry);
   validation::add_coupled_cases(registry);
   validation::add_excitation_cases(registry);

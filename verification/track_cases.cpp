@@ -37,12 +37,6 @@ ConfiguredTrack configured_track(const harness::CaseContext& ctx, const std::str
   return {std::move(o), std::move(rail)};
 }
 
-track_cf::Beam vertical_beam(const RailSection& s) {
-  const double G = s.youngs_modulus_Pa / (2.0 * (1.0 + s.poisson_ratio));
-  return {s.youngs_modulus_Pa * s.second_moment_vertical_m4, s.shear_coefficient_vertical * G * s.area_m2,
-          s.density_kg_per_m3 * s.area_m2, s.density_kg_per_m3 * s.second_moment_vertical_m4};
-}
-
 // The track's foundation per metre of one rail (both rails loaded in phase: half a sleeper per rail).
 track_cf::Foundation foundation_per_metre(const TrackOptions& o) {
   const double d = o.sleeper_spacing_m;
@@ -53,7 +47,7 @@ track_cf::Foundation foundation_per_metre(const TrackOptions& o) {
 // The closed-form vertical point receptance of the rail on the track's foundation smeared per metre
 // (the continuous two-layer model), m/N at f Hz.
 std::function<cd(double)> continuous_vertical_receptance(const ConfiguredTrack& t) {
-  const track_cf::Beam beam = vertical_beam(t.rail);
+  const track_cf::Beam beam = track_cf::vertical_beam(t.rail);
   const track_cf::Foundation foundation = foundation_per_metre(t.options);
   return [beam, foundation](double f_Hz) {
     const double w = kTwoPi * f_Hz;
@@ -102,7 +96,7 @@ harness::Outcome free_rail(const harness::CaseContext& ctx) {
   const track_cf::Beam beams[2] = {
       {s.youngs_modulus_Pa * s.second_moment_lateral_m4, s.shear_coefficient_lateral * G * s.area_m2,
        s.density_kg_per_m3 * s.area_m2, s.density_kg_per_m3 * s.second_moment_lateral_m4},
-      vertical_beam(s)};
+      track_cf::vertical_beam(s)};
   const double torsion_speed =
       std::sqrt(G * s.torsion_constant_m4 / (s.density_kg_per_m3 * s.polar_moment_m4));
   double worst = 0.0;
@@ -151,13 +145,6 @@ harness::Outcome free_rail(const harness::CaseContext& ctx) {
   return out;
 }
 
-// The discrete support seen by one rail when both rails are loaded in phase: pad on half the
-// sleeper on its ballast seat (the sleeper does not roll).
-track_cf::Foundation support_per_rail(const TrackOptions& o) {
-  return {o.pad_stiffness_N_per_m, o.pad_damping_Ns_per_m, 0.5 * o.sleeper_mass_kg,
-          o.ballast_stiffness_N_per_m, o.ballast_damping_Ns_per_m};
-}
-
 // 2. Pinned-pinned frequency. The simply supported span is the reference of the rigid-support
 // peak and of the Table 1 mid-span peak (the pinned-pinned mode has nodes at the supports, so the
 // supports do not shift it); the over-sleeper anti-resonance is not that mode and is checked
@@ -168,7 +155,7 @@ harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
   const TrackOptions& table1 = configured.options;
   const RailSection& rail = configured.rail;
   const double d = table1.sleeper_spacing_m;
-  const track_cf::Beam beam = vertical_beam(rail);
+  const track_cf::Beam beam = track_cf::vertical_beam(rail);
   const double f_pp = track_cf::simply_supported_first_Hz(beam, d);
   TrackOptions rigid = table1;
   rigid.pad_stiffness_N_per_m = 1e13;
@@ -180,7 +167,7 @@ harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
   const ModelReceptance over(track, ReceptancePosition::over_sleeper, ReceptanceDirection::vertical);
   // The independent reference: the rail's loss factor is the model's modal damping at resonance.
   const double eta = 2.0 * table1.rail_modal_damping;
-  const track_cf::Foundation support = support_per_rail(table1);
+  const track_cf::Foundation support = track_cf::support_per_rail(table1);
   auto periodic = [&](double x, int ring_supports = 0) {
     return [&, x, ring_supports](double f) {
       const double w = kTwoPi * f;
@@ -261,7 +248,7 @@ harness::Outcome continuous_limit(const harness::CaseContext& ctx) {
 harness::Outcome static_deflection(const harness::CaseContext& ctx) {
   harness::Outcome out;
   const ConfiguredTrack configured = configured_track(ctx, "verification/track/static-deflection");
-  const track_cf::Beam beam = vertical_beam(configured.rail);
+  const track_cf::Beam beam = track_cf::vertical_beam(configured.rail);
   const track_cf::Foundation fnd = foundation_per_metre(configured.options);
   const double s = 1.0 / (1.0 / fnd.pad_stiffness + 1.0 / fnd.ballast_stiffness);
   const double closed = track_cf::timoshenko_foundation_receptance(beam, s, 0.0, 0.0).real();

@@ -154,6 +154,17 @@ cd periodic_support_receptance_ring(const Beam& b, double eta, double d, cd k_s,
   return p.ring_direct(supports) - k_s * trapezoid_sum(p, supports, 0, 1) / double(supports);
 }
 
+Beam vertical_beam(const track::RailSection& s) {
+  const double G = s.youngs_modulus_Pa / (2.0 * (1.0 + s.poisson_ratio));
+  return {s.youngs_modulus_Pa * s.second_moment_vertical_m4, s.shear_coefficient_vertical * G * s.area_m2,
+          s.density_kg_per_m3 * s.area_m2, s.density_kg_per_m3 * s.second_moment_vertical_m4};
+}
+
+Foundation support_per_rail(const track::TrackOptions& o) {
+  return {o.per_rail_seat(o.pad_stiffness_N_per_m), o.per_rail_seat(o.pad_damping_Ns_per_m), 0.5 * o.sleeper_mass_kg,
+          o.per_rail_seat(o.ballast_stiffness_N_per_m), o.per_rail_seat(o.ballast_damping_Ns_per_m)};
+}
+
 double euler_bernoulli_static_receptance(double EI, double s) {
   const double beta = std::pow(s / (4.0 * EI), 0.25);
   return beta / (2.0 * s);

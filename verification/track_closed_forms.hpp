@@ -5,6 +5,7 @@
 // beam on periodic discrete supports (the independent reference of the pinned-pinned case).
 #pragma once
 
+#include "model/track/rail_section.hpp"
 #include "model/track/track_options.hpp"
 
 #include <complex>
@@ -36,6 +37,12 @@ struct Foundation {
   // Dynamic stiffness seen by the rail: k_p~ (k_b~ - w^2 m_s) / (k_p~ + k_b~ - w^2 m_s).
   std::complex<double> stiffness(double omega) const;
 };
+
+// The rail section's vertical bending as a Timoshenko beam (E I_y, kappa G A, rho A, rho I_y).
+Beam vertical_beam(const track::RailSection& s);
+// One rail seat's vertical support with both rails loaded in phase: the pad on half a sleeper on
+// the rail seat's track bed (Table 1's values read as the track's table1_values says).
+Foundation support_per_rail(const track::TrackOptions& o);
 
 // The Green's function w(x)/F of an infinite Timoshenko beam on a foundation of dynamic stiffness s
 // per metre (acting on w), point force at 0, as its two waves: G(x) = sum_j a_j e^{i k_j |x|}, from

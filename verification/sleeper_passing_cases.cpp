@@ -1,0 +1,326 @@
+#include "verification/sleeper_passing_cases.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <sstream>
+#include <tuple>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+
+#include "model/contact/contact_table.hpp"
+#include "model/deck/scenario_deck.hpp"
+#include "model/simulation/simulation.hpp"
+#include "model/simulation/steady_state.hpp"
+#include "model/track/coupled_receptance.hpp"
+#include "model/track/track.hpp"
+#include "model/wheelset/modal_receptance.hpp"
+#include "model/wheelset/wheelset_receptance.hpp"
+#include "verification/sleeper_passing_force.hpp"
+#include "verification/track_closed_forms.hpp"
+
+// The case (references/verification/simulation/sleeper-passing-force.csv argues the tolerances):
+//
+// Model: the smooth tangent deck (Table 1, 150 km/h, fast path), rigid and flexible wheelset; the
+// outer wheel's vertical force over the last ten bays of a 0.25 s run, its harmonics at k V / d read
+// against the position x in the bay (x = 0 over a sleeper) and its peak-to-peak.
+//
+// Estimate (verification/sleeper_passing_force.hpp): per wheel, half the wheelset (its dynamic
+// stiffness: the rigid mass, or the flexible wheelset's tread receptance under equal loads on both
+// treads) with the axle box's spring-damper, on the Hertz spring linearised at the static load (the
+// contact table's C at the centred wheelset), on the rail's point receptance alpha(x, omega) for
+// both rails loaded in phase, solved by harmonic balance over the bay (12 harmonics, 64 samples of
+// x). Two receptances: the infinite Timoshenko rail on periodic point supports (pad, half sleeper,
+// ballast; Floquet sum, track_closed_forms.hpp: the exact periodic Green's function, independent of
+// model/track/), and the model's own track receptance (CoupledReceptance) without the residual
+// flexibility of the modes above the cut-off, which is what the time integration carries
+// (track_dynamics.hpp): the first tells whether the model's force is the physical one, the second
+// whether the time integration reproduces its own track's parametric excitation.
+//
+// Why the quasi-stationary receptance: the load moves 41.7 m/s against bending waves on the
+// supported rail whose phase speed is above 300 m/s at these frequencies (V / c below 0.15, the
+// Doppler shift of the waves' wavenumbers a few per cent), and the rail's static basin spans metres
+// against the 0.6 m the wheel travels in a period: the rail's response to a force of frequency
+// omega at x is alpha(x, omega) F to that order. The rigid wheelset agrees with it on its own track
+// within 3 % (first harmonic and peak-to-peak), which bounds what the formulation leaves out.
+namespace railvv::verification {
+
+namespace {
+
+using cd = std::complex<double>;
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+// The smooth tangent run: the paper's tangent case (Table 1, 150 km/h, validation/cases/tangent-wheel-flat.toml's
+// run keys) without the flat, on the fast path. 0.25 s: the start's transient (the P2-like bounce of
+// the wheel on the track, damped within a few tens of ms; the suspension's bounce, damping ratio
+// 0.6) has gone by the last ten sleeper periods (0.106-0.25 s), which are analysed.
+constexpr const char* kDeck = R"([run]
+integrator = "fast"
+speed_kmh = 150.0
+duration_s = 0.25
+output_step_s = 2e-5
+)";
+constexpr int kPeriods = 10;
+
+struct SmoothRun {
+  std::vector<double> x_m, force_N;  // the outer wheel's rail position and vertical force, last kPeriods bays
+  std::vector<double> wheel_up_m;     // the wheel's vertical displacement at the contact (+Z_T)
+  std::vector<double> lateral_N;
+  double step_s = 0.0;
+  std::string summary;
+};
+
+SmoothRun smooth_run(const harness::CaseContext& ctx, bool rigid) {
+  deck::Deck deck = ctx.parse_deck(std::string(kDeck) + "[wheelset]\nmodel = \"" + (rigid ? "rigid" : "flexible") + "\"\n",
+                                   "verification/simulation/sleeper-passing-force");
+  const simulation::Scenario s = deck::read_scenario(deck);
+  const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
+  const simulation::SimulationResult r = simulation::simulate(model, simulation::solve_steady_state(model).state);
+  const double bay_s = s.track.sleeper_spacing_m / s.run.speed_m_s;
+  const auto& t = r.signals.time_s();
+  const auto& f = r.signals["outer_vertical_N"];
+  const auto& u = r.signals["outer_wheel_vertical_m"];
+  const auto& fl = r.signals["outer_lateral_N"];
+  SmoothRun out;
+  out.step_s = r.time_step_s;
+  out.summary = r.summary();
+  const double from_s = t.back() - kPeriods * bay_s;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t[i] <= from_s + 1e-9) continue;  // a whole number of periods: (from, end]
+    out.x_m.push_back(model.rail_position_m(geometry::Wheel::outer, t[i]));
+    out.force_N.push_back(f[i]);
+    out.wheel_up_m.push_back(u[i]);
+    out.lateral_N.push_back(fl[i]);
+  }
+  return out;
+}
+
+// F_k = mean of F e^{-i 2 pi k x / d} over whole bays (x = 0 over a sleeper): the model's force in
+// the estimate's convention.
+cd harmonic(const SmoothRun& r, const std::vector<double>& v, double d, int k) {
+  cd sum = 0.0;
+  for (std::size_t i = 0; i < r.x_m.size(); ++i) sum += v[i] * std::polar(1.0, -kTwoPi * k * r.x_m[i] / d);
+  return sum / double(r.x_m.size());
+}
+cd harmonic(const SmoothRun& r, double d, int k) { return harmonic(r, r.force_N, d, k); }
+
+double peak_to_peak(const SmoothRun& r) {
+  const auto [lo, hi] = std::minmax_element(r.force_N.begin(), r.force_N.end());
+  return *hi - *lo;
+}
+
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(digits);
+  o << v;
+  return o.str();
+}
+
+// The receptance of both rails loaded in phase at x, on the model's own track (Track, CoupledReceptance),
+// with or without the residual flexibility of the modes above the cut-off.
+std::function<cd(double, double)> model_track_receptance(const track::TrackOptions& options, const track::RailSection& rail,
+                                                         bool residual_flexibility, int samples, double d) {
+  track::TrackOptions o = options;
+  o.residual_flexibility = residual_flexibility;
+  auto track = std::make_shared<const track::Track>(o, track::Curve{}, rail);
+  const Eigen::Vector2d head{0.0, rail.head_top_offset_m()};
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  // One solver per sample of the bay (the estimate samples x at d s / samples).
+  auto solvers = std::make_shared<std::vector<track::CoupledReceptance>>();
+  for (int i = 0; i < samples; ++i) {
+    const double x = d * i / samples;
+    solvers->emplace_back(*track,
+                          std::vector<track::AxisLoad>{track::AxisLoad::force(track::Side::outer, x, head, up),
+                                                       track::AxisLoad::force(track::Side::inner, x, head, up)},
+                          std::vector<track::AxisProbe>{track::AxisProbe::displacement(track::Side::outer, x, head, up)});
+  }
+  return [track, solvers, samples, d](double x, double w) {
+    const int i = static_cast<int>(std::lround(x / d * samples));
+    if (i < 0 || i >= samples || std::abs(x - d * i / samples) > 1e-12) throw std::logic_error("model_track_receptance: x off the samples");
+    return (*solvers)[i].solve(w / kTwoPi)[0];
+  };
+}
+
+// The wheel's dynamic stiffness D_w = 1 / beta + k + i w c: beta the wheelset's vertical receptance at
+// the outer tread under equal vertical loads on both treads (point plus cross-wheel; a rigid wheelset:
+// -1 / (M w^2), M / 2 per wheel), and the axle box's primary spring-damper (Table 1), which acts at the
+// journal and not at the tread: put beside the tread's receptance it errs by its own share of D_w,
+// under 1 % at V / d (k + i w c against M w^2 / 2: 0.6 % and 10 % in quadrature).
+std::function<cd(double)> wheel_dynamic_stiffness(const wheelset::WheelsetModel& ws, const simulation::Scenario& s, double contact_y_m) {
+  const simulation::PrimarySuspension ps = s.suspension;
+  const wheelset::TreadPoint outer = wheelset::tread_point(ws, +1, contact_y_m), inner = wheelset::tread_point(ws, -1, contact_y_m);
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  const Eigen::RowVectorXd probe = wheelset::tread_projection(ws, outer, up);
+  const Eigen::MatrixXd load = (probe + wheelset::tread_projection(ws, inner, up)).transpose();
+  const wheelset::ModalDynamics md = wheelset::ModalDynamics::of(
+      ws, wheelset::FrameMotion::steady_curve(s.run.speed_m_s, std::numeric_limits<double>::infinity(), 0.0, s.wheelset.nominal_radius_m));
+  auto receptance = std::make_shared<const wheelset::ModalReceptance>(md.stiffness, md.damping);
+  return [receptance, probe, load, ps](double w) {
+    const cd beta = receptance->at(w / kTwoPi, probe, load)(0, 0);
+    return 1.0 / beta + cd(ps.vertical_stiffness_N_per_m, w * ps.vertical_damping_Ns_per_m);
+  };
+}
+
+harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const auto scenario = [&](bool rigid) {
+    return deck::read_scenario(ctx.parse_deck(std::string(kDeck) + "[wheelset]\nmodel = \"" + (rigid ? "rigid" : "flexible") + "\"\n",
+                                              "verification/simulation/sleeper-passing-force"));
+  };
+  // The estimate's inputs, from the same configuration as the runs (the deck above over the paper's
+  // defaults, or the user's).
+  const simulation::Scenario s = scenario(true);
+  const track::TrackOptions& to = s.track;
+  const track::RailSection rail = to.rail == "UIC60" ? track::RailSection::builtin(to.rail) : track::RailSection::load(to.rail);
+  const track_cf::Beam beam = track_cf::vertical_beam(rail);
+  const track_cf::Foundation support = track_cf::support_per_rail(to);
+  const double d = to.sleeper_spacing_m, V = s.run.speed_m_s;
+  const double P = 0.5 * s.wheelset.axle_load_N;
+  const contact::ContactTable contact_table = contact::ContactTable::build(s.contact);
+  contact::WheelContactGeometry g;
+  contact_table.interpolate(geometry::Wheel::outer, 0.0, g);
+  const double C = g.points[contact::primary_point(g)].hertz_C;
+  const double k_H = 1.5 * std::pow(C, 2.0 / 3.0) * std::cbrt(P);
+  out.report("contact_angle_rad", g.points[contact::primary_point(g)].gamma_rad, "rad");
+  out.report("contact_y_wheel_m", g.points[contact::primary_point(g)].y_wheel_m, "m");
+  // The rail's modal viscous damping (ratio zeta) as the beam's loss factor 2 zeta (as the
+  // pinned-pinned case). The Floquet sum needs omega > 0 (the free rail's static Green's function
+  // diverges): the static term is taken at 1 Hz on the ring of the track's own N bays, where the
+  // track is quasi-static (its lowest resonance is above 100 Hz: the 1 Hz receptance is the static
+  // one within 1e-4) and the ring's sum is direct.
+  const double eta = 2.0 * to.rail_modal_damping;
+  const double w_static = kTwoPi * 1.0;
+  const auto exact_track = [&](double x, double w) {
+    return w > 0.0 ? track_cf::periodic_support_receptance(beam, eta, d, support.stiffness(w), w, x, x)
+                   : track_cf::periodic_support_receptance_ring(beam, eta, d, support.stiffness(w_static), w_static, x, x, to.sleepers);
+  };
+  SleeperPassingInputs in;
+  in.bay_m = d;
+  in.speed_m_s = V;
+  in.static_load_N = P;
+  in.contact_stiffness_N_per_m = k_H;
+  in.harmonics = 12;
+  in.bay_samples = 64;
+  const wheelset::WheelsetModel ws_rigid = wheelset::WheelsetModel::build(s.wheelset, ctx.cache_dir);
+  const simulation::Scenario s_flexible = scenario(false);
+  const wheelset::WheelsetModel ws_flexible = wheelset::WheelsetModel::build(s_flexible.wheelset, ctx.cache_dir);
+  const double contact_y_m = g.points[contact::primary_point(g)].y_wheel_m;
+  const auto rigid_wheel = wheel_dynamic_stiffness(ws_rigid, s, contact_y_m), flexible_wheel = wheel_dynamic_stiffness(ws_flexible, s_flexible, contact_y_m);
+  const auto estimate = [&](const std::function<cd(double)>& wheel, const std::function<cd(double, double)>& track,
+                            int harmonics = 12, int samples = 64) {
+    SleeperPassingInputs i = in;
+    i.wheel_dynamic_stiffness = wheel;
+    i.rail_receptance = track;
+    i.harmonics = harmonics;
+    i.bay_samples = samples;
+    return estimate_sleeper_passing(i);
+  };
+  const SleeperPassingEstimate rigid_exact = estimate(rigid_wheel, exact_track);
+  const SleeperPassingEstimate flexible_exact = estimate(flexible_wheel, exact_track);
+  const SleeperPassingEstimate rigid_exact_coarse = estimate(rigid_wheel, exact_track, 6, 32);
+  const auto truncated_track = model_track_receptance(to, rail, false, 64, d);
+  const SleeperPassingEstimate rigid_truncated = estimate(rigid_wheel, truncated_track);
+  const SleeperPassingEstimate flexible_truncated = estimate(flexible_wheel, truncated_track);
+  const SleeperPassingEstimate rigid_residual = estimate(rigid_wheel, model_track_receptance(to, rail, true, 64, d));
+  ctx.progress(0.2);
+
+  const SmoothRun rigid = smooth_run(ctx, true);
+  ctx.progress(0.6);
+  const SmoothRun flexible = smooth_run(ctx, false);
+  ctx.progress(1.0);
+
+  const auto check = [&](const std::string& name, const SmoothRun& run, const SleeperPassingEstimate& e) {
+    out.measure(name + "_first_harmonic_N", 2.0 * std::abs(harmonic(run, d, 1)), e.amplitude_N(1));
+    out.measure(name + "_peak_to_peak_N", peak_to_peak(run), e.peak_to_peak_N());
+    out.report(name + "_first_harmonic_phase_minus_estimate_rad", std::arg(harmonic(run, d, 1) / e.force_N[1]), "rad");
+  };
+  for (const auto& [name, run, wheel] : {std::tuple{"rigid", &rigid, &rigid_wheel}, std::tuple{"flexible", &flexible, &flexible_wheel}}) {
+    const cd model_D = harmonic(*run, d, 1) / harmonic(*run, run->wheel_up_m, d, 1), est_D = (*wheel)(kTwoPi * V / d);
+    out.report(std::string(name) + "_wheel_dynamic_stiffness_model_re_N_per_m", model_D.real(), "N/m");
+    out.report(std::string(name) + "_wheel_dynamic_stiffness_model_im_N_per_m", model_D.imag(), "N/m");
+    out.report(std::string(name) + "_wheel_dynamic_stiffness_estimate_re_N_per_m", est_D.real(), "N/m");
+    out.report(std::string(name) + "_wheel_dynamic_stiffness_estimate_im_N_per_m", est_D.imag(), "N/m");
+    const cd ratio = harmonic(*run, run->lateral_N, d, 1) / harmonic(*run, d, 1);
+    out.report(std::string(name) + "_lateral_over_vertical_first_harmonic_re", ratio.real(), "-");
+    out.report(std::string(name) + "_lateral_over_vertical_first_harmonic_im", ratio.imag(), "-");
+    out.report(std::string(name) + "_steady_lateral_N", run->lateral_N.front(), "N");
+  }
+  check("rigid", rigid, rigid_exact);
+  check("flexible", flexible, flexible_exact);
+  check("rigid_on_truncated_rail", rigid, rigid_truncated);
+  out.report("estimate_flexible_on_truncated_rail_first_harmonic_N", flexible_truncated.amplitude_N(1), "N");
+  out.report("estimate_flexible_on_truncated_rail_peak_to_peak_N", flexible_truncated.peak_to_peak_N(), "N");
+  out.report("estimate_rigid_first_harmonic_N", rigid_exact.amplitude_N(1), "N");
+  out.report("estimate_rigid_peak_to_peak_N", rigid_exact.peak_to_peak_N(), "N");
+  out.report("estimate_flexible_first_harmonic_N", flexible_exact.amplitude_N(1), "N");
+  out.report("estimate_flexible_peak_to_peak_N", flexible_exact.peak_to_peak_N(), "N");
+  out.report("estimate_rigid_with_residual_flexibility_peak_to_peak_N", rigid_residual.peak_to_peak_N(), "N");
+  out.report("estimate_rigid_with_residual_flexibility_first_harmonic_N", rigid_residual.amplitude_N(1), "N");
+  out.report("estimate_first_harmonic_change_6_to_12_harmonics_rel",
+             std::abs(rigid_exact_coarse.amplitude_N(1) / rigid_exact.amplitude_N(1) - 1.0), "-");
+  out.report("estimate_peak_to_peak_change_6_to_12_harmonics_rel",
+             std::abs(rigid_exact_coarse.peak_to_peak_N() / rigid_exact.peak_to_peak_N() - 1.0), "-");
+  out.report("linearised_hertz_stiffness_N_per_m", k_H, "N/m");
+  out.report("unsprung_mass_per_wheel_kg", 0.5 * ws_rigid.section().integrals(s.wheelset.material.density_kg_per_m3).mass_kg, "kg");
+  out.report("static_receptance_over_sleeper_m_per_N", exact_track(0.0, 0.0).real(), "m/N");
+  out.report("static_receptance_mid_span_m_per_N", exact_track(0.5 * d, 0.0).real(), "m/N");
+  out.report("truncated_rail_static_receptance_over_sleeper_m_per_N", truncated_track(0.0, w_static).real(), "m/N");
+  out.report("truncated_rail_static_receptance_mid_span_m_per_N", truncated_track(0.5 * d, w_static).real(), "m/N");
+  out.report("rigid_run_time_step_s", rigid.step_s, "s");
+
+  harness::Table table{"sleeper_passing_harmonics",
+                       "Sleeper-passing force harmonics 2|F_k|, outer wheel [N]: the estimates (exact periodic rail; the model's "
+                       "truncated rail) and the model (fast path)",
+                       {"harmonic", "f [Hz]", "estimate rigid, exact rail", "estimate rigid, truncated rail", "model rigid",
+                        "estimate flexible, exact rail", "estimate flexible, truncated rail", "model flexible"},
+                       {}};
+  for (int k = 1; k <= 8; ++k)
+    table.rows.push_back({std::to_string(k), fixed(k * V / d, 1), fixed(rigid_exact.amplitude_N(k), 1),
+                          fixed(rigid_truncated.amplitude_N(k), 1), fixed(2.0 * std::abs(harmonic(rigid, d, k)), 1),
+                          fixed(flexible_exact.amplitude_N(k), 1), fixed(flexible_truncated.amplitude_N(k), 1),
+                          fixed(2.0 * std::abs(harmonic(flexible, d, k)), 1)});
+  out.add_table(std::move(table));
+
+  harness::Figure fig;
+  fig.name = "force_over_the_bay";
+  fig.title = "Sleeper-passing vertical force over a bay, smooth tangent track, 150 km/h";
+  fig.x_label = "position in the bay x / d (0: over a sleeper)";
+  fig.y_label = "outer vertical contact force [kN]";
+  for (const auto& [label, run] : {std::pair{"model, rigid wheelset (last 10 bays)", &rigid},
+                                   std::pair{"model, flexible wheelset (last 10 bays)", &flexible}}) {
+    harness::Series series{label, {}, {}, harness::Series::Style::points};
+    for (std::size_t i = 0; i < run->x_m.size(); i += 6) {
+      series.x.push_back(std::fmod(run->x_m[i], d) / d);
+      series.y.push_back(1e-3 * run->force_N[i]);
+    }
+    fig.series.push_back(std::move(series));
+  }
+  for (const auto& [label, e] : {std::pair{"estimate, rigid, exact rail", &rigid_exact},
+                                 std::pair{"estimate, rigid, truncated rail", &rigid_truncated},
+                                 std::pair{"estimate, flexible, exact rail", &flexible_exact},
+                                 std::pair{"estimate, flexible, truncated rail", &flexible_truncated}}) {
+    harness::Series series{label, {}, {}, harness::Series::Style::lines};
+    for (int i = 0; i <= 200; ++i) {
+      series.x.push_back(i / 200.0);
+      series.y.push_back(1e-3 * e->force_N_at(d * i / 200.0));
+    }
+    fig.series.push_back(std::move(series));
+  }
+  out.add_figure(std::move(fig));
+  out.note("rigid: " + rigid.summary);
+  out.note("flexible: " + flexible.summary);
+  return out;
+}
+
+}  // namespace
+
+void add_sleeper_passing_cases(harness::CaseRegistry& registry) {
+  registry.add("verification/simulation/sleeper-passing-force",
+               "Sleeper-passing force on smooth tangent track against a harmonic balance over the periodic track's receptance",
+               false, sleeper_passing_force);
+}
+
+}  // namespace railvv::verification

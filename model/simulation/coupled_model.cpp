@@ -154,7 +154,9 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
   const int n = wheelset_modes();
   const Eigen::VectorXd q = configuration(state.q);
   const double sigma = geometry::side_sign(wheel);
-  const double rolled = scenario_->run.start_position_m + scenario_->run.speed_m_s * state.t_s;
+  // The wheel's own rolled distance since t = 0, not its track position: flat_angle_rad is counted
+  // from the contact at the start (docs/conventions.md#excitation), wherever the run starts.
+  const double rolled = scenario_->run.speed_m_s * state.t_s;
   const double wheel_deviation = excitation_.wheel_radial_deviation_m(rolled);
   const double rail_height = excitation_.rail_height_m(wheel == Wheel::outer ? excitation::Rail::outer : excitation::Rail::inner, x);
   contact::PenetrationState::Displacements rel{};

@@ -10,6 +10,7 @@
 #include "verification/simulation_energy_cases.hpp"
 #include "verification/sleeper_passing_cases.hpp"
 #include "verification/fast_path_cases.hpp"
+#include "verification/flat_impact_cases.hpp"
 #include "verification/track_cases.hpp"
 #include "verification/wheelset_cases.hpp"
 #include "verification/wheelset_cutoff_cases.hpp"
@@ -29,6 +30,7 @@ CaseRegistry all_cases() {
   verification::add_simulation_energy_cases(registry);
   verification::add_fast_path_cases(registry);
   verification::add_sleeper_passing_cases(registry);
+  verification::add_flat_impact_cases(registry);
   calibration_cases::add_track_calibration_cases(registry);
   validation::add_coupled_cases(registry);
   validation::add_excitation_cases(registry);

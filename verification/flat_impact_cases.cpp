@@ -148,12 +148,84 @@ harness::Outcome flat_impact_rigid_track(const harness::CaseContext& ctx) {
   return out;
 }
 
+// ---- The impact's position in the bay ---------------------------------------------------------
+//
+// The paper's tangent flat (validation/cases/tangent-wheel-flat.toml, flexible wheelset, fast path)
+// with its impact moved over one bay in 12 steps of d / 12 by either key: flat_angle_rad = pi +
+// i d / (12 R0) (the impact later, at x = pi R0 + i d / 12) or run.start_position_m = i d / 12 (the
+// same x, at the same time after the start). Both put the flat's first impact at the same place in
+// the bay; they differ in the time the run has rolled before it (34.7 ms against 34.7-47.9 ms), so
+// their agreement says that the start's transient has gone by the impact, and that the envelope is
+// the bay's, not the start's. Runs of 52 ms: the last impact's peak is at 48.8 ms.
+constexpr int kBayPositions = 12;
+
+harness::Outcome flat_bay_position(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const simulation::Scenario base = deck::read_scenario(ctx.load_deck("validation/cases/tangent-wheel-flat.toml"));
+  const double d = base.track.sleeper_spacing_m, R0 = base.wheelset.nominal_radius_m;
+  std::vector<double> x_m, by_angle_N, by_start_N;
+  double worst = 0.0;
+  for (int i = 0; i < kBayPositions; ++i) {
+    const double shift_m = i * d / kBayPositions;
+    simulation::Scenario angle = base, start = base;
+    angle.run.duration_s = start.run.duration_s = 0.052;
+    angle.excitation.flat_angle_rad = base.excitation.flat_angle_rad + shift_m / R0;
+    start.run.start_position_m = base.run.start_position_m + shift_m;
+    const ImpactRun a = run_impact(angle, ctx), b = run_impact(start, ctx);
+    x_m.push_back(std::fmod(R0 * base.excitation.flat_angle_rad + base.run.start_position_m + shift_m, d));
+    by_angle_N.push_back(a.peak_N);
+    by_start_N.push_back(b.peak_N);
+    worst = std::max(worst, std::abs(a.peak_N - b.peak_N) / b.peak_N);
+    ctx.progress((i + 1.0) / kBayPositions);
+  }
+  const auto [lo, hi] = std::minmax_element(by_angle_N.begin(), by_angle_N.end());
+  out.measure("angle_and_start_sweeps_max_difference_rel", worst);
+  out.report("envelope_min_N", *lo, "N");
+  out.report("envelope_max_N", *hi, "N");
+  out.report("envelope_swing_N", *hi - *lo, "N");
+  out.report("envelope_min_position_m", x_m[lo - by_angle_N.begin()], "m");
+  out.report("envelope_max_position_m", x_m[hi - by_angle_N.begin()], "m");
+  out.report("nominal_peak_N", by_angle_N.front(), "N");
+  harness::Table table{"impact_over_the_bay", "Impact peak of the tangent flat against where its impact falls in the bay (0: over a sleeper)",
+                       {"flat centre in the bay [m]", "by flat_angle_rad [kN]", "by run.start_position_m [kN]"}, {}};
+  for (int i = 0; i < kBayPositions; ++i) {
+    std::ostringstream xs, a, b;
+    xs.precision(4), a.precision(5), b.precision(5);
+    xs << x_m[i];
+    a << 1e-3 * by_angle_N[i];
+    b << 1e-3 * by_start_N[i];
+    table.rows.push_back({xs.str(), a.str(), b.str()});
+  }
+  out.add_table(std::move(table));
+  harness::Figure fig;
+  fig.name = "impact_peak_over_the_bay";
+  fig.title = "Tangent wheel flat: impact peak against the flat centre's position in the bay";
+  fig.x_label = "flat centre's position in the bay [m] (0: over a sleeper)";
+  fig.y_label = "outer vertical impact peak [kN]";
+  std::vector<int> order(kBayPositions);
+  for (int i = 0; i < kBayPositions; ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](int p, int q) { return x_m[p] < x_m[q]; });
+  harness::Series sa{"by flat_angle_rad", {}, {}, harness::Series::Style::linespoints};
+  harness::Series sb{"by run.start_position_m", {}, {}, harness::Series::Style::points};
+  for (int i : order) {
+    sa.x.push_back(x_m[i]), sa.y.push_back(1e-3 * by_angle_N[i]);
+    sb.x.push_back(x_m[i]), sb.y.push_back(1e-3 * by_start_N[i]);
+  }
+  fig.series.push_back(std::move(sa));
+  fig.series.push_back(std::move(sb));
+  out.add_figure(std::move(fig));
+  return out;
+}
+
 }  // namespace
 
 void add_flat_impact_cases(harness::CaseRegistry& registry) {
   registry.add("verification/simulation/flat-impact-rigid-track",
                "Wheel flat's loss of contact and impact on a rigid track against an independent mass-Hertz model", false,
                flat_impact_rigid_track);
+  registry.add({"verification/simulation/flat-bay-position",
+                "Wheel-flat impact over the positions of a sleeper bay, by the flat's angle and by the start position (envelope)",
+                harness::CaseKind::verification, false, flat_bay_position, {"validation/cases/tangent-wheel-flat.toml"}});
 }
 
 }  // namespace railvv::verification

@@ -247,6 +247,13 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
     out.report(std::string(name) + "_lateral_over_vertical_first_harmonic_re", ratio.real(), "-");
     out.report(std::string(name) + "_lateral_over_vertical_first_harmonic_im", ratio.imag(), "-");
     out.report(std::string(name) + "_steady_lateral_N", run->lateral_N.front(), "N");
+    // A diagnostic, not a reference: the estimate with the wheel's dynamic stiffness at V / d taken
+    // from the run (the other harmonics' from the receptance) tells whether what the estimate misses
+    // is on the wheel's side alone.
+    const double w1 = kTwoPi * V / d;
+    const SleeperPassingEstimate with_run_wheel = estimate(
+        [&, model_D, w1](double w) { return std::abs(w - w1) < 1e-9 * w1 ? model_D : (*wheel)(w); }, exact_track);
+    out.report(std::string(name) + "_estimate_with_the_runs_wheel_at_V_over_d_first_harmonic_N", with_run_wheel.amplitude_N(1), "N");
   }
   check("rigid", rigid, rigid_exact);
   check("flexible", flexible, flexible_exact);

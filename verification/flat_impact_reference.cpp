@@ -12,7 +12,28 @@ struct State {
   double y = 0.0, v = 0.0;
 };
 
+double normal_force(const FlatImpactInputs::Point& p, double approach_m) {
+  const double delta = approach_m * std::cos(p.gamma_rad) - p.gap_m;
+  return delta > 0.0 ? p.hertz_C * std::pow(delta, 1.5) : 0.0;
+}
+
 }  // namespace
+
+StaticContact static_contact(const std::vector<FlatImpactInputs::Point>& points, double load_N) {
+  const auto vertical = [&](double a) {
+    double F = 0.0;
+    for (const auto& p : points) F += normal_force(p, a) * std::cos(p.gamma_rad);
+    return F;
+  };
+  // F(a) increases with a: bisection on [0, hi] with F(hi) > load.
+  double lo = 0.0, hi = 1e-6;
+  while (vertical(hi) < load_N) hi *= 2.0;
+  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) (vertical(0.5 * (lo + hi)) < load_N ? lo : hi) = 0.5 * (lo + hi);
+  StaticContact c;
+  c.approach_m = 0.5 * (lo + hi);
+  for (const auto& p : points) c.normal_N.push_back(normal_force(p, c.approach_m));
+  return c;
+}
 
 FlatImpactResult simulate_flat_impact(const FlatImpactInputs& in) {
   bool points_ok = !in.points.empty();
@@ -20,20 +41,12 @@ FlatImpactResult simulate_flat_impact(const FlatImpactInputs& in) {
   if (!(in.mass_kg > 0.0) || !(in.static_load_N > 0.0) || !points_ok || !(in.speed_m_s > 0.0) || !(in.step_s > 0.0) ||
       !(in.duration_s > 0.0))
     throw std::invalid_argument("simulate_flat_impact: mass, static load, every point's Hertz C, speed, step and duration must be > 0 (gaps >= 0)");
-  // The vertical force of the points at a vertical approach a (wheel centre down less the flat).
   const auto vertical_force = [&](double a) {
     double F = 0.0;
-    for (const auto& p : in.points) {
-      const double delta = a * std::cos(p.gamma_rad) - p.gap_m;
-      if (delta > 0.0) F += p.hertz_C * std::pow(delta, 1.5) * std::cos(p.gamma_rad);
-    }
+    for (const auto& p : in.points) F += normal_force(p, a) * std::cos(p.gamma_rad);
     return F;
   };
-  // The static approach: F(y0) = P, F increasing (bisection on [0, a] with F(a) > P).
-  double lo = 0.0, hi = 1e-6;
-  while (vertical_force(hi) < in.static_load_N) hi *= 2.0;
-  for (int i = 0; i < 200 && hi - lo > 1e-15; ++i) (vertical_force(0.5 * (lo + hi)) < in.static_load_N ? lo : hi) = 0.5 * (lo + hi);
-  const double y0 = 0.5 * (lo + hi);
+  const double y0 = static_contact(in.points, in.static_load_N).approach_m;
   const double centre_m = in.wheel_radius_m * in.flat_angle_rad;
   const auto deviation = [&](double t) {
     const double c = in.speed_m_s * t - centre_m;

@@ -48,6 +48,14 @@ struct FlatImpactResult {
   std::vector<double> t_s, force_N;  // every 10th step
 };
 
+// The static vertical approach of the points under `load_N` (vertical force sum N_i cos gamma_i = load)
+// and each point's normal force there.
+struct StaticContact {
+  double approach_m = 0.0;
+  std::vector<double> normal_N;
+};
+StaticContact static_contact(const std::vector<FlatImpactInputs::Point>& points, double load_N);
+
 // Throws std::invalid_argument for non-positive mass, load, C, speed, step or duration, or no point.
 FlatImpactResult simulate_flat_impact(const FlatImpactInputs& in);
 

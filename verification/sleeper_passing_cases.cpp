@@ -18,6 +18,7 @@
 #include "model/track/track.hpp"
 #include "model/wheelset/modal_receptance.hpp"
 #include "model/wheelset/wheelset_receptance.hpp"
+#include "verification/flat_impact_reference.hpp"
 #include "verification/sleeper_passing_force.hpp"
 #include "verification/track_closed_forms.hpp"
 
@@ -32,7 +33,9 @@
 // treads) with the axle box's spring-damper, on the Hertz spring linearised at the static load (the
 // contact table's C at the centred wheelset), on the rail's point receptance alpha(x, omega) for
 // both rails loaded in phase, solved by harmonic balance over the bay (12 harmonics, 64 samples of
-// x). Two receptances: the infinite Timoshenko rail on periodic point supports (pad, half sleeper,
+// x). The flexible wheel also moves laterally under a vertical load (its tread receptance's cross
+// terms), which the contact's creep resists: its estimate adds the lateral degree of freedom,
+// Kalker's linear lateral creep (f22 at the static point loads) and the rail's lateral receptance. Two receptances: the infinite Timoshenko rail on periodic point supports (pad, half sleeper,
 // ballast; Floquet sum, track_closed_forms.hpp: the exact periodic Green's function, independent of
 // model/track/), and the model's own track receptance (CoupledReceptance) without the residual
 // flexibility of the modes above the cut-off, which is what the time integration carries
@@ -164,6 +167,53 @@ std::function<cd(double)> wheel_dynamic_stiffness(const wheelset::WheelsetModel&
   };
 }
 
+// The wheel's 2x2 dynamic stiffness on (u_down, u_y) at the outer tread, the inner wheel mirrored
+// (equal vertical loads, opposite lateral ones): -(S B S')^-1 with B the tread receptance on (up, +Y)
+// under those loads, S = diag(-1, 1) (displacement down), S' = diag(1, -1) (the rail's force on the
+// wheel), plus the axle box's vertical and lateral spring-dampers (beside the tread, as above).
+std::function<Eigen::Matrix2cd(double)> wheel_dynamic_stiffness_2x2(const wheelset::WheelsetModel& ws, const simulation::Scenario& s,
+                                                                    double contact_y_m) {
+  const simulation::PrimarySuspension ps = s.suspension;
+  const wheelset::TreadPoint outer = wheelset::tread_point(ws, +1, contact_y_m), inner = wheelset::tread_point(ws, -1, contact_y_m);
+  const Eigen::Vector3d up(0.0, 0.0, 1.0), side(0.0, 1.0, 0.0);
+  Eigen::MatrixXd probe(2, ws.mode_count()), load(ws.mode_count(), 2);
+  probe.row(0) = wheelset::tread_projection(ws, outer, up);
+  probe.row(1) = wheelset::tread_projection(ws, outer, side);
+  load.col(0) = (probe.row(0) + wheelset::tread_projection(ws, inner, up)).transpose();
+  load.col(1) = (probe.row(1) - wheelset::tread_projection(ws, inner, side)).transpose();
+  const wheelset::ModalDynamics md = wheelset::ModalDynamics::of(
+      ws, wheelset::FrameMotion::steady_curve(s.run.speed_m_s, std::numeric_limits<double>::infinity(), 0.0, s.wheelset.nominal_radius_m));
+  auto receptance = std::make_shared<const wheelset::ModalReceptance>(md.stiffness, md.damping);
+  return [receptance, probe, load, ps](double w) {
+    const Eigen::Matrix2cd B = receptance->at(w / kTwoPi, probe, load);
+    const Eigen::Matrix2cd S = Eigen::Vector2cd(-1.0, 1.0).asDiagonal(), Sp = Eigen::Vector2cd(1.0, -1.0).asDiagonal();
+    Eigen::Matrix2cd D = -(S * B * Sp).inverse();
+    D(0, 0) += cd(ps.vertical_stiffness_N_per_m, w * ps.vertical_damping_Ns_per_m);
+    D(1, 1) += cd(ps.lateral_stiffness_N_per_m, w * ps.lateral_damping_Ns_per_m);
+    return D;
+  };
+}
+
+// The rail's lateral point receptance at the gauge point, both rails pushed outwards (mirrored),
+// averaged over the bay's samples (its variation along the bay is left out).
+std::function<cd(double)> rail_lateral_receptance(const track::TrackOptions& o, const track::RailSection& rail, int samples, double d) {
+  auto track = std::make_shared<const track::Track>(o, track::Curve{}, rail);
+  const Eigen::Vector2d gauge{0.0, rail.gauge_point_offset_m()};
+  auto solvers = std::make_shared<std::vector<track::CoupledReceptance>>();
+  for (int i = 0; i < samples; ++i) {
+    const double x = d * i / samples;
+    solvers->emplace_back(*track,
+                          std::vector<track::AxisLoad>{track::AxisLoad::force(track::Side::outer, x, gauge, {0.0, 1.0, 0.0}),
+                                                       track::AxisLoad::force(track::Side::inner, x, gauge, {0.0, -1.0, 0.0})},
+                          std::vector<track::AxisProbe>{track::AxisProbe::displacement(track::Side::outer, x, gauge, {0.0, 1.0, 0.0})});
+  }
+  return [track, solvers](double w) {
+    cd sum = 0.0;
+    for (const auto& r : *solvers) sum += r.solve(w / kTwoPi)[0];
+    return sum / double(solvers->size());
+  };
+}
+
 harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   harness::Outcome out;
   const auto scenario = [&](bool rigid) {
@@ -222,8 +272,32 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   const SleeperPassingEstimate flexible_exact = estimate(flexible_wheel, exact_track);
   const SleeperPassingEstimate rigid_exact_coarse = estimate(rigid_wheel, exact_track, 6, 32);
   const auto truncated_track = model_track_receptance(to, rail, false, 64, d);
+  // The flexible wheel with its lateral motion, Kalker's linear lateral creep at the static point
+  // loads (f22 = sum G a_i b_i c22_i, a b scaling with N^(2/3)) and the rail's lateral receptance.
+  std::vector<FlatImpactInputs::Point> points;
+  for (const contact::ContactPoint& p : g.points)
+    if (p.active) points.push_back({p.hertz_C, p.delta_m, p.gamma_rad});
+  const StaticContact statics = static_contact(points, P);
+  double f22 = 0.0;
+  int slot = 0;
+  for (const contact::ContactPoint& p : g.points) {
+    if (!p.active) continue;
+    f22 += s.contact.shear_modulus_Pa() * p.a_ref_m * p.b_ref_m * std::pow(statics.normal_N[slot++] / s.contact.reference_load_N, 2.0 / 3.0) * p.c22;
+  }
+  SleeperPassingInputs::Lateral lateral{wheel_dynamic_stiffness_2x2(ws_flexible, s_flexible, contact_y_m), f22,
+                                        rail_lateral_receptance(to, rail, 16, d)};
+  SleeperPassingInputs lateral_inputs = in;
+  lateral_inputs.rail_receptance = exact_track;
+  lateral_inputs.lateral = lateral;
+  const SleeperPassingEstimate flexible_lateral = estimate_sleeper_passing(lateral_inputs);
+  lateral_inputs.rail_receptance = truncated_track;
+  const SleeperPassingEstimate flexible_lateral_truncated = estimate_sleeper_passing(lateral_inputs);
+  out.report("estimate_flexible_with_lateral_creep_first_harmonic_N", flexible_lateral.amplitude_N(1), "N");
+  out.report("estimate_flexible_with_lateral_creep_peak_to_peak_N", flexible_lateral.peak_to_peak_N(), "N");
+  out.report("estimate_flexible_with_lateral_creep_lateral_over_vertical_first_harmonic",
+             std::abs(flexible_lateral.lateral_force_N[1] / flexible_lateral.force_N[1]), "-");
+  out.report("lateral_creep_coefficient_f22_N", f22, "N");
   const SleeperPassingEstimate rigid_truncated = estimate(rigid_wheel, truncated_track);
-  const SleeperPassingEstimate flexible_truncated = estimate(flexible_wheel, truncated_track);
   const SleeperPassingEstimate rigid_residual = estimate(rigid_wheel, model_track_receptance(to, rail, true, 64, d));
   ctx.progress(0.2);
 
@@ -256,14 +330,13 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
     out.report(std::string(name) + "_estimate_with_the_runs_wheel_at_V_over_d_first_harmonic_N", with_run_wheel.amplitude_N(1), "N");
   }
   check("rigid", rigid, rigid_exact);
-  check("flexible", flexible, flexible_exact);
+  check("flexible", flexible, flexible_lateral);
   check("rigid_on_truncated_rail", rigid, rigid_truncated);
-  out.report("estimate_flexible_on_truncated_rail_first_harmonic_N", flexible_truncated.amplitude_N(1), "N");
-  out.report("estimate_flexible_on_truncated_rail_peak_to_peak_N", flexible_truncated.peak_to_peak_N(), "N");
+  check("flexible_on_truncated_rail", flexible, flexible_lateral_truncated);
   out.report("estimate_rigid_first_harmonic_N", rigid_exact.amplitude_N(1), "N");
   out.report("estimate_rigid_peak_to_peak_N", rigid_exact.peak_to_peak_N(), "N");
-  out.report("estimate_flexible_first_harmonic_N", flexible_exact.amplitude_N(1), "N");
-  out.report("estimate_flexible_peak_to_peak_N", flexible_exact.peak_to_peak_N(), "N");
+  out.report("estimate_flexible_vertical_only_first_harmonic_N", flexible_exact.amplitude_N(1), "N");
+  out.report("estimate_flexible_vertical_only_peak_to_peak_N", flexible_exact.peak_to_peak_N(), "N");
   out.report("estimate_rigid_with_residual_flexibility_peak_to_peak_N", rigid_residual.peak_to_peak_N(), "N");
   out.report("estimate_rigid_with_residual_flexibility_first_harmonic_N", rigid_residual.amplitude_N(1), "N");
   out.report("estimate_first_harmonic_change_6_to_12_harmonics_rel",
@@ -282,12 +355,12 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
                        "Sleeper-passing force harmonics 2|F_k|, outer wheel [N]: the estimates (exact periodic rail; the model's "
                        "truncated rail) and the model (fast path)",
                        {"harmonic", "f [Hz]", "estimate rigid, exact rail", "estimate rigid, truncated rail", "model rigid",
-                        "estimate flexible, exact rail", "estimate flexible, truncated rail", "model flexible"},
+                        "estimate flexible vertical only, exact rail", "estimate flexible with lateral creep, exact rail", "model flexible"},
                        {}};
   for (int k = 1; k <= 8; ++k)
     table.rows.push_back({std::to_string(k), fixed(k * V / d, 1), fixed(rigid_exact.amplitude_N(k), 1),
                           fixed(rigid_truncated.amplitude_N(k), 1), fixed(2.0 * std::abs(harmonic(rigid, d, k)), 1),
-                          fixed(flexible_exact.amplitude_N(k), 1), fixed(flexible_truncated.amplitude_N(k), 1),
+                          fixed(flexible_exact.amplitude_N(k), 1), fixed(flexible_lateral.amplitude_N(k), 1),
                           fixed(2.0 * std::abs(harmonic(flexible, d, k)), 1)});
   out.add_table(std::move(table));
 
@@ -307,8 +380,8 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   }
   for (const auto& [label, e] : {std::pair{"estimate, rigid, exact rail", &rigid_exact},
                                  std::pair{"estimate, rigid, truncated rail", &rigid_truncated},
-                                 std::pair{"estimate, flexible, exact rail", &flexible_exact},
-                                 std::pair{"estimate, flexible, truncated rail", &flexible_truncated}}) {
+                                 std::pair{"estimate, flexible, vertical only, exact rail", &flexible_exact},
+                                 std::pair{"estimate, flexible with lateral creep, exact rail", &flexible_lateral}}) {
     harness::Series series{label, {}, {}, harness::Series::Style::lines};
     for (int i = 0; i <= 200; ++i) {
       series.x.push_back(i / 200.0);

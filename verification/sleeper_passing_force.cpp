@@ -49,13 +49,29 @@ SleeperPassingEstimate estimate_sleeper_passing(const SleeperPassingInputs& in) 
     return j >= 0 ? coefficient[j][n + 2 * K] : std::conj(coefficient[-j][-n + 2 * K]);
   };
   const auto harmonic = [K](int row) { return row < K ? row - K : row - K + 1; };  // -K..-1, 1..K
-  Eigen::MatrixXcd A(2 * K, 2 * K);
-  Eigen::VectorXcd b(2 * K);
+  // Unknowns: F_z at rows 0..2K-1, F_y (with `lateral`) at 2K..4K-1, both ordered by harmonic().
+  const int n = in.lateral ? 4 * K : 2 * K;
+  Eigen::MatrixXcd A = Eigen::MatrixXcd::Zero(n, n);
+  Eigen::VectorXcd b = Eigen::VectorXcd::Zero(n);
   for (int r = 0; r < 2 * K; ++r) {
     const int k = harmonic(r);
-    const cd Dw = k > 0 ? in.wheel_dynamic_stiffness(k * w0) : std::conj(in.wheel_dynamic_stiffness(-k * w0));
+    const double w = k * w0;
+    const auto at = [k](auto f, double omega) { return k > 0 ? f(omega) : std::conj(f(-omega)); };
     for (int c = 0; c < 2 * K; ++c) A(r, c) = alpha(k - harmonic(c), harmonic(c));
-    A(r, r) += 1.0 / in.contact_stiffness_N_per_m + 1.0 / Dw;
+    A(r, r) += 1.0 / in.contact_stiffness_N_per_m;
+    if (in.lateral) {
+      // (K_c^-1 + D^-1) on (F_z, F_y), D the wheel's 2x2 dynamic stiffness; the rail's lateral
+      // receptance on the diagonal.
+      const Eigen::Matrix2cd D = k > 0 ? in.lateral->wheel_dynamic_stiffness(w) : Eigen::Matrix2cd(in.lateral->wheel_dynamic_stiffness(-w).conjugate());
+      const Eigen::Matrix2cd Dinv = D.inverse();
+      A(r, r) += Dinv(0, 0);
+      A(r, 2 * K + r) += Dinv(0, 1);
+      A(2 * K + r, r) += Dinv(1, 0);
+      A(2 * K + r, 2 * K + r) += Dinv(1, 1) + in.speed_m_s / (cd(0.0, w) * in.lateral->creep_coefficient_N) +
+                                 at(in.lateral->rail_receptance, w);
+    } else {
+      A(r, r) += 1.0 / at(in.wheel_dynamic_stiffness, w);
+    }
     b(r) = -alpha(k, 0) * in.static_load_N;
   }
   const Eigen::VectorXcd F = A.partialPivLu().solve(b);
@@ -64,6 +80,10 @@ SleeperPassingEstimate estimate_sleeper_passing(const SleeperPassingInputs& in) 
   e.force_N.assign(K + 1, cd(0.0));
   e.force_N[0] = in.static_load_N;
   for (int k = 1; k <= K; ++k) e.force_N[k] = F(k + K - 1);
+  if (in.lateral) {
+    e.lateral_force_N.assign(K + 1, cd(0.0));
+    for (int k = 1; k <= K; ++k) e.lateral_force_N[k] = F(2 * K + k + K - 1);
+  }
   return e;
 }
 

@@ -574,6 +574,21 @@ BOOST_AUTO_TEST_CASE(unknown_key_wrong_value_and_missing_file) {
     deck::read_wheelset_options(deck::Deck::parse("[wheelset]\nsection = \"nope.csv\"\n", "f.toml").root());
   });
   BOOST_TEST(contains(file, "section"));
+  BOOST_TEST(contains(file, "\"trailer_920_light\""), file);
+}
+
+BOOST_AUTO_TEST_CASE(builtin_section_names) {
+  const auto read = [](const std::string& name) {
+    return deck::read_wheelset_options(deck::Deck::parse("[wheelset]\nsection = \"" + name + "\"\n", "b.toml").root());
+  };
+  const auto reference = read("trailer_920"), light = read("trailer_920_light");
+  BOOST_TEST(std::filesystem::equivalent(reference.section, kRoot / deck::kDefaultWheelsetSection));
+  BOOST_TEST(std::filesystem::equivalent(light.section, kRoot / deck::kLightWheelsetSection));
+  // Both weigh Table 1's 1375 kg; the light one's web is thinner, so less of it sits in the wheels.
+  const auto m_ref = geometry::read_wheelset_section(reference.section).integrals(7850.0);
+  const auto m_light = geometry::read_wheelset_section(light.section).integrals(7850.0);
+  BOOST_TEST(std::abs(m_light.mass_kg - 1375.0) < 0.05);
+  BOOST_TEST(m_light.axial_inertia_kg_m2 < m_ref.axial_inertia_kg_m2);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -52,6 +52,25 @@ WheelsetOptions coarse_options(const harness::CaseContext& ctx, const std::strin
   return o;
 }
 
+// A check that holds for any section runs on the configured wheelset (its quantities unprefixed)
+// and again on the shipped light-design section (README [wheelset]; quantities prefixed "light_"),
+// with everything else the case set kept.
+struct SectionRun {
+  std::string prefix;  // "" or "light_"
+  WheelsetOptions options;
+};
+
+std::array<SectionRun, 2> with_light_section(const harness::CaseContext& ctx, const WheelsetOptions& o) {
+  WheelsetOptions light = o;
+  light.section = ctx.source_dir / deck::kLightWheelsetSection;
+  return {SectionRun{"", o}, SectionRun{"light_", std::move(light)}};
+}
+
+// Which section a note or table of a run is about.
+std::string section_label(const SectionRun& run) {
+  return run.prefix.empty() ? "Configured section: " : "Light-design section: ";
+}
+
 std::string fmt(double v, int precision = 6) {
   std::ostringstream s;
   s.precision(precision);
@@ -104,29 +123,40 @@ FeMassProperties fe_mass_properties(const geometry::WheelsetSection& section, co
 
 harness::Outcome mass_inertia(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const WheelsetOptions o = configured_options(ctx, "verification/wheelset/mass-inertia");
-  const auto section = geometry::read_wheelset_section(o.section);
-  const auto exact = section.integrals(o.material.density_kg_per_m3);
-  const FeMassProperties fe = fe_mass_properties(section, o);
-  out.measure("fe_mass_kg", fe.mass_kg, exact.mass_kg);
-  out.measure("fe_centre_y_m", fe.centre_y_m, exact.centre_y_m);
-  out.measure("fe_axial_inertia_kg_m2", fe.axial_inertia_kg_m2, exact.axial_inertia_kg_m2);
-  out.measure("fe_diametral_inertia_kg_m2", fe.diametral_inertia_kg_m2, exact.diametral_inertia_kg_m2);
-  out.report("meridian_area_m2", exact.meridian_area_m2, "m2");
-  out.note("Mesh: " + fe.mesh_summary + ". FE values from the consistent mass matrices of harmonics n = 0 "
-           "(translation along the axle, spin) and n = 1 (rotation about X_T).");
+  for (const SectionRun& run : with_light_section(ctx, configured_options(ctx, "verification/wheelset/mass-inertia"))) {
+    const WheelsetOptions& o = run.options;
+    const auto section = geometry::read_wheelset_section(o.section);
+    const auto exact = section.integrals(o.material.density_kg_per_m3);
+    const FeMassProperties fe = fe_mass_properties(section, o);
+    out.measure(run.prefix + "fe_mass_kg", fe.mass_kg, exact.mass_kg);
+    out.measure(run.prefix + "fe_centre_y_m", fe.centre_y_m, exact.centre_y_m);
+    out.measure(run.prefix + "fe_axial_inertia_kg_m2", fe.axial_inertia_kg_m2, exact.axial_inertia_kg_m2);
+    out.measure(run.prefix + "fe_diametral_inertia_kg_m2", fe.diametral_inertia_kg_m2, exact.diametral_inertia_kg_m2);
+    out.report(run.prefix + "meridian_area_m2", exact.meridian_area_m2, "m2");
+    out.note(section_label(run) + "mesh: " + fe.mesh_summary + ".");
+  }
+  out.note("FE values from the consistent mass matrices of harmonics n = 0 (translation along the axle, spin) and "
+           "n = 1 (rotation about X_T).");
   return out;
 }
 
-// 1b. The shipped section is the paper's wheelset: its mass is Table 1's (its reference holds for
-// the paper's configuration only, so it reads no deck).
+// 1b. The shipped sections stand for the paper's wheelset: their mass is Table 1's (its reference
+// holds for the paper's configuration only, so it reads no deck). Their count of free-free modes
+// below the paper's cut-off, against the paper's 200 of Section 2.1, is shown, not checked: the
+// paper's section is unknown (README [wheelset]).
 harness::Outcome table1_mass(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  const WheelsetOptions o = paper_options(ctx);
-  const FeMassProperties fe = fe_mass_properties(geometry::read_wheelset_section(o.section), o);
-  out.measure("table1_mass_kg", fe.mass_kg);
-  out.note("Mesh: " + fe.mesh_summary + ". The FE mass of harmonic n = 0 (exact for the polygon: "
-           "verification/wheelset/mass-inertia).");
+  for (const SectionRun& run : with_light_section(ctx, paper_options(ctx))) {
+    const WheelsetOptions& o = run.options;
+    const FeMassProperties fe = fe_mass_properties(geometry::read_wheelset_section(o.section), o);
+    out.measure(run.prefix + "table1_mass_kg", fe.mass_kg);
+    const auto ws = WheelsetModel::build(o, ctx.cache_dir);
+    out.report(run.prefix + "modes_below_" + fmt(o.max_frequency_Hz) + "_Hz", ws.mode_count(), "-");
+    out.note(section_label(run) + "mesh: " + fe.mesh_summary + ".");
+  }
+  out.note("The FE mass of harmonic n = 0 (exact for the polygon: verification/wheelset/mass-inertia). Modes: every "
+           "free-free mode below the default cut-off on the default mesh, rigid ones included, each n >= 1 pair "
+           "counted twice (the paper's count: 200 below 4.3 kHz, Section 2.1).");
   return out;
 }
 
@@ -224,50 +254,53 @@ void add_mode_shape_figures(harness::Outcome& out, const ModalBasis& b, const ge
 // 2. Rigid-body modes: near-zero eigenvalues, exact rigid motions, no strain energy.
 harness::Outcome rigid_modes(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  WheelsetOptions o = configured_options(ctx, "verification/wheelset/rigid-modes");
-  o.max_frequency_Hz = 500.0;  // the first elastic modes of each family (figures below)
-  const auto ws = WheelsetModel::build(o, ctx.cache_dir);
-  const ModalBasis& b = ws.basis();
-  const double f1 = b.first_elastic_Hz();
-  double worst_f = 0.0, worst_energy = 0.0;
-  for (const auto& h : b.shapes) {
-    if (!h.rigid) continue;
-    worst_f = std::max(worst_f, std::abs(h.solver_frequency_Hz) / f1);
-    const Eigen::SparseMatrix<double> K = harmonic_matrices(b.mesh, b.material, h.n).K;
-    const Eigen::VectorXd abs_a = h.amplitude.cwiseAbs();
-    const Eigen::SparseMatrix<double> abs_K = K.cwiseAbs();
-    worst_energy = std::max(worst_energy, std::abs(h.amplitude.dot(K * h.amplitude)) / abs_a.dot(abs_K * abs_a));
-    out.report("solver_rigid_n" + std::to_string(h.n) + "_Hz", h.solver_frequency_Hz, "Hz");
-  }
-  out.measure("max_rigid_to_first_elastic_ratio", worst_f);
-  out.measure("max_rigid_strain_energy_ratio", worst_energy);
-  // Each unit rigid motion psi_k minus its projection on the rigid modes, in the mass norm.
-  const double yc = ws.section().integrals(b.material.density_kg_per_m3).centre_y_m;
-  const FieldSet psi = rigid_motions(b.mesh, yc);
-  const FieldSet modes = mode_fields(b);
-  const Eigen::MatrixXd T = ModalIntegrator(b.mesh, b.material.density_kg_per_m3, modes, psi).integrate({});
-  double worst_residual = 0.0, worst_elastic = 0.0;
-  for (int k = 0; k < psi.size(); ++k) {
-    const auto M = harmonic_matrices(b.mesh, b.material, psi.n[k]).M;
-    Eigen::VectorXd res = psi.amplitude.col(psi.column[k]);
-    const double norm2 = res.dot(M * res);
-    double leak = 0.0;
-    for (int i = 0; i < modes.size(); ++i) {
-      const bool same = modes.n[i] == psi.n[k] && (psi.n[k] == 0 || modes.s[i] == psi.s[k]);
-      if (b.modes[i].rigid && same) res -= T(i, k) * modes.amplitude.col(modes.column[i]);
-      else if (b.modes[i].rigid) leak += T(i, k) * T(i, k);
-      else worst_elastic = std::max(worst_elastic, std::abs(T(i, k)) / std::sqrt(norm2));
+  WheelsetOptions configured = configured_options(ctx, "verification/wheelset/rigid-modes");
+  configured.max_frequency_Hz = 500.0;  // the first elastic modes of each family (figures below)
+  for (const SectionRun& run : with_light_section(ctx, configured)) {
+    const auto ws = WheelsetModel::build(run.options, ctx.cache_dir);
+    const ModalBasis& b = ws.basis();
+    const double f1 = b.first_elastic_Hz();
+    double worst_f = 0.0, worst_energy = 0.0;
+    for (const auto& h : b.shapes) {
+      if (!h.rigid) continue;
+      worst_f = std::max(worst_f, std::abs(h.solver_frequency_Hz) / f1);
+      const Eigen::SparseMatrix<double> K = harmonic_matrices(b.mesh, b.material, h.n).K;
+      const Eigen::VectorXd abs_a = h.amplitude.cwiseAbs();
+      const Eigen::SparseMatrix<double> abs_K = K.cwiseAbs();
+      worst_energy = std::max(worst_energy, std::abs(h.amplitude.dot(K * h.amplitude)) / abs_a.dot(abs_K * abs_a));
+      out.report(run.prefix + "solver_rigid_n" + std::to_string(h.n) + "_Hz", h.solver_frequency_Hz, "Hz");
     }
-    worst_residual = std::max(worst_residual, std::sqrt((res.dot(M * res) + leak) / norm2));
+    out.measure(run.prefix + "max_rigid_to_first_elastic_ratio", worst_f);
+    out.measure(run.prefix + "max_rigid_strain_energy_ratio", worst_energy);
+    // Each unit rigid motion psi_k minus its projection on the rigid modes, in the mass norm.
+    const double yc = ws.section().integrals(b.material.density_kg_per_m3).centre_y_m;
+    const FieldSet psi = rigid_motions(b.mesh, yc);
+    const FieldSet modes = mode_fields(b);
+    const Eigen::MatrixXd T = ModalIntegrator(b.mesh, b.material.density_kg_per_m3, modes, psi).integrate({});
+    double worst_residual = 0.0, worst_elastic = 0.0;
+    for (int k = 0; k < psi.size(); ++k) {
+      const auto M = harmonic_matrices(b.mesh, b.material, psi.n[k]).M;
+      Eigen::VectorXd res = psi.amplitude.col(psi.column[k]);
+      const double norm2 = res.dot(M * res);
+      double leak = 0.0;
+      for (int i = 0; i < modes.size(); ++i) {
+        const bool same = modes.n[i] == psi.n[k] && (psi.n[k] == 0 || modes.s[i] == psi.s[k]);
+        if (b.modes[i].rigid && same) res -= T(i, k) * modes.amplitude.col(modes.column[i]);
+        else if (b.modes[i].rigid) leak += T(i, k) * T(i, k);
+        else worst_elastic = std::max(worst_elastic, std::abs(T(i, k)) / std::sqrt(norm2));
+      }
+      worst_residual = std::max(worst_residual, std::sqrt((res.dot(M * res) + leak) / norm2));
+    }
+    out.measure(run.prefix + "max_rigid_motion_residual", worst_residual);
+    out.measure(run.prefix + "max_elastic_rigid_coupling", worst_elastic);
+    out.report(run.prefix + "first_elastic_Hz", f1, "Hz");
+    out.note(section_label(run) + "modes below 500 Hz on the default mesh (" + b.mesh.summary() + ").");
+    if (!run.prefix.empty()) continue;  // the figures show the configured wheelset
+    out.add_figure(first_elastic_modes_figure(b, ws.section(), 4));
+    add_mode_shape_figures(out, b, ws.section());
   }
-  out.measure("max_rigid_motion_residual", worst_residual);
-  out.measure("max_elastic_rigid_coupling", worst_elastic);
-  out.report("first_elastic_Hz", f1, "Hz");
-  out.add_figure(first_elastic_modes_figure(b, ws.section(), 4));
-  add_mode_shape_figures(out, b, ws.section());
-  out.note("Modes below 500 Hz on the default mesh (" + b.mesh.summary() + "). The solver's six near-zero "
-           "eigenpairs are replaced by the exact rigid fields, mass-orthonormalised; the elastic modes are "
-           "M-orthogonalised against them.");
+  out.note("The solver's six near-zero eigenpairs are replaced by the exact rigid fields, mass-orthonormalised; the "
+           "elastic modes are M-orthogonalised against them.");
   return out;
 }
 
@@ -358,22 +391,21 @@ FrameMotion paper_curve(double speed_kmh) {
 }
 
 // 5. Structure of the eq. (26) matrices.
-harness::Outcome matrix_structure(const harness::CaseContext& ctx) {
-  harness::Outcome out;
-  const auto ws = WheelsetModel::build(coarse_options(ctx, "verification/wheelset/matrix-structure", 4300.0), ctx.cache_dir);
+void matrix_structure_checks(harness::Outcome& out, const SectionRun& run, const std::filesystem::path& cache_dir) {
+  const auto ws = WheelsetModel::build(run.options, cache_dir);
   FrameMotion m = paper_curve(150.0);
   m.angular_acceleration_rad_s2 << 0.01, -0.02, 0.03;  // R and H vanish in a constant curve: exercise them
   const Eq26 e = ws.equations(m);
-  out.measure("V_skew_residual", asymmetry(e.V, -1));
-  out.measure("P_skew_residual", asymmetry(e.P, -1));
-  out.measure("R_skew_residual", asymmetry(e.R, -1));
-  out.measure("A_minus_C_symmetry_residual", asymmetry(e.A - e.C, 1));
-  out.measure("S_symmetry_residual", asymmetry(e.S, 1));
-  out.measure("B_symmetry_residual", asymmetry(e.B, 1));
+  out.measure(run.prefix + "V_skew_residual", asymmetry(e.V, -1));
+  out.measure(run.prefix + "P_skew_residual", asymmetry(e.P, -1));
+  out.measure(run.prefix + "R_skew_residual", asymmetry(e.R, -1));
+  out.measure(run.prefix + "A_minus_C_symmetry_residual", asymmetry(e.A - e.C, 1));
+  out.measure(run.prefix + "S_symmetry_residual", asymmetry(e.S, 1));
+  out.measure(run.prefix + "B_symmetry_residual", asymmetry(e.B, 1));
   const Eigen::VectorXd ac = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(e.A - e.C).eigenvalues();
   const Eigen::VectorXd bb = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(e.B).eigenvalues();
-  out.measure("A_minus_C_max_eigenvalue_rel", ac.maxCoeff() / ac.cwiseAbs().maxCoeff());
-  out.measure("B_min_eigenvalue_rel", -bb.minCoeff() / bb.cwiseAbs().maxCoeff());
+  out.measure(run.prefix + "A_minus_C_max_eigenvalue_rel", ac.maxCoeff() / ac.cwiseAbs().maxCoeff());
+  out.measure(run.prefix + "B_min_eigenvalue_rel", -bb.minCoeff() / bb.cwiseAbs().maxCoeff());
   // D: the modal stiffness Phi^T K_n Phi from the FE stiffness, against diag(omega^2).
   const ModalBasis& b = ws.basis();
   double worst = 0.0, wmax = 0.0;
@@ -390,22 +422,29 @@ harness::Outcome matrix_structure(const harness::CaseContext& ctx) {
   }
   double dmax = 0.0;
   for (int i = 0; i < e.D.size(); ++i) dmax = std::max(dmax, std::abs(e.D(i) - std::pow(kTwoPi * b.modes[i].frequency_Hz, 2)));
-  out.measure("D_modal_stiffness_residual", std::max(worst, dmax / wmax));
-  out.report("A_asymmetry", asymmetry(e.A, 1), "-");
-  out.report("C_asymmetry", asymmetry(e.C, 1), "-");
-  out.report("modes", ws.mode_count(), "-");
-  out.note("Coarse mesh (" + b.mesh.summary() + "), modes below 4300 Hz; frame motion: " + m.summary() + ".");
+  out.measure(run.prefix + "D_modal_stiffness_residual", std::max(worst, dmax / wmax));
+  out.report(run.prefix + "A_asymmetry", asymmetry(e.A, 1), "-");
+  out.report(run.prefix + "C_asymmetry", asymmetry(e.C, 1), "-");
+  out.report(run.prefix + "modes", ws.mode_count(), "-");
+  out.note(section_label(run) + "coarse mesh (" + b.mesh.summary() + "), modes below 4300 Hz; frame motion: " +
+           m.summary() + ".");
+}
+
+harness::Outcome matrix_structure(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  for (const SectionRun& run : with_light_section(ctx, coarse_options(ctx, "verification/wheelset/matrix-structure", 4300.0)))
+    matrix_structure_checks(out, run, ctx.cache_dir);
   return out;
 }
 
 // 6. Gyroscopic splitting of the wheel modes in the paper's curve at 150 and 300 km/h.
-harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
-  harness::Outcome out;
-  const auto ws = WheelsetModel::build(coarse_options(ctx, "verification/wheelset/gyroscopic-splitting", 3000.0), ctx.cache_dir);
+void gyroscopic_splitting_checks(harness::Outcome& out, const SectionRun& run, const std::filesystem::path& cache_dir) {
+  const auto ws = WheelsetModel::build(run.options, cache_dir);
   const ModalBasis& b = ws.basis();
   const Eigen::SparseMatrix<double> meridian = assemble(b.mesh, MeridianMass(b.material.density_kg_per_m3));
   std::map<int, Eigen::SparseMatrix<double>> mass_of_harmonic;
-  harness::Table table{"splitting", "Wheel mode families (n >= 1): forward/backward half-splitting against n Omega / 2 pi",
+  harness::Table table{run.prefix + "splitting",
+                       section_label(run) + "wheel mode families (n >= 1): forward/backward half-splitting against n Omega / 2 pi",
                        {"speed (km/h)", "n", "type", "f (Hz)", "half-split (Hz)", "n Omega/2pi (Hz)", "error (%)",
                         "Omega |n + beta|/2pi (Hz)", "error (%)"}, {}};
   for (double kmh : {150.0, 300.0}) {
@@ -494,16 +533,23 @@ harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
                             fmt(expected, 5), fmt(100.0 * plain, 3), fmt(coriolis, 5), fmt(100.0 * corrected, 3)});
     }
     const std::string v = std::to_string(static_cast<int>(kmh));
-    out.measure("worst_n2plus_split_error_" + v + "kmh", worst_coriolis);
-    out.measure("worst_n0_wheel_shift_" + v + "kmh", worst_n0);
-    out.measure("torsion_1_shift_vs_centrifugal_" + v + "kmh", torsion_vs_centrifugal);
-    out.report("worst_n2plus_split_error_vs_n_Omega_" + v + "kmh", worst_plain, "-");
-    out.report("torsion_1_shift_" + v + "kmh", torsion_shift, "-");
-    out.report("first_axle_bending_split_" + v + "kmh_Hz", n1_split, "Hz");
+    out.measure(run.prefix + "worst_n2plus_split_error_" + v + "kmh", worst_coriolis);
+    out.measure(run.prefix + "worst_n0_wheel_shift_" + v + "kmh", worst_n0);
+    out.measure(run.prefix + "torsion_1_shift_vs_centrifugal_" + v + "kmh", torsion_vs_centrifugal);
+    out.report(run.prefix + "worst_n2plus_split_error_vs_n_Omega_" + v + "kmh", worst_plain, "-");
+    out.report(run.prefix + "torsion_1_shift_" + v + "kmh", torsion_shift, "-");
+    out.report(run.prefix + "first_axle_bending_split_" + v + "kmh_Hz", n1_split, "Hz");
   }
   out.add_table(std::move(table));
+  out.note(section_label(run) + "coarse mesh (" + b.mesh.summary() + ").");
+}
+
+harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  for (const SectionRun& run : with_light_section(ctx, coarse_options(ctx, "verification/wheelset/gyroscopic-splitting", 3000.0)))
+    gyroscopic_splitting_checks(out, run, ctx.cache_dir);
   out.note("Eigenvalues of the homogeneous eq. (26), q'' + (2 Omega V + 2 P) q' + (Omega^2 (A - C) + 2 Omega S - B + D) q = 0, "
-           "all modes below 3000 Hz, coarse mesh (" + b.mesh.summary() + "), curve R = 1000 m, cant 150 mm. Each eigenvector "
+           "all modes below 3000 Hz, coarse mesh, curve R = 1000 m, cant 150 mm. Each eigenvector "
            "is assigned to its dominant meridian shape; a family (shapes of one n and type within 1 %, e.g. both wheels) "
            "splits into forward and backward waves. The plain kinematic value n Omega / 2 pi neglects the Coriolis coupling "
            "beta = 2 pi int rho a_r a_th r dA of the pair (Bryan's effect), small for the out-of-plane a-modes (about 3 %) but "
@@ -515,9 +561,8 @@ harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
 }
 
 // 7. Energy conservation of the undamped, unforced elastic modes in a constant curve.
-harness::Outcome energy(const harness::CaseContext& ctx) {
-  harness::Outcome out;
-  const auto ws = WheelsetModel::build(coarse_options(ctx, "verification/wheelset/energy", 3000.0), ctx.cache_dir);
+void energy_checks(harness::Outcome& out, const SectionRun& run, const std::filesystem::path& cache_dir) {
+  const auto ws = WheelsetModel::build(run.options, cache_dir);
   const Eq26 e = ws.equations(paper_curve(150.0));
   std::vector<int> el;
   for (int i = 0; i < ws.mode_count(); ++i)
@@ -552,13 +597,21 @@ harness::Outcome energy(const harness::CaseContext& ctx) {
       drift.y.push_back(rel);
     }
   }
-  out.measure("max_rel_energy_drift", worst);
-  out.report("elastic_modes", n, "-");
-  out.report("K_asymmetry", asymmetry(K, 1), "-");
-  out.report("gyroscopic_skew_residual", asymmetry(G, -1), "-");
+  out.measure(run.prefix + "max_rel_energy_drift", worst);
+  out.report(run.prefix + "elastic_modes", n, "-");
+  out.report(run.prefix + "K_asymmetry", asymmetry(K, 1), "-");
+  out.report(run.prefix + "gyroscopic_skew_residual", asymmetry(G, -1), "-");
+  out.note(section_label(run) + "coarse mesh (" + ws.basis().mesh.summary() + ").");
+  if (!run.prefix.empty()) return;  // the figure shows the configured wheelset
   harness::Figure fig{"energy_drift", "Quadratic form 1/2 q'^T q' + 1/2 q^T K q over 1 s, 150 km/h in the curve", "t (s)",
                       "relative change", harness::Figure::Axes::linear, {drift}, {}};
   out.add_figure(std::move(fig));
+}
+
+harness::Outcome energy(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  for (const SectionRun& run : with_light_section(ctx, coarse_options(ctx, "verification/wheelset/energy", 3000.0)))
+    energy_checks(out, run, ctx.cache_dir);
   out.note("Implicit midpoint rule (a Gauss collocation method: it conserves every quadratic invariant of a linear system, "
            "so any drift beyond round-off comes from a non-symmetric K or a non-skew gyroscopic matrix), dt = 50 us, "
            "elastic modes below 3000 Hz, coarse mesh, R = 1000 m, cant 150 mm, 150 km/h; every mode started at q = 1e-6, "
@@ -567,11 +620,8 @@ harness::Outcome energy(const harness::CaseContext& ctx) {
 }
 
 // 8. The rigid wheelset of Section 5: six rigid-body modes whose mass matrix is the rigid-body one.
-harness::Outcome rigid_option(const harness::CaseContext& ctx) {
-  harness::Outcome out;
-  WheelsetOptions o = configured_options(ctx, "verification/wheelset/rigid-option");
-  o.rigid = true;
-  const auto ws = WheelsetModel::build(o, ctx.cache_dir);
+void rigid_option_checks(harness::Outcome& out, const SectionRun& run, const std::filesystem::path& cache_dir) {
+  const auto ws = WheelsetModel::build(run.options, cache_dir);
   const ModalBasis& b = ws.basis();
   const auto exact = ws.section().integrals(b.material.density_kg_per_m3);
   const FieldSet psi = rigid_motions(b.mesh, exact.centre_y_m);
@@ -582,19 +632,26 @@ harness::Outcome rigid_option(const harness::CaseContext& ctx) {
   const char* names[6] = {"mass_x_kg", "mass_y_kg", "mass_z_kg", "inertia_x_kg_m2", "inertia_y_kg_m2", "inertia_z_kg_m2"};
   double off = 0.0;
   for (int i = 0; i < 6; ++i) {
-    out.measure(names[i], M6(i, i), ref[i]);
+    out.measure(run.prefix + names[i], M6(i, i), ref[i]);
     for (int j = 0; j < 6; ++j)
       if (i != j) off = std::max(off, std::abs(M6(i, j)) / std::sqrt(M6(i, i) * M6(j, j)));
   }
-  out.measure("max_offdiagonal_rel", off);
+  out.measure(run.prefix + "max_offdiagonal_rel", off);
   const auto& t = ws.tensors();
   const Eigen::MatrixXd Im = t.mass[0] + t.mass[4] + t.mass[8];
-  out.measure("modal_mass_identity_residual", (Im - Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff());
-  out.report("modes", ws.mode_count(), "-");
-  out.report("max_modal_stiffness_rad2_s2", t.omega2.cwiseAbs().maxCoeff(), "rad2/s2");
-  out.note("wheelset.model = \"rigid\": no eigensolution, the six exact rigid fields mass-orthonormalised on the default "
-           "mesh (" + b.mesh.summary() + "); M6 = T^T T with T = int rho Phi^T psi for unit translations and rotations "
-           "about the centre of mass.");
+  out.measure(run.prefix + "modal_mass_identity_residual", (Im - Eigen::MatrixXd::Identity(6, 6)).cwiseAbs().maxCoeff());
+  out.report(run.prefix + "modes", ws.mode_count(), "-");
+  out.report(run.prefix + "max_modal_stiffness_rad2_s2", t.omega2.cwiseAbs().maxCoeff(), "rad2/s2");
+  out.note(section_label(run) + "default mesh (" + b.mesh.summary() + ").");
+}
+
+harness::Outcome rigid_option(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  WheelsetOptions o = configured_options(ctx, "verification/wheelset/rigid-option");
+  o.rigid = true;
+  for (const SectionRun& run : with_light_section(ctx, o)) rigid_option_checks(out, run, ctx.cache_dir);
+  out.note("wheelset.model = \"rigid\": no eigensolution, the six exact rigid fields mass-orthonormalised; "
+           "M6 = T^T T with T = int rho Phi^T psi for unit translations and rotations about the centre of mass.");
   return out;
 }
 

@@ -12,6 +12,8 @@ namespace railvv::deck {
 
 // The default section shipped with railvv (relative to the repository root).
 inline constexpr const char* kDefaultWheelsetSection = "references/wheelsets/trailer_920_s1002.csv";
+// The second shipped section, the light-design wheel with a thin S-shaped web (README [wheelset]).
+inline constexpr const char* kLightWheelsetSection = "references/wheelsets/trailer_920_light_s1002.csv";
 
 wheelset::WheelsetOptions read_wheelset_options(Table root);
 

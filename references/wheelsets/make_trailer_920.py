@@ -1,12 +1,19 @@
 #!/usr/bin/env python3
-"""Writes trailer_920_s1002.csv: the meridian half-section of the railvv reference high-speed trailer
-wheelset (closed polygon, y along the axle, r >= 0). Run from this folder; the CSV is the shipped data.
-The dimensions and their sources are written into the CSV's '#' header (see HEADER below)."""
+"""Writes the meridian half-sections of the railvv high-speed trailer wheelsets (closed polygons,
+y along the axle, r >= 0), one CSV per design in DESIGNS below:
+  trailer_920_s1002.csv        the reference wheelset (the [wheelset] section default): conical web
+  trailer_920_light_s1002.csv  the light-design wheel of the paper's Section 5: thinner S-shaped web
+Both share the S1002 tread, rim, hub, axle and the three brake discs; the discs' mass-equivalent
+ring is sized so that each wheelset weighs Table 1's 1375 kg. Run from this folder
+(`python3 make_trailer_920.py`); the CSVs are the shipped data. The dimensions and their sources
+are written into each CSV's '#' header."""
 import math
 
 RHO = 7850.0
+TABLE1_MASS = 1375.0  # paper Table 1, wheelset mass [kg]
 DISC_RING_T = 0.110  # disc width [m] (ventilated 640 x 110 mm discs)
-DISC_RING_R = 0.18439  # outer radius of the mass-equivalent solid ring [m], tuned so the total mass is 1375 kg
+DISC_BORE_R = 0.125  # disc hub radius [m] (250 mm hubs)
+HUB_R = 0.145        # wheel hub outer radius [m] (290 mm)
 
 def s1002(S):
     """S1002 height F(S) [mm] above the taping-line radius; S [mm] towards the field side."""
@@ -36,6 +43,43 @@ RIM_IN = 0.680      # flange back: 1360 mm back-to-back (= Y_TAPE - 70 mm)
 RIM_OUT = 0.815     # rim outer face: 135 mm rim width
 R_RIM = 0.385       # rim inner radius (75 mm radial rim thickness under the taping line)
 
+# The two wheel designs: the web's centre line runs from y_hub (at r = HUB_R) to y_rim (at R_RIM),
+# straight ('conical') or as a smooth S (the cubic 3 x^2 - 2 x^3 of the height fraction x: the web
+# leaves the hub and meets the rim radially, its offset made in the middle); its thickness along the
+# axle varies linearly from t_hub to t_rim. 'segments' is the number of straight pieces per face.
+DESIGNS = {
+    "trailer_920_s1002.csv": dict(
+        web="conical", y_hub=0.760, y_rim=0.730, t_hub=0.040, t_rim=0.026, segments=1,
+        title="two 920 mm monobloc wheels with a conical web",
+        web_lines="""#  - web: conical, 40 mm thick at the hub, 26 mm at the rim, the typical light monobloc web
+#    thickness (EN 13979-1 wheel design range); real light webs are curved: modelled straight."""),
+    "trailer_920_light_s1002.csv": dict(
+        web="s", y_hub=0.790, y_rim=0.715, t_hub=0.028, t_rim=0.018, segments=12,
+        title="two 920 mm monobloc light-design\n# wheels with a thin S-shaped web",
+        web_lines="""#  - web: the paper's 'monobloc, light design wheels' (Section 5; it gives no drawing): S-shaped, its
+#    centre line from y = {y_hub:.3f} m at the hub (towards the hub's field-side face) to y = {y_rim:.3f} m at
+#    the rim (towards the flange back), offset {off:.0f} mm along the axle as the cubic 3x^2 - 2x^3 of the
+#    height fraction x, so that it leaves the hub and meets the rim radially (the S-web of light
+#    wheels, whose curvature gives the radial flexibility that a thin straight web lacks); thickness
+#    along the axle {t_hub_mm:.0f} mm at the hub to {t_rim_mm:.0f} mm at the rim ({t_mid_mm:.1f} mm normal to the web at
+#    mid-height), 12-8 mm thinner than the reference section's conical web (an assumption: the paper
+#    gives no thickness); {segments} straight pieces per face. Its free-free modes below 4.3 kHz and
+#    their sensitivity to the web's thickness: README, [wheelset] deck reference."""),
+}
+
+
+def web_faces(d):
+    """The web's field-side face from the hub up to the rim and its flange-side face from the rim down."""
+    def centre(x):
+        s = x if d["web"] == "conical" else 3 * x * x - 2 * x ** 3
+        return d["y_hub"] + (d["y_rim"] - d["y_hub"]) * s
+    xs = [k / d["segments"] for k in range(d["segments"] + 1)]
+    pts = [(centre(x), HUB_R + (R_RIM - HUB_R) * x, d["t_hub"] + (d["t_rim"] - d["t_hub"]) * x) for x in xs]
+    field = [(y + t / 2, r) for (y, r, t) in pts]
+    flange = [(y - t / 2, r) for (y, r, t) in reversed(pts)]
+    return field, flange
+
+
 def tread():
     """Tread + flange from the field-side face (S = +65) to the flange back (S = -70)."""
     S_values = [65.0, 60.0] + [float(s) for s in range(55, -26, -5)] + \
@@ -46,24 +90,27 @@ def tread():
         out.append((Y_TAPE + S / 1000.0, R0 + F / 1000.0))
     return out
 
-def right_half():
+def right_half(d, disc_ring_r):
     """Top outline of the right half (y > 0), from the journal end towards y = 0."""
+    field, flange = web_faces(d)
     pts = [(1.095, 0.065), (0.905, 0.065), (0.905, 0.0825), (0.850, 0.0825), (0.850, 0.099),
-           (0.840, 0.099), (0.840, 0.145), (0.780, 0.145), (0.743, R_RIM), (RIM_OUT, R_RIM)]
+           (0.840, 0.099), (0.840, HUB_R)]
+    pts += field + [(RIM_OUT, R_RIM)]
     pts += tread()
-    pts += [(RIM_IN, R_RIM), (0.717, R_RIM), (0.740, 0.145), (0.665, 0.145), (0.665, 0.099),
-            (0.655, 0.099), (0.655, 0.0875)]
+    pts += [(RIM_IN, R_RIM)] + flange
+    pts += [(0.665, HUB_R), (0.665, 0.099), (0.655, 0.099), (0.655, 0.0875)]
     h = DISC_RING_T / 2
-    pts += [(0.420, 0.0875), (0.420, 0.125), (0.360 + h, 0.125), (0.360 + h, DISC_RING_R),
-            (0.360 - h, DISC_RING_R), (0.360 - h, 0.125), (0.300, 0.125), (0.300, 0.0875),
-            (0.060, 0.0875), (0.060, 0.125), (h, 0.125), (h, DISC_RING_R)]
+    pts += [(0.420, 0.0875), (0.420, DISC_BORE_R), (0.360 + h, DISC_BORE_R), (0.360 + h, disc_ring_r),
+            (0.360 - h, disc_ring_r), (0.360 - h, DISC_BORE_R), (0.300, DISC_BORE_R), (0.300, 0.0875),
+            (0.060, 0.0875), (0.060, DISC_BORE_R), (h, DISC_BORE_R), (h, disc_ring_r)]
     return pts
 
-def polygon():
-    right = right_half()
+
+def polygon(d, disc_ring_r):
+    right = right_half(d, disc_ring_r)
     left = [(-y, r) for (y, r) in reversed(right)]
-    pts = [(-1.095, 0.0), (1.095, 0.0)] + right + left + [(-1.095, 0.0)]
-    return pts
+    return [(-1.095, 0.0), (1.095, 0.0)] + right + left + [(-1.095, 0.0)]
+
 
 def integrals(pts):
     """Exact integrals over the polygon (Green): A, int r, int r y, int r^3, int r y^2."""
@@ -80,17 +127,33 @@ def integrals(pts):
             I['ry2'] += -(r**2 / 2 * y * y) * dy
     return I
 
-pts = polygon()
-I = integrals(pts)
-m = 2 * math.pi * RHO * I['r']
-print(f"mass {m:.3f} kg, y_c {I['ry']/I['r']:.2e} m, I_yy {2*math.pi*RHO*I['r3']:.3f} kg m2,"
-      f" I_xx {2*math.pi*RHO*(I['ry2'] + I['r3']/2):.3f} kg m2, {len(pts)} rows")
+def mass(pts):
+    return 2 * math.pi * RHO * integrals(pts)['r']
 
-HEADER = """# railvv reference wheelset: high-speed trailer wheelset, solid axle, two 920 mm monobloc light
-# wheels with S1002 treads, three axle-mounted brake discs. Meridian half-section (y along the axle,
+
+def disc_ring_radius(d):
+    """Outer radius of the discs' solid ring [m] that makes the wheelset Table 1's mass, to 10 um."""
+    lo, hi = DISC_BORE_R, 0.320
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if mass(polygon(d, mid)) < TABLE1_MASS else (lo, mid)
+    return round(0.5 * (lo + hi), 5)
+
+
+def wheel_mass(d):
+    """One wheel (hub, web, rim, tread) between y = 0.665 m and the rim's field side, r >= 0.0875 m."""
+    field, flange = web_faces(d)
+    pts = [(0.665, 0.0875), (0.840, 0.0875), (0.840, HUB_R)] + field + [(RIM_OUT, R_RIM)] + tread() + \
+          [(RIM_IN, R_RIM)] + flange + [(0.665, HUB_R), (0.665, 0.0875)]
+    return mass(pts)
+
+
+HEADER = """# railvv wheelset: high-speed trailer wheelset, solid axle, {title},
+# S1002 treads, three axle-mounted brake discs. Meridian half-section (y along the axle,
 # r radial, metres), closed polygon (last row = first row), counter-clockwise, axis part r = 0
 # included (first row to second row). Generated by make_trailer_920.py in this folder.
-# Total mass with steel 7850 kg/m3: {m:.2f} kg (paper Table 1: 1375 kg, wheelset mass).
+# Total mass with steel 7850 kg/m3: {m:.2f} kg (paper Table 1: 1375 kg, wheelset mass); one wheel
+# (hub, web, rim) {mw:.1f} kg, one disc ring {md:.1f} kg.
 # Dimensions and sources:
 #  - wheel tread diameter 920 mm, R0 = 0.46 m: docs/modelling.md#wheelset-geometry (the paper gives none).
 #  - S1002 profile (UIC 510-2 / EN 13715), coefficients from reference-data/s1002_coefficients.md;
@@ -100,8 +163,7 @@ HEADER = """# railvv reference wheelset: high-speed trailer wheelset, solid axle
 #    standard-gauge wheelset dimensions (EN 13715 taping line, EN 13260 back-to-back).
 #  - rim width 135 mm (EN 13262 / UIC 812-3 standard rim for S1002), radial rim thickness 75 mm
 #    under the taping line (new wheel; 920 mm new, 840-860 mm wear limit).
-#  - web: conical, 40 mm thick at the hub, 26 mm at the rim, the typical light monobloc web
-#    thickness (EN 13979-1 wheel design range); real light webs are curved: modelled straight.
+{web_lines}
 #  - hub: 290 mm outer diameter, 175 mm long, bore = wheel seat 198 mm.
 #  - axle (solid, EN 13103 high-speed trailer proportions): journals 130 mm dia., 190 mm long,
 #    centres at +-1.000 m (2000 mm journal spacing, axle-box seats); dust-guard seats 165 mm;
@@ -116,8 +178,29 @@ HEADER = """# railvv reference wheelset: high-speed trailer wheelset, solid axle
 # Exact polygon integrals (steel 7850): mass {m:.3f} kg, I_axle {iyy:.3f} kg m2, I_diam {ixx:.3f} kg m2.
 y_m,r_m"""
 
-with open("trailer_920_s1002.csv", "w") as f:
-    f.write(HEADER.format(m=m, d=DISC_RING_R * 2000, iyy=2*math.pi*RHO*I['r3'],
-                          ixx=2*math.pi*RHO*(I['ry2'] + I['r3']/2)) + "\n")
-    for y, r in pts:
-        f.write(f"{y:.6f},{r:.6f}\n")
+def write(file, d):
+    ring = disc_ring_radius(d)
+    pts = polygon(d, ring)
+    I = integrals(pts)
+    m = 2 * math.pi * RHO * I['r']
+    iyy, ixx = 2 * math.pi * RHO * I['r3'], 2 * math.pi * RHO * (I['ry2'] + I['r3'] / 2)
+    md = math.pi * RHO * DISC_RING_T * (ring ** 2 - DISC_BORE_R ** 2)
+    mw = wheel_mass(d)
+    slope = 1.5 * (d["y_rim"] - d["y_hub"]) / (R_RIM - HUB_R) if d["web"] != "conical" else \
+        (d["y_rim"] - d["y_hub"]) / (R_RIM - HUB_R)
+    t_mid = 0.5 * (d["t_hub"] + d["t_rim"]) / math.sqrt(1 + slope ** 2)
+    web_lines = d["web_lines"].format(y_hub=d["y_hub"], y_rim=d["y_rim"], off=1000 * abs(d["y_hub"] - d["y_rim"]),
+                                      t_hub_mm=1000 * d["t_hub"], t_rim_mm=1000 * d["t_rim"], t_mid_mm=1000 * t_mid,
+                                      segments=d["segments"])
+    print(f"{file}: mass {m:.3f} kg (wheel {mw:.1f} kg, disc ring {md:.1f} kg, ring diameter {2000 * ring:.2f} mm),"
+          f" y_c {I['ry'] / I['r']:.2e} m, I_yy {iyy:.3f} kg m2, I_xx {ixx:.3f} kg m2, {len(pts)} rows")
+    with open(file, "w") as f:
+        f.write(HEADER.format(title=d["title"], web_lines=web_lines, m=m, mw=mw, md=md, d=ring * 2000, iyy=iyy,
+                              ixx=ixx) + "\n")
+        for y, r in pts:
+            f.write(f"{y:.6f},{r:.6f}\n")
+
+
+if __name__ == "__main__":
+    for file, d in DESIGNS.items():
+        write(file, d)

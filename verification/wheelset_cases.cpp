@@ -66,9 +66,9 @@ std::array<SectionRun, 2> with_light_section(const harness::CaseContext& ctx, co
   return {SectionRun{"", o}, SectionRun{"light_", std::move(light)}};
 }
 
-// Which section a note or table of a run is about.
+// Which section a note or table of a run is about: its file's name.
 std::string section_label(const SectionRun& run) {
-  return run.prefix.empty() ? "Configured section: " : "Light-design section: ";
+  return run.options.section.filename().string() + ": ";
 }
 
 std::string fmt(double v, int precision = 6) {
@@ -252,53 +252,55 @@ void add_mode_shape_figures(harness::Outcome& out, const ModalBasis& b, const ge
 }
 
 // 2. Rigid-body modes: near-zero eigenvalues, exact rigid motions, no strain energy.
+void rigid_modes_checks(harness::Outcome& out, const SectionRun& run, const std::filesystem::path& cache_dir) {
+  const auto ws = WheelsetModel::build(run.options, cache_dir);
+  const ModalBasis& b = ws.basis();
+  const double f1 = b.first_elastic_Hz();
+  double worst_f = 0.0, worst_energy = 0.0;
+  for (const auto& h : b.shapes) {
+    if (!h.rigid) continue;
+    worst_f = std::max(worst_f, std::abs(h.solver_frequency_Hz) / f1);
+    const Eigen::SparseMatrix<double> K = harmonic_matrices(b.mesh, b.material, h.n).K;
+    const Eigen::VectorXd abs_a = h.amplitude.cwiseAbs();
+    const Eigen::SparseMatrix<double> abs_K = K.cwiseAbs();
+    worst_energy = std::max(worst_energy, std::abs(h.amplitude.dot(K * h.amplitude)) / abs_a.dot(abs_K * abs_a));
+    out.report(run.prefix + "solver_rigid_n" + std::to_string(h.n) + "_Hz", h.solver_frequency_Hz, "Hz");
+  }
+  out.measure(run.prefix + "max_rigid_to_first_elastic_ratio", worst_f);
+  out.measure(run.prefix + "max_rigid_strain_energy_ratio", worst_energy);
+  // Each unit rigid motion psi_k minus its projection on the rigid modes, in the mass norm.
+  const double yc = ws.section().integrals(b.material.density_kg_per_m3).centre_y_m;
+  const FieldSet psi = rigid_motions(b.mesh, yc);
+  const FieldSet modes = mode_fields(b);
+  const Eigen::MatrixXd T = ModalIntegrator(b.mesh, b.material.density_kg_per_m3, modes, psi).integrate({});
+  double worst_residual = 0.0, worst_elastic = 0.0;
+  for (int k = 0; k < psi.size(); ++k) {
+    const auto M = harmonic_matrices(b.mesh, b.material, psi.n[k]).M;
+    Eigen::VectorXd res = psi.amplitude.col(psi.column[k]);
+    const double norm2 = res.dot(M * res);
+    double leak = 0.0;
+    for (int i = 0; i < modes.size(); ++i) {
+      const bool same = modes.n[i] == psi.n[k] && (psi.n[k] == 0 || modes.s[i] == psi.s[k]);
+      if (b.modes[i].rigid && same) res -= T(i, k) * modes.amplitude.col(modes.column[i]);
+      else if (b.modes[i].rigid) leak += T(i, k) * T(i, k);
+      else worst_elastic = std::max(worst_elastic, std::abs(T(i, k)) / std::sqrt(norm2));
+    }
+    worst_residual = std::max(worst_residual, std::sqrt((res.dot(M * res) + leak) / norm2));
+  }
+  out.measure(run.prefix + "max_rigid_motion_residual", worst_residual);
+  out.measure(run.prefix + "max_elastic_rigid_coupling", worst_elastic);
+  out.report(run.prefix + "first_elastic_Hz", f1, "Hz");
+  out.note(section_label(run) + "modes below 500 Hz on the default mesh (" + b.mesh.summary() + ").");
+  if (!run.prefix.empty()) return;  // the figures show the configured wheelset
+  out.add_figure(first_elastic_modes_figure(b, ws.section(), 4));
+  add_mode_shape_figures(out, b, ws.section());
+}
+
 harness::Outcome rigid_modes(const harness::CaseContext& ctx) {
   harness::Outcome out;
   WheelsetOptions configured = configured_options(ctx, "verification/wheelset/rigid-modes");
   configured.max_frequency_Hz = 500.0;  // the first elastic modes of each family (figures below)
-  for (const SectionRun& run : with_light_section(ctx, configured)) {
-    const auto ws = WheelsetModel::build(run.options, ctx.cache_dir);
-    const ModalBasis& b = ws.basis();
-    const double f1 = b.first_elastic_Hz();
-    double worst_f = 0.0, worst_energy = 0.0;
-    for (const auto& h : b.shapes) {
-      if (!h.rigid) continue;
-      worst_f = std::max(worst_f, std::abs(h.solver_frequency_Hz) / f1);
-      const Eigen::SparseMatrix<double> K = harmonic_matrices(b.mesh, b.material, h.n).K;
-      const Eigen::VectorXd abs_a = h.amplitude.cwiseAbs();
-      const Eigen::SparseMatrix<double> abs_K = K.cwiseAbs();
-      worst_energy = std::max(worst_energy, std::abs(h.amplitude.dot(K * h.amplitude)) / abs_a.dot(abs_K * abs_a));
-      out.report(run.prefix + "solver_rigid_n" + std::to_string(h.n) + "_Hz", h.solver_frequency_Hz, "Hz");
-    }
-    out.measure(run.prefix + "max_rigid_to_first_elastic_ratio", worst_f);
-    out.measure(run.prefix + "max_rigid_strain_energy_ratio", worst_energy);
-    // Each unit rigid motion psi_k minus its projection on the rigid modes, in the mass norm.
-    const double yc = ws.section().integrals(b.material.density_kg_per_m3).centre_y_m;
-    const FieldSet psi = rigid_motions(b.mesh, yc);
-    const FieldSet modes = mode_fields(b);
-    const Eigen::MatrixXd T = ModalIntegrator(b.mesh, b.material.density_kg_per_m3, modes, psi).integrate({});
-    double worst_residual = 0.0, worst_elastic = 0.0;
-    for (int k = 0; k < psi.size(); ++k) {
-      const auto M = harmonic_matrices(b.mesh, b.material, psi.n[k]).M;
-      Eigen::VectorXd res = psi.amplitude.col(psi.column[k]);
-      const double norm2 = res.dot(M * res);
-      double leak = 0.0;
-      for (int i = 0; i < modes.size(); ++i) {
-        const bool same = modes.n[i] == psi.n[k] && (psi.n[k] == 0 || modes.s[i] == psi.s[k]);
-        if (b.modes[i].rigid && same) res -= T(i, k) * modes.amplitude.col(modes.column[i]);
-        else if (b.modes[i].rigid) leak += T(i, k) * T(i, k);
-        else worst_elastic = std::max(worst_elastic, std::abs(T(i, k)) / std::sqrt(norm2));
-      }
-      worst_residual = std::max(worst_residual, std::sqrt((res.dot(M * res) + leak) / norm2));
-    }
-    out.measure(run.prefix + "max_rigid_motion_residual", worst_residual);
-    out.measure(run.prefix + "max_elastic_rigid_coupling", worst_elastic);
-    out.report(run.prefix + "first_elastic_Hz", f1, "Hz");
-    out.note(section_label(run) + "modes below 500 Hz on the default mesh (" + b.mesh.summary() + ").");
-    if (!run.prefix.empty()) continue;  // the figures show the configured wheelset
-    out.add_figure(first_elastic_modes_figure(b, ws.section(), 4));
-    add_mode_shape_figures(out, b, ws.section());
-  }
+  for (const SectionRun& run : with_light_section(ctx, configured)) rigid_modes_checks(out, run, ctx.cache_dir);
   out.note("The solver's six near-zero eigenpairs are replaced by the exact rigid fields, mass-orthonormalised; the "
            "elastic modes are M-orthogonalised against them.");
   return out;

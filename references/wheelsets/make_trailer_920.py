@@ -186,6 +186,7 @@ def write(file, d):
     iyy, ixx = 2 * math.pi * RHO * I['r3'], 2 * math.pi * RHO * (I['ry2'] + I['r3'] / 2)
     md = math.pi * RHO * DISC_RING_T * (ring ** 2 - DISC_BORE_R ** 2)
     mw = wheel_mass(d)
+    # the centre line's slope dy/dr at mid-height (the cubic's steepest, 1.5 times the cone's)
     slope = 1.5 * (d["y_rim"] - d["y_hub"]) / (R_RIM - HUB_R) if d["web"] != "conical" else \
         (d["y_rim"] - d["y_hub"]) / (R_RIM - HUB_R)
     t_mid = 0.5 * (d["t_hub"] + d["t_rim"]) / math.sqrt(1 + slope ** 2)

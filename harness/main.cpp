@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   railvv::harness::add_modes_command(app);
   railvv::harness::add_calibrate_command(app);
   railvv::harness::add_sweep_command(app, argc, argv);
+  railvv::harness::add_consistent_reading_command(app, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

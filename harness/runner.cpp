@@ -17,6 +17,7 @@
 #include "reports/number_format.hpp"
 #include "reports/plot.hpp"
 #include "reports/report.hpp"
+#include "uncertainty/consistent_reading_record.hpp"
 
 namespace railvv::harness {
 
@@ -108,6 +109,8 @@ BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
     baseline = reports::read_baseline(o.baseline);
     baseline->require_mode(o.quick);
   }
+  std::optional<uncertainty::ConsistentReadingRecord> consistent;
+  if (!o.consistent_reading.empty()) consistent = uncertainty::read_consistent_reading(o.consistent_reading);
   const std::vector<const Case*> selected = registry.select(o.only, o.quick);
   BenchSummary summary;
   summary.cases.resize(selected.size());
@@ -134,6 +137,9 @@ BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
         summary.cases, *baseline, o.regression_tolerance, [&](const std::string& id) {
           return std::any_of(all.begin(), all.end(), [&](const Case& c) { return c.id == id; });
         });
+  }
+  if (consistent) {
+    for (const std::string& line : uncertainty::attach_consistent_reading(summary.cases, *consistent)) std::cerr << "bench: " << line << "\n";
   }
   if (!o.report_dir.empty()) {
     for (const std::string& line : sweep::attach_sweep_figures(summary.cases, o.sweeps, o.report_dir)) {

@@ -39,6 +39,7 @@ struct RunOptions {
   std::filesystem::path user_deck;   // bench --deck: the user's configuration file; empty: none
   deck::Overrides configuration;     // that file's values (harness/user_deck.hpp)
   std::vector<std::filesystem::path> sweeps;  // finished sweeps whose figures join their case's section
+  std::filesystem::path consistent_reading;   // a `railvv consistent-reading --out` folder: its table joins its cases' sections
   std::filesystem::path baseline;    // results.json of an earlier run to compare with; empty: none
   double regression_tolerance = 1e-6;  // relative (reports/regression.hpp)
   ProgressOptions progress = ProgressOptions::for_stderr();

@@ -1,6 +1,6 @@
 // Bands under uncertainty: the input-range reader (references/validation/input_ranges.csv and its
-// errors), the study over a synthetic model (points, bands, swings, a failing point), and the
-// claims table that the report reads back.
+// errors), the study over a synthetic model (points, bands, swings, a failing point), the claims
+// table that the report reads back, and the consistent reading's search over an analytic model.
 #define BOOST_TEST_MODULE uncertainty
 #include <boost/test/unit_test.hpp>
 
@@ -13,6 +13,8 @@
 #include "support.hpp"
 #include "uncertainty/band_study.hpp"
 #include "uncertainty/claim_report.hpp"
+#include "uncertainty/consistent_reading.hpp"
+#include "uncertainty/consistent_reading_record.hpp"
 #include "uncertainty/input_ranges.hpp"
 
 namespace fs = std::filesystem;
@@ -199,6 +201,173 @@ BOOST_AUTO_TEST_CASE(inside_check_table_and_verdicts) {
   passing.status = harness::Status::pass;
   BOOST_TEST(reports::claim_verdict(passing, q) == "met");
   BOOST_TEST(contains(reports::claim_verdict(failing, std::nullopt), "not swept"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(consistent_reading)
+
+namespace {
+
+double number_of(const deck::Overrides& point, const std::string& key) {
+  for (const auto& o : point) {
+    if (o.key == key) return std::get<double>(o.value);
+  }
+  throw std::logic_error("no " + key);
+}
+
+std::string string_of(const deck::Overrides& point, const std::string& key) {
+  for (const auto& o : point) {
+    if (o.key == key) return std::get<std::string>(o.value);
+  }
+  throw std::logic_error("no " + key);
+}
+
+// An analytic model of two ranges and one reading: claims a = x + y (paper 1 +- 0.05) and
+// b = x - y (paper 0.2 +- 0.05) are met together only near x = 0.6, y = 0.4, and the claim c only
+// with form = "good" (1 against -20; paper 1 +- 1, so that the wrong reading misses by 20). The
+// model does not run for x > 0.95 (every claim unmeasured there). The nominal reading is far off.
+const std::vector<uncertainty::Claim> kClaims{{"m/case", "a", "-", 1.0, 0.05, false},
+                                              {"m/case", "b", "-", 0.2, 0.05, false},
+                                              {"m/case", "c", "-", 1.0, 1.0, true}};
+const std::vector<uncertainty::Factor> kFactors{uncertainty::Factor::parse("m.x_m=0:1"), uncertainty::Factor::parse("m.y_m=-1:2"),
+                                                uncertainty::Factor::parse("m.form=bad,good")};
+
+struct Model {
+  int calls = 0;
+  std::vector<uncertainty::ClaimValue> operator()(const deck::Overrides& point) {
+    ++calls;
+    const double x = number_of(point, "m.x_m"), y = number_of(point, "m.y_m");
+    if (x > 0.95) return std::vector<uncertainty::ClaimValue>(3, {false, 0.0, "no steady state"});
+    return {{true, x + y, ""}, {true, x - y, ""}, {true, string_of(point, "m.form") == "good" ? 1.0 : -20.0, ""}};
+  }
+};
+
+const std::vector<uncertainty::ClaimValue> kNominal{{true, 3.0, ""}, {true, 0.5, ""}, {true, 1.0, ""}};
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(miss_in_tolerances) {
+  const uncertainty::Claim c{"m/case", "q", "N", 10.0, 2.0, false};
+  BOOST_TEST(c.miss(11.5) == 0.0);
+  BOOST_TEST(c.miss(8.0) == 0.0);  // on the edge: met, as the check passes there
+  BOOST_TEST(c.miss(14.0) == 1.0);
+  BOOST_TEST(c.miss(4.0) == 2.0);
+  const uncertainty::Claim yes_no{"m/case", "q", "-", 1.0, 0.0, false};
+  BOOST_TEST(yes_no.miss(1.0) == 0.0);
+  BOOST_TEST(yes_no.miss(0.0) == 1.0);
+}
+
+BOOST_AUTO_TEST_CASE(finds_the_reading_that_meets_every_claim) {
+  uncertainty::ConsistentReadingOptions o;
+  o.lhs_points = 8;
+  o.local_evaluations = 60;
+  Model model;
+  const auto r = uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal);
+  // The nominal values are recorded, not recomputed: a = 3 misses by 2 / 0.05 - 1 = 39, b = 0.5 by 5.
+  BOOST_TEST(r.nominal().objective == 44.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(r.nominal().met() == 1);
+  BOOST_TEST(model.calls == static_cast<int>(r.evaluations.size()) - 1);
+  BOOST_TEST(model.calls <= 1 + o.lhs_points + o.local_evaluations);
+  const auto& b = r.best();
+  BOOST_TEST(b.objective == 0.0);
+  BOOST_TEST(b.met() == 3);
+  BOOST_TEST(uncertainty::to_string(b.stage) == std::string("local"));
+  BOOST_TEST(string_of(b.point, "m.form") == "good");
+  const double x = number_of(b.point, "m.x_m"), y = number_of(b.point, "m.y_m");
+  BOOST_TEST(std::abs(x + y - 1.0) <= 0.05);
+  BOOST_TEST(std::abs(x - y - 0.2) <= 0.05);
+  // It stopped at the first point that met every claim.
+  BOOST_TEST(r.local_result == "STOPVAL_REACHED");
+  BOOST_TEST(r.best_index == r.evaluations.size() - 1);
+  // The local stage kept the hypercube's best reading and moved only the ranges, within them.
+  int lhs = 0;
+  for (const auto& e : r.evaluations) {
+    lhs += e.stage == uncertainty::ReadingEvaluation::Stage::lhs;
+    if (e.stage != uncertainty::ReadingEvaluation::Stage::local) continue;
+    BOOST_TEST(string_of(e.point, "m.form") == "good");
+    BOOST_TEST((number_of(e.point, "m.y_m") >= -1.0 && number_of(e.point, "m.y_m") <= 2.0));
+  }
+  BOOST_TEST(lhs == o.lhs_points);
+}
+
+BOOST_AUTO_TEST_CASE(unmeasured_claims_and_the_hypercube_alone) {
+  uncertainty::ConsistentReadingOptions o;
+  o.lhs_points = 40;
+  o.local_algorithm = "none";
+  Model model;
+  const auto r = uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal);
+  BOOST_TEST(r.evaluations.size() == 41u);
+  BOOST_TEST(contains(r.local_result, "not run"));
+  int unmeasured = 0;
+  for (const auto& e : r.evaluations) {
+    if (e.values[0].measured) continue;
+    ++unmeasured;
+    BOOST_TEST(e.objective == 3 * o.unmeasured_miss);
+    BOOST_TEST(e.met() == 0);
+  }
+  BOOST_TEST(unmeasured == 2);  // x in the strata above 0.95: two of 40
+  BOOST_TEST(r.best().objective > 0.0);  // a hypercube alone does not meet claims this narrow
+  // The same seed gives the same points.
+  Model again;
+  const auto r2 = uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(again), kNominal);
+  BOOST_TEST(r2.best_index == r.best_index);
+  BOOST_TEST(r2.best().objective == r.best().objective);
+}
+
+BOOST_AUTO_TEST_CASE(bad_options_and_a_failing_evaluator) {
+  Model model;
+  uncertainty::ConsistentReadingOptions o;
+  o.local_algorithm = "GN_DIRECT";
+  BOOST_CHECK_EXCEPTION(uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal),
+                        std::invalid_argument, [](const std::exception& e) { return contains(e.what(), "local_algorithm 'GN_DIRECT'"); });
+  o = {};
+  o.initial_step = 0.0;
+  BOOST_CHECK_EXCEPTION(uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal),
+                        std::invalid_argument, [](const std::exception& e) { return contains(e.what(), "initial_step"); });
+  o = {};
+  BOOST_CHECK_THROW(uncertainty::search_consistent_reading(kFactors, {}, o, std::ref(model), {}), std::invalid_argument);
+  BOOST_TEST(model.calls == 0);
+  // An evaluator that throws in the local stage: its message comes through NLopt.
+  o.lhs_points = 2;
+  int calls = 0;
+  const auto throwing = [&](const deck::Overrides& p) {
+    if (++calls > 2) throw std::runtime_error("the model broke");
+    return model(p);
+  };
+  BOOST_CHECK_EXCEPTION(uncertainty::search_consistent_reading(kFactors, kClaims, o, throwing, kNominal), std::runtime_error,
+                        [](const std::exception& e) { return contains(e.what(), "the model broke"); });
+}
+
+BOOST_AUTO_TEST_CASE(record_round_trip) {
+  uncertainty::ConsistentReadingOptions o;
+  o.lhs_points = 8;
+  o.local_evaluations = 60;
+  Model model;
+  const auto r = uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal);
+  const fs::path dir = test::scratch_dir(kModule) / "consistent";
+  uncertainty::write_consistent_reading(r, dir, {{"command_line", "test"}});
+  const auto record = uncertainty::read_consistent_reading(dir);
+  BOOST_TEST(record.table.name == uncertainty::kConsistentReadingTable);
+  BOOST_TEST(record.table.rows.size() == 3u);
+  BOOST_TEST(record.table.rows[0][9] == "met");
+  BOOST_TEST(record.case_ids == std::vector<std::string>{"m/case"});
+  BOOST_TEST(contains(record.summary.at(2), "Claims met: 3 of 3 at the point (2 of the 2 that fail at the nominal reading"));
+  BOOST_TEST(fs::is_regular_file(dir / "consistent_reading.csv"));
+  // Into the report: the rows of each case go to that case's section, with the summary as notes.
+  std::vector<harness::CaseResult> results(2);
+  results[0].id = "other/case";
+  results[1].id = "m/case";
+  BOOST_TEST(uncertainty::attach_consistent_reading(results, record).empty());
+  BOOST_TEST(results[0].tables.empty());
+  BOOST_REQUIRE(results[1].tables.size() == 1u);
+  BOOST_TEST(results[1].tables[0].rows.size() == 3u);
+  BOOST_TEST(results[1].notes.size() == record.summary.size());
+  std::vector<harness::CaseResult> unrelated(1);
+  unrelated[0].id = "other/case";
+  BOOST_TEST(uncertainty::attach_consistent_reading(unrelated, record).size() == 1u);
+  BOOST_CHECK_EXCEPTION(uncertainty::read_consistent_reading(dir / "nothing"), std::runtime_error,
+                        [](const std::exception& e) { return contains(e.what(), "consistent_reading.json: not found"); });
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -39,6 +39,9 @@ void add_bench_command(CLI::App& app) {
   cmd->add_flag("!--no-figures", opts->figures, "Skip drawing figures");
   cmd->add_option("--sweep", opts->sweeps, "A finished sweep's folder (railvv sweep --out): its figures join its case's section")
       ->check(CLI::ExistingDirectory);
+  cmd->add_option("--consistent-reading", opts->consistent_reading,
+                  "A `railvv consistent-reading --out` folder: its table joins its cases' sections (a diagnostic)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--baseline", opts->baseline,
                   "results.json of an earlier run: list the quantities that moved (exit 1 on a regression)");
   cmd->add_option("--deck", opts->user_deck,

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <sstream>
+#include <tuple>
 
 #include "harness/case_result.hpp"
 #include "reports/claim_bands.hpp"
@@ -368,6 +370,40 @@ BOOST_AUTO_TEST_CASE(record_round_trip) {
   BOOST_TEST(uncertainty::attach_consistent_reading(unrelated, record).size() == 1u);
   BOOST_CHECK_EXCEPTION(uncertainty::read_consistent_reading(dir / "nothing"), std::runtime_error,
                         [](const std::exception& e) { return contains(e.what(), "consistent_reading.json: not found"); });
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The command's bad input, refused before any case runs (exit 2, the option named).
+BOOST_AUTO_TEST_SUITE(consistent_reading_command)
+
+namespace {
+
+std::pair<int, std::string> run_railvv(const std::string& args) {
+  const fs::path err = test::scratch_dir(kModule) / "stderr.txt";
+  const int rc = std::system((test::railvv_binary() + " " + args + " >/dev/null 2>" + err.string()).c_str());
+  std::ifstream in(err);
+  std::stringstream s;
+  s << in.rdbuf();
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, s.str()};
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(bad_input) {
+  const std::string out = " --out " + (test::scratch_dir(kModule) / "cr").string();
+  auto [rc, err] = run_railvv("consistent-reading" + out + " --cases 'nothing/*'");
+  BOOST_TEST(rc == 2);
+  BOOST_TEST(contains(err, "--cases 'nothing/*': no case left"));
+  std::tie(rc, err) = run_railvv("consistent-reading" + out + " --initial-step 0");
+  BOOST_TEST(rc == 2);
+  BOOST_TEST(contains(err, "initial_step"));
+  // bench --consistent-reading on a folder without a record: refused before any case runs.
+  std::tie(rc, err) = run_railvv("bench --only 'verification/contact/hertz' --no-figures --report " +
+                                 (test::scratch_dir(kModule) / "report").string() + " --consistent-reading " +
+                                 test::scratch_dir(kModule).string());
+  BOOST_TEST(rc == 2);
+  BOOST_TEST(contains(err, "consistent_reading.json: not found"));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -20,10 +20,14 @@ std::string reading_text(const deck::Override::Value& v) {
   return deck::Override{"", v, ""}.value_text();
 }
 
+// For people: numbers to 4 significant digits (the JSON keeps every digit).
 std::string point_text(const deck::Overrides& point) {
   if (point.empty()) return "the nominal reading (the decks as they are)";
   std::string s;
-  for (const auto& o : point) s += (s.empty() ? "" : ", ") + o.key + " = " + reading_text(o.value);
+  for (const auto& o : point) {
+    const auto* d = std::get_if<double>(&o.value);
+    s += (s.empty() ? "" : ", ") + o.key + " = " + (d ? reports::format_number(*d, 4) : reading_text(o.value));
+  }
   return s;
 }
 

@@ -1,6 +1,5 @@
 #include "uncertainty/consistent_reading_record.hpp"
 
-#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>

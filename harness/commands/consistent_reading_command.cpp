@@ -15,7 +15,6 @@
 #include "harness/runner.hpp"
 #include "harness/version.hpp"
 #include "model/deck/deck.hpp"
-#include "reports/number_format.hpp"
 #include "uncertainty/consistent_reading_record.hpp"
 #include "uncertainty/input_ranges.hpp"
 
@@ -70,8 +69,6 @@ class ClaimCases {
     for (std::size_t i : k) sorted.push_back(cases_[i]);
     cases_ = std::move(sorted);
   }
-
-  const std::vector<const Case*>& cases() const { return cases_; }
 
  private:
   bool applies(const std::string& key, const std::string& case_id) const {

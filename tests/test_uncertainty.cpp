@@ -3,6 +3,8 @@
 // table that the report reads back, and the consistent reading's search over an analytic model.
 #define BOOST_TEST_MODULE uncertainty
 #include <boost/test/unit_test.hpp>
+#include <boost/test/data/test_case.hpp>
+#include <boost/test/data/monomorphic.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -260,17 +262,29 @@ BOOST_AUTO_TEST_CASE(miss_in_tolerances) {
   BOOST_TEST(yes_no.miss(0.0) == 1.0);
 }
 
-BOOST_AUTO_TEST_CASE(finds_the_reading_that_meets_every_claim) {
+BOOST_DATA_TEST_CASE(finds_the_reading_that_meets_every_claim, boost::unit_test::data::make({"LN_BOBYQA", "LN_COBYLA"}), algorithm) {
   uncertainty::ConsistentReadingOptions o;
   o.lhs_points = 8;
   o.local_evaluations = 60;
+  o.local_algorithm = algorithm;
   Model model;
   const auto r = uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal);
   // The nominal values are recorded, not recomputed: a = 3 misses by 2 / 0.05 - 1 = 39, b = 0.5 by 5.
   BOOST_TEST(r.nominal().objective == 44.0, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(r.nominal().met() == 1);
   BOOST_TEST(model.calls == static_cast<int>(r.evaluations.size()) - 1);
-  BOOST_TEST(model.calls <= 1 + o.lhs_points + o.local_evaluations);
+  BOOST_TEST(model.calls <= o.lhs_points + o.local_evaluations);
+  // NLopt's start, the hypercube's best point, is not run again (its scaled copy differs by rounding only;
+  // COBYLA starts there, BOBYQA moves a start nearer a bound than its first step).
+  std::size_t best_lhs = 1;
+  for (std::size_t i = 1; i < r.evaluations.size(); ++i) {
+    if (r.evaluations[i].stage == uncertainty::ReadingEvaluation::Stage::lhs && r.evaluations[i].objective < r.evaluations[best_lhs].objective) best_lhs = i;
+  }
+  for (const auto& e : r.evaluations) {
+    if (e.stage != uncertainty::ReadingEvaluation::Stage::local) continue;
+    BOOST_TEST((std::abs(number_of(e.point, "m.x_m") - number_of(r.evaluations[best_lhs].point, "m.x_m")) > 1e-9 ||
+                std::abs(number_of(e.point, "m.y_m") - number_of(r.evaluations[best_lhs].point, "m.y_m")) > 1e-9));
+  }
   const auto& b = r.best();
   BOOST_TEST(b.objective == 0.0);
   BOOST_TEST(b.met() == 3);

@@ -165,7 +165,13 @@ ConsistentReading search_consistent_reading(const std::vector<Factor>& factors, 
       std::function<double(const std::vector<double>&)> objective;
       nlopt::opt* opt;
       std::exception_ptr error;
-    } ctx{[&](const std::vector<double>& x) { return run(ReadingEvaluation::Stage::local, to_point(x)).objective; }, &opt, nullptr};
+    } ctx{[&, start = x0](const std::vector<double>& x) {
+            // NLopt evaluates its start first: the hypercube's best point, already run (the cases
+            // are deterministic), whose readings its scaled copy would only round.
+            if (x == start) return r.evaluations[best_lhs].objective;
+            return run(ReadingEvaluation::Stage::local, to_point(x)).objective;
+          },
+          &opt, nullptr};
     opt.set_min_objective(
         [](const std::vector<double>& x, std::vector<double>&, void* data) -> double {
           auto* c = static_cast<Context*>(data);

@@ -23,7 +23,7 @@
 // point (its run threw: no steady state at a low friction) adds `unmeasured_miss`, so that the
 // search is steered away from where the model does not run, and the objective stays finite for
 // NLopt. The evaluator is called from one thread, one point at a time (it may run its own
-// cases on threads).
+// cases on threads); the local stage's start, the hypercube's best point, is not run again.
 #pragma once
 
 #include <cstdint>

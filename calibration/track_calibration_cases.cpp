@@ -37,7 +37,7 @@ struct SyntheticProblem {
 SyntheticProblem synthetic_problem(const harness::CaseContext& ctx) {
   SyntheticProblem p;
   p.deck_file = ctx.source_dir / "calibration" / "examples" / "track_calibration.toml";
-  const deck::Deck d = deck::Deck::load(p.deck_file);
+  const deck::Deck d = deck::Deck::load(p.deck_file, {}, ctx.source_dir);
   p.start = deck::read_model_inputs(d.root());
   p.options = deck::read_calibration(d.root(), p.start.track);
   p.truth = p.start.track;
@@ -157,7 +157,7 @@ harness::Outcome round_trip(const harness::CaseContext& ctx) {
   const std::filesystem::path fitted_file = dir / "fitted.toml";
   io::write_file_atomically(fitted_file, deck::fitted_deck_text(p.deck_file, r.fitted, r.fitted_ids(),
                                                                 "# round-trip case: fitted deck\n"));
-  const deck::Deck fitted_deck = deck::Deck::load(fitted_file);
+  const deck::Deck fitted_deck = deck::Deck::load(fitted_file, {}, ctx.source_dir);
   ModelInputs again = deck::read_model_inputs(fitted_deck.root());
   const track::Track model(again.track, again.curve, again.section);
   ModelInputs truth_inputs = p.start;

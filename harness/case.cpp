@@ -81,7 +81,7 @@ deck::Deck CaseContext::parse_deck(std::string_view text, const std::string& nam
   ++*decks_read;
   deck::Overrides all = configuration.empty() ? deck::Overrides{} : unset_keys(text, name, configuration, *kept_keys);
   all.insert(all.end(), overrides.begin(), overrides.end());
-  return deck::Deck::parse(text, name, all);
+  return deck::Deck::parse(text, name, all, source_dir);
 }
 
 void Outcome::measure(std::string quantity, double value) {

@@ -1,6 +1,6 @@
-// Helpers shared by the unit tests: the message of an expected exception, a cache folder per test
-// module, a scratch folder per test process for the files a test writes (removed when the module
-// ends), and the railvv binary run as a child process.
+// Helpers shared by the unit tests: the message of an expected exception, the built-in data files,
+// a cache folder per test module, a scratch folder per test process for the files a test writes
+// (removed when the module ends), and the railvv binary run as a child process.
 //
 // The cache folder is the one place that concurrent test processes (and two ctest runs at once)
 // share, on purpose: an entry is keyed by its inputs and written whole under a temporary name
@@ -9,6 +9,7 @@
 //
 //   BOOST_TEST(railvv::test::error_of([] { parse(bad); }).find("line 3") != std::string::npos);
 //   railvv::test::error_of<deck::DeckError>([] { ... });   // only that kind
+//   track::TrackOptions o;  o.rail_file = railvv::test::builtin_rail_file();   // no deck: say the file
 //   const auto model = CoupledModel::build(scenario, railvv::test::cache_dir("simulation"));
 //
 //   constexpr char kModule[] = "calibration";
@@ -34,6 +35,8 @@
 #include <string>
 #include <system_error>
 #include <vector>
+
+#include "model/deck/builtin_data.hpp"
 
 namespace railvv::test {
 
@@ -61,6 +64,11 @@ inline std::string environment_path(const char* name) {
 // The railvv binary under test, and the source tree (its references/ and tests/).
 inline std::string railvv_binary() { return environment_path("RAILVV_BINARY"); }
 inline std::filesystem::path source_dir() { return environment_path("RAILVV_SOURCE_DIR"); }
+
+// The built-in data under source_dir(), as a deck resolves it (model/deck/builtin_data.hpp), for the
+// option structs a test builds without a deck.
+inline std::filesystem::path builtin_rail_file() { return deck::builtin_rail_file(source_dir(), deck::kBuiltinRail); }
+inline std::filesystem::path kalker_table_file() { return deck::kalker_table_file(source_dir()); }
 
 inline std::filesystem::path cache_dir(const std::string& module) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / ("railvv-test-" + module + "-cache");

@@ -55,7 +55,8 @@ const FrequencyLimits kLimits{8000.0};
 
 ModelInputs table1_inputs() {
   ModelInputs in;
-  in.section = track::RailSection::builtin("UIC60");
+  in.track.rail_file = test::builtin_rail_file();
+  in.section = in.track.load_rail_section();
   return in;
 }
 
@@ -219,7 +220,8 @@ BOOST_AUTO_TEST_CASE(smeared_track_matches_continuous_beam) {
   constexpr int factor = 8;
   track::TrackOptions o = verification::track_cf::smeared_supports(factor);
   o.rail_modal_damping = 0.0;
-  const track::RailSection s = track::RailSection::builtin("UIC60");
+  o.rail_file = test::builtin_rail_file();
+  const track::RailSection s = o.load_rail_section();
   const track::Track tr(o, track::Curve{}, s);
   const DecayRate tdr(tr, track::ReceptanceDirection::vertical, 1);
   const double G = s.youngs_modulus_Pa / (2.0 * (1.0 + s.poisson_ratio));

@@ -34,7 +34,11 @@ BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 std::filesystem::path repo() { return deck::source_dir(); }
 
 const contact::ContactTable& default_table() {
-  static const contact::ContactTable t = contact::ContactTable::build(contact::ContactOptions{});
+  static const contact::ContactTable t = [] {
+    contact::ContactOptions o;
+    o.kalker_table_file = test::kalker_table_file();
+    return contact::ContactTable::build(o);
+  }();
   return t;
 }
 
@@ -238,7 +242,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(kalker)
 
 BOOST_AUTO_TEST_CASE(table_nodes_and_nu_interpolation) {
-  const auto k = contact::KalkerTable::load_default();
+  const auto k = contact::KalkerTable::load(test::kalker_table_file());
   // Nodes reproduce the table; nu = 0.3 reproduces the file's *_nu0.30_q columns.
   BOOST_TEST(k.at(0.1, 0.25).c11 == 3.31, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(k.at(1.0, 0.5).c23 == 1.63, boost::test_tools::tolerance(1e-12));
@@ -254,7 +258,7 @@ BOOST_AUTO_TEST_CASE(table_nodes_and_nu_interpolation) {
 }
 
 BOOST_AUTO_TEST_CASE(saturation_and_fastsim) {
-  const auto k = contact::KalkerTable::load_default();
+  const auto k = contact::KalkerTable::load(test::kalker_table_file());
   const double G = 210e9 / 2.6, mu = 0.3;
   const contact::EllipticContact c{6e-3, 4e-3, 80e3, k.at(1.5, 0.3)};
   // Small creepage: linear; large: mu N, along the creepage.

@@ -32,6 +32,7 @@ fs::path cache_dir() { return test::cache_dir("fast-path"); }
 // A curved track (different bay lengths on the two rails, shared sleeper index).
 track::Track curved_track(int sleepers, double max_frequency_Hz) {
   track::TrackOptions o;
+  o.rail_file = test::builtin_rail_file();
   o.sleepers = sleepers;
   o.max_frequency_Hz = max_frequency_Hz;
   track::Curve c;

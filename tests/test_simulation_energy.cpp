@@ -21,7 +21,9 @@ fs::path cache_dir() { return test::cache_dir("simulation"); }
 // The small fast scenario of tests/test_simulation.cpp (rigid wheelset, 20 bays, rail modes to
 // 2 kHz), standing, frictionless and undamped: a conservative system.
 simulation::Scenario conservative_scenario(bool rigid, contact::PenetrationIncrement penetration) {
-  simulation::Scenario s = verification::undamped_standing_scenario(harness::CaseContext{}, rigid, 20, 2000.0);
+  harness::CaseContext ctx;
+  ctx.source_dir = test::source_dir();
+  simulation::Scenario s = verification::undamped_standing_scenario(ctx, rigid, 20, 2000.0);
   s.contact.penetration = penetration;
   return s;
 }

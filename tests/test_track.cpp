@@ -26,13 +26,18 @@ using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
 BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 
 const RailSection& uic60() {
-  static const RailSection s = RailSection::builtin("UIC60");
+  static const RailSection s = [] {
+    TrackOptions o;
+    o.rail_file = test::builtin_rail_file();
+    return o.load_rail_section();
+  }();
   return s;
 }
 
 // A small track so that dense reference solves stay cheap.
 TrackOptions small_options(int sleepers = 8, double f_max = 3000.0) {
   TrackOptions o;
+  o.rail_file = test::builtin_rail_file();
   o.sleepers = sleepers;
   o.max_frequency_Hz = f_max;
   return o;
@@ -518,6 +523,7 @@ BOOST_AUTO_TEST_CASE(options_name_the_key) {
 
 BOOST_AUTO_TEST_CASE(cut_off_below_first_mode_names_the_key) {
   TrackOptions o;
+  o.rail_file = test::builtin_rail_file();
   o.max_frequency_Hz = 0.2;
   BOOST_CHECK_EXCEPTION(Track::build(o, Curve{}), std::invalid_argument,
                         [](const std::invalid_argument& e) {

@@ -293,7 +293,9 @@ BOOST_AUTO_TEST_CASE(contact_modes_over_the_ellipse_of_a_real_wheel) {
 }
 
 BOOST_AUTO_TEST_CASE(nominal_patches_are_the_tables_ellipses_at_the_wheel_load) {
-  const contact::ContactTable table = contact::ContactTable::build(contact::ContactOptions{});
+  contact::ContactOptions paper;
+  paper.kalker_table_file = test::kalker_table_file();
+  const contact::ContactTable table = contact::ContactTable::build(paper);
   const double load_N = 0.5 * 120e3, scale = std::cbrt(load_N / table.options().reference_load_N);
   const simulation::NominalContactPatches patches(table, geometry::Wheel::outer, load_N);
   // The centred wheelset's geometric point on the outer wheel.

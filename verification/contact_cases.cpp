@@ -11,6 +11,7 @@
 #include "model/contact/contact_table.hpp"
 #include "model/contact/creep_force.hpp"
 #include "model/contact/hertz.hpp"
+#include "model/deck/builtin_data.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/geometry/profile_io.hpp"
 #include "model/geometry/s1002.hpp"
@@ -34,8 +35,13 @@ std::string fixed(double v, int digits) {
   return s.str();
 }
 
-const ContactTable& paper_table() {
-  static const ContactTable table = ContactTable::build(contact::ContactOptions{});
+// Built once, under the root of the first case that asks: every case of a run shares one root.
+const ContactTable& paper_table(const std::filesystem::path& root) {
+  static const ContactTable table = [&] {
+    contact::ContactOptions o;
+    o.kalker_table_file = deck::kalker_table_file(root);
+    return ContactTable::build(o);
+  }();
   return table;
 }
 
@@ -194,7 +200,7 @@ struct BruteForce {
 };
 
 harness::Outcome geometry_case(const harness::CaseContext& ctx) {
-  const ContactTable& t = paper_table();
+  const ContactTable& t = paper_table(ctx.source_dir);
   const auto& rows = t.rows();
   const int n = static_cast<int>(rows.size());
   harness::Outcome out;
@@ -299,8 +305,8 @@ harness::Outcome geometry_case(const harness::CaseContext& ctx) {
 
 // --- 3. The jump of the contact point to the flange root ---------------------------------------
 
-harness::Outcome flange_jump(const harness::CaseContext&) {
-  const ContactTable& t = paper_table();
+harness::Outcome flange_jump(const harness::CaseContext& ctx) {
+  const ContactTable& t = paper_table(ctx.source_dir);
   const auto& rows = t.rows();
   harness::Outcome out;
   harness::Table jumps{"jumps", "Jumps of the outer wheel's geometric contact point (y > 0)",
@@ -478,14 +484,14 @@ harness::Outcome creep(const harness::CaseContext& ctx) {
 
 // --- 6. Equivalent conicity ---------------------------------------------------------------------
 
-harness::Outcome conicity(const harness::CaseContext&) {
+harness::Outcome conicity(const harness::CaseContext& ctx) {
   harness::Outcome out;
   // The method on a conical wheelset: dr = 2 lambda y must give lambda back.
   const double lambda = 0.2, dy = 5e-5;
   std::vector<double> dr;
   for (int k = 0; k <= 480; ++k) dr.push_back(2 * lambda * (-0.012 + k * dy));
   out.measure("conical_wheelset_conicity", contact::equivalent_conicity(-0.012, dy, dr, 0.75, 0.46, 0.003), lambda);
-  const ContactTable& t = paper_table();
+  const ContactTable& t = paper_table(ctx.source_dir);
   out.report("equivalent_conicity_3mm", contact::equivalent_conicity(t, 0.003), "-");
   harness::Figure fig{"conicity", "Equivalent conicity (EN 15302 definition), S1002 / UIC60 1:40 / 1435 / 1360",
                       "amplitude [mm]", "tan gamma_e [-]", harness::Figure::Axes::linear, {}, {}};

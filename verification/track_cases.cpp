@@ -33,7 +33,7 @@ struct ConfiguredTrack {
 
 ConfiguredTrack configured_track(const harness::CaseContext& ctx, const std::string& name) {
   TrackOptions o = deck::read_track(ctx.parse_deck("", name).root());
-  RailSection rail = o.rail == "UIC60" ? RailSection::builtin(o.rail) : RailSection::load(o.rail);
+  RailSection rail = o.load_rail_section();
   return {std::move(o), std::move(rail)};
 }
 

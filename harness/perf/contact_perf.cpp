@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "harness/perf.hpp"
+#include "model/deck/builtin_data.hpp"
 #include "model/contact/contact_forces.hpp"
 #include "model/contact/contact_table.hpp"
 
@@ -12,9 +13,10 @@ namespace railvv::harness {
 
 void add_contact_perf(PerfRegistry& registry) {
   registry.add({"contact/table", "Contact table, S1002 / UIC60 1:40, y = -12..12 mm step 0.05 mm, both wheels",
-                [](const PerfContext&) {
+                [](const PerfContext& ctx) {
                   PerfResult r;
-                  const contact::ContactOptions o;
+                  contact::ContactOptions o;
+                  o.kalker_table_file = deck::kalker_table_file(ctx.source_dir);
                   std::size_t rows = 0;
                   const double t = time_best_of(3, [&] { rows = contact::ContactTable::build(o).rows().size(); });
                   r.figures.push_back({"table build", t, "s", "<= 2 s", t <= 2.0});
@@ -22,9 +24,10 @@ void add_contact_perf(PerfRegistry& registry) {
                   return r;
                 }});
   registry.add({"contact/evaluation", "One contact evaluation, both wheels, all potential points (SHE)",
-                [](const PerfContext&) {
+                [](const PerfContext& ctx) {
                   PerfResult r;
-                  const contact::ContactOptions o;
+                  contact::ContactOptions o;
+                  o.kalker_table_file = deck::kalker_table_file(ctx.source_dir);
                   const auto table = contact::ContactTable::build(o);
                   contact::ContactOptions ofs = o;
                   ofs.creep_law = contact::CreepLaw::fastsim;

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "harness/perf.hpp"
+#include "model/deck/builtin_data.hpp"
 #include "model/track/coupled_receptance.hpp"
 #include "model/track/receptance_curve.hpp"
 #include "model/track/track.hpp"
@@ -11,9 +12,10 @@ namespace railvv::harness {
 
 void add_track_perf(PerfRegistry& registry) {
   registry.add({"track/build", "Track model of Table 1 built (both rails, modes to 8 kHz)",
-                [](const PerfContext&) {
+                [](const PerfContext& ctx) {
                   PerfResult r;
-                  const track::TrackOptions o;
+                  track::TrackOptions o;
+                  o.rail_file = deck::builtin_rail_file(ctx.source_dir, o.rail);
                   std::size_t modes = 0;
                   const double t = time_best_of(3, [&] {
                     const track::Track model = track::Track::build(o, track::Curve{});
@@ -25,11 +27,13 @@ void add_track_perf(PerfRegistry& registry) {
                   return r;
                 }});
   registry.add({"track/receptance", "1000-frequency receptance (10-3000 Hz), mid-span vertical",
-                [](const PerfContext&) {
+                [](const PerfContext& ctx) {
                   PerfResult r;
                   track::Curve curve;
                   curve.radius_m = 1000.0;
-                  const track::Track model = track::Track::build(track::TrackOptions{}, curve);
+                  track::TrackOptions table1;
+                  table1.rail_file = deck::builtin_rail_file(ctx.source_dir, table1.rail);
+                  const track::Track model = track::Track::build(table1, curve);
                   track::ReceptanceOptions o;
                   o.points = 1000;
                   const double t = time_best_of(3, [&] { track::receptance_curve(model, o); });

@@ -46,12 +46,13 @@ deck::Override integrator_override(const SweepOptions& o) {
 // the case lists: the deck's own errors, before any point runs.
 void check_overrides(const Case& c, const SweepOptions& o, const std::filesystem::path& source) {
   for (const std::string& file : c.decks) {
-    deck::read_scenario(deck::Deck::load(source / file, {integrator_override(o)}));
+    deck::read_scenario(deck::Deck::load(source / file, {integrator_override(o)}, source));
     for (const Factor& f : o.factors) {
       std::vector<deck::Override::Value> values = f.values;
       if (f.range) values = {f.range->lo, f.range->hi};
       for (const auto& v : values) {
-        deck::read_scenario(deck::Deck::load(source / file, {integrator_override(o), {f.key, v, "--vary " + f.key + "=" + f.spec_text()}}));
+        deck::read_scenario(
+            deck::Deck::load(source / file, {integrator_override(o), {f.key, v, "--vary " + f.key + "=" + f.spec_text()}}, source));
       }
     }
   }

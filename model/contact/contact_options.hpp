@@ -4,6 +4,7 @@
 // gauge) with the choices the paper leaves open (friction 0.3: docs/modelling.md#friction).
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "model/contact/creep_force.hpp"
@@ -46,6 +47,10 @@ struct ContactOptions {
   double lateral_step_m = 5e-5;
   double search_step_m = 1e-4;          // wheel sampling in the gap search (then refined)
   double min_prominence_m = 0.0;        // shallower gap minima merge with their neighbour
+
+  // Kalker's table (kalker.hpp): the deck gives the built-in one (model/deck/builtin_data.hpp); code
+  // without a deck must.
+  std::filesystem::path kalker_table_file;
 
   double shear_modulus_Pa() const { return youngs_modulus_Pa / (2.0 * (1.0 + poisson_ratio)); }
   std::string summary() const;

@@ -215,7 +215,10 @@ ContactTable ContactTable::build(const ContactOptions& o, Profile wheel, Profile
   t.options_ = o;
   t.pair_ = std::make_shared<geometry::WheelRailPair>(std::move(wheel), std::move(rail), o.layout,
                                                       o.search_step_m);
-  const KalkerTable kalker = KalkerTable::load_default();
+  if (o.kalker_table_file.empty()) {
+    throw std::invalid_argument("contact table: no Kalker table file (ContactOptions::kalker_table_file, set by the deck)");
+  }
+  const KalkerTable kalker = KalkerTable::load(o.kalker_table_file);
   const Builder b{o, *t.pair_, kalker, plane_strain_modulus(o.youngs_modulus_Pa, o.poisson_ratio)};
   t.y0_ = o.lateral_min_m;
   t.dy_ = o.lateral_step_m;

@@ -6,8 +6,6 @@
 
 #include <libfccp/csv.h>
 
-#include "model/deck/deck.hpp"
-
 namespace railvv::contact {
 
 namespace {
@@ -58,10 +56,6 @@ KalkerTable KalkerTable::load(const std::filesystem::path& csv) {
     }
   }
   return t;
-}
-
-KalkerTable KalkerTable::load_default() {
-  return load(deck::source_dir() / "references" / "contact" / "kalker_creep_coefficients.csv");
 }
 
 KalkerCoefficients KalkerTable::at(double a_over_b, double nu) const {

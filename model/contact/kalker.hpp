@@ -28,9 +28,8 @@ struct KalkerCoefficients {
 
 class KalkerTable {
  public:
+  // The shipped table is references/contact/kalker_creep_coefficients.csv (deck::kalker_table_file).
   static KalkerTable load(const std::filesystem::path& csv);
-  // The table shipped in references/contact/ (located through deck::source_dir()).
-  static KalkerTable load_default();
 
   // a_over_b > 0; nu in [0, 0.5].
   KalkerCoefficients at(double a_over_b, double nu) const;

@@ -118,8 +118,7 @@ calibration::ModelInputs read_model_inputs(Table root) {
   in.track = read_track(root);
   in.curve = read_curve(root);
   in.measurement = read_receptance(root);
-  in.section = in.track.rail == "UIC60" ? track::RailSection::builtin(in.track.rail)
-                                        : track::RailSection::load(in.track.rail);
+  in.section = in.track.load_rail_section();
   return in;
 }
 

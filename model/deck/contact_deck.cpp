@@ -2,11 +2,14 @@
 
 #include <cmath>
 
+#include "model/deck/builtin_data.hpp"
+
 namespace railvv::deck {
 
 contact::ContactOptions read_contact_options(Table root) {
   Table t = root.table("contact");
   contact::ContactOptions o;
+  o.kalker_table_file = kalker_table_file(t.data_root());
   o.wheel_profile = t.file_or_builtin("wheel_profile", o.wheel_profile, {"S1002"});
   o.rail_profile = t.file_or_builtin("rail_profile", o.rail_profile, {"UIC60"});
   o.wheel_profile_smoothing_m =

@@ -14,6 +14,7 @@ namespace railvv::deck {
 struct Table::Shared {
   toml::table document;
   std::filesystem::path file;
+  std::filesystem::path data_root;
   // Dotted key -> where its override came from, for messages (an override has no line).
   std::map<std::string, std::string, std::less<>> overridden;
 };
@@ -284,9 +285,11 @@ void apply(toml::table& document, const Override& o, const std::string& file) {
 
 }  // namespace
 
-Deck Deck::parse(std::string_view text, const std::string& source_name, const Overrides& overrides) {
+Deck Deck::parse(std::string_view text, const std::string& source_name, const Overrides& overrides,
+                 const std::filesystem::path& data_root) {
   auto shared = std::make_shared<Table::Shared>();
   shared->file = source_name;
+  shared->data_root = data_root;
   try {
     shared->document = toml::parse(text, source_name);
   } catch (const toml::parse_error& e) {
@@ -302,13 +305,16 @@ Deck Deck::parse(std::string_view text, const std::string& source_name, const Ov
   return Deck(std::move(shared));
 }
 
-Deck Deck::load(const std::filesystem::path& file, const Overrides& overrides) {
+Deck Deck::load(const std::filesystem::path& file, const Overrides& overrides,
+                const std::filesystem::path& data_root) {
   std::ifstream in(file);
   if (!in) throw DeckError(file.string() + ": cannot open the deck file");
   std::stringstream text;
   text << in.rdbuf();
-  return parse(text.str(), file.string(), overrides);
+  return parse(text.str(), file.string(), overrides, data_root);
 }
+
+const std::filesystem::path& Table::data_root() const { return shared_->data_root; }
 
 Table Deck::root() const { return Table(shared_, &shared_->document, ""); }
 
@@ -319,7 +325,7 @@ std::filesystem::path Deck::resolve(const std::string& value) const {
   if (p.is_absolute()) return p;
   const std::filesystem::path beside = shared_->file.parent_path() / p;
   if (std::filesystem::exists(beside)) return beside;
-  return source_dir() / p;
+  return shared_->data_root / p;
 }
 
 std::filesystem::path source_dir() {

@@ -12,7 +12,8 @@
 //   track.finish();                                            // unknown keys -> DeckError
 //
 // Defaults are those of the paper's Table 1 where it gives one; each part documents its own.
-// Relative file paths resolve against the deck's folder first, then the repository root.
+// Relative file paths resolve against the deck's folder first, then the deck's data root (the
+// repository root it was loaded under), where its built-in names are found too (builtin_data.hpp).
 //
 // Overrides set dotted keys over what the file says, before any part reads it (`railvv sweep`
 // varies a case's decks this way); the parts then check them like any other key, and their
@@ -117,6 +118,8 @@ class Table {
 
   // "[track.lateral]" for messages.
   const std::string& path() const { return path_; }
+  // The deck's data root (Deck::load), under which the readers find built-in data.
+  const std::filesystem::path& data_root() const;
   // "file:line:col" of a key, or "file" where the key is absent.
   std::string where(std::string_view key) const;
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
@@ -134,17 +137,26 @@ class Table {
   std::shared_ptr<std::set<std::string, std::less<>>> asked_;
 };
 
+// The default data root, the repository root (where references/ and validation/cases/ live):
+// $RAILVV_ROOT if set, else the source tree the binary was built from. Read by the command layer
+// and by Deck::load where no root is given; nothing below the deck reads it.
+std::filesystem::path source_dir();
+
 // A parsed deck file.
 class Deck {
  public:
   // Overrides that do not fit the document (a key below a value that is not a table, an empty
-  // key) are a DeckError naming the override.
-  static Deck load(const std::filesystem::path& file, const Overrides& overrides = {});
-  static Deck parse(std::string_view text, const std::string& source_name, const Overrides& overrides = {});
+  // key) are a DeckError naming the override. `data_root` is the repository root that relative
+  // paths fall back to and built-in names resolve under: the runner passes its own
+  // (CaseContext::source_dir), everything else the default.
+  static Deck load(const std::filesystem::path& file, const Overrides& overrides = {},
+                   const std::filesystem::path& data_root = source_dir());
+  static Deck parse(std::string_view text, const std::string& source_name, const Overrides& overrides = {},
+                    const std::filesystem::path& data_root = source_dir());
 
   Table root() const;
   const std::filesystem::path& file() const;
-  // Resolves a relative path against the deck's folder, then the repository root.
+  // Resolves a relative path against the deck's folder, then the data root.
   std::filesystem::path resolve(const std::string& value) const;
 
  private:
@@ -152,9 +164,5 @@ class Deck {
   explicit Deck(std::shared_ptr<Table::Shared> shared);
   std::shared_ptr<Table::Shared> shared_;
 };
-
-// The repository root (where references/ and validation/cases/ live): $RAILVV_ROOT if set,
-// else the source tree the binary was built from.
-std::filesystem::path source_dir();
 
 }  // namespace railvv::deck

@@ -1,13 +1,13 @@
 #include "model/deck/excitation_deck.hpp"
 
+#include "model/deck/builtin_data.hpp"
+
 namespace railvv::deck {
 
 namespace {
-// The built-in spectrum name and the file behind it.
-constexpr const char* kIso3095 = "ISO3095";
-std::filesystem::path spectrum_path(const std::string& value) {
-  return value == kIso3095 ? source_dir() / "references/excitation/iso3095_rail_roughness_limit.csv"
-                           : std::filesystem::path(value);
+// A spectrum key's value as a file: the built-in name's file under the deck's data root.
+std::filesystem::path spectrum_path(const Table& t, const std::string& value) {
+  return value == kIso3095 ? iso3095_spectrum_file(t.data_root()) : std::filesystem::path(value);
 }
 }  // namespace
 
@@ -29,7 +29,7 @@ excitation::ExcitationOptions read_excitation(Table root) {
   if (has_profile) {
     o.profile_file = t.required_file("profile");
   } else {
-    o.spectrum_file = spectrum_path(t.file_or_builtin("spectrum", kIso3095, {kIso3095}));
+    o.spectrum_file = spectrum_path(t, t.file_or_builtin("spectrum", kIso3095, {kIso3095}));
   }
   o.shortest_wavelength_m = t.number("shortest_wavelength_m", o.shortest_wavelength_m, Range::positive("m"));
   o.longest_wavelength_m = t.number("longest_wavelength_m", o.longest_wavelength_m, Range::positive("m"));
@@ -39,7 +39,7 @@ excitation::ExcitationOptions read_excitation(Table root) {
   o.random.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, std::numeric_limits<long>::max()));
   o.random.components_per_band = static_cast<int>(t.integer("components_per_band", 1, 1, 64));
   if (t.has("wheel_spectrum")) {
-    o.wheel_spectrum_file = spectrum_path(t.file_or_builtin("wheel_spectrum", kIso3095, {kIso3095}));
+    o.wheel_spectrum_file = spectrum_path(t, t.file_or_builtin("wheel_spectrum", kIso3095, {kIso3095}));
   }
   o.flat_length_m = t.number("flat_length_m", o.flat_length_m, Range::positive("m"));
   o.flat_angle_rad = t.number("flat_angle_rad", o.flat_angle_rad, Range::any("rad"));

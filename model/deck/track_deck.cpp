@@ -1,11 +1,14 @@
 #include "model/deck/track_deck.hpp"
 
+#include "model/deck/builtin_data.hpp"
+
 namespace railvv::deck {
 
 track::TrackOptions read_track(Table root) {
   track::TrackOptions o;
   Table t = root.table("track");
-  o.rail = t.file_or_builtin("rail", o.rail, {"UIC60"});
+  o.rail = t.file_or_builtin("rail", o.rail, {kBuiltinRail});
+  o.rail_file = o.rail == kBuiltinRail ? builtin_rail_file(t.data_root(), o.rail) : std::filesystem::path(o.rail);
   o.sleeper_spacing_m = t.number("sleeper_spacing_m", o.sleeper_spacing_m, Range::positive("m"));
   o.sleepers = static_cast<int>(t.integer("sleepers", o.sleepers, 2, 100000));
   o.sleeper_mass_kg = t.number("sleeper_mass_kg", o.sleeper_mass_kg, Range::positive("kg"));

@@ -7,7 +7,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "model/deck/deck.hpp"
 #include "model/parsing/parse_number.hpp"
 
 namespace railvv::track {
@@ -64,17 +63,6 @@ RailSection RailSection::load(const std::filesystem::path& file) {
     throw std::runtime_error(file.string() + ": 'poisson_ratio' must be < 0.5");
   if (s.centroid_above_foot_m >= s.height_m)
     throw std::runtime_error(file.string() + ": 'centroid_above_foot_m' must be below 'height_m'");
-  return s;
-}
-
-std::filesystem::path RailSection::builtin_file(const std::string& name) {
-  if (name == "UIC60") return deck::source_dir() / "references" / "rails" / "uic60_60E1.csv";
-  throw std::runtime_error("unknown built-in rail \"" + name + "\" (built-in: \"UIC60\")");
-}
-
-RailSection RailSection::builtin(const std::string& name) {
-  RailSection s = load(builtin_file(name));
-  s.name = name;
   return s;
 }
 

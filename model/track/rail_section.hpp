@@ -2,7 +2,8 @@
 // `key,value,unit,source` CSV such as references/rails/uic60_60E1.csv:
 //
 //   track::RailSection rail = track::RailSection::load(path);   // std::runtime_error: file + row
-//   track::RailSection uic60 = track::RailSection::builtin("UIC60");
+//
+// The built-in UIC60 is a file like any other here: the deck layer finds it (TrackOptions::rail_file).
 //
 // The rail axis is the section centroid; the offsets (foot, head, gauge point) are measured from it
 // along Z (up). The torsion axis is taken at the centroid (the shear-centre offset is not known).
@@ -35,10 +36,8 @@ struct RailSection {
   double head_top_offset_m() const { return height_m - centroid_above_foot_m; }  // z of the top
   double gauge_point_offset_m() const { return head_top_offset_m() - gauge_point_below_top_m; }
 
+  // Named after the file's stem.
   static RailSection load(const std::filesystem::path& file);
-  // "UIC60": references/rails/uic60_60E1.csv of the source tree.
-  static RailSection builtin(const std::string& name);
-  static std::filesystem::path builtin_file(const std::string& name);
   std::string summary() const;
 };
 

@@ -40,10 +40,7 @@ Track::Track(const TrackOptions& options, const Curve& curve, const RailSection&
 
 Track Track::build(const TrackOptions& options, const Curve& curve) {
   options.validate();
-  const bool builtin = options.rail == "UIC60";
-  RailSection section =
-      builtin ? RailSection::builtin(options.rail) : RailSection::load(options.rail);
-  return Track(options, curve, section);
+  return Track(options, curve, options.load_rail_section());
 }
 
 double Track::rail_length_factor(Side side) const {

@@ -48,6 +48,16 @@ void TrackOptions::validate() const {
                        "track.lateral.pad_roll_damping_Nms_per_rad");
 }
 
+RailSection TrackOptions::load_rail_section() const {
+  if (rail_file.empty()) {
+    throw std::invalid_argument("track.rail: no section file for rail \"" + rail +
+                                "\" (TrackOptions::rail_file, set by the deck)");
+  }
+  RailSection s = RailSection::load(rail_file);
+  if (rail != rail_file.string()) s.name = rail;
+  return s;
+}
+
 std::string TrackOptions::summary() const {
   std::ostringstream o;
   o << "track: rail " << rail << ", " << sleepers << " sleepers at " << sleeper_spacing_m

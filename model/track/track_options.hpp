@@ -6,8 +6,10 @@
 //
 //   track::TrackOptions o;            // Table 1
 //   o.sleepers = 140; o.validate();   // std::invalid_argument naming the deck key
+//   o.rail_file = deck::builtin_rail_file(root, o.rail);  // what a deck does for "UIC60"
 #pragma once
 
+#include <filesystem>
 #include <string>
 
 #include "model/track/rail_section.hpp"
@@ -34,7 +36,10 @@ struct LateralSupportOptions {
 enum class Table1Values { per_rail_seat, per_sleeper };
 
 struct TrackOptions {
-  std::string rail = "UIC60";          // built-in name or a rail section CSV
+  std::string rail = "UIC60";          // built-in name or a rail section CSV, as the deck names it
+  // The section file behind `rail` (model/deck/builtin_data.hpp resolves built-in names); the
+  // deck sets it, code without a deck must.
+  std::filesystem::path rail_file;
   double sleeper_spacing_m = 0.6;      // bay d on the track centre line
   int sleepers = 70;                   // N; cyclic length N*d
   double sleeper_mass_kg = 324.0;      // whole sleeper (vertical, lateral)
@@ -61,6 +66,9 @@ struct TrackOptions {
 
   // Throws std::invalid_argument naming the [track] key at fault.
   void validate() const;
+  // The section read from rail_file, named `rail` (the file's stem where `rail` is the file itself);
+  // std::invalid_argument without a rail_file, std::runtime_error from RailSection::load.
+  RailSection load_rail_section() const;
   std::string summary() const;
 };
 

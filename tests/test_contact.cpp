@@ -23,7 +23,7 @@
 using namespace railvv;
 using geometry::ProfileError;
 using geometry::ProfileKind;
-using geometry::Wheel;
+using geometry::Side;
 
 namespace {
 
@@ -302,7 +302,7 @@ BOOST_AUTO_TEST_CASE(symmetry_and_size) {
 BOOST_AUTO_TEST_CASE(interpolation_between_rows) {
   const auto& t = default_table();
   contact::WheelContactGeometry g;
-  t.interpolate(Wheel::outer, 0.002025, g);
+  t.interpolate(Side::outer, 0.002025, g);
   const auto& a = t.rows()[280].wheels[0];
   const auto& b = t.rows()[281].wheels[0];
   bool any = false;
@@ -312,7 +312,7 @@ BOOST_AUTO_TEST_CASE(interpolation_between_rows) {
     BOOST_TEST(g.points[i].gamma_rad == 0.5 * (a.points[i].gamma_rad + b.points[i].gamma_rad), boost::test_tools::tolerance(1e-12));
   }
   BOOST_TEST(any);
-  BOOST_CHECK_THROW(t.interpolate(Wheel::outer, 0.013, g), std::out_of_range);
+  BOOST_CHECK_THROW(t.interpolate(Side::outer, 0.013, g), std::out_of_range);
 }
 
 BOOST_AUTO_TEST_CASE(flange_contact_appears) {
@@ -340,7 +340,7 @@ BOOST_AUTO_TEST_CASE(pure_rolling_load_signs) {
   contact::ContactOptions o;
   const contact::ContactForceModel model(o);
   const contact::RunningConditions run{41.67, t.centred_rolling_radius_m(), 0.0, 0.75};
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     contact::WheelContactGeometry g;
     t.interpolate(w, 0.0, g);
     contact::PenetrationState pen;
@@ -371,20 +371,20 @@ BOOST_AUTO_TEST_CASE(yaw_and_curve_signs) {
   const contact::ContactForceModel model(o);
   const contact::RunningConditions run{41.67, t.centred_rolling_radius_m(), 0.0, 0.75};
   contact::WheelContactGeometry g;
-  t.interpolate(Wheel::inner, 0.0, g);
+  t.interpolate(Side::inner, 0.0, g);
   contact::WheelInput in;
   in.angle_of_attack_rad = 0.002;
   for (int i = 0; i < 3; ++i) in.points[i].penetration_m = g.points[i].active ? 80e-6 - g.points[i].delta_m : 0.0;
   contact::WheelForces with, without;
-  model.evaluate(Wheel::inner, g, in, run, with);
+  model.evaluate(Side::inner, g, in, run, with);
   in.angle_of_attack_rad = 0.0;
-  model.evaluate(Wheel::inner, g, in, run, without);
+  model.evaluate(Side::inner, g, in, run, without);
   BOOST_TEST(with.lateral_N < without.lateral_N);
   // In a curve at the centred position the outer wheel slips forward (xi_x = s/R > 0): its creep
   // force on the rail points forward.
   const contact::RunningConditions curve{41.67, t.centred_rolling_radius_m(), 1e-3, 0.75};
-  t.interpolate(Wheel::outer, 0.0, g);
-  model.evaluate(Wheel::outer, g, in, curve, with);
+  t.interpolate(Side::outer, 0.0, g);
+  model.evaluate(Side::outer, g, in, curve, with);
   BOOST_TEST(with.longitudinal_N > 0.0);
 }
 

@@ -134,11 +134,11 @@ BOOST_AUTO_TEST_CASE(wheel_roughness_is_periodic_on_the_circumference_and_its_ow
   const auto e = excitation::build_excitation(deck::read_excitation(t), 0.46);
   const double circumference = 2 * M_PI * 0.46;
   BOOST_TEST(e.wheel_profile().components().size() == 22u);
-  BOOST_TEST(e.wheel_profile().rms_m() == e.rail_profile(excitation::Rail::outer).rms_m(), tt::tolerance(0.02));
+  BOOST_TEST(e.wheel_profile().rms_m() == e.rail_profile(geometry::Side::outer).rms_m(), tt::tolerance(0.02));
   for (double s : {0.1, 1.3, 2.7}) {
     BOOST_TEST(std::abs(e.wheel_radial_deviation_m(s + 3 * circumference) - e.wheel_radial_deviation_m(s)) < 1e-12);
-    BOOST_TEST(e.wheel_radial_deviation_m(s) != e.rail_height_m(excitation::Rail::outer, s));
-    BOOST_TEST(e.wheel_radial_deviation_m(s) != e.rail_height_m(excitation::Rail::inner, s));
+    BOOST_TEST(e.wheel_radial_deviation_m(s) != e.rail_height_m(geometry::Side::outer, s));
+    BOOST_TEST(e.wheel_radial_deviation_m(s) != e.rail_height_m(geometry::Side::inner, s));
   }
   // Every wavelength a whole fraction of the circumference, inside its third-octave band.
   const auto iso = excitation::read_band_spectrum(kIso);
@@ -383,11 +383,11 @@ BOOST_AUTO_TEST_CASE(defaults_corrugation_and_random) {
   auto t = deck::Deck::parse("[excitation]\nkind = \"corrugation\"\n", "c.toml").root();
   const auto o = deck::read_excitation(t);
   const auto e = excitation::build_excitation(o, 0.46);
-  BOOST_TEST(e.rail_height_m(excitation::Rail::outer, 0.0) == 2.42e-6, tt::tolerance(1e-12));
+  BOOST_TEST(e.rail_height_m(geometry::Side::outer, 0.0) == 2.42e-6, tt::tolerance(1e-12));
   auto r = deck::Deck::parse("[excitation]\nkind = \"random\"\nseed = 3\n", "r.toml").root();
   const auto ro = deck::read_excitation(r);
   BOOST_TEST(ro.random.seed == 3u);
-  BOOST_TEST(excitation::build_excitation(ro, 0.46).rail_profile(excitation::Rail::inner).components().size() == 22u);
+  BOOST_TEST(excitation::build_excitation(ro, 0.46).rail_profile(geometry::Side::inner).components().size() == 22u);
 }
 
 BOOST_AUTO_TEST_CASE(errors_name_the_key) {

@@ -46,8 +46,8 @@ track::TrackState random_state(const track::Track& t, unsigned seed) {
   track::TrackState s;
   for (track::Side side : track::kSides) {
     const int m = t.rail(side).mode_count();
-    s.q[track::index_of(side)] = Eigen::VectorXd::NullaryExpr(m, [&] { return n(g); });
-    s.qdot[track::index_of(side)] = Eigen::VectorXd::NullaryExpr(m, [&] { return 1e2 * n(g); });
+    s.q[geometry::index(side)] = Eigen::VectorXd::NullaryExpr(m, [&] { return n(g); });
+    s.qdot[geometry::index(side)] = Eigen::VectorXd::NullaryExpr(m, [&] { return 1e2 * n(g); });
   }
   s.sleeper = Eigen::MatrixXd::NullaryExpr(3, t.sleepers(), [&] { return n(g); });
   s.sleeper_rate = Eigen::MatrixXd::NullaryExpr(3, t.sleepers(), [&] { return 1e2 * n(g); });
@@ -94,7 +94,7 @@ StationHarmonics station_harmonics(const track::Track& t, const track::BlochSupp
   const int N = t.sleepers();
   StationHarmonics h{Eigen::MatrixXd(9, N), Eigen::MatrixXd(9, N)};
   for (track::Side side : track::kSides) {
-    const int j = track::index_of(side);
+    const int j = geometry::index(side);
     const track::CyclicRail& rail = t.rail(side);
     for (track::Family f : track::kFamilies) {
       Eigen::ArrayXXd sums = Eigen::ArrayXXd::Zero(N, 4);  // A q (cos, sin), A qdot (cos, sin)
@@ -127,7 +127,7 @@ Eigen::VectorXd dense_generalised_forces(const track::Track& t, track::Side side
   track::ModeShapes phi(rail.mode_count());
   rail.shapes(x, phi);
   Eigen::VectorXd Q = phi.value.transpose() * load;
-  const Eigen::MatrixXd f = bloch.to_stations(F.middleRows(3 * track::index_of(side), 3));
+  const Eigen::MatrixXd f = bloch.to_stations(F.middleRows(3 * geometry::index(side), 3));
   for (int i = 0; i < t.sleepers(); ++i) {
     rail.shapes(i * rail.length_m() / t.sleepers(), phi);
     Q += phi.value.topRows(3).transpose() * f.col(i);
@@ -145,7 +145,7 @@ BOOST_AUTO_TEST_CASE(support_displacements_equal_the_dense_products) {
     const track::TrackState s = random_state(t, 7);
     const StationHarmonics h = station_harmonics(t, bloch, s);
     for (track::Side side : track::kSides) {
-      const int j = track::index_of(side);
+      const int j = geometry::index(side);
       BOOST_TEST(relative_difference(bloch.to_stations(h.U.middleRows(3 * j, 3)), dense.support_displacements(side, s.q[j])) < 1e-12);
       BOOST_TEST(relative_difference(bloch.to_stations(h.V.middleRows(3 * j, 3)), dense.support_displacements(side, s.qdot[j])) < 1e-12);
     }
@@ -166,7 +166,7 @@ BOOST_AUTO_TEST_CASE(support_forces_equal_the_dense_products) {
     for (int j = 0; j < 2; ++j) zero[j] = Eigen::VectorXd::Zero(s.q[j].size());
     const track::TrackRates r = dense.rates(s, zero);
     for (track::Side side : track::kSides) {
-      const int j = track::index_of(side);
+      const int j = geometry::index(side);
       const track::CyclicRail& rail = t.rail(side);
       // The dense rates less the free rail's own terms are the support forces.
       Eigen::VectorXd support = r.qddot[j];
@@ -202,7 +202,7 @@ BOOST_AUTO_TEST_CASE(implicit_support_forces_are_the_forces_at_the_end_of_the_st
   // forces) and on the sleepers.
   std::array<Eigen::VectorXd, 2> q_end, qdot_end;
   for (track::Side side : track::kSides) {
-    const int j = track::index_of(side);
+    const int j = geometry::index(side);
     const Eigen::VectorXd Q = dense_generalised_forces(t, side, bloch, 0.0, track::AxisVector::Zero(), F - F_old);
     q_end[j] = s.q[j] + rails[j].oscillators().position_ramp().matrix().cwiseProduct(Q);
     qdot_end[j] = s.qdot[j] + rails[j].oscillators().velocity_ramp().matrix().cwiseProduct(Q);
@@ -270,7 +270,7 @@ BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_th
   const track::AxisVector load0 = (track::AxisVector() << 1e3, -7e4, 12.0, -30.0, 5.0).finished();
   const track::AxisVector load1 = (track::AxisVector() << -2e3, -6e4, -8.0, 20.0, -4.0).finished();
   for (track::Side side : track::kSides) {
-    const int j = track::index_of(side);
+    const int j = geometry::index(side);
     const track::CyclicRail& rail = t.rail(side);
     simulation::FastRail fast(rail, side, bloch, h);
     fast.set_state(s.q[j], s.qdot[j]);
@@ -317,7 +317,7 @@ BOOST_AUTO_TEST_CASE(the_support_response_is_the_ramp_correction_at_the_sampled_
   std::normal_distribution<double> n(0.0, 1e3);
   const Eigen::MatrixXd dF = Eigen::MatrixXd::NullaryExpr(9, t.sleepers(), [&] { return n(g); });
   for (track::Side side : track::kSides) {
-    const int j = track::index_of(side);
+    const int j = geometry::index(side);
     const track::CyclicRail& rail = t.rail(side);
     simulation::FastRail fast(rail, side, bloch, 1.4e-5);
     fast.set_state(s.q[j], s.qdot[j]);
@@ -348,12 +348,12 @@ BOOST_AUTO_TEST_SUITE(implicit_contact)
 BOOST_AUTO_TEST_CASE(the_jacobian_is_the_force_models_derivative) {
   const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
   simulation::CoupledState s = simulation::solve_steady_state(model).state;
-  for (geometry::Wheel w : geometry::kWheels) {
-    const track::Side side = w == geometry::Wheel::outer ? track::Side::outer : track::Side::inner;
+  for (geometry::Side w : geometry::kSides) {
+    const track::Side side = w;
     const track::CyclicRail& rail = model.track().rail(side);
     track::ModeShapes shapes(rail.mode_count());
     rail.shapes(model.rail_position_m(w, s.t_s), shapes);
-    const int j = track::index_of(side);
+    const int j = geometry::index(side);
     const track::RailMotion motion = track::motion(shapes, s.track.q[j], s.track.qdot[j]);
     simulation::WheelRail at;
     simulation::ContactInputs inputs;

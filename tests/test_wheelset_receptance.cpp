@@ -297,17 +297,17 @@ BOOST_AUTO_TEST_CASE(nominal_patches_are_the_tables_ellipses_at_the_wheel_load) 
   paper.kalker_table_file = test::kalker_table_file();
   const contact::ContactTable table = contact::ContactTable::build(paper);
   const double load_N = 0.5 * 120e3, scale = std::cbrt(load_N / table.options().reference_load_N);
-  const simulation::NominalContactPatches patches(table, geometry::Wheel::outer, load_N);
+  const simulation::NominalContactPatches patches(table, geometry::Side::outer, load_N);
   // The centred wheelset's geometric point on the outer wheel.
   contact::WheelContactGeometry g;
-  table.interpolate(geometry::Wheel::outer, 0.0, g);
+  table.interpolate(geometry::Side::outer, 0.0, g);
   const contact::ContactPoint& c = g.points[contact::primary_point(g)];
   const ContactPatch at = patches.at(c.y_wheel_m);
   BOOST_TEST(at.a_m == scale * c.a_ref_m, boost::test_tools::tolerance(1e-9));
   BOOST_TEST(at.b_m == scale * c.b_ref_m, boost::test_tools::tolerance(1e-9));
   // By the section's y on the outer wheel: y = taping half distance + y_wheel.
   const double s_w = table.options().layout.taping_half_distance_m();
-  const ContactPatch by_y = patches.by_surface_y(geometry::Wheel::outer, s_w)(s_w + c.y_wheel_m);
+  const ContactPatch by_y = patches.by_surface_y(geometry::Side::outer, s_w)(s_w + c.y_wheel_m);
   BOOST_TEST(by_y.a_m == at.a_m);
   // A few-millimetre ellipse on the tread of a 920 mm wheel at 60 kN.
   BOOST_TEST(at.a_m > 3e-3);

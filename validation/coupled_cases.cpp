@@ -12,7 +12,7 @@
 
 namespace railvv::validation {
 
-using geometry::Wheel;
+using geometry::Side;
 
 namespace {
 
@@ -273,7 +273,7 @@ harness::Outcome table2_prediction(const harness::CaseContext& ctx) {
   }
   const auto& flex = steady[0].evaluation.wheels;
   const auto& rigid = steady[1].evaluation.wheels;
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const int j = geometry::index(w);
     const std::string name(geometry::name(w));
     out.measure(name + "_vertical_N", flex[j].forces.vertical_N);

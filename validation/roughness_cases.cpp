@@ -16,7 +16,7 @@ namespace railvv::validation {
 
 namespace {
 
-using geometry::Wheel;
+using geometry::Side;
 
 // Seeds 1..kSeeds, each giving both rails their own realisation of eq. (42). Five seeds is the
 // fewest whose spread of extremes says whether the paper's ratios are met rather than one draw's
@@ -32,7 +32,7 @@ constexpr double kLowestBand_Hz = 31.5, kHighestBand_Hz = 5000.0;
 
 struct RoughnessRun {
   simulation::Signals signals;
-  std::array<double, 2> steady_vertical_N{};           // by geometry::index(Wheel)
+  std::array<double, 2> steady_vertical_N{};           // by geometry::index(Side)
   std::array<std::vector<double>, 2> roughness_m;      // the rail's height under each wheel, per sample
   double real_time_factor = 0.0;
 };
@@ -66,12 +66,11 @@ std::vector<RoughnessRun> run_seeds(simulation::Scenario s, bool rigid, const ha
     RoughnessRun run;
     run.signals = r.signals;
     run.real_time_factor = r.real_time_factor();
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const int k = geometry::index(w);
       run.steady_vertical_N[k] = ss.evaluation.wheels[k].forces.vertical_N;
-      const auto rail = w == Wheel::outer ? excitation::Rail::outer : excitation::Rail::inner;
       for (double t : r.signals.time_s()) {
-        run.roughness_m[k].push_back(model.excitation().rail_height_m(rail, model.rail_position_m(w, t)));
+        run.roughness_m[k].push_back(model.excitation().rail_height_m(w, model.rail_position_m(w, t)));
       }
     }
     runs.push_back(std::move(run));
@@ -80,14 +79,14 @@ std::vector<RoughnessRun> run_seeds(simulation::Scenario s, bool rigid, const ha
   return runs;
 }
 
-std::string vertical(Wheel w) { return std::string(geometry::name(w)) + "_vertical_N"; }
+std::string vertical(Side w) { return std::string(geometry::name(w)) + "_vertical_N"; }
 
 // Extreme vertical force over the steady one: the maximum on the outer wheel, the minimum on
 // the inner (Section 5.2's "maximum dynamic force on the outer wheel", "minimum contact force
 // on the inner wheel").
-double extreme_over_steady(const RoughnessRun& run, Wheel w) {
+double extreme_over_steady(const RoughnessRun& run, Side w) {
   const auto f = settled(run.signals, run.signals[vertical(w)]);
-  const double extreme = w == Wheel::outer ? *std::max_element(f.begin(), f.end()) : *std::min_element(f.begin(), f.end());
+  const double extreme = w == Side::outer ? *std::max_element(f.begin(), f.end()) : *std::min_element(f.begin(), f.end());
   return extreme / run.steady_vertical_N[geometry::index(w)];
 }
 
@@ -164,7 +163,7 @@ harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun
   fig.y_label = component + " contact force on the rail [kN]";
   double lowest_kN = INFINITY;
   for (const auto* run : {&flexible, &rigid}) {
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const std::string channel = std::string(geometry::name(w)) + "_" + component + "_N";
       const std::string label = std::string(run == &flexible ? "flexible, " : "rigid, ") + std::string(geometry::name(w));
       fig.series.push_back(history(*run, run->signals[channel], label, 1e-3, 0.0));
@@ -180,7 +179,7 @@ harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun
       for (double v : z) peak_kN = std::max(peak_kN, kN_per_m * std::abs(v));
     }
     double offset_kN = std::floor(lowest_kN - peak_kN - 2.0);
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const std::string label = std::string(geometry::name(w)) + " rail roughness, 1 um = 0.5 kN, offset " + fixed(offset_kN, 0) + " kN";
       fig.series.push_back(history(flexible, flexible.roughness_m[geometry::index(w)], label, kN_per_m, offset_kN));
       offset_kN = std::floor(offset_kN - 2.0 * peak_kN - 2.0);
@@ -191,14 +190,14 @@ harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun
 
 // Figs. 8-9: band levels of the vertical force (dB re 1 kN) of both models and of the roughness
 // under the wheel (dB re 1 um), all against frequency.
-harness::Figure band_spectrum_figure(Wheel w, const std::vector<signal::Band>& bands, const std::vector<double>& flexible,
+harness::Figure band_spectrum_figure(Side w, const std::vector<signal::Band>& bands, const std::vector<double>& flexible,
                                      const std::vector<double>& flexible_added, const std::vector<double>& rigid,
                                      const std::vector<double>& roughness) {
   const std::string wheel(geometry::name(w));
   harness::Figure fig;
   fig.name = wheel + "_band_spectrum";
   fig.title = "Third-octave spectrum of the " + wheel + " vertical force, mean of " + std::to_string(kSeeds) +
-              " seeds (cf. Fig. " + (w == Wheel::inner ? "8" : "9") + ")";
+              " seeds (cf. Fig. " + (w == Side::inner ? "8" : "9") + ")";
   fig.x_label = "third-octave band [Hz]";
   fig.y_label = "force [dB re 1 kN], roughness [dB re 1 um]";
   fig.axes = harness::Figure::Axes::log_x;
@@ -219,7 +218,7 @@ harness::Figure band_spectrum_figure(Wheel w, const std::vector<signal::Band>& b
   return fig;
 }
 
-const std::vector<double>& vertical_of(const RoughnessRun& r, Wheel w) { return r.signals[vertical(w)]; }
+const std::vector<double>& vertical_of(const RoughnessRun& r, Side w) { return r.signals[vertical(w)]; }
 
 double peak_band_Hz(const std::vector<double>& levels, const std::vector<signal::Band>& bands) {
   return bands[std::max_element(levels.begin(), levels.end()) - levels.begin()].nominal();
@@ -229,10 +228,10 @@ double peak_band_Hz(const std::vector<double>& levels, const std::vector<signal:
 uncertainty::Quantities roughness_claims(const std::vector<RoughnessRun>& flexible, const std::vector<RoughnessRun>& rigid) {
   const auto bands = signal::third_octave_bands(kLowestBand_Hz, kHighestBand_Hz);
   uncertainty::Quantities q;
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     std::vector<double> ratios;
     for (const RoughnessRun& run : flexible) ratios.push_back(extreme_over_steady(run, w));
-    q[w == Wheel::outer ? "outer_max_over_steady" : "inner_min_over_steady"] = spread_of(ratios).mean;
+    q[w == Side::outer ? "outer_max_over_steady" : "inner_min_over_steady"] = spread_of(ratios).mean;
     const auto force = [w](const RoughnessRun& r) -> const std::vector<double>& { return vertical_of(r, w); };
     const auto lf = mean_band_levels(flexible, force, bands, 1e3);
     const auto lr = mean_band_levels(rigid, force, bands, 1e3);
@@ -266,7 +265,7 @@ std::vector<RoughnessRun> minus(const std::vector<RoughnessRun>& runs, const Rou
     const std::size_t n = std::min(r.signals.samples(), smooth.signals.samples());
     for (std::size_t i = 0; i < n; ++i) {
       d.signals.append_time(r.signals.time_s()[i]);
-      for (Wheel w : geometry::kWheels) d.signals.append(vertical(w), r.signals[vertical(w)][i] - smooth.signals[vertical(w)][i]);
+      for (Side w : geometry::kSides) d.signals.append(vertical(w), r.signals[vertical(w)][i] - smooth.signals[vertical(w)][i]);
     }
     out.push_back(std::move(d));
   }
@@ -288,18 +287,18 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
   std::array<std::vector<double>, 2> ratio_flexible, ratio_rigid;
   for (int k = 0; k < kSeeds; ++k) {
     std::vector<std::string> row{std::to_string(k + 1)};
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       ratio_flexible[geometry::index(w)].push_back(extreme_over_steady(flexible[k], w));
       ratio_rigid[geometry::index(w)].push_back(extreme_over_steady(rigid[k], w));
     }
     for (const auto* r : {&ratio_flexible, &ratio_rigid}) {
-      for (Wheel w : geometry::kWheels) row.push_back(fixed((*r)[geometry::index(w)].back(), 3));
+      for (Side w : geometry::kSides) row.push_back(fixed((*r)[geometry::index(w)].back(), 3));
     }
     per_seed.rows.push_back(std::move(row));
   }
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const int k = geometry::index(w);
-    const std::string quantity = w == Wheel::outer ? "outer_max_over_steady" : "inner_min_over_steady";
+    const std::string quantity = w == Side::outer ? "outer_max_over_steady" : "inner_min_over_steady";
     const Spread f = spread_of(ratio_flexible[k]), r = spread_of(ratio_rigid[k]);
     out.measure(quantity, claims.at(quantity));
     out.report(quantity + "_std", f.std, "-");
@@ -318,7 +317,7 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
     out.report("rigid_" + std::string(geometry::name(w)) + "_steady_vertical_N", rigid.front().steady_vertical_N[k], "N");
   }
 
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const int k = geometry::index(w);
     const std::string wheel(geometry::name(w));
     const auto force = [&](const RoughnessRun& r) -> const std::vector<double>& { return r.signals[vertical(w)]; };

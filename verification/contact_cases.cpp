@@ -25,7 +25,7 @@ namespace {
 
 using contact::ContactTable;
 using geometry::ProfileKind;
-using geometry::Wheel;
+using geometry::Side;
 constexpr double kPi = 3.14159265358979323846;
 
 std::string fixed(double v, int digits) {

@@ -133,8 +133,8 @@ double differing_samples(const simulation::Signals& a, const simulation::Signals
 
 // The three irregularities a model's excitation holds, as functions of the rolled distance.
 std::vector<std::pair<std::string, std::function<double(double)>>> irregularities(const excitation::Excitation& e) {
-  return {{"outer rail", [&e](double x) { return e.rail_height_m(excitation::Rail::outer, x); }},
-          {"inner rail", [&e](double x) { return e.rail_height_m(excitation::Rail::inner, x); }},
+  return {{"outer rail", [&e](double x) { return e.rail_height_m(geometry::Side::outer, x); }},
+          {"inner rail", [&e](double x) { return e.rail_height_m(geometry::Side::inner, x); }},
           {"wheel", [&e](double x) { return e.wheel_radial_deviation_m(x); }}};
 }
 

@@ -79,7 +79,7 @@ EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulati
   const int N = track.sleepers();
   Eigen::MatrixXd U(9, N);  // SupportStation coordinates at every sleeper
   for (track::Side side : track::kSides) {
-    const int j = track::index_of(side);
+    const int j = geometry::index(side);
     const track::CyclicRail& rail = track.rail(side);
     e.rail_kinetic_J += 0.5 * state.track.qdot[j].squaredNorm();
     for (int r = 0; r < rail.mode_count(); ++r) {
@@ -98,9 +98,9 @@ EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulati
   const simulation::PrimarySuspension& ps = model.scenario().suspension;
   const simulation::BoundaryConditions& bc = model.boundary();
   e.load_J = -model.inertial_force().dot(state.q);
-  for (geometry::Wheel w : geometry::kWheels) {
+  for (geometry::Side w : geometry::kSides) {
     const int j = geometry::index(w);
-    const bool outer = w == geometry::Wheel::outer;
+    const bool outer = w == geometry::Side::outer;
     const Eigen::Vector3d u = model.seat_displacement_m(w, state.q);
     const Eigen::Vector3d du = u - state.seat_reference[j];
     const double offset = outer ? bc.outer_longitudinal_offset_m : bc.inner_longitudinal_offset_m;
@@ -151,13 +151,13 @@ ContactPointMotion::ContactPointMotion(const simulation::CoupledModel& model)
 
 Eigen::Vector3d ContactPointMotion::relative_m(int j, const contact::ContactPoint& p, const Eigen::VectorXd& q,
                                                const track::TrackState& track, double t_s) const {
-  const geometry::Wheel w = static_cast<geometry::Wheel>(j);
+  const geometry::Side w = static_cast<geometry::Side>(j);
   const double sigma = geometry::side_sign(w);
   const int n = model_.wheelset_modes();
   Eigen::Matrix3Xd phi(3, n), L_phi(3, n);
   surface_[j].evaluate(sigma * (model_.scenario().contact.layout.taping_half_distance_m() + p.y_wheel_m), phi, L_phi);
-  const track::Side side = w == geometry::Wheel::outer ? track::Side::outer : track::Side::inner;
-  const int r = track::index_of(side);
+  const track::Side side = w;
+  const int r = geometry::index(side);
   const track::RailPoint rp = model_.track().point(side, model_.rail_position_m(w, t_s), model_.rail_offset_m(w, p.eta_m),
                                                    track.q[r], track.qdot[r], model_.rail_speed_m_s(w));
   return phi * q - rp.displacement_m;
@@ -171,7 +171,7 @@ double ContactPointMotion::energy_J(const simulation::CoupledState& before, cons
   const double t = 0.5 * (before.t_s + after.t_s);
   double source = 0.0;
   for (int j = 0; j < 2; ++j) {
-    const geometry::Wheel w = static_cast<geometry::Wheel>(j);
+    const geometry::Side w = static_cast<geometry::Side>(j);
     for (int i = 0; i < contact::kMaxContactPoints; ++i) {
       if (!eb.wheels[j].forces.points[i].in_contact || !ea.wheels[j].forces.points[i].in_contact) continue;
       const contact::ContactPoint& pb = eb.wheels[j].geometry.points[i];

@@ -9,10 +9,6 @@
 
 namespace railvv::verification {
 
-namespace {
-track::Side side_of(geometry::Wheel w) { return w == geometry::Wheel::outer ? track::Side::outer : track::Side::inner; }
-}  // namespace
-
 std::complex<double> ContactReceptances::vertical_force_per_m() const {
   const Eigen::VectorXcd c = cos_gamma.cast<std::complex<double>>();
   const Eigen::VectorXcd N = (wheel_m_per_N + contact_m_per_N + rail_m_per_N).partialPivLu().solve(c);
@@ -52,7 +48,7 @@ LinearContactCoupling::LinearContactCoupling(const simulation::CoupledModel& mod
   cos_gamma_.resize(P);
   std::vector<std::vector<track::AxisLoad>> loads(P);
   std::vector<track::AxisProbe> probes;
-  for (geometry::Wheel w : geometry::kWheels) {
+  for (geometry::Side w : geometry::kSides) {
     const int j = geometry::index(w);
     const double sigma = geometry::side_sign(w);
     const wheelset::PointModes seat = model.wheelset().sampler().axle_box(sigma * s.wheelset.axle_box_y_m);
@@ -68,10 +64,10 @@ LinearContactCoupling::LinearContactCoupling(const simulation::CoupledModel& mod
       Eigen::Matrix3Xd phi(3, n), L_phi(3, n);
       surface.evaluate(sigma * (s_w + p.y_wheel_m), phi, L_phi);
       load_.col(a).noalias() += phi.transpose() * normal;
-      loads[a].push_back(track::AxisLoad::force(side_of(w), x, offset, normal));
+      loads[a].push_back(track::AxisLoad::force(w, x, offset, normal));
       if (j == 0) {
         probe_.row(a) = normal.transpose() * phi;
-        probes.push_back(track::AxisProbe::displacement(side_of(w), x, offset, normal));
+        probes.push_back(track::AxisProbe::displacement(w, x, offset, normal));
         k_hertz_(a) = 1.5 * std::pow(p.hertz_C, 2.0 / 3.0) * std::cbrt(wr.forces.points[slots[a]].normal_N);
         cos_gamma_(a) = std::cos(p.gamma_rad);
       }

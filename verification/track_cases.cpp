@@ -362,7 +362,7 @@ harness::Outcome sleeper_passing(const harness::CaseContext& ctx) {
     const double F = -load_N * std::min(1.0, t / ramp_s);  // downwards on both rails, in phase
     std::array<Eigen::VectorXd, 2> Q;
     for (Side side : kSides)
-      Q[index_of(side)] = track.generalised_force(side, V * t * track.rail_length_factor(side),
+      Q[geometry::index(side)] = track.generalised_force(side, V * t * track.rail_length_factor(side),
                                                    {0.0, z_head}, {0.0, 0.0, F});
     dyn.step(s, dt, Q);
     if (t >= ramp_s + settle_s) {

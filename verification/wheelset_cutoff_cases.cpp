@@ -21,7 +21,7 @@
 namespace railvv::verification {
 namespace {
 
-using geometry::Wheel;
+using geometry::Side;
 constexpr const char* kDeck = "validation/cases/curve-corrugation.toml";
 constexpr std::array<double, 4> kCutOffs_Hz = {2000.0, 3000.0, 4300.0, 6000.0};
 // The run: the deck's start from the steady state, 0.05 s of it left out (as in
@@ -100,7 +100,7 @@ Point run_point(const harness::CaseContext& ctx, simulation::Scenario s, double 
   const wheelset::WheelsetModel& ws = model.wheelset();
   wheelset::TreadPoint tread = wheelset::tread_point(ws, +1, 0.0);
   if (patch) {
-    p.ellipse = simulation::NominalContactPatches(model.contact_table(), Wheel::outer, 0.5 * s.wheelset.axle_load_N).at(0.0);
+    p.ellipse = simulation::NominalContactPatches(model.contact_table(), Side::outer, 0.5 * s.wheelset.axle_load_N).at(0.0);
     tread.patch = p.ellipse;
   }
   Eigen::MatrixXd probe(2, ws.mode_count());
@@ -116,7 +116,7 @@ Point run_point(const harness::CaseContext& ctx, simulation::Scenario s, double 
   options.integrator = simulation::Integrator::fast;
   const simulation::SimulationResult r = simulation::simulate(model, steady.state, options);
   const double fs = r.signals.sample_rate_Hz();
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const auto v = after(r.signals, std::string(geometry::name(w)) + "_vertical_N", kSkip_s);
     p.p2p_N[geometry::index(w)] = peak_to_peak(v);
     p.harmonic_N[geometry::index(w)] = harmonic_amplitude(v, fs, f_corrugation);

@@ -33,7 +33,7 @@ void add_contact_table_command(CLI::App& app) {
            "top, both positive towards the field side\n";
     out << "y_m,wheel,point,gamma_rad,dR_m,y_wheel_m,y_rail_m,delta_m,a_m,b_m,hertz_C_N_per_m1.5,approach_m\n";
     for (const auto& row : table.rows()) {
-      for (geometry::Wheel w : geometry::kWheels) {
+      for (geometry::Side w : geometry::kSides) {
         for (const auto& p : row.wheels[geometry::index(w)].points) {
           if (!p.active) continue;
           out << row.y_m << "," << geometry::name(w) << "," << contact::to_string(p.kind) << ","

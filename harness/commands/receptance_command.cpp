@@ -71,7 +71,7 @@ void wheelset_receptance(const deck::Deck& d, const std::string& deck_file, cons
       const auto table = std::make_shared<const contact::ContactTable>(contact::ContactTable::build(s.contact));
       const double load_N = 0.5 * s.wheelset.axle_load_N, y_wheel = options.contact_y_m;
       options.patch = [table, load_N, y_wheel](int side) {
-        const geometry::Wheel w = side > 0 ? geometry::Wheel::outer : geometry::Wheel::inner;
+        const geometry::Side w = side > 0 ? geometry::Side::outer : geometry::Side::inner;
         return simulation::NominalContactPatches(*table, w, load_N).at(y_wheel);
       };
     }

@@ -40,7 +40,7 @@ void add_contact_perf(PerfRegistry& registry) {
                   std::array<contact::WheelForces, 2> f;
                   contact::PenetrationState::Displacements d;
                   d.fill(Eigen::Vector3d::Zero());
-                  for (geometry::Wheel w : geometry::kWheels) {
+                  for (geometry::Side w : geometry::kSides) {
                     table.interpolate(w, 0.0045, g[geometry::index(w)]);
                     pen[geometry::index(w)].reset(w, g[geometry::index(w)], d, 80e-6);
                     in[geometry::index(w)].angle_of_attack_rad = -1e-3;
@@ -52,7 +52,7 @@ void add_contact_perf(PerfRegistry& registry) {
                       // Sweep y and the vertical motion so that nothing is loop-invariant.
                       const double y = 0.0045 + 1e-4 * std::sin(1e-3 * i);
                       d[0].z() = d[1].z() = d[2].z() = -1e-7 * std::sin(3e-3 * i);
-                      for (geometry::Wheel w : geometry::kWheels) {
+                      for (geometry::Side w : geometry::kSides) {
                         const int k = geometry::index(w);
                         table.interpolate(w, y, g[k]);
                         pen[k].update(w, g[k], d);

@@ -13,7 +13,7 @@ constexpr double kPi = 3.14159265358979323846;
 
 double rolling_radius_difference(const ContactTable& table, int row) {
   const ContactTableRow& r = table.rows().at(row);
-  const int o = geometry::index(geometry::Wheel::outer), i = geometry::index(geometry::Wheel::inner);
+  const int o = geometry::index(geometry::Side::outer), i = geometry::index(geometry::Side::inner);
   return r.wheels[o].points[r.primary[o]].dR_m - r.wheels[i].points[r.primary[i]].dR_m;
 }
 

@@ -5,14 +5,14 @@
 
 namespace railvv::contact {
 
-using geometry::Wheel;
+using geometry::Side;
 
-Eigen::Vector3d normal_into_rail(Wheel wheel, double gamma) {
+Eigen::Vector3d normal_into_rail(Side wheel, double gamma) {
   const double sigma = geometry::side_sign(wheel);
   return {0.0, sigma * std::sin(gamma), -std::cos(gamma)};
 }
 
-Eigen::Vector3d lateral_tangent(Wheel wheel, double gamma) {
+Eigen::Vector3d lateral_tangent(Side wheel, double gamma) {
   const double sigma = geometry::side_sign(wheel);
   return {0.0, std::cos(gamma), sigma * std::sin(gamma)};
 }
@@ -24,7 +24,7 @@ ContactForceModel::ContactForceModel(const ContactOptions& o)
       law_(o.creep_law),
       fastsim_(o.fastsim_cells, o.fastsim_cells) {}
 
-void ContactForceModel::evaluate(Wheel wheel, const WheelContactGeometry& g, const WheelInput& in,
+void ContactForceModel::evaluate(Side wheel, const WheelContactGeometry& g, const WheelInput& in,
                                  const RunningConditions& run, WheelForces& out) const {
   const double sigma = geometry::side_sign(wheel);
   const double inv_v = 1.0 / run.speed_m_s;
@@ -64,7 +64,7 @@ void ContactForceModel::evaluate(Wheel wheel, const WheelContactGeometry& g, con
   out.vertical_N = out.on_wheel_N.z();
 }
 
-void PenetrationState::reset(Wheel wheel, const WheelContactGeometry& g,
+void PenetrationState::reset(Side wheel, const WheelContactGeometry& g,
                              const Displacements& rel, double approach_m) {
   (void)wheel;
   for (int i = 0; i < kMaxContactPoints; ++i) {
@@ -76,7 +76,7 @@ void PenetrationState::reset(Wheel wheel, const WheelContactGeometry& g,
   }
 }
 
-void PenetrationState::update(Wheel wheel, const WheelContactGeometry& g,
+void PenetrationState::update(Side wheel, const WheelContactGeometry& g,
                               const Displacements& rel, const Displacements* previous_at_these_points) {
   const Displacements& before = previous_at_these_points ? *previous_at_these_points : r_;
   double approach = -std::numeric_limits<double>::infinity();

@@ -10,10 +10,10 @@
 //                         options.layout.taping_half_distance_m()};
 //   PenetrationState pen;                                 // one per wheel, kept between steps
 //   WheelContactGeometry g;  WheelInput in;  WheelForces f;
-//   table.interpolate(Wheel::outer, y_rel, g);
+//   table.interpolate(Side::outer, y_rel, g);
 //   pen.update(g, relative_displacement);                 // eq. (38), or reset(...) at start
 //   for (int i = 0; i < kMaxContactPoints; ++i) in.points[i].penetration_m = pen.penetration(i);
-//   model.evaluate(Wheel::outer, g, in, run, f);          // f.vertical_N, f.lateral_N, ...
+//   model.evaluate(Side::outer, g, in, run, f);          // f.vertical_N, f.lateral_N, ...
 //
 // Directions of point i on a wheel of side sign sigma (frame.hpp), trajectory frame:
 //   normal into the rail  n = (0,  sigma sin(gamma), -cos(gamma))   (eq. 38's n_i)
@@ -75,13 +75,13 @@ struct WheelForces {
 };
 
 // Unit vectors of a point (see the header comment).
-Eigen::Vector3d normal_into_rail(geometry::Wheel wheel, double gamma_rad);
-Eigen::Vector3d lateral_tangent(geometry::Wheel wheel, double gamma_rad);
+Eigen::Vector3d normal_into_rail(geometry::Side wheel, double gamma_rad);
+Eigen::Vector3d lateral_tangent(geometry::Side wheel, double gamma_rad);
 
 class ContactForceModel {
  public:
   explicit ContactForceModel(const ContactOptions& options);
-  void evaluate(geometry::Wheel wheel, const WheelContactGeometry& geometry, const WheelInput& in,
+  void evaluate(geometry::Side wheel, const WheelContactGeometry& geometry, const WheelInput& in,
                 const RunningConditions& run, WheelForces& out) const;
 
  private:
@@ -101,12 +101,12 @@ class PenetrationState {
   using Displacements = std::array<Eigen::Vector3d, kMaxContactPoints>;
 
   // Every active point at approach_m - delta; `relative_displacement` is r_w - r_r at each point.
-  void reset(geometry::Wheel wheel, const WheelContactGeometry& g,
+  void reset(geometry::Side wheel, const WheelContactGeometry& g,
              const Displacements& relative_displacement, double approach_m);
   // Eq. (38). `previous_at_these_points` empty: the increment from the last update's own
   // relative displacements (PenetrationIncrement::paper); given: from those, the previous step's
   // deformation taken at this step's points (PenetrationIncrement::material_points).
-  void update(geometry::Wheel wheel, const WheelContactGeometry& g,
+  void update(geometry::Side wheel, const WheelContactGeometry& g,
               const Displacements& relative_displacement,
               const Displacements* previous_at_these_points = nullptr);
   double penetration(int i) const { return active_[i] ? p_[i] : 0.0; }

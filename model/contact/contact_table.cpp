@@ -18,7 +18,7 @@ namespace railvv::contact {
 using geometry::GapMinimum;
 using geometry::Profile;
 using geometry::ProfileKind;
-using geometry::Wheel;
+using geometry::Side;
 
 const char* to_string(PointKind kind) {
   switch (kind) {
@@ -236,7 +236,7 @@ ContactTable ContactTable::build(const ContactOptions& o, Profile wheel, Profile
     row.roll_rad = b.solve_roll(row.y_m);
     const double g0 = t.pair_->global_minimum(row.y_m, row.roll_rad).gap_m;
     row.centre_height_m = -g0;
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const double sigma = geometry::side_sign(w);
       const auto minima =
           t.pair_->contact_candidates(sigma * row.y_m, sigma * row.roll_rad, -g0, o.min_prominence_m);
@@ -264,7 +264,7 @@ ContactTable ContactTable::build(const ContactOptions& o, Profile wheel, Profile
   return t;
 }
 
-void ContactTable::interpolate(Wheel wheel, double y_m, WheelContactGeometry& out) const {
+void ContactTable::interpolate(Side wheel, double y_m, WheelContactGeometry& out) const {
   const double u = (y_m - y0_) * inv_dy_;
   const int last = static_cast<int>(rows_.size()) - 1;
   if (!(u >= -1e-9 && u <= last + 1e-9)) {

@@ -11,7 +11,7 @@
 //
 //   ContactTable table = ContactTable::build(options);          // 481 positions by default
 //   WheelContactGeometry g;
-//   table.interpolate(Wheel::outer, y_m, g);                    // no allocation
+//   table.interpolate(Side::outer, y_m, g);                    // no allocation
 //   for (int i = 0; i < g.count; ++i) if (g.points[i].active) ...
 //
 // Conventions (frame.hpp): y > 0 towards the outer rail; gamma > 0 when the contact normal on the
@@ -72,7 +72,7 @@ struct ContactTableRow {
   double y_m = 0.0;
   double roll_rad = 0.0;   // wheelset roll (about X_T) that keeps both wheels in contact
   double centre_height_m = 0.0;  // wheelset axle height above the rail tops
-  std::array<WheelContactGeometry, 2> wheels{};  // by index(Wheel)
+  std::array<WheelContactGeometry, 2> wheels{};  // by index(Side)
   std::array<int, 2> primary{};  // slot of the geometric contact point (delta = 0)
 };
 
@@ -83,7 +83,7 @@ class ContactTable {
   static ContactTable build(const ContactOptions& options, geometry::Profile wheel,
                             geometry::Profile rail);
 
-  void interpolate(geometry::Wheel wheel, double y_m, WheelContactGeometry& out) const;
+  void interpolate(geometry::Side wheel, double y_m, WheelContactGeometry& out) const;
   // Interpolated wheelset roll and axle height above the rail tops at which both wheels touch:
   // the rigid kinematics of the contact at lateral displacement y.
   double roll(double y_m) const;

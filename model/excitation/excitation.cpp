@@ -25,8 +25,8 @@ std::string ExcitationOptions::summary() const {
   return s.str();
 }
 
-double Excitation::rail_height_m(Rail rail, double x) const { return rail_profile(rail).height_m(x); }
-double Excitation::rail_slope(Rail rail, double x) const { return rail_profile(rail).slope(x); }
+double Excitation::rail_height_m(geometry::Side rail, double x) const { return rail_profile(rail).height_m(x); }
+double Excitation::rail_slope(geometry::Side rail, double x) const { return rail_profile(rail).slope(x); }
 
 double Excitation::wheel_radial_deviation_m(double s) const {
   return wheel_.height_m(s) + (drop_ ? drop_->deviation_m(s) : flat_ ? flat_->radial_deviation_m(s) : 0.0);

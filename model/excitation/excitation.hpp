@@ -19,6 +19,7 @@
 #include "model/excitation/random_roughness.hpp"
 #include "model/excitation/rolling_drop.hpp"
 #include "model/excitation/wheel_flat.hpp"
+#include "model/geometry/frame.hpp"
 
 namespace railvv::excitation {
 
@@ -26,7 +27,6 @@ enum class ExcitationKind { none, corrugation, random, wheel_flat };
 // What of a wheel flat reaches the contact: its radial deviation z at the nominal contact point
 // (the paper's reading) or the rolling drop of its outline over a rigid rail (RollingDrop).
 enum class FlatForm { radial_deviation, rolling_drop };
-enum class Rail { outer, inner };
 
 struct ExcitationOptions {
   ExcitationKind kind = ExcitationKind::none;
@@ -54,14 +54,14 @@ struct ExcitationOptions {
 
 class Excitation {
  public:
-  double rail_height_m(Rail rail, double x_m) const;
-  double rail_slope(Rail rail, double x_m) const;
+  double rail_height_m(geometry::Side rail, double x_m) const;
+  double rail_slope(geometry::Side rail, double x_m) const;
   // Radial deviation of the wheel's running surface at the contact point after rolling s metres
   // (both wheels in phase, as in the paper); with FlatForm::rolling_drop the flat's part is -D.
   double wheel_radial_deviation_m(double rolled_distance_m) const;
   double wheel_radial_slope(double rolled_distance_m) const;
 
-  const CosineProfile& rail_profile(Rail rail) const { return rail == Rail::outer ? outer_ : inner_; }
+  const CosineProfile& rail_profile(geometry::Side rail) const { return rail == geometry::Side::outer ? outer_ : inner_; }
   const CosineProfile& wheel_profile() const { return wheel_; }  // random wheel roughness (no flat)
   const std::optional<RoundedWheelFlat>& flat() const { return flat_; }
   const std::optional<RollingDrop>& rolling_drop() const { return drop_; }  // rolling_drop form only

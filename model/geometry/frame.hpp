@@ -1,4 +1,5 @@
-// The one place where the trajectory frame's axes and the wheel names are fixed for the project.
+// The one place where the trajectory frame's axes and the names of the two sides (wheels and rails)
+// are fixed for the project.
 //
 // Trajectory frame X_T Y_T Z_T (paper, Section 2): origin at the undeformed wheelset centre,
 // X_T forward (direction of travel), Z_T up (normal to the canted track plane), right-handed, so
@@ -24,19 +25,21 @@
 #pragma once
 
 #include <array>
-#include <string_view>
 
 namespace railvv::geometry {
 
-enum class Wheel { outer = 0, inner = 1 };
+// The two sides of the track, naming its wheels and its rails alike: the outer wheel runs on the
+// outer rail (track::Side and excitation's rails are this type).
+enum class Side { outer = 0, inner = 1 };
 
-inline constexpr std::array<Wheel, 2> kWheels = {Wheel::outer, Wheel::inner};
+inline constexpr std::array<Side, 2> kSides = {Side::outer, Side::inner};
 
-// +1 for the outer wheel (Y_T > 0), -1 for the inner one: eta = side_sign(w) * Y_T.
-constexpr double side_sign(Wheel w) { return w == Wheel::outer ? 1.0 : -1.0; }
+// +1 for the outer side (Y_T > 0), -1 for the inner one: eta = side_sign(w) * Y_T.
+constexpr double side_sign(Side s) { return s == Side::outer ? 1.0 : -1.0; }
 
-constexpr int index(Wheel w) { return static_cast<int>(w); }
+// 0 outer, 1 inner: the index of a side's entry in the per-side arrays.
+constexpr int index(Side s) { return static_cast<int>(s); }
 
-constexpr std::string_view name(Wheel w) { return w == Wheel::outer ? "outer" : "inner"; }
+constexpr const char* name(Side s) { return s == Side::outer ? "outer" : "inner"; }
 
 }  // namespace railvv::geometry

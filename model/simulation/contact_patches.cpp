@@ -6,7 +6,7 @@
 
 namespace railvv::simulation {
 
-NominalContactPatches::NominalContactPatches(const contact::ContactTable& table, geometry::Wheel wheel, double wheel_load_N) {
+NominalContactPatches::NominalContactPatches(const contact::ContactTable& table, geometry::Side wheel, double wheel_load_N) {
   const double scale = std::cbrt(wheel_load_N / table.options().reference_load_N);
   for (const contact::ContactTableRow& row : table.rows())
     for (const contact::ContactPoint& p : row.wheels[geometry::index(wheel)].points)
@@ -24,7 +24,7 @@ wheelset::ContactPatch NominalContactPatches::at(double y_wheel_m) const {
   return (y_wheel_m - lo->y_wheel_m <= hi->y_wheel_m - y_wheel_m) ? lo->patch : hi->patch;
 }
 
-wheelset::PatchAt NominalContactPatches::by_surface_y(geometry::Wheel wheel, double taping_half_distance_m) const {
+wheelset::PatchAt NominalContactPatches::by_surface_y(geometry::Side wheel, double taping_half_distance_m) const {
   const double sigma = geometry::side_sign(wheel);
   return [self = *this, sigma, taping_half_distance_m](double y_m) { return self.at(sigma * y_m - taping_half_distance_m); };
 }

@@ -2,9 +2,9 @@
 // (model/wheelset/contact_patch.hpp): the contact table's semi-axes at a nominal wheel load, by
 // position on the wheel.
 //
-//   NominalContactPatches patches(table, Wheel::outer, 0.5 * axle_load_N);
+//   NominalContactPatches patches(table, Side::outer, 0.5 * axle_load_N);
 //   ContactPatch p = patches.at(y_wheel_m);        // the table's contact point nearest y_wheel
-//   wheelset::PatchAt f = patches.by_surface_y(Wheel::outer, taping_half_distance_m);
+//   wheelset::PatchAt f = patches.by_surface_y(Side::outer, taping_half_distance_m);
 //
 // Why a nominal load and not the current one: the shapes enter every step through SurfaceModeTable
 // rows, tabulated once. Averaging at the current load would need the 12 quadrature nodes' shapes
@@ -25,12 +25,12 @@ namespace railvv::simulation {
 
 class NominalContactPatches {
  public:
-  NominalContactPatches(const contact::ContactTable& table, geometry::Wheel wheel, double wheel_load_N);
+  NominalContactPatches(const contact::ContactTable& table, geometry::Side wheel, double wheel_load_N);
   // The ellipse of the table's contact point (any row, any slot) nearest y_wheel, the profile
   // coordinate from the taping line towards the field side.
   wheelset::ContactPatch at(double y_wheel_m) const;
   // The same by the section's lateral coordinate y = sigma (taping_half_distance + y_wheel).
-  wheelset::PatchAt by_surface_y(geometry::Wheel wheel, double taping_half_distance_m) const;
+  wheelset::PatchAt by_surface_y(geometry::Side wheel, double taping_half_distance_m) const;
 
  private:
   struct Sample {

@@ -13,8 +13,6 @@ namespace railvv::simulation {
 
 namespace {
 
-track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
-
 // The spin uses the rolling radius of the centred wheelset on these profiles, the reference of
 // the contact table's dR, so that a centred wheelset on tangent track has no longitudinal creepage.
 wheelset::FrameMotion frame_motion(const Scenario& s, double rolling_radius_m) {
@@ -51,7 +49,7 @@ CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem
 
   const double s_w = s.contact.layout.taping_half_distance_m();
   m.seat_y_m_ = s.wheelset.axle_box_y_m;
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const int j = geometry::index(w);
     const double sigma = geometry::side_sign(w);
     wheelset::PatchAt patch_at;
@@ -78,18 +76,17 @@ CoupledModel CoupledModel::with_boundary(const BoundaryConditions& boundary) con
   return m;
 }
 
-Eigen::Vector2d CoupledModel::rail_offset_m(Wheel wheel, double eta_m) const {
+Eigen::Vector2d CoupledModel::rail_offset_m(Side wheel, double eta_m) const {
   const double sigma = geometry::side_sign(wheel);
   return {sigma * (eta_m - track_->options().rail_half_distance_m), track_->section().head_top_offset_m()};
 }
 
-double CoupledModel::rail_position_m(Wheel wheel, double t_s) const {
-  const track::Side side = side_of(wheel);
-  return track_->rail_position_m(side, scenario_->run.start_position_m + scenario_->run.speed_m_s * t_s);
+double CoupledModel::rail_position_m(Side wheel, double t_s) const {
+  return track_->rail_position_m(wheel, scenario_->run.start_position_m + scenario_->run.speed_m_s * t_s);
 }
 
-double CoupledModel::rail_speed_m_s(Wheel wheel) const {
-  return scenario_->run.speed_m_s * track_->rail_length_factor(side_of(wheel));
+double CoupledModel::rail_speed_m_s(Side wheel) const {
+  return scenario_->run.speed_m_s * track_->rail_length_factor(wheel);
 }
 
 Eigen::VectorXd CoupledModel::configuration(const Eigen::VectorXd& q) const {
@@ -98,7 +95,7 @@ Eigen::VectorXd CoupledModel::configuration(const Eigen::VectorXd& q) const {
   return c;
 }
 
-double CoupledModel::lateral_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const {
+double CoupledModel::lateral_displacement_m(Side wheel, const Eigen::VectorXd& q) const {
   return taping_phi_[geometry::index(wheel)].row(1).dot(q);
 }
 
@@ -116,19 +113,19 @@ CoupledState CoupledModel::initial_state() const {
   return s;
 }
 
-void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& out, Eigen::VectorXd& Q_wheelset,
+void CoupledModel::evaluate_wheel(Side wheel, CoupledState& state, WheelRail& out, Eigen::VectorXd& Q_wheelset,
                                   Eigen::VectorXd& Q_rail) const {
-  const track::Side side = side_of(wheel);
+  const track::Side side = wheel;
   // Every point of this wheel sits at the same x on its rail: the rail's shapes once.
   track::ModeShapes shapes(track_->rail(side).mode_count());
   track_->rail(side).shapes(rail_position_m(wheel, state.t_s), shapes);
   const track::RailMotion rail =
-      track::motion(shapes, state.track.q[track::index_of(side)], state.track.qdot[track::index_of(side)]);
+      track::motion(shapes, state.track.q[geometry::index(side)], state.track.qdot[geometry::index(side)]);
   const track::AxisVector rail_load = evaluate_contact(wheel, state, rail, out, Q_wheelset);
   Q_rail.noalias() += shapes.value.transpose() * rail_load;
 }
 
-track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail,
+track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state, const track::RailMotion& rail,
                                                  WheelRail& out, Eigen::VectorXd& Q_wheelset, ContactInputs* inputs) const {
   const int j = geometry::index(wheel);
   const double x = rail_position_m(wheel, state.t_s);
@@ -156,7 +153,7 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
   const double sigma = geometry::side_sign(wheel);
   const double rolled = scenario_->run.start_position_m + scenario_->run.speed_m_s * state.t_s;
   const double wheel_deviation = excitation_.wheel_radial_deviation_m(rolled);
-  const double rail_height = excitation_.rail_height_m(wheel == Wheel::outer ? excitation::Rail::outer : excitation::Rail::inner, x);
+  const double rail_height = excitation_.rail_height_m(wheel, x);
   contact::PenetrationState::Displacements rel{};
   std::array<Eigen::Vector3d, contact::kMaxContactPoints> velocity{};
   std::array<double, contact::kMaxContactPoints> y_surface{};  // on the wheel's surface table
@@ -247,10 +244,10 @@ void CoupledModel::evaluate(CoupledState& state, Evaluation& out) const {
   Eigen::VectorXd Q = inertial_force_;
   std::array<Eigen::VectorXd, 2> Q_rail;
   for (track::Side side : track::kSides) {
-    Q_rail[track::index_of(side)] = Eigen::VectorXd::Zero(track_->rail(side).mode_count());
+    Q_rail[geometry::index(side)] = Eigen::VectorXd::Zero(track_->rail(side).mode_count());
   }
-  for (Wheel w : geometry::kWheels) {
-    evaluate_wheel(w, state, out.wheels[geometry::index(w)], Q, Q_rail[track::index_of(side_of(w))]);
+  for (Side w : geometry::kSides) {
+    evaluate_wheel(w, state, out.wheels[geometry::index(w)], Q, Q_rail[geometry::index(w)]);
   }
   state.penetration_started = true;
   add_seat_forces(state, out, Q);
@@ -264,9 +261,9 @@ void CoupledModel::add_seat_forces(const CoupledState& state, Evaluation& out, E
   // about the steady state's seat positions: the bogie above is quasi-static at these
   // frequencies, so they leave the prescribed steady forces and restrain the motion about them.
   const PrimarySuspension& ps = scenario_->suspension;
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const int j = geometry::index(w);
-    const bool outer = w == Wheel::outer;
+    const bool outer = w == Side::outer;
     const Eigen::Vector3d u = seat_phi_[j] * state.q, v = seat_phi_[j] * state.qd;
     const Eigen::Vector3d du = u - state.seat_reference[j];
     const double offset = outer ? boundary_.outer_longitudinal_offset_m : boundary_.inner_longitudinal_offset_m;
@@ -288,7 +285,7 @@ double CoupledModel::stable_time_step_s() const {
   // The contact: the linearised Hertz spring at the reference load between the wheel's and the
   // rail's modal point masses (sum of squared mass-normalised shapes at the contact).
   contact::WheelContactGeometry g;
-  table_->interpolate(Wheel::outer, 0.0, g);
+  table_->interpolate(Side::outer, 0.0, g);
   double k_contact = 0.0;
   for (const auto& p : g.points) {
     if (p.active) k_contact = std::max(k_contact, 1.5 * std::pow(p.hertz_C, 2.0 / 3.0) * std::cbrt(scenario_->contact.reference_load_N));

@@ -36,7 +36,7 @@
 
 namespace railvv::simulation {
 
-using geometry::Wheel;
+using geometry::Side;
 
 struct CoupledState {
   double t_s = 0.0;
@@ -86,7 +86,7 @@ struct ContactInputs {
 struct Evaluation {
   Eigen::VectorXd qdd;                 // wheelset accelerations
   track::TrackRates track;
-  std::array<WheelRail, 2> wheels;     // by geometry::index(Wheel)
+  std::array<WheelRail, 2> wheels;     // by geometry::index(Side)
   std::array<Eigen::Vector3d, 2> seat_force_N;  // on the wheelset at the outer / inner seat
   std::array<Eigen::Vector3d, 2> seat_displacement_m;  // of the outer / inner seat
 };
@@ -139,21 +139,21 @@ class CoupledModel {
   // of Section 2.2 (into out.seat_force_N / seat_displacement_m, added to Q_wheelset).
   // evaluate() is these two, then the linear operators.
   // `inputs`, when given, receives what an implicit contact step linearises.
-  track::AxisVector evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail, WheelRail& out,
+  track::AxisVector evaluate_contact(Side wheel, CoupledState& state, const track::RailMotion& rail, WheelRail& out,
                                      Eigen::VectorXd& Q_wheelset, ContactInputs* inputs = nullptr) const;
   void add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q_wheelset) const;
 
   // Rail coordinate of the contact on `wheel`'s rail at time t.
-  double rail_position_m(Wheel wheel, double t_s) const;
-  double rail_speed_m_s(Wheel wheel) const;
+  double rail_position_m(Side wheel, double t_s) const;
+  double rail_speed_m_s(Side wheel) const;
   // Offset (Y_T, Z_T) from the rail axis of a contact at distance eta from the track centre line:
   // laterally by the contact's distance from the rail axis, vertically at the top of the head
   // (the head's drop below its top at the flange root, a few mm, is neglected).
-  Eigen::Vector2d rail_offset_m(Wheel wheel, double eta_m) const;
+  Eigen::Vector2d rail_offset_m(Side wheel, double eta_m) const;
   // Rigid-body lateral displacement (at the taping line) and yaw of the wheelset.
-  double lateral_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const;
+  double lateral_displacement_m(Side wheel, const Eigen::VectorXd& q) const;
   double yaw_rad(const Eigen::VectorXd& q) const;
-  Eigen::Vector3d seat_displacement_m(Wheel wheel, const Eigen::VectorXd& q) const { return seat_phi_[geometry::index(wheel)] * q; }
+  Eigen::Vector3d seat_displacement_m(Side wheel, const Eigen::VectorXd& q) const { return seat_phi_[geometry::index(wheel)] * q; }
   // The stability limit of the explicit integrator at this model: 2 / (highest circular
   // frequency of the rails with supports, the wheelset, and the linearised contact).
   double stable_time_step_s() const;
@@ -167,7 +167,7 @@ class CoupledModel {
 
  private:
   CoupledModel() = default;
-  void evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& out, Eigen::VectorXd& Q_wheelset,
+  void evaluate_wheel(Side wheel, CoupledState& state, WheelRail& out, Eigen::VectorXd& Q_wheelset,
                       Eigen::VectorXd& Q_rail) const;
 
   std::shared_ptr<const Scenario> scenario_;

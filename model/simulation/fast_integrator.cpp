@@ -18,8 +18,6 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
-
 // Eq. (26)'s [stiffness damping] less its diagonals, applied to [q; qd] (n x 2n), kept as its
 // blocks between the modes' (harmonic, set) groups (BlockSparseMatrix), the stiffness and the
 // damping columns apart.
@@ -143,14 +141,14 @@ void FastIntegrator::evaluate(bool advance) {
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
   std::array<track::RailMotion, 2> rail;
-  for (Wheel w : geometry::kWheels) {
-    const int j = track::index_of(side_of(w));
+  for (Side w : geometry::kSides) {
+    const int j = geometry::index(w);
     rail[j] = rails_[j].sample(model_.rail_position_m(w, s.t_s), advance, station_u_, station_v_);
   }
   const auto t1 = Clock::now();
   e.qdd = model_.inertial_force();
-  for (Wheel w : geometry::kWheels) {
-    const int k = geometry::index(w), j = track::index_of(side_of(w));
+  for (Side w : geometry::kSides) {
+    const int k = geometry::index(w), j = geometry::index(w);
     rail_load_[k] = model_.evaluate_contact(w, s, rail[j], e.wheels[k], e.qdd, &contact_inputs_[k]);
   }
   s.penetration_started = true;
@@ -174,8 +172,8 @@ void FastIntegrator::finish_contact(bool implicit) {
     // Both wheels' primary-point shapes, modes x 6 (P^T of the 6 x modes shapes).
     Eigen::Matrix<double, Eigen::Dynamic, 6>& phi = contact_phi_;
     phi.resize(state_.q.size(), 6);
-    for (Wheel w : geometry::kWheels) {
-      const int k = geometry::index(w), j = track::index_of(side_of(w));
+    for (Side w : geometry::kSides) {
+      const int k = geometry::index(w), j = geometry::index(w);
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
       phi.middleCols<3>(3 * k) = contact_inputs_[k].phi;
       sys.rail_position[k] = rails_[j].point_compliance()[0];
@@ -199,7 +197,7 @@ void FastIntegrator::finish_contact(bool implicit) {
     // F_{n+1} - F* into the generalised forces: on the wheel at its primary point, on the rail at
     // each point's offset.
     Eigen::Matrix<double, 6, 1> wheel_change = Eigen::Matrix<double, 6, 1>::Zero();
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const int k = geometry::index(w);
       for (int i = 0; i < kPoints; ++i) {
         if (!sys.in_contact[k][i]) continue;
@@ -210,7 +208,7 @@ void FastIntegrator::finish_contact(bool implicit) {
     }
     e.qdd.noalias() += phi * wheel_change;
   }
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const int k = geometry::index(w);
     for (int i = 0; i < kPoints; ++i) contact_force_old_[k][i] = e.wheels[k].forces.points[i].on_wheel_N;
   }
@@ -234,8 +232,8 @@ void FastIntegrator::solve_supports(bool implicit) {
 void FastIntegrator::finish_supports(bool correct) {
   const auto t0 = Clock::now();
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
-  for (Wheel w : geometry::kWheels) {
-    const int k = geometry::index(w), j = track::index_of(side_of(w));
+  for (Side w : geometry::kSides) {
+    const int k = geometry::index(w), j = geometry::index(w);
     rails_[j].load(rail_load_[k], support_force_, correct);
   }
   timing_.track_s += seconds(t0, Clock::now());

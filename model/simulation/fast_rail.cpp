@@ -152,7 +152,7 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
                          : f == track::Family::vertical ? track::RailAxis::wz
                                                         : track::RailAxis::psix;
     b.rotation_row = f == track::Family::lateral ? track::RailAxis::psiz : f == track::Family::vertical ? track::RailAxis::psiy : -1;
-    b.fold_row = 3 * track::index_of(side) + track::index_of(f);  // BlochSupports' rows
+    b.fold_row = 3 * geometry::index(side) + track::index_of(f);  // BlochSupports' rows
   }
   // The pairs, then ordered by family, branch and n.
   std::vector<Members> pairs;

@@ -70,7 +70,7 @@ ContactIncrements solve_fixed(const ImplicitContactSystem& sys, const Unknowns& 
 
 }  // namespace
 
-ContactJacobian contact_jacobian(const CoupledModel& model, Wheel wheel, const WheelRail& at, const contact::WheelInput& in) {
+ContactJacobian contact_jacobian(const CoupledModel& model, Side wheel, const WheelRail& at, const contact::WheelInput& in) {
   // Each point's force depends on its own input alone: one perturbation of all points at once
   // gives every point's derivative. And its motion enters the force model (ContactForceModel::
   // evaluate) through three numbers only: the penetration, the relative displacement along the
@@ -135,7 +135,7 @@ ContactIncrements solve_contact_increments(const ImplicitContactSystem& sys) {
   }
 }
 
-void apply_increments(Wheel wheel, const ContactIncrements& d, WheelRail& out) {
+void apply_increments(Side wheel, const ContactIncrements& d, WheelRail& out) {
   const int w = geometry::index(wheel);
   contact::WheelForces& f = out.forces;
   for (int i = 0; i < kPoints; ++i) {

@@ -47,7 +47,7 @@ struct ContactJacobian {
   std::array<Eigen::Matrix<double, 3, 6>, kPoints> point{};
 };
 
-ContactJacobian contact_jacobian(const CoupledModel& model, Wheel wheel, const WheelRail& at, const contact::WheelInput& in);
+ContactJacobian contact_jacobian(const CoupledModel& model, Side wheel, const WheelRail& at, const contact::WheelInput& in);
 
 struct ImplicitContactSystem {
   std::array<ContactJacobian, 2> jacobian;             // by wheel index
@@ -71,6 +71,6 @@ struct ContactIncrements {
 ContactIncrements solve_contact_increments(const ImplicitContactSystem& system);
 
 // The wheel's outputs (totals, points' normal forces and penetrations) moved from F* to F_{n+1}.
-void apply_increments(Wheel wheel, const ContactIncrements& d, WheelRail& out);
+void apply_increments(Side wheel, const ContactIncrements& d, WheelRail& out);
 
 }  // namespace railvv::simulation

@@ -39,7 +39,7 @@ class Recorder {
  public:
   Recorder(const CoupledModel& model, Signals& signals, std::size_t samples) : model_(model), signals_(signals) {
     signals_.reserve(samples);
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const std::string p(geometry::name(w));
       WheelChannels& c = wheels_[geometry::index(w)];
       c.vertical = signals_.channel(p + "_vertical_N");
@@ -61,7 +61,7 @@ class Recorder {
   // One sample of every channel at the integrator's current state.
   void operator()(const CoupledState& state, const Evaluation& e) {
     signals_.append_time(state.t_s);
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const WheelRail& r = e.wheels[geometry::index(w)];
       const WheelChannels& c = wheels_[geometry::index(w)];
       signals_.append(c.vertical, r.forces.vertical_N);
@@ -77,8 +77,8 @@ class Recorder {
       signals_.append(c.wheel_vertical, r.wheel_vertical_m);
       signals_.append(c.rail_vertical, r.rail_vertical_m);
     }
-    signals_.append(wheelset_lateral_, 0.5 * (model_.lateral_displacement_m(Wheel::outer, state.q) +
-                                              model_.lateral_displacement_m(Wheel::inner, state.q)));
+    signals_.append(wheelset_lateral_, 0.5 * (model_.lateral_displacement_m(Side::outer, state.q) +
+                                              model_.lateral_displacement_m(Side::inner, state.q)));
     signals_.append(wheelset_yaw_, model_.yaw_rad(state.q));
   }
 

@@ -9,12 +9,12 @@ StaticTrack::StaticTrack(const track::TrackDynamics& dynamics, StaticTrackOption
     : dynamics_(dynamics), options_(options) {
   const track::Track& t = dynamics.track();
   sleepers_ = t.sleepers();
-  for (track::Side side : track::kSides) modes_[track::index_of(side)] = t.rail(side).mode_count();
+  for (track::Side side : track::kSides) modes_[geometry::index(side)] = t.rail(side).mode_count();
   diagonal_ = Eigen::VectorXd::Zero(modes_[0] + modes_[1] + 3 * sleepers_);
   const track::Matrix9d K = t.station().stiffness();
   int offset = 0;
   for (track::Side side : track::kSides) {
-    const int k = track::index_of(side);
+    const int k = geometry::index(side);
     const track::CyclicRail& rail = t.rail(side);
     track::ModeShapes phi(rail.mode_count());
     for (int r = 0; r < rail.mode_count(); ++r) diagonal_(offset + r) = rail.mode(r).omega_rad_s * rail.mode(r).omega_rad_s;

@@ -20,7 +20,7 @@ std::string SteadyState::summary() const {
   std::ostringstream s;
   s << "steady state after " << outer_iterations << " outer / " << newton_iterations << " Newton iterations, residual "
     << residual_N << " N; spin-mode rate " << spin_rate_rad_s;
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     const WheelRail& r = evaluation.wheels[geometry::index(w)];
     s << "; " << geometry::name(w) << ": vertical " << r.forces.vertical_N << " N, lateral " << r.forces.lateral_N
       << " N, longitudinal " << r.forces.longitudinal_N << " N, y " << r.lateral_relative_m * 1e3 << " mm";
@@ -30,8 +30,6 @@ std::string SteadyState::summary() const {
 }
 
 namespace {
-
-track::Side side_of(Wheel w) { return w == Wheel::outer ? track::Side::outer : track::Side::inner; }
 
 void add_scaled(track::TrackState& acc, const track::TrackState& x, double c) {
   for (int k = 0; k < 2; ++k) acc.q[k] += c * x.q[k];
@@ -49,15 +47,15 @@ class RigidProblem {
       : m_(m), rigid_(std::move(rigid)), spin_(spin), scale_(scale), base_(m.initial_state()) {
     const StaticTrack statics(m.track_dynamics());
     const track::Track& t = m.track();
-    for (Wheel w : geometry::kWheels) {
-      const track::Side side = side_of(w);
+    for (Side w : geometry::kSides) {
+      const track::Side side = w;
       const track::CyclicRail& rail = t.rail(side);
       track::ModeShapes phi(rail.mode_count());
       rail.shapes(m.rail_position_m(w, 0.0), phi);
       for (int c = 0; c < track::RailAxis::size; ++c) {
         std::array<Eigen::VectorXd, 2> Q{Eigen::VectorXd::Zero(t.rail(track::Side::outer).mode_count()),
                                          Eigen::VectorXd::Zero(t.rail(track::Side::inner).mode_count())};
-        Q[track::index_of(side)] = phi.value.row(c).transpose();
+        Q[geometry::index(side)] = phi.value.row(c).transpose();
         unit_[geometry::index(w)][c] = statics.solve(Q);
       }
     }
@@ -65,7 +63,7 @@ class RigidProblem {
 
   void set_contacts(const std::array<double, 2>& eta) {
     eta_ = eta;
-    for (Wheel w : geometry::kWheels) offset_[geometry::index(w)] = track::offset_matrix(m_.rail_offset_m(w, eta[geometry::index(w)]));
+    for (Side w : geometry::kSides) offset_[geometry::index(w)] = track::offset_matrix(m_.rail_offset_m(w, eta[geometry::index(w)]));
   }
   const std::array<double, 2>& contacts() const { return eta_; }
   int size() const { return static_cast<int>(rigid_.size()) + 6; }
@@ -91,7 +89,7 @@ class RigidProblem {
     base_.penetration_started = false;
     base_.t_s = 0.0;
     // The suspension's lateral and vertical springs act about the steady state itself.
-    for (int j = 0; j < 2; ++j) base_.seat_reference[j] = m_.seat_displacement_m(static_cast<Wheel>(j), base_.q);
+    for (int j = 0; j < 2; ++j) base_.seat_reference[j] = m_.seat_displacement_m(static_cast<Side>(j), base_.q);
     m_.evaluate(base_, e_);
     Eigen::VectorXd r(size());
     for (int k = 0; k < nr; ++k) r(k) = scale_ * e_.qdd(rigid_[k]);
@@ -153,7 +151,7 @@ SteadyState solve_steady_state(const CoupledModel& m, const SteadyStateOptions& 
   {
     contact::WheelContactGeometry centred;
     std::array<double, 2> eta{};
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       m.contact_table().interpolate(w, 0.0, centred);
       eta[geometry::index(w)] = centred.points[contact::primary_point(centred)].eta_m;
     }
@@ -164,7 +162,7 @@ SteadyState solve_steady_state(const CoupledModel& m, const SteadyStateOptions& 
   // the axle load on each wheel; those forces on the rails.
   const double N0 = 0.5 * m.scenario().wheelset.axle_load_N;
   contact::WheelContactGeometry g;
-  m.contact_table().interpolate(Wheel::outer, 0.0, g);
+  m.contact_table().interpolate(Side::outer, 0.0, g);
   double C = 0.0;
   for (const auto& p : g.points) C = std::max(C, p.active ? p.hertz_C : 0.0);
   Eigen::VectorXd u = Eigen::VectorXd::Zero(problem.size());

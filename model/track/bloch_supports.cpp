@@ -55,7 +55,7 @@ BlochSupports::BlochSupports(const Track& track)
       throw std::logic_error("BlochSupports: the cyclic rail is not N sleeper bays long");
     }
     for (int a = 0; a < 3; ++a) {
-      RowFold& f = folds_[index_of(side)][a];
+      RowFold& f = folds_[geometry::index(side)][a];
       f.first = -1;
       std::vector<int> column;
       std::vector<double> weight;

@@ -33,7 +33,7 @@ CoupledReceptance::CoupledReceptance(const Track& track, std::vector<AxisLoad> l
   for (Side side : kSides) {
     const CyclicRail& rail = track.rail(side);
     for (Family f : kFamilies) {
-      FamilyModes& fm = family_modes_[3 * index_of(side) + index_of(f)];
+      FamilyModes& fm = family_modes_[3 * geometry::index(side) + index_of(f)];
       const int n_max = rail.max_wavenumber_index(f);
       fm.by_n.assign(n_max + 1, {});
       fm.k.resize(n_max + 1);
@@ -53,16 +53,16 @@ CoupledReceptance::CoupledReceptance(const Track& track, std::vector<AxisLoad> l
   }
   for (const auto& l : loads_) {
     std::vector<std::vector<cd>> ph;
-    for (int f = 0; f < 3; ++f) ph.push_back(phases(index_of(l.side), f, l.x_m));
+    for (int f = 0; f < 3; ++f) ph.push_back(phases(geometry::index(l.side), f, l.x_m));
     load_phase_.push_back(std::move(ph));
   }
   for (const auto& p : probes_) {
     std::vector<std::vector<cd>> ph;
     std::vector<std::vector<double>> dc;
-    for (int f = 0; f < 3; ++f) ph.push_back(phases(index_of(p.side), f, p.x_m));
+    for (int f = 0; f < 3; ++f) ph.push_back(phases(geometry::index(p.side), f, p.x_m));
     for (const auto& l : loads_) {
       for (int f = 0; f < 3; ++f) {
-        const FamilyModes& fm = modes(index_of(p.side), f);
+        const FamilyModes& fm = modes(geometry::index(p.side), f);
         std::vector<double> c(fm.k.size(), 0.0);
         if (l.side == p.side)
           for (std::size_t n = 0; n < c.size(); ++n) c[n] = std::cos(fm.k[n] * (p.x_m - l.x_m));
@@ -86,7 +86,7 @@ void CoupledReceptance::add_residual_flexibility(int order, Residual& r) {
   const double half_N = 0.5 * N;
   for (Side side : kSides) {
     const CyclicRail& rail = track_.rail(side);
-    const int j = index_of(side);
+    const int j = geometry::index(side);
     for (Family f : kFamilies) {
       const int jf = 3 * j + index_of(f);
       const std::vector<double> res = rail.residual_coefficients(f, order);
@@ -153,7 +153,7 @@ std::vector<std::complex<double>> CoupledReceptance::solve(double f_Hz,
     }
   }
   for (std::size_t l = 0; l < loads_.size(); ++l) {
-    const int j = index_of(loads_[l].side);
+    const int j = geometry::index(loads_[l].side);
     for (int f = 0; f < 3; ++f) {
       const double c = loads_[l].components(f);
       if (c == 0.0) continue;
@@ -198,14 +198,14 @@ std::vector<std::complex<double>> CoupledReceptance::solve(double f_Hz,
   // Probe responses: direct free-rail term - reactions (inverse transform) + rigid modes.
   std::vector<cd> out(probes_.size(), cd(0.0));
   for (std::size_t pr = 0; pr < probes_.size(); ++pr) {
-    const int j = index_of(probes_[pr].side);
+    const int j = geometry::index(probes_[pr].side);
     for (int f = 0; f < 3; ++f) {
       const double wgt = probes_[pr].weights(f);
       if (wgt == 0.0) continue;
       const int jf = 3 * j + f;
       cd u = family_modes_[jf].rigid_amplitude * alpha(jf);
       for (std::size_t l = 0; l < loads_.size(); ++l) {
-        if (index_of(loads_[l].side) != j || loads_[l].components(f) == 0.0) continue;
+        if (geometry::index(loads_[l].side) != j || loads_[l].components(f) == 0.0) continue;
         const auto& c = direct_cos_[pr][3 * l + f];
         cd h(0.0);
         for (std::size_t n = 0; n < a[jf].size(); ++n) h += a[jf][n] * c[n];

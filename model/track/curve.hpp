@@ -8,21 +8,19 @@
 // Frame (trajectory frame X_T Y_T Z_T of the paper, rotated by the cant): X_T forward, Z_T up and
 // Y_T positive towards the OUTSIDE of the curve, so that the outer rail lies at y = +s and the inner
 // rail at y = -s. On tangent track "outer" and "inner" are just names for the +Y and -Y rails.
-// Every part names the rails/wheels `outer` and `inner` and uses side_sign() for +-1.
+// Every part names the rails/wheels by geometry::Side and uses side_sign() for +-1.
 #pragma once
 
 #include <optional>
 
+#include "model/geometry/frame.hpp"
+
 namespace railvv::track {
 
-enum class Side { outer, inner };
-
-inline constexpr Side kSides[] = {Side::outer, Side::inner};
-
-// +1 for the outer rail (towards +Y_T), -1 for the inner rail.
-inline constexpr double side_sign(Side side) { return side == Side::outer ? 1.0 : -1.0; }
-inline constexpr const char* to_string(Side side) { return side == Side::outer ? "outer" : "inner"; }
-inline constexpr int index_of(Side side) { return side == Side::outer ? 0 : 1; }
+// The rails are named by the sides of model/geometry/frame.hpp (geometry::index, geometry::name).
+using geometry::kSides;
+using geometry::Side;
+using geometry::side_sign;
 
 struct Curve {
   std::optional<double> radius_m;  // radius of the track centre line; empty: tangent track

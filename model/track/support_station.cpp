@@ -9,9 +9,9 @@ SupportStation::SupportStation(const TrackOptions& o, const RailSection& section
   const double foot_z = section.foot_offset_m();
   const double s = o.rail_half_distance_m;
   for (Side side : kSides) {
-    const int j = index_of(side);
+    const int j = geometry::index(side);
     const double seat_y = side_sign(side) * s;
-    const std::string name = to_string(side);
+    const std::string name = geometry::name(side);
     SupportElement pad_v{name + " pad vertical", o.per_rail_seat(o.pad_stiffness_N_per_m),
                          o.per_rail_seat(o.pad_damping_Ns_per_m)};
     pad_v.b(rail_dof(j, 1)) = 1.0;  // w_z

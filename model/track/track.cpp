@@ -32,7 +32,7 @@ Track::Track(const TrackOptions& options, const Curve& curve, const RailSection&
       section_(section),
       station_(options, section) {
   for (Side side : kSides) {
-    rails_[index_of(side)] = std::make_unique<CyclicRail>(
+    rails_[geometry::index(side)] = std::make_unique<CyclicRail>(
         section, options.sleepers * bay_length_m(side), options.max_frequency_Hz,
         options.rail_modal_damping);
   }

@@ -45,7 +45,7 @@ class Track {
   const TrackOptions& options() const { return options_; }
   const Curve& curve() const { return curve_; }
   const RailSection& section() const { return section_; }
-  const CyclicRail& rail(Side side) const { return *rails_[index_of(side)]; }
+  const CyclicRail& rail(Side side) const { return *rails_[geometry::index(side)]; }
   const SupportStation& station() const { return station_; }
   int sleepers() const { return options_.sleepers; }
   double bay_length_m(Side side) const;

@@ -12,7 +12,7 @@ TrackDynamics::TrackDynamics(const Track& track)
     : track_(track), K_(track.station().stiffness()), C_(track.station().damping()) {
   const int N = track.sleepers();
   for (Side side : kSides) {
-    const int j = index_of(side);
+    const int j = geometry::index(side);
     const CyclicRail& rail = track.rail(side);
     // Families in the order of the axis rows (w_y: lateral, w_z: vertical, psi_x: torsion).
     constexpr Family row_family[3] = {Family::lateral, Family::vertical, Family::torsion};
@@ -48,7 +48,7 @@ TrackDynamics::TrackDynamics(const Track& track)
 TrackState TrackDynamics::rest_state() const {
   TrackState s;
   for (Side side : kSides) {
-    const int j = index_of(side);
+    const int j = geometry::index(side);
     s.q[j] = Eigen::VectorXd::Zero(track_.rail(side).mode_count());
     s.qdot[j] = s.q[j];
   }
@@ -60,7 +60,7 @@ TrackState TrackDynamics::rest_state() const {
 Eigen::MatrixXd TrackDynamics::support_displacements(Side side, const Eigen::VectorXd& q) const {
   Eigen::MatrixXd u(3, track_.sleepers());
   for (int a = 0; a < 3; ++a) {
-    const FamilyBlock& b = support_modes_[index_of(side)][a];
+    const FamilyBlock& b = support_modes_[geometry::index(side)][a];
     u.row(a) = (b.shapes * q.segment(b.first, b.shapes.cols())).transpose();
   }
   return u;

@@ -20,7 +20,7 @@
 namespace railvv::track {
 
 struct TrackState {
-  std::array<Eigen::VectorXd, 2> q, qdot;  // rail modal coordinates, [index_of(side)]
+  std::array<Eigen::VectorXd, 2> q, qdot;  // rail modal coordinates, [geometry::index(side)]
   Eigen::MatrixXd sleeper, sleeper_rate;   // 3 x N: (y, z, phi) of each sleeper
 };
 

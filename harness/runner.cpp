@@ -22,11 +22,11 @@ namespace railvv::harness {
 
 namespace {
 
-std::filesystem::path source_dir_of(const RunOptions& o) {
+std::filesystem::path source_dir_of(const BenchOptions& o) {
   return o.source_dir.empty() ? deck::source_dir() : o.source_dir;
 }
 
-std::filesystem::path cache_dir_of(const RunOptions& o) {
+std::filesystem::path cache_dir_of(const BenchOptions& o) {
   return o.cache_dir.empty() ? source_dir_of(o) / "build" / "cache" : o.cache_dir;
 }
 
@@ -36,7 +36,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 // Draws every figure of a case into <report>/figures/<slug>/; a figure that cannot be drawn
 // makes the case an ERROR (a report with a missing figure would mislead).
-void draw_figures(CaseResult& r, const std::vector<Figure>& figures, const RunOptions& o) {
+void draw_figures(CaseResult& r, const std::vector<Figure>& figures, const BenchOptions& o) {
   const auto dir = o.report_dir / "figures" / slug(r.id);
   for (const auto& f : figures) {
     try {
@@ -52,7 +52,7 @@ void draw_figures(CaseResult& r, const std::vector<Figure>& figures, const RunOp
 
 }  // namespace
 
-CaseResult run_case(const Case& c, const RunOptions& o, const std::function<void(double)>& progress) {
+CaseResult run_case(const Case& c, const BenchOptions& o, const std::function<void(double)>& progress) {
   CaseResult r;
   r.id = c.id;
   r.title = c.title;
@@ -101,7 +101,7 @@ CaseResult run_case(const Case& c, const RunOptions& o, const std::function<void
   return r;
 }
 
-BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& o) {
+BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<reports::Baseline> baseline;
   if (!o.baseline.empty()) {

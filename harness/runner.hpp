@@ -1,6 +1,6 @@
 // Runs cases, judges their checks, draws their figures and writes the report.
 //
-//   RunOptions opts;                 // defaults: all cases, one job, report in build/report
+//   BenchOptions opts;                 // defaults: all cases, one job, report in build/report
 //   opts.only = "verification/track/*";
 //   BenchSummary summary = run_cases(registry, opts);
 //   std::cout << summary.table();     // the aligned bench table
@@ -27,7 +27,9 @@
 
 namespace railvv::harness {
 
-struct RunOptions {
+// What one bench run selects and where it writes (`railvv bench`, `railvv sweep`); a simulation's
+// own run options are simulation::RunOptions ([run] of a deck).
+struct BenchOptions {
   std::string only;                  // glob over case ids; empty: all
   bool quick = false;                // only cases marked quick, each in its quick mode
   int jobs = 1;                      // threads
@@ -62,9 +64,9 @@ struct BenchSummary {
 };
 
 // Runs one case and judges it (no figures drawn, nothing written).
-CaseResult run_case(const Case& c, const RunOptions& options,
+CaseResult run_case(const Case& c, const BenchOptions& options,
                     const std::function<void(double)>& progress = [](double) {});
 
-BenchSummary run_cases(const CaseRegistry& registry, const RunOptions& options);
+BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& options);
 
 }  // namespace railvv::harness

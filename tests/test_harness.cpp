@@ -72,8 +72,8 @@ harness::Case make_case(const std::string& id, std::function<harness::Outcome(co
   return c;
 }
 
-harness::RunOptions quiet_options(const ScratchRoot& root) {
-  harness::RunOptions o;
+harness::BenchOptions quiet_options(const ScratchRoot& root) {
+  harness::BenchOptions o;
   o.source_dir = root.dir;
   o.cache_dir = root.dir / "cache";
   o.progress.quiet = true;

@@ -28,7 +28,7 @@ void add_list_command(CLI::App& app) {
 void add_bench_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("bench", "Run the V&V cases, print the table, write the report; "
                                           "exit 1 when a check fails or a case errors");
-  auto opts = std::make_shared<RunOptions>();
+  auto opts = std::make_shared<BenchOptions>();
   opts->report_dir = "build/report";
   cmd->add_option("--only", opts->only, "Glob over case ids (e.g. 'verification/track/*')");
   cmd->add_flag("--quick", opts->quick, "Only the quick cases, in their quick mode (CI)");

@@ -95,7 +95,7 @@ PointResult run_point(const Case& c, const Point& p, const SweepOptions& o, cons
     const auto ov = std::find_if(p.overrides.begin(), p.overrides.end(), [&](const auto& x) { return x.key == f.key; });
     r.values.push_back(ov == p.overrides.end() ? "nominal" : value_text(ov->value));
   }
-  RunOptions ro;
+  BenchOptions ro;
   ro.source_dir = source;
   ro.cache_dir = o.cache_dir;
   ro.figures = false;

@@ -46,7 +46,7 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/model/deck/deck.cpp PROPERTIES
 file(GLOB_RECURSE RAILVV_MODEL_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/model/*.cpp)
 add_library(railvv_model STATIC ${RAILVV_MODEL_SOURCES})
 target_link_libraries(railvv_model PUBLIC railvv_paths Eigen3::Eigen Spectra::Spectra
-  tomlplusplus::tomlplusplus Boost::headers railvv_fccp NLopt::nlopt PRIVATE railvv_warnings)
+  tomlplusplus::tomlplusplus Boost::headers railvv_fccp NLopt::nlopt PRIVATE Ceres::ceres railvv_warnings)
 
 file(GLOB RAILVV_REFERENCE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/references/*.cpp)
 add_library(railvv_references STATIC ${RAILVV_REFERENCE_SOURCES})
@@ -62,7 +62,7 @@ file(GLOB_RECURSE RAILVV_CASE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/calibration/*.cpp ${PROJECT_SOURCE_DIR}/uncertainty/*.cpp)
 add_library(railvv_cases STATIC ${PROJECT_SOURCE_DIR}/harness/case.cpp ${RAILVV_CASE_SOURCES})
 target_link_libraries(railvv_cases PUBLIC railvv_model railvv_references railvv_reports
-  Ceres::ceres NLopt::nlopt PRIVATE railvv_warnings)
+  NLopt::nlopt PRIVATE railvv_warnings)
 
 # The bench's version (git describe), regenerated at every build, rewritten only when it changes.
 set(RAILVV_VERSION_SOURCE ${PROJECT_BINARY_DIR}/generated/version.cpp)

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <numbers>
 
+#include "calibration/boundary_targets.hpp"
 #include "calibration/synthetic_data.hpp"
 #include "model/calibration/decay_rate.hpp"
 #include "model/calibration/measured_data.hpp"
@@ -18,6 +19,7 @@
 #include "model/deck/calibration_deck.hpp"
 #include "model/deck/track_deck.hpp"
 #include "model/track/track.hpp"
+#include "references/check_table.hpp"
 #include "verification/track_closed_forms.hpp"
 
 namespace fs = std::filesystem;
@@ -409,6 +411,36 @@ BOOST_AUTO_TEST_CASE(bad_options_are_rejected) {
   BOOST_CHECK_THROW(calibrate_track(obj, o), std::invalid_argument);
   o.parameters = {{TrackParameter::pad_stiffness, 0.0, 3e9}};
   BOOST_CHECK_THROW(calibrate_track(obj, o), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(boundary_targets)
+
+constexpr char kHeader[] = "# references: paper\nquantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n";
+
+BOOST_AUTO_TEST_CASE(rows_named_like_a_target_are_the_targets_in_the_quantities_order) {
+  const fs::path f = test::scratch_dir(kModule) / "targets.csv";
+  std::ofstream(f) << kHeader << "inner_vertical_N,N,50000,50,,a,b\nsteady_yaw_rad,rad,0.001,1e-4,,a,b\n"
+                   << "outer_vertical_N,N,70000,50,,a,b\n";
+  const BoundaryTargets t = calibration_cases::boundary_targets_from(f);
+  BOOST_TEST_REQUIRE(t.targets.size() == 2u);
+  BOOST_TEST(t.targets[0].first == "outer_vertical_N");
+  BOOST_TEST(t.targets[0].second == 70000.0);
+  BOOST_TEST(t.targets[1].first == "inner_vertical_N");
+  BOOST_TEST(t.targets[1].second == 50000.0);
+}
+
+BOOST_AUTO_TEST_CASE(a_table_without_targets_or_with_a_closed_form_target_names_the_file) {
+  const fs::path none = test::scratch_dir(kModule) / "no_targets.csv";
+  std::ofstream(none) << kHeader << "steady_yaw_rad,rad,0.001,1e-4,,a,b\n";
+  std::string m = test::error_of<references::ReferenceError>([&] { calibration_cases::boundary_targets_from(none); });
+  BOOST_TEST(contains(m, none.string()), m);
+  BOOST_TEST(contains(m, "no row names a boundary calibration target"), m);
+  const fs::path closed = test::scratch_dir(kModule) / "closed_form_target.csv";
+  std::ofstream(closed) << kHeader << "lateral_sum_N,N,closed-form,50,,a,b\n";
+  m = test::error_of<references::ReferenceError>([&] { calibration_cases::boundary_targets_from(closed); });
+  BOOST_TEST(contains(m, "row 'lateral_sum_N' has no numeric target"), m);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -13,7 +13,7 @@
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/static_track.hpp"
 #include "model/simulation/steady_state.hpp"
-#include "calibration/boundary_calibration.hpp"
+#include "model/calibration/boundary_calibration.hpp"
 
 using namespace railvv;
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "calibration/boundary_calibration.hpp"
+#include "calibration/boundary_targets.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
@@ -221,7 +221,7 @@ constexpr const char* kCurveDecks[] = {"paper-curve.toml", "curve-wheel-flat.tom
 harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   const simulation::Scenario s = deck_scenario(ctx, "paper-curve.toml", false);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
-  const auto targets = calibration::BoundaryTargets::read(ctx.reference("validation/coupled/calibration.csv"));
+  const auto targets = calibration_cases::boundary_targets_from(ctx.reference("validation/coupled/calibration.csv"));
   const calibration::BoundaryCalibration c = calibration::calibrate_boundary(model, targets);
   const auto& o = c.steady.evaluation.wheels[0].forces;
   const auto& i = c.steady.evaluation.wheels[1].forces;

@@ -15,7 +15,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "calibration/boundary_calibration.hpp"
+#include "calibration/boundary_targets.hpp"
 #include "calibration/track_calibration_figures.hpp"
 #include "harness/commands.hpp"
 #include "model/calibration/track_calibration.hpp"
@@ -105,7 +105,7 @@ void run_boundary(const BoundaryArgs& a) {
   const std::filesystem::path targets_file =
       a.targets.empty() ? deck::source_dir() / "references/validation/coupled/calibration.csv" : std::filesystem::path(a.targets);
   const calibration::BoundaryTargets targets = !a.targets.empty() || chosen.empty()
-                                                   ? calibration::BoundaryTargets::read(targets_file)
+                                                   ? calibration_cases::boundary_targets_from(targets_file)
                                                    : calibration::BoundaryTargets::from(chosen);
   const std::string targets_source = !a.targets.empty() || chosen.empty() ? targets_file.string() : a.deck + " [boundary.targets]";
   const simulation::CoupledModel model = simulation::CoupledModel::build(

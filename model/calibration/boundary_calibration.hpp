@@ -1,11 +1,11 @@
 // Calibration of the boundary conditions of Section 2.2 with Ceres Solver: the two seat vertical
 // forces, the lateral force and the bogie's two longitudinal displacements at the seats, such that
 // the steady state (steady_state.hpp) reproduces contact-force targets (by default five, chosen in
-// the deck's [boundary.targets] or a check table). This replaces the
-// paper's low-frequency multi-body run (ADTreS): the default targets are the rigid multi-body
-// column of Table 2 (references/validation/coupled/calibration.csv).
+// the deck's [boundary.targets] or read from a check table by calibration/boundary_targets.hpp).
+// This replaces the paper's low-frequency multi-body run (ADTreS): the default targets are the
+// rigid multi-body column of Table 2 (references/validation/coupled/calibration.csv).
 //
-//   BoundaryTargets targets = BoundaryTargets::read(check_table);     // quantities by name
+//   BoundaryTargets targets = BoundaryTargets::from({{"outer_vertical_N", 55e3}});
 //   BoundaryCalibration c = calibrate_boundary(model, targets);
 //   std::cout << c.summary();   // fitted boundary, residuals, covariance of the estimate
 //
@@ -31,8 +31,6 @@ struct BoundaryTargets {
   std::vector<std::pair<std::string, double>> targets;
 
   static const std::vector<std::string>& quantities();  // the five, in this order
-  // From a check table: every row named like one of the five quantities (at least one).
-  static BoundaryTargets read(const std::filesystem::path& check_table);
   // Chosen in a deck ([boundary.targets], model/deck/scenario_deck.hpp); unknown names throw.
   static BoundaryTargets from(std::vector<std::pair<std::string, double>> chosen);
   // The quantity `name` of a steady state.

@@ -1,4 +1,4 @@
-#include "calibration/boundary_calibration.hpp"
+#include "model/calibration/boundary_calibration.hpp"
 
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
@@ -9,8 +9,6 @@
 #include <memory>
 #include <vector>
 #include <sstream>
-
-#include "references/check_table.hpp"
 
 namespace railvv::calibration {
 
@@ -82,22 +80,6 @@ const std::vector<std::string>& BoundaryTargets::quantities() {
   static const std::vector<std::string> q{"outer_vertical_N", "inner_vertical_N", "lateral_sum_N", "outer_longitudinal_N",
                                           "inner_longitudinal_N"};
   return q;
-}
-
-BoundaryTargets BoundaryTargets::read(const std::filesystem::path& file) {
-  const references::CheckTable t = references::read_check_table(file);
-  BoundaryTargets b;
-  for (const std::string& q : quantities()) {
-    if (const references::CheckRow* row = t.find(q)) {
-      if (!row->reference) throw references::ReferenceError(file.string() + ": row '" + q + "' has no numeric target");
-      b.targets.emplace_back(q, *row->reference);
-    }
-  }
-  if (b.targets.empty()) {
-    throw references::ReferenceError(file.string() + ": no row names a boundary calibration target (outer_vertical_N, "
-                                     "inner_vertical_N, lateral_sum_N, outer_longitudinal_N, inner_longitudinal_N)");
-  }
-  return b;
 }
 
 BoundaryTargets BoundaryTargets::from(std::vector<std::pair<std::string, double>> chosen) {

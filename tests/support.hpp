@@ -1,5 +1,5 @@
 // Helpers shared by the unit tests: the message of an expected exception, the built-in data files,
-// a cache folder per test module, a scratch folder per test process for the files a test writes
+// the coarse wheelset of the wheelset tests, a cache folder per test module, a scratch folder per test process for the files a test writes
 // (removed when the module ends), and the railvv binary run as a child process.
 //
 // The cache folder is the one place that concurrent test processes (and two ctest runs at once)
@@ -37,6 +37,8 @@
 #include <vector>
 
 #include "model/deck/builtin_data.hpp"
+#include "model/deck/wheelset_deck.hpp"
+#include "model/wheelset/wheelset_model.hpp"
 
 namespace railvv::test {
 
@@ -69,6 +71,18 @@ inline std::filesystem::path source_dir() { return environment_path("RAILVV_SOUR
 // option structs a test builds without a deck.
 inline std::filesystem::path builtin_rail_file() { return deck::builtin_rail_file(source_dir(), deck::kBuiltinRail); }
 inline std::filesystem::path kalker_table_file() { return deck::kalker_table_file(source_dir()); }
+
+// The default wheelset section on a coarse mesh, modes to max_frequency_Hz: for the tests of
+// properties that hold on any mesh (the modal analysis in seconds, not minutes).
+inline wheelset::WheelsetOptions coarse_wheelset(double max_frequency_Hz) {
+  wheelset::WheelsetOptions o;
+  o.section = source_dir() / deck::kDefaultWheelsetSection;
+  o.max_frequency_Hz = max_frequency_Hz;
+  o.mesh.element_size_m = 0.05;
+  o.mesh.elements_across_thickness = 1.5;
+  o.mesh.corner_refinement = 0.5;
+  return o;
+}
 
 inline std::filesystem::path cache_dir(const std::string& module) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / ("railvv-test-" + module + "-cache");

@@ -5,11 +5,20 @@
 
 #include <fstream>
 
+#include "model/contact/contact_table.hpp"
+#include "model/deck/builtin_data.hpp"
+#include "model/deck/contact_deck.hpp"
 #include "model/deck/deck.hpp"
+#include "model/deck/excitation_deck.hpp"
+#include "model/deck/track_deck.hpp"
 
 using namespace railvv;
 
 namespace {
+
+constexpr char kModule[] = "deck";
+using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 
 std::string error_of(const std::function<void()>& f) { return test::error_of<deck::DeckError>(f); }
 
@@ -103,6 +112,69 @@ BOOST_AUTO_TEST_CASE(required_key_missing) {
   auto t = deck::Deck::parse("[boundary]\n", "case.toml").root().table("boundary");
   BOOST_TEST(contains(error_of([&] { t.required_number("lateral_N", deck::Range::any("N")); }),
                       "'boundary.lateral_N': required"));
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(builtin_data)
+
+// A root that is not the repository's, so that a name resolved under any other root shows.
+const std::filesystem::path kRoot = "/elsewhere/railvv-root";
+
+BOOST_AUTO_TEST_CASE(built_in_names_resolve_under_the_decks_root) {
+  const auto d = deck::Deck::parse("[excitation]\nkind = \"random\"\n", "d.toml", {}, kRoot);
+  BOOST_TEST(d.root().data_root() == kRoot);
+  const track::TrackOptions t = deck::read_track(d.root());
+  BOOST_TEST(t.rail == "UIC60");
+  BOOST_TEST(t.rail_file == kRoot / "references/rails/uic60_60E1.csv");
+  BOOST_TEST(deck::read_contact_options(d.root()).kalker_table_file ==
+             kRoot / "references/contact/kalker_creep_coefficients.csv");
+  BOOST_TEST(deck::read_excitation(d.root()).spectrum_file ==
+             kRoot / "references/excitation/iso3095_rail_roughness_limit.csv");
+}
+
+BOOST_AUTO_TEST_CASE(a_relative_file_not_beside_the_deck_resolves_under_its_root) {
+  const std::filesystem::path root = test::scratch_dir(kModule) / "root";
+  std::filesystem::create_directories(root / "rails");
+  std::ofstream(root / "rails/mine.csv") << "key,value,unit,source\n";
+  const auto d = deck::Deck::parse("[track]\nrail = \"rails/mine.csv\"\n", "/nowhere/d.toml", {}, root);
+  BOOST_TEST(deck::read_track(d.root()).rail_file == root / "rails/mine.csv");
+  const auto other = deck::Deck::parse("[track]\nrail = \"rails/mine.csv\"\n", "/nowhere/d.toml", {}, kRoot);
+  const auto m = error_of([&] { deck::read_track(other.root()); });
+  BOOST_TEST(contains(m, "'track.rail'"), m);
+  BOOST_TEST(contains(m, "no such file \"rails/mine.csv\""), m);
+}
+
+BOOST_AUTO_TEST_CASE(the_model_opens_no_file_it_is_not_given) {
+  // Without a deck the paths stay empty, and the model says which one is missing instead of
+  // looking for the data itself.
+  const std::string rail = test::error_of<std::invalid_argument>([] { track::TrackOptions{}.load_rail_section(); });
+  BOOST_TEST(contains(rail, "track.rail"), rail);
+  BOOST_TEST(contains(rail, "rail_file"), rail);
+  const std::string kalker =
+      test::error_of<std::invalid_argument>([] { contact::ContactTable::build(contact::ContactOptions{}); });
+  BOOST_TEST(contains(kalker, "kalker_table_file"), kalker);
+  const std::string unknown = test::error_of<std::invalid_argument>([] { deck::builtin_rail_file(kRoot, "UIC54"); });
+  BOOST_TEST(contains(unknown, "\"UIC54\""), unknown);
+  BOOST_TEST(contains(unknown, "\"UIC60\""), unknown);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(frequency_grid)
+
+BOOST_AUTO_TEST_CASE(the_track_grid_may_start_at_zero_and_must_rise) {
+  const auto grid = deck::read_receptance(
+      deck::Deck::parse("[receptance]\nf_min_Hz = 0\nf_max_Hz = 500\npoints = 7\n", "r.toml").root());
+  BOOST_TEST(grid.f_min_Hz == 0.0);
+  BOOST_TEST(grid.f_max_Hz == 500.0);
+  BOOST_TEST(grid.points == 7);
+  const auto m = error_of([] {
+    deck::read_receptance(deck::Deck::parse("[receptance]\nf_min_Hz = 600\nf_max_Hz = 500\n", "r.toml").root());
+  });
+  BOOST_TEST(contains(m, "r.toml:3:"), m);
+  BOOST_TEST(contains(m, "'receptance.f_max_Hz'"), m);
+  BOOST_TEST(contains(m, "must be greater than f_min_Hz (600"), m);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -55,19 +55,11 @@ std::string slurp(const std::filesystem::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-// A coarse mesh: tests check properties that hold on any mesh.
-WheelsetOptions coarse(const std::filesystem::path& section, double f_max = 2500.0) {
-  WheelsetOptions o;
-  o.section = section;
-  o.max_frequency_Hz = f_max;
-  o.mesh.element_size_m = 0.05;
-  o.mesh.elements_across_thickness = 1.5;
-  o.mesh.corner_refinement = 0.5;
-  return o;
-}
+// Modes to 2500 Hz unless a test needs other.
+WheelsetOptions coarse(double f_max = 2500.0) { return test::coarse_wheelset(f_max); }
 
 const WheelsetModel& coarse_model() {
-  static const WheelsetModel m = WheelsetModel::build(coarse(kSection));
+  static const WheelsetModel m = WheelsetModel::build(coarse());
   return m;
 }
 
@@ -139,7 +131,7 @@ BOOST_AUTO_TEST_SUITE(mesh)
 // naming the keys to change.
 BOOST_AUTO_TEST_CASE(a_mesh_far_too_fine_is_refused_naming_the_keys, *boost::unit_test::timeout(60)) {
   const auto s = geometry::read_wheelset_section(kSection);
-  MeshOptions tiny_elements = coarse(kSection).mesh, tiny_corners = coarse(kSection).mesh;
+  MeshOptions tiny_elements = coarse().mesh, tiny_corners = coarse().mesh;
   tiny_elements.element_size_m = 1e-7;
   tiny_corners.corner_refinement = 1e-9;
   for (const MeshOptions& o : {tiny_elements, tiny_corners}) {
@@ -153,7 +145,7 @@ BOOST_AUTO_TEST_CASE(a_mesh_far_too_fine_is_refused_naming_the_keys, *boost::uni
 
 BOOST_AUTO_TEST_CASE(mesh_covers_the_section_with_positive_triangles) {
   const auto s = geometry::read_wheelset_section(kSection);
-  const auto m = mesh_section(s, coarse(kSection).mesh);
+  const auto m = mesh_section(s, coarse().mesh);
   double area = 0.0;
   for (const auto& t : m.triangles) {
     const Eigen::Vector2d a = m.nodes[t[0]], b = m.nodes[t[1]], c = m.nodes[t[2]];
@@ -164,7 +156,7 @@ BOOST_AUTO_TEST_CASE(mesh_covers_the_section_with_positive_triangles) {
       BOOST_REQUIRE((m.nodes[t[3 + i]] - 0.5 * (m.nodes[t[i]] + m.nodes[t[(i + 1) % 3]])).norm() < 1e-12);
   }
   BOOST_TEST(area == s.integrals(1.0).meridian_area_m2, boost::test_tools::tolerance(1e-10));
-  const auto fine = mesh_section(s, coarse(kSection).mesh.refined(1));
+  const auto fine = mesh_section(s, coarse().mesh.refined(1));
   BOOST_TEST(fine.triangles.size() > 2 * m.triangles.size());
 }
 
@@ -174,7 +166,7 @@ BOOST_AUTO_TEST_SUITE(finite_elements)
 
 BOOST_AUTO_TEST_CASE(rigid_fields_carry_no_strain_energy) {
   const auto s = geometry::read_wheelset_section(kSection);
-  const auto m = mesh_section(s, coarse(kSection).mesh);
+  const auto m = mesh_section(s, coarse().mesh);
   for (int n : {0, 1}) {
     const auto h = harmonic_matrices(m, Material{}, n);
     const Eigen::MatrixXd R = rigid_fields(m, n);
@@ -188,7 +180,8 @@ BOOST_AUTO_TEST_CASE(rigid_fields_carry_no_strain_energy) {
 
 BOOST_AUTO_TEST_CASE(cylinder_torsion_and_axial_frequencies) {
   const auto c = geometry::cylinder_section(0.05, 1.0);
-  WheelsetOptions o = coarse("");
+  WheelsetOptions o = coarse();
+  o.section.clear();  // the cylinder is given, not read
   o.mesh.element_size_m = 0.02;
   o.max_frequency_Hz = 3000.0;
   const auto ws = WheelsetModel::build(c, o);
@@ -201,7 +194,7 @@ BOOST_AUTO_TEST_CASE(cylinder_torsion_and_axial_frequencies) {
 }
 
 BOOST_AUTO_TEST_CASE(cut_off_below_first_elastic_mode_names_the_key) {
-  const std::string e = error_of([] { WheelsetModel::build(coarse(kSection, 20.0)); });
+  const std::string e = error_of([] { WheelsetModel::build(coarse(20.0)); });
   BOOST_TEST(contains(e, "wheelset.max_frequency_Hz"));
 }
 
@@ -313,7 +306,7 @@ BOOST_AUTO_TEST_CASE(eq26_matrix_properties) {
 // The gyroscopic moment of the spinning wheelset yawing in a curve, I_axle Omega omega_z about X_T,
 // is the rigid roll mode's share of -2 Omega U.
 BOOST_AUTO_TEST_CASE(gyroscopic_moment_of_the_rigid_wheelset) {
-  WheelsetOptions o = coarse(kSection);
+  WheelsetOptions o = coarse();
   o.rigid = true;
   const auto ws = WheelsetModel::build(o);
   BOOST_REQUIRE(ws.mode_count() == 6);
@@ -367,7 +360,7 @@ BOOST_AUTO_TEST_SUITE(cache)
 BOOST_AUTO_TEST_CASE(second_build_loads_and_corrupt_file_is_recomputed) {
   const auto dir = temp_dir() / "cache";
   std::filesystem::remove_all(dir);
-  WheelsetOptions o = coarse(kSection, 800.0);
+  WheelsetOptions o = coarse(800.0);
   const auto a = WheelsetModel::build(o, dir);
   BOOST_TEST(!a.loaded_from_cache());
   const auto b = WheelsetModel::build(o, dir);
@@ -385,7 +378,7 @@ BOOST_AUTO_TEST_CASE(second_build_loads_and_corrupt_file_is_recomputed) {
   BOOST_TEST(contains(warning, "recomputing"));
   BOOST_TEST(c.mode_count() == a.mode_count());
   o.material.youngs_modulus_Pa *= 1.01;
-  BOOST_TEST(cache_key(a.section(), o) != cache_key(a.section(), coarse(kSection, 800.0)));
+  BOOST_TEST(cache_key(a.section(), o) != cache_key(a.section(), coarse(800.0)));
 }
 
 // Each kind of damage is found, reported in one line naming the file and what is wrong, and the
@@ -393,7 +386,7 @@ BOOST_AUTO_TEST_CASE(second_build_loads_and_corrupt_file_is_recomputed) {
 BOOST_AUTO_TEST_CASE(a_damaged_entry_is_reported_in_one_line_and_rebuilt) {
   const auto dir = temp_dir() / "damaged";
   std::filesystem::remove_all(dir);
-  const WheelsetOptions o = coarse(kSection, 800.0);
+  const WheelsetOptions o = coarse(800.0);
   const auto a = WheelsetModel::build(o, dir);
   const std::string whole = slurp(a.cache_file());
   BOOST_REQUIRE(whole.size() > 1000u);

@@ -37,16 +37,8 @@ BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
-// A coarse mesh and a low cut-off: the tests check properties that hold on any mesh.
-WheelsetOptions coarse(double f_max = 2000.0) {
-  WheelsetOptions o;
-  o.section = deck::source_dir() / deck::kDefaultWheelsetSection;
-  o.max_frequency_Hz = f_max;
-  o.mesh.element_size_m = 0.05;
-  o.mesh.elements_across_thickness = 1.5;
-  o.mesh.corner_refinement = 0.5;
-  return o;
-}
+// A low cut-off unless a test needs other.
+WheelsetOptions coarse(double f_max = 2000.0) { return test::coarse_wheelset(f_max); }
 
 const WheelsetModel& coarse_model() {
   static const WheelsetModel ws = WheelsetModel::build(coarse(), test::cache_dir(kModule));

@@ -1,5 +1,6 @@
 #include "model/deck/receptance_deck.hpp"
 
+#include "model/deck/frequency_grid.hpp"
 #include "model/deck/track_deck.hpp"
 
 namespace railvv::deck {
@@ -24,12 +25,11 @@ WheelsetReceptanceRequest read_wheelset_receptance(Table root) {
                                                                                   : WheelReceptanceResponse::cross_wheel;
   o.cross_direction = t.boolean("cross_direction", o.cross_direction);
   r.at_speed = t.choice("speed", "rest", {"rest", "run"}) == "run";
-  o.f_min_Hz = t.number("f_min_Hz", o.f_min_Hz, Range::positive("Hz"));
-  o.f_max_Hz = t.number("f_max_Hz", o.f_max_Hz, Range::positive("Hz"));
-  o.points = static_cast<int>(t.integer("points", o.points, 2, 1000000));
+  const FrequencyGrid g = read_frequency_grid(t, {o.f_min_Hz, o.f_max_Hz, o.points}, LowestFrequency::positive);
+  o.f_min_Hz = g.f_min_Hz;
+  o.f_max_Hz = g.f_max_Hz;
+  o.points = g.points;
   t.finish();
-  if (!(o.f_max_Hz > o.f_min_Hz))
-    t.fail("f_max_Hz", "must be greater than f_min_Hz (" + std::to_string(o.f_min_Hz) + " Hz)");
   return r;
 }
 

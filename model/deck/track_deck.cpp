@@ -1,6 +1,7 @@
 #include "model/deck/track_deck.hpp"
 
 #include "model/deck/builtin_data.hpp"
+#include "model/deck/frequency_grid.hpp"
 
 namespace railvv::deck {
 
@@ -82,12 +83,11 @@ track::ReceptanceOptions read_receptance(Table root) {
   o.rail = t.choice("rail", "outer", {"outer", "inner"}) == "outer" ? Side::outer : Side::inner;
   o.transfer_distance_m =
       t.number("transfer_distance_m", o.transfer_distance_m, Range::non_negative("m"));
-  o.f_min_Hz = t.number("f_min_Hz", o.f_min_Hz, Range::non_negative("Hz"));
-  o.f_max_Hz = t.number("f_max_Hz", o.f_max_Hz, Range::positive("Hz"));
-  o.points = static_cast<int>(t.integer("points", o.points, 2, 1000000));
+  const FrequencyGrid g = read_frequency_grid(t, {o.f_min_Hz, o.f_max_Hz, o.points}, LowestFrequency::zero_allowed);
+  o.f_min_Hz = g.f_min_Hz;
+  o.f_max_Hz = g.f_max_Hz;
+  o.points = g.points;
   t.finish();
-  if (!(o.f_max_Hz > o.f_min_Hz))
-    t.fail("f_max_Hz", "must be greater than f_min_Hz (" + std::to_string(o.f_min_Hz) + " Hz)");
   return o;
 }
 

@@ -23,7 +23,7 @@
 using namespace railvv;
 using geometry::ProfileError;
 using geometry::ProfileKind;
-using geometry::Wheel;
+using geometry::Side;
 
 namespace {
 
@@ -34,7 +34,11 @@ BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 std::filesystem::path repo() { return deck::source_dir(); }
 
 const contact::ContactTable& default_table() {
-  static const contact::ContactTable t = contact::ContactTable::build(contact::ContactOptions{});
+  static const contact::ContactTable t = [] {
+    contact::ContactOptions o;
+    o.kalker_table_file = test::kalker_table_file();
+    return contact::ContactTable::build(o);
+  }();
   return t;
 }
 
@@ -238,7 +242,7 @@ BOOST_AUTO_TEST_SUITE_END()
 BOOST_AUTO_TEST_SUITE(kalker)
 
 BOOST_AUTO_TEST_CASE(table_nodes_and_nu_interpolation) {
-  const auto k = contact::KalkerTable::load_default();
+  const auto k = contact::KalkerTable::load(test::kalker_table_file());
   // Nodes reproduce the table; nu = 0.3 reproduces the file's *_nu0.30_q columns.
   BOOST_TEST(k.at(0.1, 0.25).c11 == 3.31, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(k.at(1.0, 0.5).c23 == 1.63, boost::test_tools::tolerance(1e-12));
@@ -254,7 +258,7 @@ BOOST_AUTO_TEST_CASE(table_nodes_and_nu_interpolation) {
 }
 
 BOOST_AUTO_TEST_CASE(saturation_and_fastsim) {
-  const auto k = contact::KalkerTable::load_default();
+  const auto k = contact::KalkerTable::load(test::kalker_table_file());
   const double G = 210e9 / 2.6, mu = 0.3;
   const contact::EllipticContact c{6e-3, 4e-3, 80e3, k.at(1.5, 0.3)};
   // Small creepage: linear; large: mu N, along the creepage.
@@ -298,7 +302,7 @@ BOOST_AUTO_TEST_CASE(symmetry_and_size) {
 BOOST_AUTO_TEST_CASE(interpolation_between_rows) {
   const auto& t = default_table();
   contact::WheelContactGeometry g;
-  t.interpolate(Wheel::outer, 0.002025, g);
+  t.interpolate(Side::outer, 0.002025, g);
   const auto& a = t.rows()[280].wheels[0];
   const auto& b = t.rows()[281].wheels[0];
   bool any = false;
@@ -308,7 +312,7 @@ BOOST_AUTO_TEST_CASE(interpolation_between_rows) {
     BOOST_TEST(g.points[i].gamma_rad == 0.5 * (a.points[i].gamma_rad + b.points[i].gamma_rad), boost::test_tools::tolerance(1e-12));
   }
   BOOST_TEST(any);
-  BOOST_CHECK_THROW(t.interpolate(Wheel::outer, 0.013, g), std::out_of_range);
+  BOOST_CHECK_THROW(t.interpolate(Side::outer, 0.013, g), std::out_of_range);
 }
 
 BOOST_AUTO_TEST_CASE(flange_contact_appears) {
@@ -336,7 +340,7 @@ BOOST_AUTO_TEST_CASE(pure_rolling_load_signs) {
   contact::ContactOptions o;
   const contact::ContactForceModel model(o);
   const contact::RunningConditions run{41.67, t.centred_rolling_radius_m(), 0.0, 0.75};
-  for (Wheel w : geometry::kWheels) {
+  for (Side w : geometry::kSides) {
     contact::WheelContactGeometry g;
     t.interpolate(w, 0.0, g);
     contact::PenetrationState pen;
@@ -367,20 +371,20 @@ BOOST_AUTO_TEST_CASE(yaw_and_curve_signs) {
   const contact::ContactForceModel model(o);
   const contact::RunningConditions run{41.67, t.centred_rolling_radius_m(), 0.0, 0.75};
   contact::WheelContactGeometry g;
-  t.interpolate(Wheel::inner, 0.0, g);
+  t.interpolate(Side::inner, 0.0, g);
   contact::WheelInput in;
   in.angle_of_attack_rad = 0.002;
   for (int i = 0; i < 3; ++i) in.points[i].penetration_m = g.points[i].active ? 80e-6 - g.points[i].delta_m : 0.0;
   contact::WheelForces with, without;
-  model.evaluate(Wheel::inner, g, in, run, with);
+  model.evaluate(Side::inner, g, in, run, with);
   in.angle_of_attack_rad = 0.0;
-  model.evaluate(Wheel::inner, g, in, run, without);
+  model.evaluate(Side::inner, g, in, run, without);
   BOOST_TEST(with.lateral_N < without.lateral_N);
   // In a curve at the centred position the outer wheel slips forward (xi_x = s/R > 0): its creep
   // force on the rail points forward.
   const contact::RunningConditions curve{41.67, t.centred_rolling_radius_m(), 1e-3, 0.75};
-  t.interpolate(Wheel::outer, 0.0, g);
-  model.evaluate(Wheel::outer, g, in, curve, with);
+  t.interpolate(Side::outer, 0.0, g);
+  model.evaluate(Side::outer, g, in, curve, with);
   BOOST_TEST(with.longitudinal_N > 0.0);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "harness/perf.hpp"
+#include "model/deck/builtin_data.hpp"
 #include "model/contact/contact_forces.hpp"
 #include "model/contact/contact_table.hpp"
 
@@ -12,9 +13,10 @@ namespace railvv::harness {
 
 void add_contact_perf(PerfRegistry& registry) {
   registry.add({"contact/table", "Contact table, S1002 / UIC60 1:40, y = -12..12 mm step 0.05 mm, both wheels",
-                [](const PerfContext&) {
+                [](const PerfContext& ctx) {
                   PerfResult r;
-                  const contact::ContactOptions o;
+                  contact::ContactOptions o;
+                  o.kalker_table_file = deck::kalker_table_file(ctx.source_dir);
                   std::size_t rows = 0;
                   const double t = time_best_of(3, [&] { rows = contact::ContactTable::build(o).rows().size(); });
                   r.figures.push_back({"table build", t, "s", "<= 2 s", t <= 2.0});
@@ -22,9 +24,10 @@ void add_contact_perf(PerfRegistry& registry) {
                   return r;
                 }});
   registry.add({"contact/evaluation", "One contact evaluation, both wheels, all potential points (SHE)",
-                [](const PerfContext&) {
+                [](const PerfContext& ctx) {
                   PerfResult r;
-                  const contact::ContactOptions o;
+                  contact::ContactOptions o;
+                  o.kalker_table_file = deck::kalker_table_file(ctx.source_dir);
                   const auto table = contact::ContactTable::build(o);
                   contact::ContactOptions ofs = o;
                   ofs.creep_law = contact::CreepLaw::fastsim;
@@ -37,7 +40,7 @@ void add_contact_perf(PerfRegistry& registry) {
                   std::array<contact::WheelForces, 2> f;
                   contact::PenetrationState::Displacements d;
                   d.fill(Eigen::Vector3d::Zero());
-                  for (geometry::Wheel w : geometry::kWheels) {
+                  for (geometry::Side w : geometry::kSides) {
                     table.interpolate(w, 0.0045, g[geometry::index(w)]);
                     pen[geometry::index(w)].reset(w, g[geometry::index(w)], d, 80e-6);
                     in[geometry::index(w)].angle_of_attack_rad = -1e-3;
@@ -49,7 +52,7 @@ void add_contact_perf(PerfRegistry& registry) {
                       // Sweep y and the vertical motion so that nothing is loop-invariant.
                       const double y = 0.0045 + 1e-4 * std::sin(1e-3 * i);
                       d[0].z() = d[1].z() = d[2].z() = -1e-7 * std::sin(3e-3 * i);
-                      for (geometry::Wheel w : geometry::kWheels) {
+                      for (geometry::Side w : geometry::kSides) {
                         const int k = geometry::index(w);
                         table.interpolate(w, y, g[k]);
                         pen[k].update(w, g[k], d);

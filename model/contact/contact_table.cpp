@@ -18,7 +18,7 @@ namespace railvv::contact {
 using geometry::GapMinimum;
 using geometry::Profile;
 using geometry::ProfileKind;
-using geometry::Wheel;
+using geometry::Side;
 
 const char* to_string(PointKind kind) {
   switch (kind) {
@@ -215,7 +215,10 @@ ContactTable ContactTable::build(const ContactOptions& o, Profile wheel, Profile
   t.options_ = o;
   t.pair_ = std::make_shared<geometry::WheelRailPair>(std::move(wheel), std::move(rail), o.layout,
                                                       o.search_step_m);
-  const KalkerTable kalker = KalkerTable::load_default();
+  if (o.kalker_table_file.empty()) {
+    throw std::invalid_argument("contact table: no Kalker table file (ContactOptions::kalker_table_file, set by the deck)");
+  }
+  const KalkerTable kalker = KalkerTable::load(o.kalker_table_file);
   const Builder b{o, *t.pair_, kalker, plane_strain_modulus(o.youngs_modulus_Pa, o.poisson_ratio)};
   t.y0_ = o.lateral_min_m;
   t.dy_ = o.lateral_step_m;
@@ -233,7 +236,7 @@ ContactTable ContactTable::build(const ContactOptions& o, Profile wheel, Profile
     row.roll_rad = b.solve_roll(row.y_m);
     const double g0 = t.pair_->global_minimum(row.y_m, row.roll_rad).gap_m;
     row.centre_height_m = -g0;
-    for (Wheel w : geometry::kWheels) {
+    for (Side w : geometry::kSides) {
       const double sigma = geometry::side_sign(w);
       const auto minima =
           t.pair_->contact_candidates(sigma * row.y_m, sigma * row.roll_rad, -g0, o.min_prominence_m);
@@ -261,7 +264,7 @@ ContactTable ContactTable::build(const ContactOptions& o, Profile wheel, Profile
   return t;
 }
 
-void ContactTable::interpolate(Wheel wheel, double y_m, WheelContactGeometry& out) const {
+void ContactTable::interpolate(Side wheel, double y_m, WheelContactGeometry& out) const {
   const double u = (y_m - y0_) * inv_dy_;
   const int last = static_cast<int>(rows_.size()) - 1;
   if (!(u >= -1e-9 && u <= last + 1e-9)) {

@@ -32,7 +32,7 @@ Track::Track(const TrackOptions& options, const Curve& curve, const RailSection&
       section_(section),
       station_(options, section) {
   for (Side side : kSides) {
-    rails_[index_of(side)] = std::make_unique<CyclicRail>(
+    rails_[geometry::index(side)] = std::make_unique<CyclicRail>(
         section, options.sleepers * bay_length_m(side), options.max_frequency_Hz,
         options.rail_modal_damping);
   }
@@ -40,10 +40,7 @@ Track::Track(const TrackOptions& options, const Curve& curve, const RailSection&
 
 Track Track::build(const TrackOptions& options, const Curve& curve) {
   options.validate();
-  const bool builtin = options.rail == "UIC60";
-  RailSection section =
-      builtin ? RailSection::builtin(options.rail) : RailSection::load(options.rail);
-  return Track(options, curve, section);
+  return Track(options, curve, options.load_rail_section());
 }
 
 double Track::rail_length_factor(Side side) const {

@@ -357,7 +357,8 @@ BOOST_AUTO_TEST_CASE(the_jacobian_is_the_force_models_derivative) {
     simulation::WheelRail at;
     simulation::ContactInputs inputs;
     Eigen::VectorXd Q = Eigen::VectorXd::Zero(model.wheelset_modes());
-    model.evaluate_contact(w, s, motion, at, Q, &inputs);
+    simulation::EvaluationWorkspace workspace;
+    model.evaluate_contact(w, s, motion, at, Q, workspace, &inputs);
     const simulation::ContactJacobian J = simulation::contact_jacobian(model, w, at, inputs.input);
     int checked = 0;
     for (int i = 0; i < simulation::kPoints; ++i) {

@@ -22,16 +22,15 @@ void CentralDifference::step() {
   const Evaluation& a = evaluation_;
   const double h = h_, h2 = 0.5 * h * h;
   // Positions to n+1; velocities predicted.
-  const Eigen::VectorXd qd_old = s.qd;
+  qd_old_ = s.qd;
   s.q += h * s.qd + h2 * a.qdd;
   s.qd += h * a.qdd;
-  std::array<Eigen::VectorXd, 2> rail_qd_old;
   for (int k = 0; k < 2; ++k) {
-    rail_qd_old[k] = s.track.qdot[k];
+    rail_qd_old_[k] = s.track.qdot[k];
     s.track.q[k] += h * s.track.qdot[k] + h2 * a.track.qddot[k];
     s.track.qdot[k] += h * a.track.qddot[k];
   }
-  const Eigen::MatrixXd sleeper_rate_old = s.track.sleeper_rate;
+  sleeper_rate_old_ = s.track.sleeper_rate;
   s.track.sleeper += h * s.track.sleeper_rate + h2 * a.track.sleeper_acceleration;
   s.track.sleeper_rate += h * a.track.sleeper_acceleration;
   s.t_s += h;
@@ -42,9 +41,9 @@ void CentralDifference::step() {
   model_.evaluate(s, next_);
 
   // Velocities corrected with the mean acceleration.
-  s.qd = qd_old + 0.5 * h * (a.qdd + next_.qdd);
-  for (int k = 0; k < 2; ++k) s.track.qdot[k] = rail_qd_old[k] + 0.5 * h * (a.track.qddot[k] + next_.track.qddot[k]);
-  s.track.sleeper_rate = sleeper_rate_old + 0.5 * h * (a.track.sleeper_acceleration + next_.track.sleeper_acceleration);
+  s.qd = qd_old_ + 0.5 * h * (a.qdd + next_.qdd);
+  for (int k = 0; k < 2; ++k) s.track.qdot[k] = rail_qd_old_[k] + 0.5 * h * (a.track.qddot[k] + next_.track.qddot[k]);
+  s.track.sleeper_rate = sleeper_rate_old_ + 0.5 * h * (a.track.sleeper_acceleration + next_.track.sleeper_acceleration);
   std::swap(evaluation_, next_);
   check_finite(state_, evaluation_, steps_, h_);
 }

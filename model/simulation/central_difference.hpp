@@ -14,6 +14,7 @@
 //   while (integ.state().t_s < T) integ.step();    // DivergenceError names step, time, state
 #pragma once
 
+#include <array>
 #include <stdexcept>
 
 #include "model/simulation/coupled_model.hpp"
@@ -46,6 +47,10 @@ class CentralDifference {
   CoupledState state_;
   Evaluation evaluation_, next_;
   long steps_ = 0;
+  // The step's v_n while v_{n+1} is predicted: kept between steps so that a step allocates nothing.
+  Eigen::VectorXd qd_old_;
+  std::array<Eigen::VectorXd, 2> rail_qd_old_;
+  Eigen::MatrixXd sleeper_rate_old_;
 };
 
 }  // namespace railvv::simulation

@@ -116,20 +116,23 @@ CoupledState CoupledModel::initial_state() const {
   return s;
 }
 
-void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& out, Eigen::VectorXd& Q_wheelset,
-                                  Eigen::VectorXd& Q_rail) const {
+void CoupledModel::evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& out, EvaluationWorkspace& ws) const {
   const track::Side side = side_of(wheel);
+  const int j = track::index_of(side);
   // Every point of this wheel sits at the same x on its rail: the rail's shapes once.
-  track::ModeShapes shapes(track_->rail(side).mode_count());
+  track::ModeShapes& shapes = ws.rail_shapes[j];
+  const int modes = track_->rail(side).mode_count();
+  shapes.value.resize(5, modes);
+  shapes.slope.resize(5, modes);
   track_->rail(side).shapes(rail_position_m(wheel, state.t_s), shapes);
-  const track::RailMotion rail =
-      track::motion(shapes, state.track.q[track::index_of(side)], state.track.qdot[track::index_of(side)]);
-  const track::AxisVector rail_load = evaluate_contact(wheel, state, rail, out, Q_wheelset);
-  Q_rail.noalias() += shapes.value.transpose() * rail_load;
+  const track::RailMotion rail = track::motion(shapes, state.track.q[j], state.track.qdot[j]);
+  const track::AxisVector rail_load = evaluate_contact(wheel, state, rail, out, ws.generalised_force, ws);
+  ws.rail_force[j].noalias() += shapes.value.transpose() * rail_load;
 }
 
 track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail,
-                                                 WheelRail& out, Eigen::VectorXd& Q_wheelset, ContactInputs* inputs) const {
+                                                 WheelRail& out, Eigen::VectorXd& Q_wheelset, EvaluationWorkspace& ws,
+                                                 ContactInputs* inputs) const {
   const int j = geometry::index(wheel);
   const double x = rail_position_m(wheel, state.t_s);
   const double v_rail = rail_speed_m_s(wheel);
@@ -152,7 +155,9 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
   table_->interpolate(wheel, y_rel, out.geometry);
 
   const int n = wheelset_modes();
-  const Eigen::VectorXd q = configuration(state.q);
+  Eigen::VectorXd& q = ws.configuration;
+  q = state.q;
+  q(spin_mode_) = 0.0;  // configuration(state.q), into the workspace
   const double sigma = geometry::side_sign(wheel);
   const double rolled = scenario_->run.start_position_m + scenario_->run.speed_m_s * state.t_s;
   const double wheel_deviation = excitation_.wheel_radial_deviation_m(rolled);
@@ -244,18 +249,16 @@ track::AxisVector CoupledModel::evaluate_contact(Wheel wheel, CoupledState& stat
 }
 
 void CoupledModel::evaluate(CoupledState& state, Evaluation& out) const {
-  Eigen::VectorXd Q = inertial_force_;
-  std::array<Eigen::VectorXd, 2> Q_rail;
-  for (track::Side side : track::kSides) {
-    Q_rail[track::index_of(side)] = Eigen::VectorXd::Zero(track_->rail(side).mode_count());
-  }
-  for (Wheel w : geometry::kWheels) {
-    evaluate_wheel(w, state, out.wheels[geometry::index(w)], Q, Q_rail[track::index_of(side_of(w))]);
-  }
+  EvaluationWorkspace& ws = out.workspace;
+  ws.generalised_force = inertial_force_;
+  for (track::Side side : track::kSides) ws.rail_force[track::index_of(side)].setZero(track_->rail(side).mode_count());
+  for (Wheel w : geometry::kWheels) evaluate_wheel(w, state, out.wheels[geometry::index(w)], ws);
   state.penetration_started = true;
-  add_seat_forces(state, out, Q);
-  out.qdd = Q - damping_ * state.qd - stiffness_ * state.q;
-  out.track = dynamics_->rates(state.track, Q_rail);
+  add_seat_forces(state, out, ws.generalised_force);
+  // noalias: Eigen then assigns Q and subtracts each product in place; without it, it evaluates
+  // the expression into a temporary first (the same arithmetic).
+  out.qdd.noalias() = ws.generalised_force - damping_ * state.qd - stiffness_ * state.q;
+  out.track = dynamics_->rates(state.track, ws.rail_force);
 }
 
 void CoupledModel::add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q) const {

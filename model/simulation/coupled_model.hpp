@@ -83,12 +83,23 @@ struct ContactInputs {
   std::array<Eigen::Vector2d, contact::kMaxContactPoints> rail_offset_m{};
 };
 
+// The scratch of CoupledModel::evaluate and evaluate_contact, sized on the first evaluation and
+// reused, so that a step allocates nothing (no allocation inside a time step). Its contents mean
+// nothing between calls.
+struct EvaluationWorkspace {
+  Eigen::VectorXd configuration;                      // CoupledModel::configuration(q)
+  Eigen::VectorXd generalised_force;                  // on the wheelset
+  std::array<Eigen::VectorXd, 2> rail_force;          // on each rail's modes, [index_of(side)]
+  std::array<track::ModeShapes, 2> rail_shapes{track::ModeShapes(0), track::ModeShapes(0)};  // at the contact's x
+};
+
 struct Evaluation {
   Eigen::VectorXd qdd;                 // wheelset accelerations
   track::TrackRates track;
   std::array<WheelRail, 2> wheels;     // by geometry::index(Wheel)
   std::array<Eigen::Vector3d, 2> seat_force_N;  // on the wheelset at the outer / inner seat
   std::array<Eigen::Vector3d, 2> seat_displacement_m;  // of the outer / inner seat
+  EvaluationWorkspace workspace;
 };
 
 class CoupledModel {
@@ -138,9 +149,11 @@ class CoupledModel {
   // penetrations, and returns the load on the rail axis at x, eq. 33's E^T F); and the seat forces
   // of Section 2.2 (into out.seat_force_N / seat_displacement_m, added to Q_wheelset).
   // evaluate() is these two, then the linear operators.
-  // `inputs`, when given, receives what an implicit contact step linearises.
+  // `inputs`, when given, receives what an implicit contact step linearises; `workspace` is
+  // scratch (EvaluationWorkspace).
   track::AxisVector evaluate_contact(Wheel wheel, CoupledState& state, const track::RailMotion& rail, WheelRail& out,
-                                     Eigen::VectorXd& Q_wheelset, ContactInputs* inputs = nullptr) const;
+                                     Eigen::VectorXd& Q_wheelset, EvaluationWorkspace& workspace,
+                                     ContactInputs* inputs = nullptr) const;
   void add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q_wheelset) const;
 
   // Rail coordinate of the contact on `wheel`'s rail at time t.
@@ -167,8 +180,7 @@ class CoupledModel {
 
  private:
   CoupledModel() = default;
-  void evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& out, Eigen::VectorXd& Q_wheelset,
-                      Eigen::VectorXd& Q_rail) const;
+  void evaluate_wheel(Wheel wheel, CoupledState& state, WheelRail& out, EvaluationWorkspace& workspace) const;
 
   std::shared_ptr<const Scenario> scenario_;
   std::shared_ptr<const wheelset::WheelsetModel> wheelset_;

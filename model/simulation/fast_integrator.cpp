@@ -151,7 +151,7 @@ void FastIntegrator::evaluate(bool advance) {
   e.qdd = model_.inertial_force();
   for (Wheel w : geometry::kWheels) {
     const int k = geometry::index(w), j = track::index_of(side_of(w));
-    rail_load_[k] = model_.evaluate_contact(w, s, rail[j], e.wheels[k], e.qdd, &contact_inputs_[k]);
+    rail_load_[k] = model_.evaluate_contact(w, s, rail[j], e.wheels[k], e.qdd, e.workspace, &contact_inputs_[k]);
   }
   s.penetration_started = true;
   const auto t2 = Clock::now();

@@ -11,16 +11,22 @@
 // TrackDynamics::rates, the wheelset the products with eq. (26)'s matrices, the contact the rest of
 // CoupledModel::evaluate; the integrator's own update is what the step costs beyond evaluate.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "harness/perf.hpp"
+#include "reports/plot.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/agreement.hpp"
+#include "model/simulation/fast_rail.hpp"
 #include "model/simulation/scaling.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
@@ -63,6 +69,29 @@ std::string modes_note(const simulation::CoupledModel& model) {
          std::to_string(model.track().rail(track::Side::outer).mode_count()) + " + " +
          std::to_string(model.track().rail(track::Side::inner).mode_count()) + " rail modes, " +
          std::to_string(model.track().sleepers()) + " sleepers";
+}
+
+// The floor of a fast step: both rails' modes stepped exactly with their forces held, nothing
+// loaded, sampled or folded (FastRail::free_step), from the run's starting state, best of five
+// batches. What no choice of contact, support or wheelset solve removes while every rail mode is
+// stepped every step; the target is a whole step within four times it.
+double floor_us_per_step(const simulation::CoupledModel& model, const simulation::CoupledState& start, double h) {
+  const track::BlochSupports supports(model.track());
+  std::array<simulation::FastRail, 2> rails{
+      simulation::FastRail(model.track().rail(track::Side::outer), track::Side::outer, supports, h),
+      simulation::FastRail(model.track().rail(track::Side::inner), track::Side::inner, supports, h)};
+  constexpr int kSteps = 1000, kBatches = 5;
+  double best_s = 0.0;
+  for (int b = 0; b < kBatches; ++b) {
+    for (int j = 0; j < 2; ++j) rails[j].set_state(start.track.q[j], start.track.qdot[j]);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int i = 0; i < kSteps; ++i) {
+      for (simulation::FastRail& r : rails) r.free_step();
+    }
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (b == 0 || t < best_s) best_s = t;
+  }
+  return 1e6 * best_s / kSteps;
 }
 
 // The fast path's step as a multiple of the reference's default: the default (fast_time_step_s)
@@ -116,8 +145,11 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   const simulation::Signals ref_at_fast = ref.signals.every(kDefaultMultiple);
 
   PerfResult out;
-  const std::string target_rtf = rigid ? ">= 10" : ">= 1.0";
-  const double rtf_target = rigid ? 10.0 : 1.0;
+  // The targets of the fast path (README "Performance"): set for the curve flat, read here on
+  // every deck.
+  const std::string target_rtf = rigid ? ">= 1.5" : ">= 1.0";
+  const double rtf_target = rigid ? 1.5 : 1.0;
+  constexpr double kContactTarget_us = 2.5, kFloorMultipleTarget = 4.0;
   const double ref_step_us = 1e6 * ref.wall_s / ref.steps, fast_step_us = 1e6 * fast.wall_s / fast.steps;
   const double ref_rtf = 1e6 * h_default / ref_step_us;
   const ReferenceSplit split = reference_split(model, steady.state, ref_step_us);
@@ -132,8 +164,11 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   const double fast_rtf = fast.real_time_factor();
   out.figures.push_back({"fast: real-time factor", fast_rtf, "x", target_rtf, fast_rtf >= rtf_target});
   out.figures.push_back({"fast: time per step", fast_step_us, "us", "", std::nullopt});
-  const double per = 1e6 / fast.steps;
-  out.figures.push_back({"fast: contact per step", fast.timing->contact_s * per, "us", "", std::nullopt});
+  const double floor_us = floor_us_per_step(model, steady.state, h_fast), over_floor = fast_step_us / floor_us;
+  out.figures.push_back({"floor: bare exact step of both rails' modes", floor_us, "us", "", std::nullopt});
+  out.figures.push_back({"fast: time per step over the floor", over_floor, "x", "<= 4", over_floor <= kFloorMultipleTarget});
+  const double per = 1e6 / fast.steps, contact_us = fast.timing->contact_s * per;
+  out.figures.push_back({"fast: contact per step", contact_us, "us", "<= 2.5 us", contact_us <= kContactTarget_us});
   out.figures.push_back({"fast: wheelset per step", fast.timing->wheelset_s * per, "us", "", std::nullopt});
   out.figures.push_back({"fast: track per step", fast.timing->track_s * per, "us", "", std::nullopt});
   out.figures.push_back({"fast: of the track, the rails' passes over their modes", fast.timing->rails_s * per, "us", "", std::nullopt});
@@ -173,12 +208,26 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   return out;
 }
 
-// The scaling table: the fast path's real-time factor and cost per step against
-// wheelset modes, rail cut-off and sleepers (model/simulation/scaling.hpp), 10 ms per point.
+// A scaling point's cost per step, whole and by part.
+struct StepPart {
+  double step_us = 0.0, contact_us = 0.0, wheelset_us = 0.0, track_us = 0.0, rails_us = 0.0;
+};
+
+StepPart parts_of(const simulation::ScalingPoint& p) {
+  const double per = 1e6 / p.steps;
+  return {p.us_per_step, p.timing.contact_s * per, p.timing.wheelset_s * per, p.timing.track_s * per, p.timing.rails_s * per};
+}
+
+// The scaling figure: the fast path's cost per step and its split against wheelset modes
+// (wheelset max frequency, rigid included), rail modes (the rails' cut-off) and sleepers
+// (model/simulation/scaling.hpp), 10 ms per point on the tangent flat. Besides the printed
+// figures, it writes fast-path-scaling.csv and two figures (cost against rail modes, against
+// wheelset modes) into build/perf/ beside the model cache: PerfContext names no output folder.
 PerfResult scaling(const PerfContext& ctx) {
   const simulation::Scenario s = deck::read_scenario(deck::Deck::load(ctx.source_dir / "validation/cases/tangent-wheel-flat.toml"));
+  const std::vector<simulation::ScalingPoint> points = simulation::fast_path_scaling(s, ctx.cache_dir, 0.01);
   PerfResult out;
-  for (const simulation::ScalingPoint& p : simulation::fast_path_scaling(s, ctx.cache_dir, 0.01)) {
+  for (const simulation::ScalingPoint& p : points) {
     std::ostringstream name;
     name << p.parameter << " " << p.value << " (" << p.wheelset_modes << " wheelset, " << p.rail_modes << " rail modes, " << p.sleepers
          << " sleepers)";
@@ -186,6 +235,49 @@ PerfResult scaling(const PerfContext& ctx) {
     out.figures.push_back({"time per step: " + name.str(), p.us_per_step, "us", "", std::nullopt});
     out.notes.push_back(p.summary());
   }
+  const std::filesystem::path dir = ctx.cache_dir.parent_path() / "perf";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path csv = dir / "fast-path-scaling.csv";
+  {
+    std::ofstream f(csv);
+    f << "parameter,value,wheelset_modes,rail_modes,sleepers,time_step_us,step_us,contact_us,wheelset_us,track_us,rails_passes_us,"
+         "real_time_factor\n";
+    for (const simulation::ScalingPoint& p : points) {
+      const StepPart c = parts_of(p);
+      f << p.parameter << "," << p.value << "," << p.wheelset_modes << "," << p.rail_modes << "," << p.sleepers << ","
+        << 1e6 * p.time_step_s << "," << c.step_us << "," << c.contact_us << "," << c.wheelset_us << "," << c.track_us << ","
+        << c.rails_us << "," << p.real_time_factor << "\n";
+    }
+    if (!f) throw std::runtime_error("fast-path/scaling: cannot write " + csv.string());
+  }
+  // One figure per swept size: the whole step and each part against the number of modes.
+  auto figure = [&](const std::string& parameter, const std::string& name, const std::string& x_label, auto modes_of) {
+    harness::Figure fig;
+    fig.name = name;
+    fig.title = "Fast step's cost against " + x_label + " (tangent wheel flat, one core)";
+    fig.x_label = x_label;
+    fig.y_label = "us per step";
+    const std::pair<const char*, double StepPart::*> parts[] = {{"whole step", &StepPart::step_us},
+                                                                 {"contact", &StepPart::contact_us},
+                                                                 {"wheelset", &StepPart::wheelset_us},
+                                                                 {"track", &StepPart::track_us},
+                                                                 {"of the track, the rails' passes", &StepPart::rails_us}};
+    for (const auto& [label, member] : parts) {
+      harness::Series series{label, {}, {}, harness::Series::Style::linespoints};
+      for (const simulation::ScalingPoint& p : points) {
+        if (p.parameter != parameter) continue;
+        series.x.push_back(modes_of(p));
+        series.y.push_back(parts_of(p).*member);
+      }
+      fig.series.push_back(std::move(series));
+    }
+    const std::vector<std::filesystem::path> files = reports::plot_figure(fig, dir);
+    out.notes.push_back("wrote " + files.front().string());
+  };
+  figure("rail cut-off", "fast-path-scaling-rail-modes", "rail modes (both rails)", [](const simulation::ScalingPoint& p) { return double(p.rail_modes); });
+  figure("wheelset modes", "fast-path-scaling-wheelset-modes", "wheelset modes (the fewest: rigid)",
+         [](const simulation::ScalingPoint& p) { return double(p.wheelset_modes); });
+  out.notes.push_back("wrote " + csv.string());
   out.notes.push_back("fast path at fast_time_step_s(); wheelset value 0 = rigid; tangent-wheel-flat.toml otherwise");
   return out;
 }

@@ -255,8 +255,8 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
     const bool rotation = b.rotation_row >= 0;
     const Segment kernel = kSegments[rotation][pending][advance][sample];
     // Arrays a kernel does not read point at valid ones (an empty table has no
-    // data).
-    const int now = sample ? sampled_ : loaded_, at_load = pending > 0 ? loaded_ : sampled_;
+    // data; free_step() may run before any sample).
+    const int now = sample ? sampled_ : std::max(loaded_, 0), at_load = pending > 0 ? loaded_ : std::max(sampled_, 0);
     const Real *cos_now = cos_n_[now].data(), *sin_now = sin_n_[now].data();
     const Real *cos_load = cos_n_[at_load].data(), *sin_load = sin_n_[at_load].data();
     const Real ld = Real(load_(b.displacement_row)), lr = rotation ? Real(load_(b.rotation_row)) : Real(0);
@@ -315,6 +315,11 @@ void FastRail::load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F
   }
   pending_ = correct ? Pending::load_and_correct : Pending::load;
   loaded_ = sampled_;  // the load is at the last sample's x
+}
+
+void FastRail::free_step() {
+  if (pending_ != Pending::none) pass(false, false, nullptr, nullptr);
+  pass(true, false, nullptr, nullptr);
 }
 
 void FastRail::state(Eigen::VectorXd& q, Eigen::VectorXd& qdot) {

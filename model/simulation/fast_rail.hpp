@@ -80,6 +80,11 @@ class FastRail {
   // what the contact's implicit step must see of the supports' step (FastIntegrator). From sums the
   // sample's pass keeps per Bloch index, so no pass over the modes.
   void support_response(const Eigen::MatrixXd& dF, track::AxisVector& displacement, track::AxisVector& rate);
+  // The modes' bare exact step over h with their f_n held: no load applied, nothing sampled or
+  // folded. It advances the state (a pending load() is applied first, as by any pass), so it is
+  // no step of a run: it is the floor a step over the rails' modes cannot beat, which `railvv perf
+  // --only 'fast-path/*'` times against the whole fast step.
+  void free_step();
 
  private:
   // One family branch's pairs, n = n0, n0 + 1, ... contiguous, so that e^{i n theta} and the Bloch

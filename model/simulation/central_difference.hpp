@@ -15,9 +15,11 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <stdexcept>
 
 #include "model/simulation/coupled_model.hpp"
+#include "model/simulation/integrator.hpp"
 
 namespace railvv::simulation {
 
@@ -37,9 +39,12 @@ class CentralDifference {
 
   void step();
   const CoupledState& state() const { return state_; }
+  const CoupledState& state_for_outputs() const { return state_; }
   const Evaluation& evaluation() const { return evaluation_; }
   double time_step_s() const { return h_; }
   long steps() const { return steps_; }
+  // The reference path keeps no split of its wall time (the perf's is by subtraction).
+  std::optional<StepTiming> timing() const { return std::nullopt; }
 
  private:
   const CoupledModel& model_;
@@ -52,5 +57,7 @@ class CentralDifference {
   std::array<Eigen::VectorXd, 2> rail_qd_old_;
   Eigen::MatrixXd sleeper_rate_old_;
 };
+
+static_assert(CoupledIntegrator<CentralDifference>);
 
 }  // namespace railvv::simulation

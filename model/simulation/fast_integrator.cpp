@@ -78,14 +78,6 @@ Eigen::Map<Eigen::VectorXd> flat(Eigen::MatrixXd& m) { return {m.data(), m.size(
 
 }  // namespace
 
-std::string StepTiming::summary(long steps) const {
-  std::ostringstream s;
-  const double per = steps > 0 ? 1e6 / steps : 0.0;
-  s << "per step: contact " << contact_s * per << " us, wheelset " << wheelset_s * per << " us, track " << track_s * per
-    << " us (the rails' passes " << rails_s * per << " us)";
-  return s.str();
-}
-
 namespace {
 
 FastIntegratorOptions checked(const FastIntegratorOptions& o) {
@@ -127,18 +119,35 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
 
 FastIntegrator::~FastIntegrator() = default;
 
+// The phases' tokens: made only by the phase before (a private constructor, FastIntegrator a
+// friend), taken by the next.
+class FastIntegrator::Evaluated {
+  friend class FastIntegrator;
+  Evaluated() = default;
+};
+class FastIntegrator::SupportsSolved {
+  friend class FastIntegrator;
+  SupportsSolved() = default;
+};
+class FastIntegrator::ContactSolved {
+  friend class FastIntegrator;
+  ContactSolved() = default;
+};
+
+void FastIntegrator::solve_forces(Forces forces) {
+  finish_supports(forces, finish_contact(forces, solve_supports(forces, evaluate(forces))));
+}
+
 void FastIntegrator::start_from_state() {
   for (int j = 0; j < 2; ++j) rails_[j].set_state(state_.track.q[j], state_.track.qdot[j]);
   sleeper_ = supports_->to_harmonics(state_.track.sleeper);
   sleeper_rate_ = supports_->to_harmonics(state_.track.sleeper_rate);
   track_current_ = true;
-  evaluate(false);
-  solve_supports(false);
-  finish_contact(false);
-  finish_supports(false);
+  solve_forces(Forces::at_state);
 }
 
-void FastIntegrator::evaluate(bool advance) {
+FastIntegrator::Evaluated FastIntegrator::evaluate(Forces forces) {
+  const bool advance = forces == Forces::step;
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
@@ -164,9 +173,11 @@ void FastIntegrator::evaluate(bool advance) {
   timing_.rails_s += seconds(t0, t1);
   timing_.contact_s += seconds(t1, t2);
   timing_.wheelset_s += seconds(t2, t3);
+  return {};
 }
 
-void FastIntegrator::finish_contact(bool implicit) {
+FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, SupportsSolved) {
+  const bool implicit = forces == Forces::step;
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
   if (implicit) {
@@ -215,9 +226,11 @@ void FastIntegrator::finish_contact(bool implicit) {
     for (int i = 0; i < kPoints; ++i) contact_force_old_[k][i] = e.wheels[k].forces.points[i].on_wheel_N;
   }
   timing_.contact_s += seconds(t0, Clock::now());
+  return {};
 }
 
-void FastIntegrator::solve_supports(bool implicit) {
+FastIntegrator::SupportsSolved FastIntegrator::solve_supports(Forces forces, Evaluated) {
+  const bool implicit = forces == Forces::step;
   const auto t0 = Clock::now();
   station_u_.bottomRows(3) = sleeper_;
   station_v_.bottomRows(3) = sleeper_rate_;
@@ -229,9 +242,11 @@ void FastIntegrator::solve_supports(bool implicit) {
     support_change_.setZero(support_force_.rows(), support_force_.cols());
   }
   timing_.track_s += seconds(t0, Clock::now());
+  return {};
 }
 
-void FastIntegrator::finish_supports(bool correct) {
+void FastIntegrator::finish_supports(Forces forces, ContactSolved) {
+  const bool correct = forces == Forces::step;
   const auto t0 = Clock::now();
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
   for (Wheel w : geometry::kWheels) {
@@ -274,10 +289,7 @@ void FastIntegrator::step() {
   s.t_s += h_;
   ++steps_;
 
-  evaluate(true);
-  solve_supports(true);
-  finish_contact(true);
-  finish_supports(true);
+  solve_forces(Forces::step);
 
   const auto t3 = Clock::now();
   wheelset_.correct(s.q, s.qd, wheelset_force_old_, e.qdd);

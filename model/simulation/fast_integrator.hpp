@@ -37,6 +37,9 @@
 //   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference
 //   integ.timing();                                  // wall seconds in contact / wheelset / track
 //
+// It models CoupledIntegrator (integrator.hpp), as CentralDifference does. A step's forces are
+// one call (solve_forces) whose phases pass tokens, so that their order is the type's.
+//
 // evaluation() holds the contact, seat and point outputs as the reference's, the contact's moved to
 // the end of the step along the linearisation (apply_increments); its qdd is the explicit
 // (non-diagonal) acceleration the step holds, not the total one, and it has no rail or sleeper
@@ -56,20 +59,10 @@
 #include "model/simulation/exact_oscillators.hpp"
 #include "model/simulation/fast_rail.hpp"
 #include "model/simulation/implicit_contact.hpp"
+#include "model/simulation/integrator.hpp"
 #include "model/track/bloch_supports.hpp"
 
 namespace railvv::simulation {
-
-// Wall seconds spent per part since the integrator was built.
-struct StepTiming {
-  double contact_s = 0.0;   // the contact forces and their implicit step
-  double wheelset_s = 0.0;  // seats, off-diagonal eq. (26), the wheelset's exact step
-  double track_s = 0.0;     // the rails' passes (their step, their sums at the contacts, their
-                            // loads), the support forces (Bloch) and the sleepers' step
-  double rails_s = 0.0;     // of track_s, the rails' passes over their modes alone (FastRail::sample):
-                            // the part of a step that no choice of support or contact solve removes
-  std::string summary(long steps) const;
-};
 
 struct FastIntegratorOptions {
   // The first start_steps steps are each taken as start_substeps steps of h / start_substeps (by
@@ -99,21 +92,32 @@ class FastIntegrator {
   const StepTiming& timing() const { return timing_; }
 
  private:
-  // Every force at state_ (the predicted state, in a step; advance: the rails' prediction too)
+  // Which forces a pass solves: a step's (implicit contact and supports, the rails' prediction
+  // and the ramp's correction) or those at a state to start from (explicit, no correction).
+  enum class Forces { at_state, step };
+  // The forces of a step or a start, in the one order they need: every force at state_ but the
+  // supports' (evaluate), the supports (solve_supports: the contact's implicit step sees their
+  // change through the rails), the contact (finish_contact), the sleepers and the rails' loads
+  // (finish_supports). Each phase returns the token the next one takes, and only the phase before
+  // can make it, so no other order compiles.
+  void solve_forces(Forces forces);
+  class Evaluated;
+  class SupportsSolved;
+  class ContactSolved;
+  // Every force at state_ (the predicted state, in a step; a step: the rails' prediction too)
   // but the supports': the contact and its generalised forces on the wheelset, the seats and
   // off-diagonal eq. (26); the rails' station motion folded into station_u_, station_v_.
-  void evaluate(bool advance);
-  // The contact's rail loads; with `implicit`, first the force at the end of the step
-  // (ImplicitContact) in place of the predicted one.
-  void finish_contact(bool implicit);
+  Evaluated evaluate(Forces forces);
+  // The supports' forces; in a step, those at the end of the step (BlochSupports::implicit_forces)
+  // in place of those at the predicted state, and their change over the step.
+  SupportsSolved solve_supports(Forces forces, Evaluated);
+  // The contact's rail loads; in a step, first the force at the end of the step (ImplicitContact)
+  // in place of the predicted one.
+  ContactSolved finish_contact(Forces forces, SupportsSolved);
+  // The sleepers' accelerations and the rails' loads; in a step, with the ramp's correction.
+  void finish_supports(Forces forces, ContactSolved);
   // The forces at state_ for a step to start from (the set-up, the end of the start's substeps).
   void start_from_state();
-  // The supports' forces; with `implicit`, those at the end of the step
-  // (BlochSupports::implicit_forces) in place of those at the predicted state, and their change
-  // over the step, which the contact's implicit step sees through the rails.
-  void solve_supports(bool implicit);
-  // The sleepers' accelerations and the rails' loads; with `correct`, the ramp's correction.
-  void finish_supports(bool correct);
 
   static constexpr long kFullCheckEvery = 64;
   const CoupledModel& model_;
@@ -153,5 +157,7 @@ class FastIntegrator {
   Eigen::MatrixXd station_u_, station_v_;
   Eigen::MatrixXd support_force_, support_force_old_, support_change_;
 };
+
+static_assert(CoupledIntegrator<FastIntegrator>);
 
 }  // namespace railvv::simulation

@@ -94,17 +94,7 @@ class Recorder {
   Signals::Channel wheelset_lateral_, wheelset_yaw_;
 };
 
-// The state the outputs read: the fast integrator's without its sleepers' transform.
-template <class Integrator>
-const CoupledState& output_state(const Integrator& integ) {
-  if constexpr (requires { integ.state_for_outputs(); }) {
-    return integ.state_for_outputs();
-  } else {
-    return integ.state();
-  }
-}
-
-template <class Integrator>
+template <CoupledIntegrator Integrator>
 SimulationResult run_with(const CoupledModel& model, double h, double output_step_s, CoupledState initial,
                           const std::function<void(double)>& progress) {
   const RunOptions& run = model.scenario().run;
@@ -120,11 +110,11 @@ SimulationResult run_with(const CoupledModel& model, double h, double output_ste
   record(integ.state(), integ.evaluation());
   for (long k = 1; k <= steps; ++k) {
     integ.step();
-    if (k % every == 0) record(output_state(integ), integ.evaluation());
+    if (k % every == 0) record(integ.state_for_outputs(), integ.evaluation());
     if (k % 2000 == 0) progress(static_cast<double>(k) / steps);
   }
   result.steps = integ.steps();
-  if constexpr (requires { integ.timing(); }) result.timing = integ.timing();
+  result.timing = integ.timing();
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

@@ -1,6 +1,7 @@
 #include "model/simulation/scaling.hpp"
 
 #include <sstream>
+#include <utility>
 
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
@@ -17,13 +18,21 @@ std::string ScalingPoint::summary() const {
 
 namespace {
 
+constexpr int kRuns = 3;
+
 ScalingPoint measure(const std::string& parameter, double value, const Scenario& s, const std::filesystem::path& cache_dir) {
   const CoupledModel model = CoupledModel::build(s, cache_dir);
   const SteadyState steady = solve_steady_state(model);
   SimulationOptions o;
   o.integrator = Integrator::fast;
   o.time_step_s = fast_time_step_s(model);
-  const SimulationResult r = simulate(model, steady.state, o);
+  // Best of three runs: on a shared machine a run's wall time is its own cost plus whatever
+  // preempted it, and a short run's split can take a whole preemption into one part.
+  SimulationResult r = simulate(model, steady.state, o);
+  for (int k = 1; k < kRuns; ++k) {
+    SimulationResult again = simulate(model, steady.state, o);
+    if (again.wall_s < r.wall_s) r = std::move(again);
+  }
   ScalingPoint p;
   p.parameter = parameter;
   p.value = value;

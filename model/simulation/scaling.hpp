@@ -7,7 +7,8 @@
 //   for (const auto& p : pts) std::cout << p.summary() << "\n";
 //
 // Each point builds its model (the wheelset's modes are cached on disk), starts from its steady
-// state and runs `duration_s` at fast_time_step_s(). Timings are wall-clock on one thread.
+// state and runs `duration_s` at fast_time_step_s() three times, keeping the fastest run's
+// timings (wall-clock, one thread).
 #pragma once
 
 #include <filesystem>

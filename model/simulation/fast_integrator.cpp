@@ -119,18 +119,18 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
 
 FastIntegrator::~FastIntegrator() = default;
 
-// The phases' tokens: made only by the phase before (a private constructor, FastIntegrator a
-// friend), taken by the next.
+// The phases' tokens: each made only by the phase before (a private constructor, that phase its
+// one friend), taken by the next.
 class FastIntegrator::Evaluated {
-  friend class FastIntegrator;
+  friend Evaluated FastIntegrator::evaluate(Forces);
   Evaluated() = default;
 };
 class FastIntegrator::SupportsSolved {
-  friend class FastIntegrator;
+  friend SupportsSolved FastIntegrator::solve_supports(Forces, Evaluated);
   SupportsSolved() = default;
 };
 class FastIntegrator::ContactSolved {
-  friend class FastIntegrator;
+  friend ContactSolved FastIntegrator::finish_contact(Forces, SupportsSolved);
   ContactSolved() = default;
 };
 

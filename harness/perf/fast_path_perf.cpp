@@ -74,7 +74,7 @@ std::string modes_note(const simulation::CoupledModel& model) {
 // The floor of a fast step: both rails' modes stepped exactly with their forces held, nothing
 // loaded, sampled or folded (FastRail::free_step), from the run's starting state, best of five
 // batches. What no choice of contact, support or wheelset solve removes while every rail mode is
-// stepped every step; the target is a whole step within four times it.
+// stepped every step; the target (README "Performance") is a whole step within four times it.
 double floor_us_per_step(const simulation::CoupledModel& model, const simulation::CoupledState& start, double h) {
   const track::BlochSupports supports(model.track());
   std::array<simulation::FastRail, 2> rails{

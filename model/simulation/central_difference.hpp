@@ -14,9 +14,12 @@
 //   while (integ.state().t_s < T) integ.step();    // DivergenceError names step, time, state
 #pragma once
 
+#include <array>
+#include <optional>
 #include <stdexcept>
 
 #include "model/simulation/coupled_model.hpp"
+#include "model/simulation/integrator.hpp"
 
 namespace railvv::simulation {
 
@@ -36,9 +39,12 @@ class CentralDifference {
 
   void step();
   const CoupledState& state() const { return state_; }
+  const CoupledState& state_for_outputs() const { return state_; }
   const Evaluation& evaluation() const { return evaluation_; }
   double time_step_s() const { return h_; }
   long steps() const { return steps_; }
+  // The reference path keeps no split of its wall time (the perf's is by subtraction).
+  std::optional<StepTiming> timing() const { return std::nullopt; }
 
  private:
   const CoupledModel& model_;
@@ -46,6 +52,12 @@ class CentralDifference {
   CoupledState state_;
   Evaluation evaluation_, next_;
   long steps_ = 0;
+  // The step's v_n while v_{n+1} is predicted: kept between steps so that a step allocates nothing.
+  Eigen::VectorXd qd_old_;
+  std::array<Eigen::VectorXd, 2> rail_qd_old_;
+  Eigen::MatrixXd sleeper_rate_old_;
 };
+
+static_assert(CoupledIntegrator<CentralDifference>);
 
 }  // namespace railvv::simulation

@@ -76,14 +76,6 @@ Eigen::Map<Eigen::VectorXd> flat(Eigen::MatrixXd& m) { return {m.data(), m.size(
 
 }  // namespace
 
-std::string StepTiming::summary(long steps) const {
-  std::ostringstream s;
-  const double per = steps > 0 ? 1e6 / steps : 0.0;
-  s << "per step: contact " << contact_s * per << " us, wheelset " << wheelset_s * per << " us, track " << track_s * per
-    << " us (the rails' passes " << rails_s * per << " us)";
-  return s.str();
-}
-
 namespace {
 
 FastIntegratorOptions checked(const FastIntegratorOptions& o) {
@@ -125,18 +117,35 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
 
 FastIntegrator::~FastIntegrator() = default;
 
+// The phases' tokens: each made only by the phase before (a private constructor, that phase its
+// one friend), taken by the next.
+class FastIntegrator::Evaluated {
+  friend Evaluated FastIntegrator::evaluate(Forces);
+  Evaluated() = default;
+};
+class FastIntegrator::SupportsSolved {
+  friend SupportsSolved FastIntegrator::solve_supports(Forces, Evaluated);
+  SupportsSolved() = default;
+};
+class FastIntegrator::ContactSolved {
+  friend ContactSolved FastIntegrator::finish_contact(Forces, SupportsSolved);
+  ContactSolved() = default;
+};
+
+void FastIntegrator::solve_forces(Forces forces) {
+  finish_supports(forces, finish_contact(forces, solve_supports(forces, evaluate(forces))));
+}
+
 void FastIntegrator::start_from_state() {
   for (int j = 0; j < 2; ++j) rails_[j].set_state(state_.track.q[j], state_.track.qdot[j]);
   sleeper_ = supports_->to_harmonics(state_.track.sleeper);
   sleeper_rate_ = supports_->to_harmonics(state_.track.sleeper_rate);
   track_current_ = true;
-  evaluate(false);
-  solve_supports(false);
-  finish_contact(false);
-  finish_supports(false);
+  solve_forces(Forces::at_state);
 }
 
-void FastIntegrator::evaluate(bool advance) {
+FastIntegrator::Evaluated FastIntegrator::evaluate(Forces forces) {
+  const bool advance = forces == Forces::step;
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
@@ -148,8 +157,8 @@ void FastIntegrator::evaluate(bool advance) {
   const auto t1 = Clock::now();
   e.qdd = model_.inertial_force();
   for (Side w : geometry::kSides) {
-    const int k = geometry::index(w), j = geometry::index(w);
-    rail_load_[k] = model_.evaluate_contact(w, s, rail[j], e.wheels[k], e.qdd, &contact_inputs_[k]);
+    const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
+    rail_load_[k] = model_.evaluate_contact(w, s, rail[k], e.wheels[k], e.qdd, e.workspace, &contact_inputs_[k]);
   }
   s.penetration_started = true;
   const auto t2 = Clock::now();
@@ -162,9 +171,11 @@ void FastIntegrator::evaluate(bool advance) {
   timing_.rails_s += seconds(t0, t1);
   timing_.contact_s += seconds(t1, t2);
   timing_.wheelset_s += seconds(t2, t3);
+  return {};
 }
 
-void FastIntegrator::finish_contact(bool implicit) {
+FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, SupportsSolved) {
+  const bool implicit = forces == Forces::step;
   Evaluation& e = evaluation_;
   const auto t0 = Clock::now();
   if (implicit) {
@@ -173,11 +184,11 @@ void FastIntegrator::finish_contact(bool implicit) {
     Eigen::Matrix<double, Eigen::Dynamic, 6>& phi = contact_phi_;
     phi.resize(state_.q.size(), 6);
     for (Side w : geometry::kSides) {
-      const int k = geometry::index(w), j = geometry::index(w);
+      const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
       phi.middleCols<3>(3 * k) = contact_inputs_[k].phi;
-      sys.rail_position[k] = rails_[j].point_compliance()[0];
-      sys.rail_velocity[k] = rails_[j].point_compliance()[1];
+      sys.rail_position[k] = rails_[k].point_compliance()[0];
+      sys.rail_velocity[k] = rails_[k].point_compliance()[1];
       // The supports' step moves the rail at the contact too (solved first, solve_supports).
       track::AxisVector du, dv;
       rails_[j].support_response(support_change_, du, dv);
@@ -213,9 +224,11 @@ void FastIntegrator::finish_contact(bool implicit) {
     for (int i = 0; i < kPoints; ++i) contact_force_old_[k][i] = e.wheels[k].forces.points[i].on_wheel_N;
   }
   timing_.contact_s += seconds(t0, Clock::now());
+  return {};
 }
 
-void FastIntegrator::solve_supports(bool implicit) {
+FastIntegrator::SupportsSolved FastIntegrator::solve_supports(Forces forces, Evaluated) {
+  const bool implicit = forces == Forces::step;
   const auto t0 = Clock::now();
   station_u_.bottomRows(3) = sleeper_;
   station_v_.bottomRows(3) = sleeper_rate_;
@@ -227,14 +240,16 @@ void FastIntegrator::solve_supports(bool implicit) {
     support_change_.setZero(support_force_.rows(), support_force_.cols());
   }
   timing_.track_s += seconds(t0, Clock::now());
+  return {};
 }
 
-void FastIntegrator::finish_supports(bool correct) {
+void FastIntegrator::finish_supports(Forces forces, ContactSolved) {
+  const bool correct = forces == Forces::step;
   const auto t0 = Clock::now();
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
   for (Side w : geometry::kSides) {
-    const int k = geometry::index(w), j = geometry::index(w);
-    rails_[j].load(rail_load_[k], support_force_, correct);
+    const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
+    rails_[k].load(rail_load_[k], support_force_, correct);
   }
   timing_.track_s += seconds(t0, Clock::now());
 }
@@ -272,10 +287,7 @@ void FastIntegrator::step() {
   s.t_s += h_;
   ++steps_;
 
-  evaluate(true);
-  solve_supports(true);
-  finish_contact(true);
-  finish_supports(true);
+  solve_forces(Forces::step);
 
   const auto t3 = Clock::now();
   wheelset_.correct(s.q, s.qd, wheelset_force_old_, e.qdd);

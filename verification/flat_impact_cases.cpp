@@ -89,7 +89,7 @@ harness::Outcome flat_impact_rigid_track(const harness::CaseContext& ctx) {
   const wheelset::WheelsetModel ws = wheelset::WheelsetModel::build(base.wheelset, ctx.cache_dir);
   const contact::ContactTable table = contact::ContactTable::build(base.contact);
   contact::WheelContactGeometry g;
-  table.interpolate(geometry::Wheel::outer, 0.0, g);
+  table.interpolate(geometry::Side::outer, 0.0, g);
   const double R0 = base.wheelset.nominal_radius_m;
   const double l = base.excitation.flat_length_m;
   FlatImpactInputs in;

@@ -92,7 +92,7 @@ SmoothRun smooth_run(const harness::CaseContext& ctx, bool rigid) {
   const double from_s = t.back() - kPeriods * bay_s;
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (t[i] <= from_s + 1e-9) continue;  // a whole number of periods: (from, end]
-    out.x_m.push_back(model.rail_position_m(geometry::Wheel::outer, t[i]));
+    out.x_m.push_back(model.rail_position_m(geometry::Side::outer, t[i]));
     out.force_N.push_back(f[i]);
     out.wheel_up_m.push_back(u[i]);
     out.lateral_N.push_back(fl[i]);
@@ -224,14 +224,14 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   // defaults, or the user's).
   const simulation::Scenario s = scenario(true);
   const track::TrackOptions& to = s.track;
-  const track::RailSection rail = to.rail == "UIC60" ? track::RailSection::builtin(to.rail) : track::RailSection::load(to.rail);
+  const track::RailSection rail = to.load_rail_section();
   const track_cf::Beam beam = track_cf::vertical_beam(rail);
   const track_cf::Foundation support = track_cf::support_per_rail(to);
   const double d = to.sleeper_spacing_m, V = s.run.speed_m_s;
   const double P = 0.5 * s.wheelset.axle_load_N;
   const contact::ContactTable contact_table = contact::ContactTable::build(s.contact);
   contact::WheelContactGeometry g;
-  contact_table.interpolate(geometry::Wheel::outer, 0.0, g);
+  contact_table.interpolate(geometry::Side::outer, 0.0, g);
   const double C = g.points[contact::primary_point(g)].hertz_C;
   const double k_H = 1.5 * std::pow(C, 2.0 / 3.0) * std::cbrt(P);
   out.report("contact_angle_rad", g.points[contact::primary_point(g)].gamma_rad, "rad");

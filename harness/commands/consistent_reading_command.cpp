@@ -36,7 +36,7 @@ struct ConsistentReadingArguments {
 // from computing its own band (a case with overrides is a sweep's point: validation/bands.hpp).
 class ClaimCases {
  public:
-  ClaimCases(std::vector<const Case*> cases, std::vector<uncertainty::InputRange> inputs, RunOptions base, int jobs)
+  ClaimCases(std::vector<const Case*> cases, std::vector<uncertainty::InputRange> inputs, BenchOptions base, int jobs)
       : cases_(std::move(cases)), inputs_(std::move(inputs)), base_(std::move(base)), jobs_(std::max(1, jobs)) {}
 
   std::vector<CaseResult> run(const deck::Overrides& point) const {
@@ -44,7 +44,7 @@ class ClaimCases {
     std::atomic<std::size_t> next{0};
     const auto worker = [&] {
       for (std::size_t i = next++; i < cases_.size(); i = next++) {
-        RunOptions o = base_;
+        BenchOptions o = base_;
         o.overrides = {{"run.integrator", std::string("fast"), "consistent reading"}};
         for (const auto& x : point) {
           if (applies(x.key, cases_[i]->id)) o.overrides.push_back(x);
@@ -80,7 +80,7 @@ class ClaimCases {
 
   std::vector<const Case*> cases_;
   std::vector<uncertainty::InputRange> inputs_;
-  RunOptions base_;
+  BenchOptions base_;
   int jobs_;
 };
 
@@ -176,7 +176,7 @@ void add_consistent_reading_command(CLI::App& app, int argc, char** argv) {
     for (const auto& in : inputs) {
       if (std::any_of(cases.begin(), cases.end(), [&](const Case* c) { return in.applies(c->id); })) factors.push_back(in.factor);
     }
-    RunOptions base;
+    BenchOptions base;
     base.source_dir = source;
     base.cache_dir = a->cache.empty() ? source / "build" / "cache" : std::filesystem::absolute(a->cache);
     base.figures = false;

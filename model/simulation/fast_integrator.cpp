@@ -191,7 +191,7 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
       sys.rail_velocity[k] = rails_[k].point_compliance()[1];
       // The supports' step moves the rail at the contact too (solved first, solve_supports).
       track::AxisVector du, dv;
-      rails_[j].support_response(support_change_, du, dv);
+      rails_[k].support_response(support_change_, du, dv);
       for (int i = 0; i < kPoints; ++i) {
         const contact::PointForce& f = e.wheels[k].forces.points[i];
         sys.in_contact[k][i] = f.in_contact;

@@ -1,11 +1,14 @@
 # railvv: verification-and-validation bench for wheelset-track interaction in curves.
-# Libraries, in dependency order (arrows point one way):
-#   railvv_model      model/**            the physics; no harness, report or reference headers
-#   railvv_references references/*.cpp   reference-table reader (check tables with provenance)
-#   railvv_reports    reports/*.cpp       gnuplot-iostream figures, JSON, JUnit, Markdown, HTML
-#   railvv_cases      verification/ validation/ calibration/ (+ harness/case.cpp, the case API)
-#                     and uncertainty/ (sweep designs, input ranges, the cases' bands)
-#   railvv_harness    harness/*.cpp       registry, runner, sweeps (Open MPI), command line
+# Libraries, lowest first; each includes and links only those above it in this list
+# (docs/architecture.md#layers; tests/check_layers.cmake fails on an include that points up):
+#   railvv_model       model/**           the physics, the deck reader, file I/O; nothing else of the project
+#   railvv_references  references/*.cpp   reference-table reader (check tables with provenance)
+#   railvv_bench_core  bench/*.cpp        the case API: case, result, registry, checks
+#   railvv_reports     reports/*.cpp      gnuplot-iostream figures, JSON, JUnit, Markdown, HTML
+#   railvv_cases       verification/ validation/ calibration/ (the cases) and uncertainty/ (sweep
+#                      designs, input ranges, the cases' bands)
+#   railvv_harness     harness/**         runner, commands, sweeps (Open MPI), perf, the list of
+#                      every case (all_cases.cpp) and benchmark (perf/all_perf.cpp)
 # and the executable build/railvv. Each tests/test_<part>.cpp is one Boost.Test executable.
 # With -DRAILVV_SANITIZE=ON (clang; cmake/RailvvSanitizers.cmake) everything is built under
 # ASan + UBSan and fuzz/ adds one libFuzzer executable per reader of outside data.
@@ -52,16 +55,21 @@ file(GLOB RAILVV_REFERENCE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/refer
 add_library(railvv_references STATIC ${RAILVV_REFERENCE_SOURCES})
 target_link_libraries(railvv_references PUBLIC railvv_paths railvv_fccp PRIVATE railvv_warnings)
 
+file(GLOB RAILVV_BENCH_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/*.cpp)
+add_library(railvv_bench_core STATIC ${RAILVV_BENCH_CORE_SOURCES})
+target_link_libraries(railvv_bench_core PUBLIC railvv_paths railvv_model railvv_references
+  PRIVATE railvv_warnings)
+
 file(GLOB RAILVV_REPORT_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/reports/*.cpp)
 add_library(railvv_reports STATIC ${RAILVV_REPORT_SOURCES})
-target_link_libraries(railvv_reports PUBLIC railvv_paths railvv_model nlohmann_json::nlohmann_json
+target_link_libraries(railvv_reports PUBLIC railvv_paths railvv_model railvv_bench_core nlohmann_json::nlohmann_json
   PRIVATE railvv_gnuplot railvv_warnings)
 
 file(GLOB_RECURSE RAILVV_CASE_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/verification/*.cpp ${PROJECT_SOURCE_DIR}/validation/*.cpp
   ${PROJECT_SOURCE_DIR}/calibration/*.cpp ${PROJECT_SOURCE_DIR}/uncertainty/*.cpp)
-add_library(railvv_cases STATIC ${PROJECT_SOURCE_DIR}/harness/case.cpp ${RAILVV_CASE_SOURCES})
-target_link_libraries(railvv_cases PUBLIC railvv_model railvv_references railvv_reports
+add_library(railvv_cases STATIC ${RAILVV_CASE_SOURCES})
+target_link_libraries(railvv_cases PUBLIC railvv_bench_core railvv_reports
   Ceres::ceres NLopt::nlopt PRIVATE railvv_warnings)
 
 # The bench's version (git describe), regenerated at every build, rewritten only when it changes.
@@ -72,8 +80,7 @@ add_custom_target(railvv_version
   BYPRODUCTS ${RAILVV_VERSION_SOURCE})
 
 file(GLOB_RECURSE RAILVV_HARNESS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/harness/*.cpp)
-list(REMOVE_ITEM RAILVV_HARNESS_SOURCES ${PROJECT_SOURCE_DIR}/harness/case.cpp
-  ${PROJECT_SOURCE_DIR}/harness/main.cpp)
+list(REMOVE_ITEM RAILVV_HARNESS_SOURCES ${PROJECT_SOURCE_DIR}/harness/main.cpp)
 add_library(railvv_harness STATIC ${RAILVV_HARNESS_SOURCES} ${RAILVV_VERSION_SOURCE})
 add_dependencies(railvv_harness railvv_version)
 target_link_libraries(railvv_harness PUBLIC railvv_cases CLI11::CLI11 Threads::Threads MPI::MPI_CXX

@@ -4,7 +4,7 @@
 //   bad-data         faulty measured-data files are rejected naming the file and the line
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::calibration_cases {
 

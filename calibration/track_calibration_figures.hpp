@@ -8,7 +8,7 @@
 
 #include <vector>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 #include "model/calibration/track_calibration.hpp"
 
 namespace railvv::calibration_cases {

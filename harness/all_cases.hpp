@@ -2,7 +2,7 @@
 // exposes one `add_<topic>_cases(CaseRegistry&)`; all_cases.cpp calls them in a fixed order.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::harness {
 CaseRegistry all_cases();

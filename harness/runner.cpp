@@ -9,7 +9,7 @@
 #include <sstream>
 #include <thread>
 
-#include "harness/checks.hpp"
+#include "bench/checks.hpp"
 #include "harness/sweep/sweep_report.hpp"
 #include "model/deck/deck.hpp"
 #include "references/check_table.hpp"

@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "harness/case_registry.hpp"
-#include "harness/case_result.hpp"
+#include "bench/case_registry.hpp"
+#include "bench/case_result.hpp"
 #include "harness/progress.hpp"
 #include "reports/regression.hpp"
 

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 
 namespace railvv::reports {
 

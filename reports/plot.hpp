@@ -11,7 +11,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 
 namespace railvv::reports {
 

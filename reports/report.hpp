@@ -23,7 +23,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 #include "reports/regression.hpp"
 
 namespace railvv::reports {

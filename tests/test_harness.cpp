@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "harness/all_cases.hpp"
-#include "harness/checks.hpp"
+#include "bench/checks.hpp"
 #include "harness/runner.hpp"
 #include <nlohmann/json.hpp>
 #include "references/check_table.hpp"

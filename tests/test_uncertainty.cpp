@@ -8,7 +8,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 #include "reports/claim_bands.hpp"
 #include "support.hpp"
 #include "uncertainty/band_study.hpp"

@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 #include "uncertainty/design.hpp"
 
 namespace railvv::uncertainty {

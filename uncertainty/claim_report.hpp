@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 #include "references/check_table.hpp"
 #include "uncertainty/band_study.hpp"
 

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 #include "uncertainty/band_study.hpp"
 
 namespace railvv::validation {

@@ -3,7 +3,7 @@
 // Their decks live in validation/cases/. Long runs: none is quick.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::validation {
 void add_coupled_cases(harness::CaseRegistry& registry);

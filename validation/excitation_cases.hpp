@@ -3,7 +3,7 @@
 // rigid/flexible difference. Long runs.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::validation {
 void add_excitation_cases(harness::CaseRegistry& registry);

@@ -5,7 +5,7 @@
 // long run: not quick.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::validation {
 void add_roughness_cases(harness::CaseRegistry& registry);

@@ -2,7 +2,7 @@
 // verification/contact/<name>: profiles, geometry, flange-jump, hertz, creep, conicity.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 

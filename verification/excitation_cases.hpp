@@ -2,7 +2,7 @@
 // amplitude, and random roughness realisations (eq. 42) against the ISO 3095 band levels.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_excitation_cases(harness::CaseRegistry& registry);

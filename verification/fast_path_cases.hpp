@@ -3,7 +3,7 @@
 // impact.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_fast_path_cases(harness::CaseRegistry& registry);

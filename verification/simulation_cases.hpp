@@ -3,7 +3,7 @@
 // step on the wheel-flat impact.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_simulation_cases(harness::CaseRegistry& registry);

@@ -24,7 +24,7 @@
 #include <optional>
 #include <string>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 #include "model/simulation/coupled_model.hpp"
 
 namespace railvv::verification {

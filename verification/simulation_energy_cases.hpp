@@ -6,7 +6,7 @@
 // (verification/simulation/linear-limit).
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_simulation_energy_cases(harness::CaseRegistry& registry);

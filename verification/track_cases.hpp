@@ -4,7 +4,7 @@
 // references/verification/track/<name>.csv.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_track_cases(harness::CaseRegistry& registry);

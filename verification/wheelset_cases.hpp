@@ -5,7 +5,7 @@
 // and tolerances: references/verification/wheelset/<name>.csv.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_wheelset_cases(harness::CaseRegistry& registry);

@@ -6,7 +6,7 @@
 // references/verification/wheelset/cutoff-convergence.csv.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_wheelset_cutoff_cases(harness::CaseRegistry& registry);

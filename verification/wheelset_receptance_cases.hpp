@@ -6,7 +6,7 @@
 // References and tolerances: references/verification/wheelset/receptance-*.csv.
 #pragma once
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 namespace railvv::verification {
 void add_wheelset_receptance_cases(harness::CaseRegistry& registry);

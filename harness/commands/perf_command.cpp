@@ -5,7 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 #include "harness/commands.hpp"
 #include "harness/perf.hpp"
 #include "model/deck/deck.hpp"

@@ -34,8 +34,8 @@
 #include <string>
 #include <vector>
 
-#include "harness/case_registry.hpp"
-#include "harness/case_result.hpp"
+#include "bench/case_registry.hpp"
+#include "bench/case_result.hpp"
 #include "uncertainty/design.hpp"
 
 namespace railvv::harness::sweep {

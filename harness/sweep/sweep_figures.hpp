@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 #include "harness/sweep/sweep.hpp"
 #include "uncertainty/band_study.hpp"
 

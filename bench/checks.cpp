@@ -1,4 +1,4 @@
-#include "harness/checks.hpp"
+#include "bench/checks.hpp"
 
 #include <cmath>
 #include <sstream>

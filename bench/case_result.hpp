@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 
 namespace railvv::harness {
 

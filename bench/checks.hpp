@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 #include "references/check_table.hpp"
 
 namespace railvv::harness {

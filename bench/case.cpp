@@ -1,4 +1,4 @@
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include <toml++/toml.h>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 
 namespace railvv::harness {
 

@@ -142,7 +142,7 @@ struct CaseContext {
   bool quick = false;                // the case runs in --quick mode (may shorten itself)
   std::function<void(double)> progress = [](double) {};
   deck::Overrides overrides;               // applied to every deck the case reads (railvv sweep)
-  // The user's configuration (`bench --deck USER.toml`, harness/user_deck.hpp): set on every key
+  // The user's configuration (`bench --deck USER.toml`; README, "Accepting your own configuration"): set on every key
   // that the deck being read does not set itself, because a key a case's deck sets is a choice
   // its check depends on (linear-limit's track without residual flexibility); `overrides` are
   // applied after it, over everything.

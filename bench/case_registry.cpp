@@ -1,4 +1,4 @@
-#include "harness/case_registry.hpp"
+#include "bench/case_registry.hpp"
 
 #include <fnmatch.h>
 

@@ -1,15 +1,17 @@
 # The layer and citation check (ctest: `layers`), run as
 #   cmake -DSOURCE_DIR=<checkout> -P tests/check_layers.cmake
 # It fails, printing file:line of every offence, when
-#  - a file under model/ includes a project header outside model/ (`#include "..."` whose path does
-#    not start with model/): the physics knows nothing above it (docs/architecture.md#layers);
-#    third-party headers (`#include <...>`) are fine;
+#  - a file includes a project header (`#include "..."`) from a layer above its own
+#    (docs/architecture.md#layers): model/ includes only model/; references/ model/ and itself;
+#    bench/ (the case API) references/ and model/; reports/ bench/ and below; the cases
+#    (verification/ validation/ calibration/ uncertainty/) each other, reports/ and below, never
+#    harness/; third-party headers (`#include <...>`) are fine;
 #  - the code cites a ticket or an outside document ("issue <n>", "issue #", "the issue's",
 #    DESIGN.md, wheelset-equations.md) instead of docs/ or the paper: a clone of the repository
 #    has neither (docs/architecture.md#citations);
 #  - the code cites a section of docs/ (`docs/modelling.md#wheel-flat`) that no heading there has.
-# Scanned for citations: model/ harness/ reports/ verification/ validation/ calibration/ tests/
-# fuzz/ cmake/ .ci/, the *.cpp, *.hpp and *.py files of references/, CMakeLists.txt and railvv.
+# Scanned for citations: model/ bench/ harness/ reports/ verification/ validation/ calibration/
+# uncertainty/ tests/ fuzz/ cmake/ .ci/, the *.cpp, *.hpp and *.py files of references/, CMakeLists.txt and railvv.
 # Not scanned: docs/ and README.md (which tell the history) and the data of references/ (check
 # tables, profiles), whose provenance may name where a value came from.
 cmake_minimum_required(VERSION 3.25)
@@ -56,18 +58,42 @@ function(scan file regex exclude what)
   set(offences ${offences} PARENT_SCOPE)
 endfunction()
 
-# 1. model/ includes nothing of the project outside model/.
-file(GLOB_RECURSE model_files "${SOURCE_DIR}/model/*.hpp" "${SOURCE_DIR}/model/*.cpp"
-  "${SOURCE_DIR}/model/*.h")
-foreach(f IN LISTS model_files)
-  scan("${f}" "^[ \t]*#[ \t]*include[ \t]*\"" "^[ \t]*#[ \t]*include[ \t]*\"model/"
-    "model/ includes a header outside model/")
+# 1. Includes point down the layers (docs/architecture.md#layers): each folder includes project
+# headers (`#include "..."`) only from itself and the folders below it. Third-party headers
+# (`#include <...>`) are fine everywhere. harness/, tests/ and fuzz/ sit on top and may include
+# any of these.
+set(case_folders verification validation calibration uncertainty)
+set(layer_model "model")
+set(layer_references "references;model")
+set(layer_bench "bench;references;model")
+set(layer_reports "reports;bench;references;model")
+set(layer_cases "${case_folders};reports;bench;references;model")
+set(model_files "")
+foreach(layer model references bench reports cases)
+  if(layer STREQUAL "cases")
+    set(dirs ${case_folders})
+  else()
+    set(dirs ${layer})
+  endif()
+  list(JOIN layer_${layer} "|" allowed)
+  list(JOIN layer_${layer} "/, " shown)
+  foreach(dir IN LISTS dirs)
+    file(GLOB_RECURSE layer_files "${SOURCE_DIR}/${dir}/*.hpp" "${SOURCE_DIR}/${dir}/*.cpp"
+      "${SOURCE_DIR}/${dir}/*.h")
+    if(dir STREQUAL "model")
+      set(model_files ${layer_files})
+    endif()
+    foreach(f IN LISTS layer_files)
+      scan("${f}" "^[ \t]*#[ \t]*include[ \t]*\"" "^[ \t]*#[ \t]*include[ \t]*\"(${allowed})/"
+        "${dir}/ includes a header from above its layer (allowed: ${shown}/)")
+    endforeach()
+  endforeach()
 endforeach()
 
 # 2. No citation of tickets or outside design documents in the code.
 set(cited "[Ii]ssue [0-9]|[Ii]ssue #|[Tt]he issue's|DESIGN\\.md|wheelset-equations\\.md")
 set(code_files "${SOURCE_DIR}/CMakeLists.txt" "${SOURCE_DIR}/railvv")
-foreach(dir model harness reports verification validation calibration tests fuzz cmake .ci)
+foreach(dir model bench harness reports verification validation calibration uncertainty tests fuzz cmake .ci)
   file(GLOB_RECURSE in_dir "${SOURCE_DIR}/${dir}/*")
   list(APPEND code_files ${in_dir})
 endforeach()
@@ -122,4 +148,4 @@ endif()
 list(LENGTH model_files n_model)
 list(LENGTH code_files n_code)
 list(LENGTH anchors n_anchors)
-message("check_layers: ${n_model} model/ files include only model/ headers; ${n_code} files cite no issue or outside document and only existing docs/ sections (${n_anchors} headings)")
+message("check_layers: ${n_model} model/ files and the layers above include only headers of their layer or below; ${n_code} files cite no issue or outside document and only existing docs/ sections (${n_anchors} headings)")

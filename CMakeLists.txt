@@ -3,7 +3,7 @@
 # (docs/architecture.md#layers; tests/check_layers.cmake fails on an include that points up):
 #   railvv_model       model/**           the physics, the deck reader, file I/O; nothing else of the project
 #   railvv_references  references/*.cpp   reference-table reader (check tables with provenance)
-#   railvv_bench_core  bench/*.cpp        the case API: case, result, registry, checks
+#   railvv_bench_core  bench/*.cpp        the case API: case, result, registry, checks, number format
 #   railvv_reports     reports/*.cpp      gnuplot-iostream figures, JSON, JUnit, Markdown, HTML
 #   railvv_cases       verification/ validation/ calibration/ (the cases) and uncertainty/ (sweep
 #                      designs, input ranges, the cases' bands)

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "bench/number_format.hpp"
 #include "calibration/synthetic_data.hpp"
 #include "calibration/track_calibration_figures.hpp"
 #include "model/calibration/track_calibration.hpp"
@@ -56,23 +57,16 @@ SyntheticProblem synthetic_problem(const harness::CaseContext& ctx) {
   return p;
 }
 
-std::string format(double v, int precision = 4) {
-  std::ostringstream o;
-  o.precision(precision);
-  o << v;
-  return o.str();
-}
-
 harness::Table identifiability_table(std::string name, std::string title, const Identifiability& id) {
   harness::Table t;
   t.name = std::move(name);
   t.title = std::move(title);
   t.columns = {"parameter", "unit", "start", "value", "1-sigma", "max |corr|", "with", "verdict"};
   for (const auto& p : id.parameters) {
-    t.rows.push_back({info(p.id).name, info(p.id).unit, format(p.start), format(p.fitted),
-                      std::isfinite(p.relative_uncertainty) ? format(100.0 * p.relative_uncertainty, 3) + " %"
+    t.rows.push_back({info(p.id).name, info(p.id).unit, harness::format_number(p.start, 4), harness::format_number(p.fitted, 4),
+                      std::isfinite(p.relative_uncertainty) ? harness::format_number(100.0 * p.relative_uncertainty, 3) + " %"
                                                             : "unbounded",
-                      format(p.max_correlation, 3), p.most_correlated,
+                      harness::format_number(p.max_correlation, 3), p.most_correlated,
                       p.verdict + (p.at_bound ? " (at a bound)" : "")});
   }
   return t;
@@ -90,7 +84,7 @@ harness::Table singular_table(const std::vector<FittedParameter>& params, const 
       const double c = id.singular_vectors(static_cast<Eigen::Index>(i), k);
       if (std::abs(c) >= 0.3) dir << c << " " << info(params[i].id).name << "  ";
     }
-    t.rows.push_back({std::to_string(k + 1), format(id.singular_values(k) / id.singular_values(0), 3), dir.str()});
+    t.rows.push_back({std::to_string(k + 1), harness::format_number(id.singular_values(k) / id.singular_values(0), 3), dir.str()});
   }
   return t;
 }
@@ -100,7 +94,7 @@ std::string not_identifiable_note(const Identifiability& id, const std::string& 
   for (const auto& p : id.parameters)
     if (p.verdict != "identifiable")
       weak += std::string(weak.empty() ? "" : ", ") + info(p.id).name + " (" + p.verdict + ", 1-sigma " +
-              (std::isfinite(p.relative_uncertainty) ? format(100.0 * p.relative_uncertainty, 3) + " %" : "unbounded") + ")";
+              (std::isfinite(p.relative_uncertainty) ? harness::format_number(100.0 * p.relative_uncertainty, 3) + " %" : "unbounded") + ")";
   return weak.empty() ? "Every " + what + " is identifiable (1-sigma below 10 %)."
                       : "Not pinned down by this data (" + what + "): " + weak + ".";
 }
@@ -136,7 +130,7 @@ harness::Outcome identifiability(const harness::CaseContext& ctx) {
   out.add_table(identifiability_table("sensitivity_all", "Sensitivity of this data to every fittable parameter (at the fitted point)", every));
   out.note("Synthetic data: the model's vertical point receptance (both rails loaded in phase, mid-span and "
            "over a sleeper, " + std::to_string(p.data.series[0].points.size()) + " log-spaced frequencies each, " +
-           format(p.start.measurement.f_min_Hz) + "-" + format(p.start.measurement.f_max_Hz) +
+           harness::format_number(p.start.measurement.f_min_Hz, 4) + "-" + harness::format_number(p.start.measurement.f_max_Hz, 4) +
            " Hz) at Table 1 values, with 5 % complex log-normal noise (seed " + std::to_string(kSeed) +
            "); start: calibration/examples/track_calibration.toml (50 % off); bounds a factor 10 around it.");
   out.note(not_identifiable_note(r.identifiability, "fitted parameters"));

@@ -14,7 +14,7 @@
 #include "model/deck/deck.hpp"
 #include "references/check_table.hpp"
 #include "reports/claim_bands.hpp"
-#include "reports/number_format.hpp"
+#include "bench/number_format.hpp"
 #include "reports/plot.hpp"
 #include "reports/report.hpp"
 
@@ -177,11 +177,9 @@ std::string BenchSummary::table() const {
     if (!c.error.empty()) add({c.id, "-", "-", "-", "-", "-", "ERROR: " + c.error});
     for (const auto& k : c.checks) {
       const bool judged = k.status != Status::error;
-      std::ostringstream margin;
-      margin << std::fixed << std::setprecision(0) << 100.0 * k.margin << " %";
-      add({c.id, k.quantity + (k.unit.empty() ? "" : " [" + k.unit + "]"), reports::format_number(k.measured),
-           judged ? reports::format_number(k.reference) : "-", k.tolerance_text(),
-           judged && std::isfinite(k.margin) ? margin.str() : "-",
+      add({c.id, k.quantity + (k.unit.empty() ? "" : " [" + k.unit + "]"), format_number(k.measured),
+           judged ? format_number(k.reference) : "-", k.tolerance_text(),
+           judged && std::isfinite(k.margin) ? format_fixed(100.0 * k.margin, 0) + " %" : "-",
            std::string(to_string(k.status)) + (k.message.empty() ? "" : ": " + k.message)});
     }
   }
@@ -211,7 +209,7 @@ std::string BenchSummary::bands() const {
       if (k.status == Status::pass) continue;
       const auto band = reports::find_claim_band(c, k.quantity);
       if (!band && k.quantity.ends_with("_paper_inside_band")) continue;  // shown with its claim
-      rows.push_back({c.id, k.quantity, reports::format_number(k.measured), k.status != Status::error ? reports::format_number(k.reference) : "-",
+      rows.push_back({c.id, k.quantity, format_number(k.measured), k.status != Status::error ? format_number(k.reference) : "-",
                       band ? band->band_text() : "not swept",
                       band ? std::string(band->paper_inside ? "yes: " : "no: ") + reports::claim_verdict(k, band) : "-"});
     }

@@ -1,11 +1,10 @@
 #include "reports/claim_bands.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <stdexcept>
 
 #include "model/parsing/parse_number.hpp"
-#include "reports/number_format.hpp"
+#include "bench/number_format.hpp"
 
 namespace railvv::reports {
 
@@ -15,13 +14,6 @@ const std::vector<std::string> kColumns = {"quantity", "unit",           "paper"
                                            "band_max", "paper_inside",   "explained_by",   "dominant_input",
                                            "dominant_swing", "points",   "points_total"};
 
-// Full precision: the table is data read back, not only shown.
-std::string exact(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);
-  return buffer;
-}
-
 double number(const std::string& cell, const std::string& column) {
   if (auto v = parsing::parse_finite(cell)) return *v;
   throw std::logic_error(std::string(kClaimBandsTable) + ": column " + column + " is not a number: '" + cell + "'");
@@ -30,8 +22,8 @@ double number(const std::string& cell, const std::string& column) {
 }  // namespace
 
 std::string ClaimBand::band_text() const {
-  const int p = std::max(precision_to_tell(band_min, band_max), 4);
-  return format_number(band_min, p) + " - " + format_number(band_max, p) + (unit == "-" || unit.empty() ? "" : " " + unit);
+  const int p = std::max(harness::precision_to_tell(band_min, band_max), 4);
+  return harness::format_number(band_min, p) + " - " + harness::format_number(band_max, p) + (unit == "-" || unit.empty() ? "" : " " + unit);
 }
 
 harness::Table claim_bands_table(const std::vector<ClaimBand>& bands) {
@@ -41,8 +33,8 @@ harness::Table claim_bands_table(const std::vector<ClaimBand>& bands) {
             "(one-at-a-time sweep and Latin hypercube, fast integrator); not tolerances";
   t.columns = kColumns;
   for (const ClaimBand& b : bands) {
-    t.rows.push_back({b.quantity, b.unit, exact(b.paper), exact(b.band_min), exact(b.band_max), b.paper_inside ? "yes" : "no",
-                      b.explained_by, b.dominant_input, exact(b.dominant_swing), std::to_string(b.points),
+    t.rows.push_back({b.quantity, b.unit, harness::format_number(b.paper, 17), harness::format_number(b.band_min, 17), harness::format_number(b.band_max, 17), b.paper_inside ? "yes" : "no",
+                      b.explained_by, b.dominant_input, harness::format_number(b.dominant_swing, 17), std::to_string(b.points),
                       std::to_string(b.points_total)});
   }
   return t;

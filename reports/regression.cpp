@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "reports/number_format.hpp"
+#include "bench/number_format.hpp"
 
 namespace railvv::reports {
 
@@ -179,7 +179,7 @@ std::size_t RegressionComparison::regressions() const {
 
 std::string RegressionComparison::summary() const {
   std::ostringstream s;
-  s << "against " << baseline_file.string() << " (tolerance " << format_number(tolerance) << " relative): "
+  s << "against " << baseline_file.string() << " (tolerance " << harness::format_number(tolerance) << " relative): "
     << compared_quantities << " quantities of " << compared_cases << (compared_cases == 1 ? " case" : " cases")
     << " compared, "
     << count(QuantityChange::Kind::moved) << " moved, " << count(QuantityChange::Kind::removed) << " removed, "
@@ -192,14 +192,14 @@ std::string RegressionComparison::table() const {
   std::vector<std::array<std::string, 6>> rows;
   rows.push_back({"change", "case", "quantity", "baseline", "current", "relative change"});
   for (const auto& c : changes) {
-    const int p = precision_to_tell(c.baseline.value, c.current.value);
+    const int p = harness::precision_to_tell(c.baseline.value, c.current.value);
     const auto shown = [&](const RecordedQuantity& q, bool present) {
-      return present ? format_number(q.value, p) + " " + q.unit + " (" + q.verdict + ")" : std::string("-");
+      return present ? harness::format_number(q.value, p) + " " + q.unit + " (" + q.verdict + ")" : std::string("-");
     };
     const double rel = c.relative_change();
     rows.push_back({to_string(c.kind), c.case_id, c.quantity(), shown(c.baseline, c.kind != QuantityChange::Kind::added),
                     shown(c.current, c.kind != QuantityChange::Kind::removed),
-                    std::isfinite(rel) ? format_number(rel, 3) : "-"});
+                    std::isfinite(rel) ? harness::format_number(rel, 3) : "-"});
   }
   for (const auto& id : removed_cases) rows.push_back({"removed", id, "(the whole case)", "-", "-", "-"});
   for (const auto& id : added_cases) rows.push_back({"added", id, "(the whole case)", "-", "-", "-"});

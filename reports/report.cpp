@@ -8,7 +8,7 @@
 
 #include "model/io/atomic_file.hpp"
 #include "reports/claim_bands.hpp"
-#include "reports/number_format.hpp"
+#include "bench/number_format.hpp"
 
 namespace railvv::reports {
 
@@ -53,9 +53,9 @@ std::size_t count(const std::vector<CaseResult>& results, Status s) {
 
 std::string check_detail(const CheckResult& k) {
   std::ostringstream s;
-  s << "measured " << format_number(k.measured) << " " << k.unit << ", reference " << format_number(k.reference)
+  s << "measured " << harness::format_number(k.measured) << " " << k.unit << ", reference " << harness::format_number(k.reference)
     << " " << k.unit << (k.closed_form ? " (closed form)" : "") << ", deviation "
-    << format_number(k.deviation) << ", tolerance " << k.tolerance_text() << " = " << format_number(k.allowed)
+    << harness::format_number(k.deviation) << ", tolerance " << k.tolerance_text() << " = " << harness::format_number(k.allowed)
     << " " << k.unit << ". Rationale: " << k.rationale << ". Provenance: " << k.provenance;
   return s.str();
 }
@@ -171,7 +171,7 @@ std::string figure_link(const CaseResult& r) {
 }
 
 std::string margin_text(const CheckResult& k) {
-  return k.status != Status::error && std::isfinite(k.margin) ? format_number(100.0 * k.margin, 3) + " %" : "-";
+  return k.status != Status::error && std::isfinite(k.margin) ? harness::format_number(100.0 * k.margin, 3) + " %" : "-";
 }
 
 std::string status_text(const CheckResult& k) {
@@ -212,9 +212,9 @@ void write_regressions(std::ostringstream& h, const RegressionComparison& cmp) {
   h << "<table><tr><th>change</th><th>case</th><th>quantity</th><th>baseline</th><th>current</th>"
        "<th>relative change</th></tr>\n";
   for (const auto& c : cmp.changes) {
-    const int p = precision_to_tell(c.baseline.value, c.current.value);
+    const int p = harness::precision_to_tell(c.baseline.value, c.current.value);
     const auto shown = [&](const RecordedQuantity& q, bool present) {
-      return present ? format_number(q.value, p) + " " + xml_escape(q.unit) + " (" + q.verdict + ")" : std::string("-");
+      return present ? harness::format_number(q.value, p) + " " + xml_escape(q.unit) + " (" + q.verdict + ")" : std::string("-");
     };
     const double rel = c.relative_change();
     h << "<tr class=\"" << (c.kind == QuantityChange::Kind::added ? "" : "fail") << "\"><td>" << to_string(c.kind)
@@ -222,7 +222,7 @@ void write_regressions(std::ostringstream& h, const RegressionComparison& cmp) {
       << "</a></td><td>" << xml_escape(c.quantity()) << "</td><td class=\"num\">"
       << shown(c.baseline, c.kind != QuantityChange::Kind::added) << "</td><td class=\"num\">"
       << shown(c.current, c.kind != QuantityChange::Kind::removed) << "</td><td class=\"num\">"
-      << (std::isfinite(rel) ? format_number(rel, 3) : "-") << "</td></tr>\n";
+      << (std::isfinite(rel) ? harness::format_number(rel, 3) : "-") << "</td></tr>\n";
   }
   for (const auto& id : cmp.removed_cases) {
     h << "<tr class=\"fail\"><td>removed</td><td>" << xml_escape(id) << "</td><td colspan=\"4\">the whole case</td></tr>\n";
@@ -247,8 +247,8 @@ void write_failing(std::ostringstream& h, const std::vector<CaseResult>& results
       ++n;
       rows << "<tr class=\"" << css_class(k.status) << "\"><td>" << case_link(r) << "</td><td>"
            << xml_escape(k.quantity) << " [" << xml_escape(k.unit) << "]</td><td class=\"num\">"
-           << format_number(k.measured) << "</td><td class=\"num\">"
-           << (k.status != Status::error ? format_number(k.reference) : "-") << "</td><td>"
+           << harness::format_number(k.measured) << "</td><td class=\"num\">"
+           << (k.status != Status::error ? harness::format_number(k.reference) : "-") << "</td><td>"
            << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << margin_text(k) << "</td><td>"
            << xml_escape(status_text(k)) << "</td><td>" << figure_link(r) << "</td></tr>\n";
     }
@@ -273,9 +273,9 @@ void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results)
       ++n;
       rows << "<tr class=\"" << css_class(k.status) << "\"><td>" << xml_escape(k.quantity) << " ["
            << xml_escape(k.unit) << "]<br><span class=\"prov\">" << case_link(r) << ": "
-           << xml_escape(k.provenance) << "</span></td><td class=\"num\">" << format_number(k.reference) << " "
+           << xml_escape(k.provenance) << "</span></td><td class=\"num\">" << harness::format_number(k.reference) << " "
            << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">"
-           << (k.status != Status::error ? format_number(k.measured) : "-") << "</td><td>";
+           << (k.status != Status::error ? harness::format_number(k.measured) : "-") << "</td><td>";
       const auto band = find_claim_band(r, k.quantity);
       if (band) {
         rows << xml_escape(band->band_text()) << " (" << band->points << " of " << band->points_total << " points; paper "
@@ -326,8 +326,8 @@ void write_all_checks(std::ostringstream& h, const std::vector<CaseResult>& resu
     for (const auto& k : r.checks) {
       h << "<tr class=\"" << css_class(k.status) << "\"><td>" << case_link(r) << "</td><td>"
         << xml_escape(k.quantity) << " [" << xml_escape(k.unit) << "]</td><td class=\"num\">"
-        << format_number(k.measured) << "</td><td class=\"num\">"
-        << (k.status != Status::error ? format_number(k.reference) : "-") << "</td><td>"
+        << harness::format_number(k.measured) << "</td><td class=\"num\">"
+        << (k.status != Status::error ? harness::format_number(k.reference) : "-") << "</td><td>"
         << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << margin_text(k) << "</td><td>"
         << xml_escape(references_text(r)) << "</td><td>" << xml_escape(status_text(k)) << "</td></tr>\n";
     }
@@ -338,7 +338,7 @@ void write_all_checks(std::ostringstream& h, const std::vector<CaseResult>& resu
 void write_case_section(std::ostringstream& h, const CaseResult& r) {
   h << "<section id=\"" << xml_escape(harness::slug(r.id)) << "\"><h2 class=\"" << css_class(r.status) << "\">"
     << xml_escape(r.id) << " &mdash; " << harness::to_string(r.status) << "</h2>\n<p>" << xml_escape(r.title)
-    << " (" << harness::to_string(r.kind) << ", " << format_number(r.duration_s, 3) << " s; references: "
+    << " (" << harness::to_string(r.kind) << ", " << harness::format_number(r.duration_s, 3) << " s; references: "
     << xml_escape(r.reference_kind.empty() ? "-" : r.reference_kind) << ")</p>\n";
   if (r.configuration == harness::Configuration::paper_only) {
     h << "<p><b>paper configuration only</b>: its references hold for the paper's configuration, so it ran on the "
@@ -355,8 +355,8 @@ void write_case_section(std::ostringstream& h, const CaseResult& r) {
          "<th>status</th><th>rationale</th><th>provenance</th></tr>\n";
     for (const auto& k : r.checks) {
       h << "<tr class=\"" << css_class(k.status) << "\"><td>" << xml_escape(k.quantity) << " ["
-        << xml_escape(k.unit) << "]</td><td class=\"num\">" << format_number(k.measured) << "</td><td class=\"num\">"
-        << format_number(k.reference) << (k.closed_form ? " (closed form)" : "") << "</td><td>"
+        << xml_escape(k.unit) << "]</td><td class=\"num\">" << harness::format_number(k.measured) << "</td><td class=\"num\">"
+        << harness::format_number(k.reference) << (k.closed_form ? " (closed form)" : "") << "</td><td>"
         << xml_escape(k.tolerance_text()) << "</td><td>" << xml_escape(status_text(k)) << "</td><td>"
         << xml_escape(k.rationale) << "</td><td class=\"prov\">" << xml_escape(k.provenance) << "</td></tr>\n";
     }
@@ -365,7 +365,7 @@ void write_case_section(std::ostringstream& h, const CaseResult& r) {
   if (!r.reported.empty()) {
     h << "<table><tr><th>reported (not checked)</th><th>value</th><th>unit</th></tr>\n";
     for (const auto& p : r.reported) {
-      h << "<tr><td>" << xml_escape(p.quantity) << "</td><td class=\"num\">" << format_number(p.value) << "</td><td>"
+      h << "<tr><td>" << xml_escape(p.quantity) << "</td><td class=\"num\">" << harness::format_number(p.value) << "</td><td>"
         << xml_escape(p.unit) << "</td></tr>\n";
     }
     h << "</table>\n";
@@ -474,14 +474,14 @@ std::string junit_xml(const std::vector<CaseResult>& results, const RunContext& 
       << "\" errors=\"0\">\n    <testcase classname=\"regression\" name=\"regression/baseline\"><system-out>"
       << xml_escape(cmp.summary()) << "</system-out></testcase>\n";
     for (const QuantityChange* c : regressions) {
-      const int p = precision_to_tell(c->baseline.value, c->current.value);
+      const int p = harness::precision_to_tell(c->baseline.value, c->current.value);
       const std::string detail =
           c->kind == QuantityChange::Kind::removed
-              ? "removed: baseline " + format_number(c->baseline.value) + " " + c->baseline.unit + ", not in this run"
-              : "moved: baseline " + format_number(c->baseline.value, p) + " " + c->unit() + " (" +
-                    c->baseline.verdict + "), current " + format_number(c->current.value, p) + " " + c->unit() +
-                    " (" + c->current.verdict + "), relative change " + format_number(c->relative_change(), 3) +
-                    ", tolerance " + format_number(cmp.tolerance);
+              ? "removed: baseline " + harness::format_number(c->baseline.value) + " " + c->baseline.unit + ", not in this run"
+              : "moved: baseline " + harness::format_number(c->baseline.value, p) + " " + c->unit() + " (" +
+                    c->baseline.verdict + "), current " + harness::format_number(c->current.value, p) + " " + c->unit() +
+                    " (" + c->current.verdict + "), relative change " + harness::format_number(c->relative_change(), 3) +
+                    ", tolerance " + harness::format_number(cmp.tolerance);
       x << "    <testcase classname=\"regression\" name=\"" << xml_escape(c->test_name()) << "\">\n      <failure message=\""
         << xml_escape(detail) << "\" type=\"" << to_string(c->kind) << "\">" << xml_escape(detail)
         << "</failure>\n    </testcase>\n";
@@ -511,10 +511,10 @@ std::string markdown_summary(const std::vector<CaseResult>& results, const RunCo
     if (!run.regression->changes.empty()) {
       m << "| change | case | quantity | baseline | current |\n|---|---|---|---|---|\n";
       for (const auto& c : run.regression->changes) {
-        const int p = precision_to_tell(c.baseline.value, c.current.value);
+        const int p = harness::precision_to_tell(c.baseline.value, c.current.value);
         m << "| " << to_string(c.kind) << " | " << c.case_id << " | " << md_escape(c.quantity()) << " | "
-          << (c.kind == QuantityChange::Kind::added ? "-" : format_number(c.baseline.value, p)) << " | "
-          << (c.kind == QuantityChange::Kind::removed ? "-" : format_number(c.current.value, p)) << " |\n";
+          << (c.kind == QuantityChange::Kind::added ? "-" : harness::format_number(c.baseline.value, p)) << " | "
+          << (c.kind == QuantityChange::Kind::removed ? "-" : harness::format_number(c.current.value, p)) << " |\n";
       }
       m << "\n";
     }
@@ -528,7 +528,7 @@ std::string markdown_summary(const std::vector<CaseResult>& results, const RunCo
     }
     for (const auto& k : r.checks) {
       m << "| " << r.id << " | " << md_escape(k.quantity) << " [" << md_escape(k.unit) << "] | "
-        << format_number(k.measured) << " | " << (k.status != Status::error ? format_number(k.reference) : "-")
+        << harness::format_number(k.measured) << " | " << (k.status != Status::error ? harness::format_number(k.reference) : "-")
         << " | " << md_escape(k.tolerance_text()) << " | " << margin_text(k) << " | " << md_escape(references_text(r))
         << " | " << md_escape(status_text(k)) << " |\n";
     }
@@ -553,7 +553,7 @@ std::string html_index(const std::vector<CaseResult>& results, const RunContext&
     << ": " << count(results, Status::pass) << " passed, " << count(results, Status::fail) << " failed, "
     << count(results, Status::error) << " errors; " << check_count(results, Status::pass) << " of "
     << check_count(results, Status::pass) + check_count(results, Status::fail) + check_count(results, Status::error)
-    << " checks pass. Run in " << format_number(run.duration_s, 3) << " s.</p>\n"
+    << " checks pass. Run in " << harness::format_number(run.duration_s, 3) << " s.</p>\n"
     << user_deck_line(results, run) << "<nav><a href=\"#failing\">failing checks</a>"
     << (run.regression ? "<a href=\"#regressions\">regressions</a>" : "")
     << "<a href=\"#claims\">the paper's claims</a><a href=\"#checks\">every check</a><a href=\"#cases\">cases</a></nav>\n";

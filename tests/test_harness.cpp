@@ -18,7 +18,7 @@
 #include "harness/runner.hpp"
 #include <nlohmann/json.hpp>
 #include "references/check_table.hpp"
-#include "reports/number_format.hpp"
+#include "bench/number_format.hpp"
 #include "reports/regression.hpp"
 #include "reports/report.hpp"
 #include "tests/support.hpp"
@@ -463,9 +463,14 @@ BOOST_AUTO_TEST_CASE(moved_removed_added_and_not_run) {
 }
 
 BOOST_AUTO_TEST_CASE(values_are_shown_with_the_digits_that_tell_them_apart) {
-  BOOST_TEST(reports::precision_to_tell(1.0, 1.0 + 3e-7) == 8);
-  BOOST_TEST(reports::format_number(1.0 + 3e-7, 8) == "1.0000003");
-  BOOST_TEST(reports::precision_to_tell(2.0, 2.0) == 17);
+  BOOST_TEST(harness::precision_to_tell(1.0, 1.0 + 3e-7) == 8);
+  BOOST_TEST(harness::format_number(1.0 + 3e-7, 8) == "1.0000003");
+  BOOST_TEST(harness::precision_to_tell(2.0, 2.0) == 17);
+  BOOST_TEST(harness::format_number(1067.3712) == "1067.37");
+  BOOST_TEST(harness::format_number(0.1, 17) == "0.10000000000000001");  // every digit, read back
+  BOOST_TEST(harness::format_fixed(2.4217, 2) == "2.42");
+  BOOST_TEST(harness::format_fixed(99.6, 0) == "100");
+  BOOST_TEST(harness::format_scientific(3.2e-9, 4) == "3.2000e-09");
 }
 
 BOOST_AUTO_TEST_CASE(report_round_trips_and_records_regressions) {

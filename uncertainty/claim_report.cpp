@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "reports/claim_bands.hpp"
-#include "reports/number_format.hpp"
+#include "bench/number_format.hpp"
 
 namespace railvv::uncertainty {
 
@@ -26,8 +26,8 @@ harness::Figure tornado(const Study& s, const std::string& q, const std::string&
     const Swing& w = swings[rank];
     const double x = static_cast<double>(rank + 1);
     const Factor& factor = s.factors[w.factor];
-    f.bands.push_back({factor.key + " = " + factor.spec_text() + ": " + reports::format_number(w.low, 4) + " to " +
-                           reports::format_number(w.high, 4),
+    f.bands.push_back({factor.key + " = " + factor.spec_text() + ": " + harness::format_number(w.low, 4) + " to " +
+                           harness::format_number(w.high, 4),
                        {x - 0.35, x + 0.35},
                        {w.low, w.low},
                        {w.high, w.high}});
@@ -117,8 +117,8 @@ void add_claim_bands(harness::Outcome& out, const Study& s, const references::Ch
     out.report(q + "_dominant_swing", b.dominant_swing, b.unit);
     std::ostringstream note;
     note << q << ": band " << b.band_text() << " over " << b.points << " of " << b.points_total
-         << " points; paper " << reports::format_number(b.paper) << (b.paper_inside ? " inside" : " outside")
-         << "; dominant input " << b.dominant_input << " (one-at-a-time swing " << reports::format_number(b.dominant_swing, 4)
+         << " points; paper " << harness::format_number(b.paper) << (b.paper_inside ? " inside" : " outside")
+         << "; dominant input " << b.dominant_input << " (one-at-a-time swing " << harness::format_number(b.dominant_swing, 4)
          << ")" << (reaches.empty() ? "; no input alone reaches the paper's value" : "; alone reaching the paper's value: " + reaches);
     out.note(note.str());
     out.add_figure(tornado(s, q, b.unit, b.paper));
@@ -137,7 +137,7 @@ void add_claim_bands(harness::Outcome& out, const Study& s, const references::Ch
   summary << "Band study: " << s.points.size() << " points (the nominal reading, " << oat << " one at a time, " << lhs
           << " Latin hypercube) over";
   for (const Factor& f : s.factors) summary << " " << f.key << " = " << f.spec_text() << ";";
-  summary << " " << s.threads << " threads, " << reports::format_number(s.wall_s, 3) << " s wall (" << reports::format_number(point_s, 3)
+  summary << " " << s.threads << " threads, " << harness::format_number(s.wall_s, 3) << " s wall (" << harness::format_number(point_s, 3)
           << " s summed over the points); " << s.failed() << " failed";
   for (const StudyPoint& p : s.points) {
     if (!p.ok) {

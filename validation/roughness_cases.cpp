@@ -4,8 +4,8 @@
 #include <array>
 #include <cmath>
 #include <numeric>
-#include <sstream>
 
+#include "bench/number_format.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/signal/third_octave.hpp"
 #include "model/simulation/simulation.hpp"
@@ -135,13 +135,6 @@ double mean_abs_difference_dB(const std::vector<double>& a, const std::vector<do
   return sum / n;
 }
 
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << std::fixed << v;
-  return s.str();
-}
-
 harness::Series history(const RoughnessRun& run, const std::vector<double>& v, const std::string& label, double scale,
                         double offset) {
   harness::Series s{label, {}, {}, harness::Series::Style::lines};
@@ -181,7 +174,7 @@ harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun
     }
     double offset_kN = std::floor(lowest_kN - peak_kN - 2.0);
     for (Wheel w : geometry::kWheels) {
-      const std::string label = std::string(geometry::name(w)) + " rail roughness, 1 um = 0.5 kN, offset " + fixed(offset_kN, 0) + " kN";
+      const std::string label = std::string(geometry::name(w)) + " rail roughness, 1 um = 0.5 kN, offset " + harness::format_fixed(offset_kN, 0) + " kN";
       fig.series.push_back(history(flexible, flexible.roughness_m[geometry::index(w)], label, kN_per_m, offset_kN));
       offset_kN = std::floor(offset_kN - 2.0 * peak_kN - 2.0);
     }
@@ -293,7 +286,7 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
       ratio_rigid[geometry::index(w)].push_back(extreme_over_steady(rigid[k], w));
     }
     for (const auto* r : {&ratio_flexible, &ratio_rigid}) {
-      for (Wheel w : geometry::kWheels) row.push_back(fixed((*r)[geometry::index(w)].back(), 3));
+      for (Wheel w : geometry::kWheels) row.push_back(harness::format_fixed((*r)[geometry::index(w)].back(), 3));
     }
     per_seed.rows.push_back(std::move(row));
   }
@@ -340,7 +333,7 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
                            "roughness_dB_re_1um"},
                           {}};
     for (std::size_t b = 0; b < bands.size(); ++b) {
-      levels.rows.push_back({fixed(bands[b].nominal(), 1), fixed(lf[b], 2), fixed(ld[b], 2), fixed(lr[b], 2), fixed(lz[b], 2)});
+      levels.rows.push_back({harness::format_fixed(bands[b].nominal(), 1), harness::format_fixed(lf[b], 2), harness::format_fixed(ld[b], 2), harness::format_fixed(lr[b], 2), harness::format_fixed(lz[b], 2)});
     }
     out.add_table(std::move(levels));
     out.add_figure(band_spectrum_figure(w, bands, lf, ld, lr, lz));
@@ -356,15 +349,15 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
   out.report("analysed_record_s", s.run.duration_s - kSettle_s, "s");
   out.report("flexible_real_time_factor", flexible.front().real_time_factor, "-");
   out.report("rigid_real_time_factor", rigid.front().real_time_factor, "-");
-  out.note("Each seed is " + fixed(s.run.duration_s, 3) + " s of simulated time from the even track's steady state; the first " +
-           fixed(kSettle_s, 3) + " s (the roughness switching on) are left out. Band spectra: " + fixed(kLowestBand_Hz, 1) +
-           " Hz to " + fixed(kHighestBand_Hz, 0) + " Hz, the mean of the seeds' band mean squares.");
+  out.note("Each seed is " + harness::format_fixed(s.run.duration_s, 3) + " s of simulated time from the even track's steady state; the first " +
+           harness::format_fixed(kSettle_s, 3) + " s (the roughness switching on) are left out. Band spectra: " + harness::format_fixed(kLowestBand_Hz, 1) +
+           " Hz to " + harness::format_fixed(kHighestBand_Hz, 0) + " Hz, the mean of the seeds' band mean squares.");
   out.note("The roughness is the ISO 3095:2013 limit (the paper cites ISO 3095:2005); its longest band, 40 cm, is 104 Hz at "
            "150 km/h, so nothing excites the track below it but the sleeper passing (69 Hz) and the start.");
   const double sleeper_passing_Hz = s.run.speed_m_s / s.track.sleeper_spacing_m;
   out.report("sleeper_passing_Hz", sleeper_passing_Hz, "Hz");
-  out.note("Sleeper passing (V/d = " + fixed(sleeper_passing_Hz, 1) + " Hz) falls in the " +
-           fixed(signal::band_containing(sleeper_passing_Hz).nominal(), 0) +
+  out.note("Sleeper passing (V/d = " + harness::format_fixed(sleeper_passing_Hz, 1) + " Hz) falls in the " +
+           harness::format_fixed(signal::band_containing(sleeper_passing_Hz).nominal(), 0) +
            " Hz band: its response to the discrete supports is in the force spectra whatever the roughness.");
   out.note("The deck carries no [boundary]: the uncalibrated defaults (each seat half the axle load less the weight, no lateral "
            "force, no bogie offsets), so the steady state is not Table 2's; the checked quantities are ratios to the model's own "

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include <boost/math/special_functions/ellint_1.hpp>
 #include <boost/math/special_functions/ellint_2.hpp>
 
+#include "bench/number_format.hpp"
 #include "model/contact/conicity.hpp"
 #include "model/contact/contact_table.hpp"
 #include "model/contact/creep_force.hpp"
@@ -26,13 +26,6 @@ using contact::ContactTable;
 using geometry::ProfileKind;
 using geometry::Wheel;
 constexpr double kPi = 3.14159265358979323846;
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << std::fixed << v;
-  return s.str();
-}
 
 const ContactTable& paper_table() {
   static const ContactTable table = ContactTable::build(contact::ContactOptions{});
@@ -239,8 +232,8 @@ harness::Outcome geometry_case(const harness::CaseContext& ctx) {
       }
       worst = std::max(worst, best);
       if (i % 5 == 0) {
-        table.rows.push_back({fixed(rows[k].y_m * 1e3, 2), w == 0 ? "outer" : "inner", fixed(tw * 1e3, 4),
-                              fixed(sw[w] * 1e3, 4), fixed(tr * 1e3, 4), fixed(sr[w] * 1e3, 4)});
+        table.rows.push_back({harness::format_fixed(rows[k].y_m * 1e3, 2), w == 0 ? "outer" : "inner", harness::format_fixed(tw * 1e3, 4),
+                              harness::format_fixed(sw[w] * 1e3, 4), harness::format_fixed(tr * 1e3, 4), harness::format_fixed(sr[w] * 1e3, 4)});
       }
     }
     ctx.progress((i + 1) / 50.0);
@@ -313,8 +306,8 @@ harness::Outcome flange_jump(const harness::CaseContext&) {
     if (std::abs(a.y_wheel_m - b.y_wheel_m) < 1e-3) continue;  // continuous motion
     int secondary = 0;
     for (const auto& p : rows[k].wheels[0].points) secondary += p.active && p.delta_m > 0.0;
-    jumps.rows.push_back({fixed(rows[k - 1].y_m * 1e3, 2), fixed(rows[k].y_m * 1e3, 2), fixed(a.y_wheel_m * 1e3, 2),
-                          fixed(b.y_wheel_m * 1e3, 2), fixed(a.gamma_rad, 3), fixed(b.gamma_rad, 3), std::to_string(secondary)});
+    jumps.rows.push_back({harness::format_fixed(rows[k - 1].y_m * 1e3, 2), harness::format_fixed(rows[k].y_m * 1e3, 2), harness::format_fixed(a.y_wheel_m * 1e3, 2),
+                          harness::format_fixed(b.y_wheel_m * 1e3, 2), harness::format_fixed(a.gamma_rad, 3), harness::format_fixed(b.gamma_rad, 3), std::to_string(secondary)});
     if (first < 0 && rows[k].y_m > 0.001) first = static_cast<int>(k);
   }
   if (first < 0) {
@@ -408,7 +401,7 @@ harness::Outcome hertz(const harness::CaseContext& ctx) {
     const double model_ratio = h.b_m / h.a_m;
     worst_ratio = std::max(worst_ratio, std::abs(model_ratio / kp - 1));
     worst_c = std::max(worst_c, std::abs(h.stiffness_C / C - 1));
-    table.rows.push_back({fixed(ratio, 3), fixed(kp, 6), fixed(model_ratio, 6), fixed(C * 1e-9, 4) + "e9", fixed(h.stiffness_C * 1e-9, 4) + "e9"});
+    table.rows.push_back({harness::format_fixed(ratio, 3), harness::format_fixed(kp, 6), harness::format_fixed(model_ratio, 6), harness::format_fixed(C * 1e-9, 4) + "e9", harness::format_fixed(h.stiffness_C * 1e-9, 4) + "e9"});
   }
   out.measure("ellipse_ratio_max_relative_error", worst_ratio);
   out.measure("hertz_C_max_relative_error", worst_c);

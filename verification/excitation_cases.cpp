@@ -2,8 +2,8 @@
 
 #include <bit>
 #include <cmath>
-#include <sstream>
 
+#include "bench/number_format.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/excitation/random_roughness.hpp"
 #include "model/excitation/rolling_drop.hpp"
@@ -14,13 +14,6 @@
 namespace railvv::verification {
 
 namespace {
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.precision(digits);
-  s << std::fixed << v;
-  return s.str();
-}
 
 harness::Outcome third_octave_of_sines(const harness::CaseContext&) {
   // A sine of amplitude A whose frequency is a band's exact centre must read 20 log10(A/√2) in
@@ -40,7 +33,7 @@ harness::Outcome third_octave_of_sines(const harness::CaseContext&) {
     for (std::size_t o = 0; o < bands.size(); ++o) {
       if (o != b && ms[o] > 0) worst_leak = std::max(worst_leak, signal::level_dB(ms[o], 1.0) - level);
     }
-    table.rows.push_back({fixed(bands[b].nominal(), 1), fixed(level, 4), fixed(closed_form, 4)});
+    table.rows.push_back({harness::format_fixed(bands[b].nominal(), 1), harness::format_fixed(level, 4), harness::format_fixed(closed_form, 4)});
   }
   harness::Outcome out;
   out.measure("worst_band_level_error_dB", worst_in_band);

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <vector>
 #include <string>
 
+#include "bench/number_format.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/agreement.hpp"
 #include "model/simulation/scaling.hpp"
@@ -117,18 +117,12 @@ harness::Outcome fast_path_scaling(const harness::CaseContext& ctx) {
                        {"sweep", "setting", "wheelset modes", "rail modes", "sleepers", "step [us]", "wall per step [us]",
                         "contact [us]", "wheelset [us]", "track [us]", "real-time factor"},
                        {}};
-  const auto fmt = [](double v, int precision) {
-    std::ostringstream o;
-    o.precision(precision);
-    o << v;
-    return o.str();
-  };
   for (const auto& p : pts) {
     const double per = 1e6 / p.steps;
-    table.rows.push_back({p.parameter, p.parameter == "wheelset modes" && p.value == 0.0 ? "rigid" : fmt(p.value, 5),
+    table.rows.push_back({p.parameter, p.parameter == "wheelset modes" && p.value == 0.0 ? "rigid" : harness::format_number(p.value, 5),
                           std::to_string(p.wheelset_modes), std::to_string(p.rail_modes), std::to_string(p.sleepers),
-                          fmt(1e6 * p.time_step_s, 3), fmt(p.us_per_step, 3), fmt(p.timing.contact_s * per, 3),
-                          fmt(p.timing.wheelset_s * per, 3), fmt(p.timing.track_s * per, 3), fmt(p.real_time_factor, 3)});
+                          harness::format_number(1e6 * p.time_step_s, 3), harness::format_number(p.us_per_step, 3), harness::format_number(p.timing.contact_s * per, 3),
+                          harness::format_number(p.timing.wheelset_s * per, 3), harness::format_number(p.timing.track_s * per, 3), harness::format_number(p.real_time_factor, 3)});
     out.note(p.summary());
   }
   out.add_table(std::move(table));

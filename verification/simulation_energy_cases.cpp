@@ -5,8 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <sstream>
 
+#include "bench/number_format.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
@@ -18,22 +18,6 @@ namespace railvv::verification {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-
-std::string fixed(double v, int digits) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(digits);
-  s << v;
-  return s.str();
-}
-
-std::string scientific(double v) {
-  std::ostringstream s;
-  s.setf(std::ios::scientific);
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 // ---------------------------------------------------------------------------------------------
 // Energy
@@ -205,11 +189,11 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   err.title = "Total energy error relative to the vibration's energy";
   err.x_label = "t [s]";
   err.y_label = "(E(t) - E(0)) / (E(0) - E_steady)";
-  err.series.push_back({"h = " + fixed(h * 1e6, 3) + " us", fine.t_s, fine.error_rel, harness::Series::Style::lines});
-  err.series.push_back({"h = " + fixed(2 * h * 1e6, 3) + " us", coarse.t_s, coarse.error_rel, harness::Series::Style::lines});
-  err.series.push_back({"less eq. (38)'s geometry terms, h = " + fixed(h * 1e6, 3) + " us", fine.t_s, fine.corrected_rel,
+  err.series.push_back({"h = " + harness::format_fixed(h * 1e6, 3) + " us", fine.t_s, fine.error_rel, harness::Series::Style::lines});
+  err.series.push_back({"h = " + harness::format_fixed(2 * h * 1e6, 3) + " us", coarse.t_s, coarse.error_rel, harness::Series::Style::lines});
+  err.series.push_back({"less eq. (38)'s geometry terms, h = " + harness::format_fixed(h * 1e6, 3) + " us", fine.t_s, fine.corrected_rel,
                         harness::Series::Style::lines});
-  err.series.push_back({"penetration = material_points, h = " + fixed(h * 1e6, 3) + " us", fine_m.t_s, fine_m.error_rel,
+  err.series.push_back({"penetration = material_points, h = " + harness::format_fixed(h * 1e6, 3) + " us", fine_m.t_s, fine_m.error_rel,
                         harness::Series::Style::lines});
   err.bands.push_back({"+-1e-4", {0.0, duration_s}, {-1e-4, -1e-4}, {1e-4, 1e-4}});
   out.add_figure(std::move(err));
@@ -316,10 +300,10 @@ residual_flexibility = false
     out.report("phase_difference_" + tag + "_deg", std::arg(F / F_cf) * 180.0 / kPi, "deg");
     out.report("inner_to_outer_" + tag, std::abs(F_inner / F), "1");
     out.report("window_halves_change_" + tag, std::abs(Fa - Fb) / std::abs(F), "1");
-    table.rows.push_back({fixed(f, 0), scientific(std::abs(r.wheel_m_per_N(0, 0))), scientific(r.contact_m_per_N(0, 0).real()),
-                          scientific(std::abs(r.rail_m_per_N(0, 0))), scientific(std::abs(F_cf)), scientific(std::abs(F)),
-                          fixed(std::abs(F) / std::abs(F_cf), 4), fixed(std::arg(F / F_cf) * 180.0 / kPi, 2),
-                          fixed(std::abs(Fa - Fb) / std::abs(F), 4)});
+    table.rows.push_back({harness::format_fixed(f, 0), harness::format_scientific(std::abs(r.wheel_m_per_N(0, 0)), 4), harness::format_scientific(r.contact_m_per_N(0, 0).real(), 4),
+                          harness::format_scientific(std::abs(r.rail_m_per_N(0, 0)), 4), harness::format_scientific(std::abs(F_cf), 4), harness::format_scientific(std::abs(F), 4),
+                          harness::format_fixed(std::abs(F) / std::abs(F_cf), 4), harness::format_fixed(std::arg(F / F_cf) * 180.0 / kPi, 2),
+                          harness::format_fixed(std::abs(Fa - Fb) / std::abs(F), 4)});
     closed.x.push_back(f);
     closed.y.push_back(std::abs(F_cf));
     measured.x.push_back(f);

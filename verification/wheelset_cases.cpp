@@ -8,8 +8,8 @@
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <sstream>
 
+#include "bench/number_format.hpp"
 #include "model/deck/wheelset_deck.hpp"
 #include "model/wheelset/eulerian_integrals.hpp"
 #include "model/wheelset/fe_assembly.hpp"
@@ -50,13 +50,6 @@ WheelsetOptions coarse_options(const harness::CaseContext& ctx, const std::strin
   o.mesh.elements_across_thickness = 1.5;
   o.mesh.corner_refinement = 0.5;
   return o;
-}
-
-std::string fmt(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
 }
 
 double asymmetry(const Eigen::MatrixXd& X, double sign) { return (X - sign * X.transpose()).norm() / X.norm(); }
@@ -168,7 +161,7 @@ harness::Figure mode_shape_figure(const ModalBasis& b, const geometry::WheelsetS
                                   const HarmonicShape& h, const std::string& name) {
   harness::Figure fig;
   fig.name = name;
-  fig.title = "Mode shape: " + h.type + ", n = " + std::to_string(h.n) + ", " + fmt(h.frequency_Hz, 5) +
+  fig.title = "Mode shape: " + h.type + ", n = " + std::to_string(h.n) + ", " + harness::format_number(h.frequency_Hz, 5) +
               " Hz (meridian section at theta = 0" +
               (drawn_circumferentially(h) ? "; circumferential displacement drawn radially" : "") + ")";
   fig.x_label = "y (m)";
@@ -199,7 +192,7 @@ harness::Figure first_elastic_modes_figure(const ModalBasis& b, const geometry::
     const HarmonicShape& h = *elastic[i];
     auto outlines = section_outlines(sampler, b, section, h, 0.6 * static_cast<double>(i),
                                      std::to_string(i + 1) + ": " + h.type + ", n = " + std::to_string(h.n) + ", " +
-                                         fmt(h.frequency_Hz, 4) + " Hz");
+                                         harness::format_number(h.frequency_Hz, 4) + " Hz");
     outlines[0].label = i == 0 ? "undeformed" : "";
     fig.series.push_back(std::move(outlines[0]));
     fig.series.push_back(std::move(outlines[1]));
@@ -307,8 +300,8 @@ harness::Outcome mesh_convergence(const harness::CaseContext& ctx) {
     const double f0 = a.at(k)->frequency_Hz, f1 = it == b.end() ? 0.0 : it->second->frequency_Hz;
     const double change = it == b.end() ? 1.0 : std::abs(f0 - f1) / f1;
     worst = std::max(worst, change);
-    table.rows.push_back({std::to_string(i + 1), std::to_string(k.n), a.at(k)->type, fmt(f0, 7), fmt(f1, 7),
-                          fmt(100.0 * change, 3)});
+    table.rows.push_back({std::to_string(i + 1), std::to_string(k.n), a.at(k)->type, harness::format_number(f0, 7), harness::format_number(f1, 7),
+                          harness::format_number(100.0 * change, 3)});
   }
   out.measure("max_rel_change_first_30", worst);
   out.add_table(std::move(table));
@@ -349,7 +342,7 @@ harness::Outcome cylinder(const harness::CaseContext& ctx) {
   const double eb = std::pow(4.730040745, 2) / (kTwoPi * c.length_m * c.length_m) * std::sqrt(210e9 * c.radius_m * c.radius_m / (4 * 7850.0));
   out.report("euler_bernoulli_bending_1_Hz", eb, "Hz");
   out.note("Cylinder R = 0.05 m, L = 1 m (L/D = 10), steel; mesh " + ws.basis().mesh.summary() +
-           "; Timoshenko shear coefficient (Cowper) " + fmt(wheelset_cf::cowper_shear_coefficient(0.3), 4) + ".");
+           "; Timoshenko shear coefficient (Cowper) " + harness::format_number(wheelset_cf::cowper_shear_coefficient(0.3), 4) + ".");
   return out;
 }
 
@@ -490,8 +483,8 @@ harness::Outcome gyroscopic_splitting(const harness::CaseContext& ctx) {
       const double plain = std::abs(half - expected) / expected, corrected = std::abs(half - coriolis) / expected;
       worst_plain = std::max(worst_plain, plain);
       worst_coriolis = std::max(worst_coriolis, corrected);
-      table.rows.push_back({fmt(kmh, 4), std::to_string(h.n), h.type, fmt(h.frequency_Hz, 6), fmt(half, 5),
-                            fmt(expected, 5), fmt(100.0 * plain, 3), fmt(coriolis, 5), fmt(100.0 * corrected, 3)});
+      table.rows.push_back({harness::format_number(kmh, 4), std::to_string(h.n), h.type, harness::format_number(h.frequency_Hz, 6), harness::format_number(half, 5),
+                            harness::format_number(expected, 5), harness::format_number(100.0 * plain, 3), harness::format_number(coriolis, 5), harness::format_number(100.0 * corrected, 3)});
     }
     const std::string v = std::to_string(static_cast<int>(kmh));
     out.measure("worst_n2plus_split_error_" + v + "kmh", worst_coriolis);

@@ -6,10 +6,10 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench/number_format.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/excitation/excitation.hpp"
 #include "model/simulation/contact_patches.hpp"
@@ -28,13 +28,6 @@ constexpr std::array<double, 4> kCutOffs_Hz = {2000.0, 3000.0, 4300.0, 6000.0};
 // validation/excitation/harmonic-corrugation), then 0.1 s recorded: 69 corrugation periods and 7
 // sleeper passings, shorter than the deck's 0.3 s so that the eleven runs take about a minute.
 constexpr double kSkip_s = 0.05, kDuration_s = 0.15;
-
-std::string fmt(double v, int precision = 4) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
-}
 
 std::vector<double> after(const simulation::Signals& s, const std::string& channel, double skip_s) {
   std::vector<double> v;
@@ -141,21 +134,21 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
   harness::Outcome out;
   harness::Table table{"cutoff_convergence",
                        "694 Hz point receptance at the outer tread (at rest) and the corrugation run's vertical force (" +
-                           fmt(kDuration_s - kSkip_s, 2) + " s after " + fmt(kSkip_s, 2) + " s, fast integrator) against the cut-off",
+                           harness::format_number(kDuration_s - kSkip_s, 2) + " s after " + harness::format_number(kSkip_s, 2) + " s, fast integrator) against the cut-off",
                        {"wheelset", "contact shape", "modes", "Re H_vv 694 Hz (m/N)", "Re H_ll 694 Hz (m/N)", "outer p-p (kN)",
                         "outer 694 Hz amplitude (kN)", "outer 69.4 Hz amplitude (kN)", "inner p-p (kN)", "inner 694 Hz amplitude (kN)",
                         "inner 69.4 Hz amplitude (kN)", "wall (s)"},
                        {}};
   auto row = [&](const Point& p, const std::string& label, const std::string& shape) {
-    table.rows.push_back({label, shape, std::to_string(p.modes), fmt(p.vertical_694.real()), fmt(p.lateral_694.real()),
-                          fmt(1e-3 * p.p2p_N[0]), fmt(1e-3 * p.harmonic_N[0]), fmt(1e-3 * p.sleeper_N[0]), fmt(1e-3 * p.p2p_N[1]),
-                          fmt(1e-3 * p.harmonic_N[1]), fmt(1e-3 * p.sleeper_N[1]), fmt(p.wall_s, 3)});
+    table.rows.push_back({label, shape, std::to_string(p.modes), harness::format_number(p.vertical_694.real(), 4), harness::format_number(p.lateral_694.real(), 4),
+                          harness::format_number(1e-3 * p.p2p_N[0], 4), harness::format_number(1e-3 * p.harmonic_N[0], 4), harness::format_number(1e-3 * p.sleeper_N[0], 4), harness::format_number(1e-3 * p.p2p_N[1], 4),
+                          harness::format_number(1e-3 * p.harmonic_N[1], 4), harness::format_number(1e-3 * p.sleeper_N[1], 4), harness::format_number(p.wall_s, 3)});
   };
   std::array<harness::Series, 2> vertical, lateral, p2p, harmonic, sleeper;
   for (const Point& p : points) {
     const std::string shape = p.patch ? "patch" : "point";
-    row(p, "flexible, " + fmt(p.cut_off_Hz) + " Hz", shape);
-    const std::string tag = shape + "_cut_" + fmt(p.cut_off_Hz) + "Hz";
+    row(p, "flexible, " + harness::format_number(p.cut_off_Hz, 4) + " Hz", shape);
+    const std::string tag = shape + "_cut_" + harness::format_number(p.cut_off_Hz, 4) + "Hz";
     out.report(tag + "_vertical_694Hz_real_m_per_N", p.vertical_694.real(), "m/N");
     out.report(tag + "_lateral_694Hz_real_m_per_N", p.lateral_694.real(), "m/N");
     out.report(tag + "_outer_p2p_N", p.p2p_N[0], "N");
@@ -245,7 +238,7 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
                   {harmonic[0], harmonic[1], rigid_line(1e-3 * rigid.harmonic_N[0], "rigid, 694 Hz amplitude")},
                   {}});
   out.note("Patch: the Hertz ellipse of the contact table at half of wheelset.axle_load_N; at the outer tread a = " +
-           fmt(1e3 * default_patch.ellipse.a_m) + " mm, b = " + fmt(1e3 * default_patch.ellipse.b_m) + " mm.");
+           harness::format_number(1e3 * default_patch.ellipse.a_m, 4) + " mm, b = " + harness::format_number(1e3 * default_patch.ellipse.b_m, 4) + " mm.");
   return out;
 }
 

@@ -7,9 +7,9 @@
 #include <functional>
 #include <numbers>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 
+#include "bench/number_format.hpp"
 #include "model/track/receptance_curve.hpp"
 #include "model/wheelset/harmonic_field.hpp"
 #include "model/wheelset/modal_receptance.hpp"
@@ -35,13 +35,6 @@ WheelsetOptions default_options(const harness::CaseContext& ctx) {
   WheelsetOptions o;
   o.section = ctx.reference("wheelsets/trailer_920_s1002.csv");
   return o;
-}
-
-std::string fmt(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
 }
 
 // The force directions at the outer tread that the cases load and probe: vertical, lateral.
@@ -128,7 +121,7 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
   const ModalReceptance modal(rest.stiffness, beta * rest.stiffness);
   const std::vector<double> freqs = test_frequencies(b, 0.5 * o.max_frequency_Hz, 20);
 
-  harness::Table table{"direct", "Modal sum (modes below " + fmt(o.max_frequency_Hz) + " Hz) against the direct harmonic solve",
+  harness::Table table{"direct", "Modal sum (modes below " + harness::format_number(o.max_frequency_Hz) + " Hz) against the direct harmonic solve",
                        {"f (Hz)", "pair", "Re H direct (m/N)", "Re H modal (m/N)", "difference (m/N)", "static residual (m/N)",
                         "|diff - residual| / sqrt(G_pp G_qq)", "bound (x + eps)/(1 - x)"},
                        {}};
@@ -151,8 +144,8 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
       const double scale = std::sqrt(G_res(i, i) * G_res(k, k));
       const double excess = std::abs(diff - G_res(i, k)) / scale;
       worst[q] = std::max(worst[q], excess / bound);
-      table.rows.push_back({fmt(f, 5), names[q], fmt(Hd(i, k).real()), fmt(Hm(i, k).real()), fmt(diff.real()),
-                            fmt(G_res(i, k)), fmt(excess, 3), fmt(bound, 3)});
+      table.rows.push_back({harness::format_number(f, 5), names[q], harness::format_number(Hd(i, k).real()), harness::format_number(Hm(i, k).real()), harness::format_number(diff.real()),
+                            harness::format_number(G_res(i, k)), harness::format_number(excess, 3), harness::format_number(bound, 3)});
       if (j == 0) {
         if (q < 2) out.measure(names[q] + "_difference_20Hz_m_per_N", diff.real(), G_res(i, k));
         out.report(names[q] + "_static_residual_m_per_N", G_res(i, k), "m/N");
@@ -173,7 +166,7 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
   const Eigen::MatrixXcd Hd20 = direct.receptance(freqs.front(), forces, forces);
   std::vector<double> difference_by_cut;
   harness::Table truncation{"truncation_694Hz", "Point receptances at the outer tread at 694 Hz against the cut-off (at rest, modal damping " +
-                                                    fmt(o.modal_damping) + "), and the static residual of the modes above it",
+                                                    harness::format_number(o.modal_damping) + "), and the static residual of the modes above it",
                             {"cut-off (Hz)", "modes", "vertical Re (m/N)", "vertical |H| (m/N)", "lateral Re (m/N)", "lateral |H| (m/N)",
                              "vertical residual (m/N)", "lateral residual (m/N)"},
                             {}};
@@ -187,23 +180,23 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
     const cd diff = Hd20(0, 0) - ModalReceptance(rc.stiffness, beta * rc.stiffness).at(freqs.front(), tc.probe, tc.load)(0, 0);
     const double residual_c = G_el(0, 0) - kept_static_flexibility(m, tc)(0, 0);
     difference_by_cut.push_back(diff.real());
-    const std::string tag = "vertical_point_difference_20Hz_cut_" + fmt(cut_offs[c], 5) + "Hz_m_per_N";
+    const std::string tag = "vertical_point_difference_20Hz_cut_" + harness::format_number(cut_offs[c], 5) + "Hz_m_per_N";
     if (c != kDefault) out.measure(tag, diff.real(), residual_c);
-    out.report("modes_below_" + fmt(cut_offs[c], 5) + "Hz", m.mode_count(), "-");
+    out.report("modes_below_" + harness::format_number(cut_offs[c], 5) + "Hz", m.mode_count(), "-");
     // What the coupled model sees at 694 Hz at this cut-off (the deck's modal damping).
     const ModalDynamics dc = ModalDynamics::of(m, FrameMotion{});
     const Eigen::MatrixXcd H694 = ModalReceptance(dc.stiffness, dc.damping).at(kCorrugation_Hz, tc.probe, tc.load);
     const Eigen::MatrixXd residual_694 = G_el - kept_static_flexibility(m, tc);
-    truncation.rows.push_back({fmt(cut_offs[c], 5), std::to_string(m.mode_count()), fmt(H694(0, 0).real(), 4),
-                               fmt(std::abs(H694(0, 0)), 4), fmt(H694(1, 1).real(), 4), fmt(std::abs(H694(1, 1)), 4),
-                               fmt(residual_694(0, 0), 4), fmt(residual_694(1, 1), 4)});
+    truncation.rows.push_back({harness::format_number(cut_offs[c], 5), std::to_string(m.mode_count()), harness::format_number(H694(0, 0).real(), 4),
+                               harness::format_number(std::abs(H694(0, 0)), 4), harness::format_number(H694(1, 1).real(), 4), harness::format_number(std::abs(H694(1, 1)), 4),
+                               harness::format_number(residual_694(0, 0), 4), harness::format_number(residual_694(1, 1), 4)});
     vertical_694.x.push_back(cut_offs[c]);
     vertical_694.y.push_back(H694(0, 0).real());
     lateral_694.x.push_back(cut_offs[c]);
     lateral_694.y.push_back(H694(1, 1).real());
     residual_cut.x.push_back(cut_offs[c]);
     residual_cut.y.push_back(residual_694(0, 0));
-    out.report("vertical_point_694Hz_cut_" + fmt(cut_offs[c], 5) + "Hz_real_m_per_N", H694(0, 0).real(), "m/N");
+    out.report("vertical_point_694Hz_cut_" + harness::format_number(cut_offs[c], 5) + "Hz_real_m_per_N", H694(0, 0).real(), "m/N");
   }
   out.add_table(std::move(truncation));
   out.add_figure({"truncation_694Hz", "Point receptance at 694 Hz against the wheelset cut-off (a point load: the sum keeps growing)",
@@ -230,8 +223,8 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
   out.add_table(std::move(table));
   out.report("harmonics_in_the_direct_solve", harmonics + 1, "-");
   out.report("stiffness_damping_beta_s", beta, "s");
-  out.note("Default wheelset (" + b.mesh.summary() + "), outer tread on the nominal rolling circle (y = " + fmt(p.y_m) +
-           " m, r = " + fmt(p.r_m) + " m, theta = pi). Both sides carry the damping beta K (modally beta omega_i^2, "
+  out.note("Default wheelset (" + b.mesh.summary() + "), outer tread on the nominal rolling circle (y = " + harness::format_number(p.y_m) +
+           " m, r = " + harness::format_number(p.r_m) + " m, theta = pi). Both sides carry the damping beta K (modally beta omega_i^2, "
            "zeta = 1e-3 at the cut-off). The direct solve sums harmonics 0.." + std::to_string(harmonics) +
            " (those the 6 kHz model keeps) and the static residual is the inertia-relief static flexibility of the FE in "
            "the same harmonics minus sum_kept phi phi / omega^2. Bound of each row: every dropped mode has omega_i >= the "
@@ -284,7 +277,7 @@ harness::Outcome receptance_rigid(const harness::CaseContext& ctx) {
         worst = std::max(worst, err);
         const std::string name = std::string(axis_name(kAxes[k])) + "_force_" + probe_name[i];
         if (f == kCorrugation_Hz) out.measure(name + "_694Hz_m_per_N", H(i, k).real(), cf.real());
-        table.rows.push_back({fmt(f, 5), axis_name(kAxes[k]), probe_name[i], fmt(H(i, k).real(), 10), fmt(cf.real(), 10), fmt(err, 3)});
+        table.rows.push_back({harness::format_number(f, 5), axis_name(kAxes[k]), probe_name[i], harness::format_number(H(i, k).real(), 10), harness::format_number(cf.real(), 10), harness::format_number(err, 3)});
       }
   }
   out.measure("worst_relative_error", worst);
@@ -293,7 +286,7 @@ harness::Outcome receptance_rigid(const harness::CaseContext& ctx) {
   out.report("diametral_inertia_kg_m2", exact.diametral_inertia_kg_m2, "kg m2");
   out.report("axial_inertia_kg_m2", exact.axial_inertia_kg_m2, "kg m2");
   out.note("wheelset.model = \"rigid\" on the default mesh (" + ws.basis().mesh.summary() + "), at rest; forces at the outer "
-           "tread (y = " + fmt(outer.y_m) + " m, r = " + fmt(outer.r_m) + " m, bottom of the wheel), responses there and at the "
+           "tread (y = " + harness::format_number(outer.y_m) + " m, r = " + harness::format_number(outer.r_m) + " m, bottom of the wheel), responses there and at the "
            "inner tread. Closed form from the polygon's exact integrals (mass, centre, axial and diametral inertia).");
   return out;
 }
@@ -358,9 +351,9 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
       worst = std::max(worst, offset);
       if (h.n >= 2) smallest_split = std::min(smallest_split, std::abs(e.f_Hz - h.frequency_Hz) / e.f_Hz);
     }
-    const std::string found = !peak ? "no peak within 0.5 %" : own ? fmt(*peak, 6) : fmt(*peak, 6) + " (a neighbour's)";
-    peaks.rows.push_back({std::to_string(h.n), h.type, fmt(h.frequency_Hz, 6), fmt(e.f_Hz, 6),
-                          axis == 1 ? "lateral" : "vertical", found, own ? fmt(100.0 * offset, 3) : "-"});
+    const std::string found = !peak ? "no peak within 0.5 %" : own ? harness::format_number(*peak, 6) : harness::format_number(*peak, 6) + " (a neighbour's)";
+    peaks.rows.push_back({std::to_string(h.n), h.type, harness::format_number(h.frequency_Hz, 6), harness::format_number(e.f_Hz, 6),
+                          axis == 1 ? "lateral" : "vertical", found, own ? harness::format_number(100.0 * offset, 3) : "-"});
   }
   std::sort(peaks.rows.begin(), peaks.rows.end(), [](const auto& a, const auto& c) { return std::stod(a[3]) < std::stod(c[3]); });
   if (visible < 4)
@@ -441,8 +434,8 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
     std::sort(share.begin(), share.end(), [](const auto& l, const auto& r) { return std::abs(l.first) > std::abs(r.first); });
     const std::string name = axis_name(kAxes[a]);
     harness::Table table{name + "_contributions_694Hz",
-                         "Modes that make the " + name + " point receptance at 694 Hz, at rest (total " + fmt(total.real(), 4) +
-                             " m/N real; rigid " + fmt(rigid_total.real(), 4) + " m/N)",
+                         "Modes that make the " + name + " point receptance at 694 Hz, at rest (total " + harness::format_number(total.real(), 4) +
+                             " m/N real; rigid " + harness::format_number(rigid_total.real(), 4) + " m/N)",
                          {"mode", "f (Hz)", "n", "type", "contribution, real (m/N)", "share of the total (%)"}, {}};
     double elastic_above = 0.0, elastic_below = 0.0;
     for (int i = 0; i < ws.mode_count(); ++i) {
@@ -453,8 +446,8 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
     for (std::size_t k = 0; k < share.size() && k < 10; ++k) {
       const int i = share[k].second;
       const Mode& m = b.modes[i];
-      table.rows.push_back({std::to_string(i + 1), fmt(m.frequency_Hz, 6), std::to_string(m.n), m.type,
-                            fmt((t.probe(a, i) * x(i, 0)).real(), 4), fmt(100.0 * share[k].first, 3)});
+      table.rows.push_back({std::to_string(i + 1), harness::format_number(m.frequency_Hz, 6), std::to_string(m.n), m.type,
+                            harness::format_number((t.probe(a, i) * x(i, 0)).real(), 4), harness::format_number(100.0 * share[k].first, 3)});
     }
     out.add_table(std::move(table));
     out.report(name + "_point_694Hz_flexible_rest_real_m_per_N", total.real(), "m/N");
@@ -471,11 +464,11 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
   for (double gamma : {0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 0.9}) {
     const Eigen::Vector2cd e(std::cos(gamma), -std::sin(gamma));  // (vertical, lateral) components
     const double flexible = (e.transpose() * H694 * e)(0, 0).real(), rigid_n = (e.transpose() * R694 * e)(0, 0).real();
-    normal.rows.push_back({fmt(gamma, 3), fmt(flexible, 4), fmt(rigid_n, 4), fmt(flexible - rigid_n, 4)});
+    normal.rows.push_back({harness::format_number(gamma, 3), harness::format_number(flexible, 4), harness::format_number(rigid_n, 4), harness::format_number(flexible - rigid_n, 4)});
   }
   out.add_table(std::move(normal));
-  out.note("Default wheelset, modes below " + fmt(o.max_frequency_Hz) + " Hz (" + b.mesh.summary() + "), modal damping " +
-           fmt(o.modal_damping) + "; outer tread on the nominal rolling circle at the bottom of the wheel. At speed: 150 km/h "
+  out.note("Default wheelset, modes below " + harness::format_number(o.max_frequency_Hz) + " Hz (" + b.mesh.summary() + "), modal damping " +
+           harness::format_number(o.modal_damping) + "; outer tread on the nominal rolling circle at the bottom of the wheel. At speed: 150 km/h "
            "in the paper's curve (R = 1000 m, cant 150 mm), eq. (26) with its gyroscopic and convective terms, the receptance "
            "at the point fixed in space. Reference frequencies: the eigenvalues of the same damped homogeneous equation "
            "(as in verification/wheelset/gyroscopic-splitting), each assigned to its dominant meridian shape; a peak is "

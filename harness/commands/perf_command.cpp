@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "bench/case_registry.hpp"
+#include "bench/number_format.hpp"
 #include "harness/commands.hpp"
 #include "harness/perf.hpp"
 #include "model/deck/deck.hpp"
@@ -30,7 +31,7 @@ void add_perf_command(CLI::App& app) {
       const PerfResult r = b.run(ctx);
       for (const auto& f : r.figures) {
         std::cout << "  " << std::left << std::setw(40) << f.name << std::right << std::setw(14)
-                  << std::setprecision(5) << f.value << " " << std::left << std::setw(6) << f.unit;
+                  << format_number(f.value, 5) << " " << std::left << std::setw(6) << f.unit;
         if (!f.target.empty()) {
           std::cout << " target " << f.target;
           if (f.meets_target) std::cout << (*f.meets_target ? "  (met)" : "  (NOT met)");

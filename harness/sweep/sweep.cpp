@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <fstream>
-#include <iomanip>
 #include <iostream>
 #include <map>
 #include <mutex>
@@ -14,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "bench/number_format.hpp"
 #include "harness/runner.hpp"
 #include "harness/sweep/mpi_world.hpp"
 #include "harness/sweep/sweep_figures.hpp"
@@ -141,12 +141,6 @@ std::string csv_field(const std::string& s) {
   return out + "\"";
 }
 
-std::string number_text(double v) {
-  std::ostringstream s;
-  s << std::setprecision(17) << v;
-  return s.str();
-}
-
 // The output folder: sweep.json, the journal, points.csv. Only one process writes it.
 class Folder {
  public:
@@ -207,9 +201,9 @@ class Folder {
       for (const Quantity& q : r.quantities) by_name[q.name] = q.value;
       for (const auto& column : columns) {
         s << ",";
-        if (auto it = by_name.find(column.first); it != by_name.end()) s << number_text(it->second);
+        if (auto it = by_name.find(column.first); it != by_name.end()) s << format_number(it->second, 17);  // read back by band studies
       }
-      s << "," << r.verdict << "," << std::fixed << std::setprecision(3) << r.wall_s << std::defaultfloat << ","
+      s << "," << r.verdict << "," << format_fixed(r.wall_s, 3) << ","
         << csv_field(r.message) << "\n";
     }
     io::write_file_atomically(dir_ / "points.csv", s.str());

@@ -20,6 +20,13 @@ const char* to_string(CaseKind kind) {
   return "?";
 }
 
+CaseKind kind_of(const std::string& id) {
+  for (CaseKind kind : {CaseKind::verification, CaseKind::validation, CaseKind::calibration}) {
+    if (id.rfind(std::string(to_string(kind)) + "/", 0) == 0) return kind;
+  }
+  throw std::logic_error("case id '" + id + "' must start with 'verification/', 'validation/' or 'calibration/'");
+}
+
 const char* to_string(Configuration configuration) {
   switch (configuration) {
     case Configuration::paper: return "paper";

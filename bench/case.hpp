@@ -5,20 +5,28 @@
 // quantity, with unit, reference, tolerance, rationale and provenance; see
 // references/check_table.hpp). The harness joins the two by quantity name:
 //
-//   harness::Case c;
-//   c.id = "verification/track/pinned-pinned";      // also names references/<id>.csv
-//   c.title = "Pinned-pinned frequency of the discretely supported rail";
-//   c.kind = harness::CaseKind::verification;
-//   c.quick = true;                                  // part of `railvv bench --quick`
-//   c.run = [](const harness::CaseContext& ctx) {
+//   // verification/track_cases.cpp: the cases verification/track/..., in one table
+//   harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
 //     harness::Outcome out;
 //     out.measure("pinned_pinned_Hz", f_model, f_closed_form);  // row says reference = closed-form
 //     out.measure("p2_Hz", f_p2);                               // row carries a published number
 //     out.report("n1_split_Hz", split, "Hz");                   // shown, not checked
 //     out.add_figure(fig);
 //     return out;
-//   };
-//   registry.add(std::move(c));
+//   }
+//
+//   harness::CaseTable track_cases() {
+//     return {
+//         // id (also names references/<id>.csv; its first part is the kind), title, quick (part
+//         // of `railvv bench --quick`), run, and the deck files it reads, if any
+//         {"verification/track/pinned-pinned", "Pinned-pinned frequency against the simply supported Timoshenko span",
+//          true, pinned_pinned},
+//     };
+//   }
+//
+// The build collects every `<kind>/<topic>[_<part>]_cases.cpp` and its table `<file stem>()` (the
+// kind's namespace: verification, validation, calibration_cases); each id of a file's table starts
+// with `<kind>/<topic>/`, its folder and the first word of its name (docs/architecture.md#case-tables).
 //
 // A case that reads deck files lists them in `decks` and reads them through the context
 // (`ctx.load_deck("validation/cases/x.toml")`, `ctx.parse_deck(text, name)` for a deck written in
@@ -164,13 +172,22 @@ struct CaseContext {
   deck::Deck parse_deck(std::string_view text, const std::string& name) const;
 };
 
+// The kind an id names by its first part ("validation/coupled/x": validation); std::logic_error
+// when it names none.
+CaseKind kind_of(const std::string& id);
+
 struct Case {
   std::string id;     // "<kind>/<topic>/<name>", lower case and dashes; names references/<id>.csv
   std::string title;  // one line
-  CaseKind kind = CaseKind::verification;
   bool quick = false;  // run by `railvv bench --quick` (CI); keep quick cases to seconds
   std::function<Outcome(const CaseContext&)> run;
   std::vector<std::string> decks = {};  // deck files the run reads, relative to the repository root
+
+  // Read from the id, so that the two cannot disagree.
+  CaseKind kind() const { return kind_of(id); }
 };
+
+// The cases of one topic file, in the order the file lists them.
+using CaseTable = std::vector<Case>;
 
 }  // namespace railvv::harness

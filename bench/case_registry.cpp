@@ -14,10 +14,7 @@ bool glob_match(const std::string& pattern, const std::string& text) {
 }
 
 void CaseRegistry::add(Case c) {
-  const std::string prefix = std::string(to_string(c.kind)) + "/";
-  if (c.id.rfind(prefix, 0) != 0) {
-    throw std::logic_error("case id '" + c.id + "' must start with '" + prefix + "'");
-  }
+  kind_of(c.id);  // an id that names no kind throws here
   for (char ch : c.id) {
     if (!(std::islower(static_cast<unsigned char>(ch)) || std::isdigit(static_cast<unsigned char>(ch)) ||
           ch == '-' || ch == '/')) {
@@ -31,17 +28,17 @@ void CaseRegistry::add(Case c) {
   cases_.push_back(std::move(c));
 }
 
-void CaseRegistry::add(const std::string& id, const std::string& title, bool quick,
-                       std::function<Outcome(const CaseContext&)> run) {
-  Case c;
-  c.id = id;
-  c.title = title;
-  c.quick = quick;
-  c.run = std::move(run);
-  for (CaseKind kind : {CaseKind::verification, CaseKind::validation, CaseKind::calibration}) {
-    if (id.rfind(std::string(to_string(kind)) + "/", 0) == 0) c.kind = kind;
+void CaseRegistry::add_table(const std::string& file, CaseTable table) {
+  const auto slash = file.rfind('/');
+  const std::string name = file.substr(slash + 1);
+  const std::string prefix = file.substr(0, slash) + "/" + name.substr(0, name.find_first_of("_.")) + "/";
+  for (Case& c : table) {
+    if (c.id.rfind(prefix, 0) != 0) {
+      throw std::logic_error("case id '" + c.id + "' in " + file + ": the ids of this file start with '" + prefix +
+                             "' (its folder and the first word of its name); put the case in a file of its topic");
+    }
+    add(std::move(c));
   }
-  add(std::move(c));  // an id of no kind fails there, against the default kind's prefix
 }
 
 std::vector<const Case*> CaseRegistry::select(const std::string& glob, bool quick_only) const {

@@ -1,12 +1,14 @@
 // The registry of every case the bench knows, in registration order, with selection by glob.
 //
-//   CaseRegistry registry = all_cases();           // harness/all_cases.hpp
+//   CaseRegistry registry;
+//   registry.add_table("verification/track_cases.cpp", verification::track_cases());
 //   for (const Case* c : registry.select("verification/track/*", /*quick_only=*/true)) ...
 //
-// Ids are validated when added (kind prefix, lower case, unique), so a typo fails at start-up.
+// Ids are validated when added (kind prefix, lower case, unique, and for a table the topic its
+// file names), so a typo fails at start-up. The command layer's registry holds every topic file's
+// table, collected by the build.
 #pragma once
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,8 +19,10 @@ namespace railvv::harness {
 class CaseRegistry {
  public:
   void add(Case c);
-  // A case that lists no decks, its kind read from the id's first part ("verification/...").
-  void add(const std::string& id, const std::string& title, bool quick, std::function<Outcome(const CaseContext&)> run);
+  // The table of the topic file `file` ("verification/wheelset_cutoff_cases.cpp", relative to the
+  // repository root), whose ids must all start with its folder and the first word of its name
+  // ("verification/wheelset/"): an id then says which file holds it.
+  void add_table(const std::string& file, CaseTable table);
   const std::vector<Case>& cases() const { return cases_; }
   // Cases whose id matches `glob` (shell-style: *, ?, [...]; empty matches all).
   std::vector<const Case*> select(const std::string& glob, bool quick_only) const;

@@ -1,4 +1,8 @@
-#include "calibration/track_calibration_cases.hpp"
+// The track calibration cases, ids calibration/track/<name>:
+//   identifiability  synthetic receptances (Table 1 + 5 % noise) fitted from 50 %-off guesses
+//   round-trip       the fitted deck, written and read back, reproduces the data within the noise
+//   bad-data         faulty measured-data files are rejected naming the file and the line
+#include "bench/case.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -249,16 +253,18 @@ harness::Outcome bad_data(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_track_calibration_cases(harness::CaseRegistry& registry) {
-  registry.add({"calibration/track/identifiability",
-                "Synthetic receptances (Table 1, 5 % noise) fitted from 50 %-off starting guesses",
-                harness::CaseKind::calibration, true, identifiability});
-  registry.add({"calibration/track/round-trip",
-                "Fitted deck re-simulated reproduces the synthetic data within the noise",
-                harness::CaseKind::calibration, true, round_trip});
-  registry.add({"calibration/track/bad-data",
-                "Bad measured data (missing column, NaN, non-increasing or out-of-range frequency) rejected naming file and line",
-                harness::CaseKind::calibration, true, bad_data});
+harness::CaseTable track_calibration_cases() {
+  return {
+      {"calibration/track/identifiability",
+       "Synthetic receptances (Table 1, 5 % noise) fitted from 50 %-off starting guesses",
+       true, identifiability},
+      {"calibration/track/round-trip",
+       "Fitted deck re-simulated reproduces the synthetic data within the noise",
+       true, round_trip},
+      {"calibration/track/bad-data",
+       "Bad measured data (missing column, NaN, non-increasing or out-of-range frequency) rejected naming file and line",
+       true, bad_data},
+  };
 }
 
 }  // namespace railvv::calibration_cases

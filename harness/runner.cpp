@@ -56,7 +56,7 @@ CaseResult run_case(const Case& c, const RunOptions& o, const std::function<void
   CaseResult r;
   r.id = c.id;
   r.title = c.title;
-  r.kind = c.kind;
+  r.kind = c.kind();
   const auto t0 = std::chrono::steady_clock::now();
   const auto source = source_dir_of(o);
   r.reference_file = "references/" + c.id + ".csv";

@@ -66,7 +66,6 @@ harness::Case make_case(const std::string& id, std::function<harness::Outcome(co
   harness::Case c;
   c.id = id;
   c.title = "test case " + id;
-  c.kind = harness::CaseKind::verification;
   c.quick = true;
   c.run = std::move(run);
   return c;
@@ -339,10 +338,51 @@ BOOST_AUTO_TEST_CASE(missing_reference_table_is_an_error) {
 BOOST_AUTO_TEST_CASE(bad_ids_are_rejected) {
   harness::CaseRegistry reg;
   auto run = [](const harness::CaseContext&) { return harness::Outcome{}; };
-  BOOST_CHECK_THROW(reg.add(make_case("validation/x", run)), std::logic_error);  // kind prefix
+  BOOST_CHECK_THROW(reg.add(make_case("train/x", run)), std::logic_error);  // no kind
+  BOOST_CHECK_THROW(reg.add(make_case("verification", run)), std::logic_error);
   BOOST_CHECK_THROW(reg.add(make_case("verification/X", run)), std::logic_error);
   reg.add(make_case("verification/x", run));
   BOOST_CHECK_THROW(reg.add(make_case("verification/x", run)), std::logic_error);
+}
+
+// A topic file's table holds only ids of its folder and topic, and a case's kind is its id's.
+BOOST_AUTO_TEST_CASE(a_table_holds_only_its_files_topic) {
+  harness::CaseRegistry reg;
+  auto run = [](const harness::CaseContext&) { return harness::Outcome{}; };
+  try {
+    reg.add_table("verification/track_cases.cpp", {make_case("verification/wheelset/x", run)});
+    BOOST_FAIL("an id of another topic was accepted");
+  } catch (const std::logic_error& e) {
+    BOOST_TEST(std::string(e.what()).find("verification/track_cases.cpp") != std::string::npos);
+    BOOST_TEST(std::string(e.what()).find("'verification/track/'") != std::string::npos);
+  }
+  BOOST_CHECK_THROW(reg.add_table("validation/track_cases.cpp", {make_case("verification/track/x", run)}),
+                    std::logic_error);  // the folder is the kind
+  reg.add_table("calibration/track_part_cases.cpp", {make_case("calibration/track/y", run)});
+  BOOST_TEST(reg.cases().size() == 1u);
+  BOOST_TEST((reg.cases()[0].kind() == harness::CaseKind::calibration));
+  BOOST_TEST((harness::kind_of("validation/coupled/x") == harness::CaseKind::validation));
+  BOOST_CHECK_THROW(harness::kind_of("verificationx/a/b"), std::logic_error);
+}
+
+// Every case of the repository is written in a topic file of its id's folder and topic
+// (`<kind>/<topic>_cases.cpp` or `<kind>/<topic>_<part>_cases.cpp`), so that an id says where it is.
+BOOST_AUTO_TEST_CASE(every_case_is_in_the_file_its_id_names) {
+  const harness::CaseRegistry registry = harness::all_cases();
+  for (const harness::Case& c : registry.cases()) {
+    const auto first = c.id.find('/'), second = c.id.find('/', first + 1);
+    const std::string kind = c.id.substr(0, first), topic = c.id.substr(first + 1, second - first - 1);
+    int holders = 0;
+    for (const auto& entry : fs::directory_iterator(railvv::test::source_dir() / kind)) {
+      const std::string name = entry.path().filename().string();
+      const bool of_topic = name == topic + "_cases.cpp" ||
+                            (name.rfind(topic + "_", 0) == 0 && name.size() > 10 &&
+                             name.compare(name.size() - 10, 10, "_cases.cpp") == 0);
+      if (of_topic && slurp(entry.path()).find("\"" + c.id + "\"") != std::string::npos) ++holders;
+    }
+    BOOST_TEST_INFO(c.id);
+    BOOST_TEST(holders == 1);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -695,14 +735,12 @@ BOOST_AUTO_TEST_CASE(report_renders_without_errors, *boost::unit_test::precondit
     o.add_figure(f);
     return o;
   });
-  claim.kind = harness::CaseKind::validation;
   reg.add(claim);
   auto fit = make_case("calibration/t/fit", [](const harness::CaseContext&) {
     harness::Outcome o;
     o.measure("misfit", 0.001);
     return o;
   });
-  fit.kind = harness::CaseKind::calibration;
   reg.add(fit);
   auto opts = quiet_options(root);
   opts.report_dir = fs::path(railvv::test::railvv_binary()).parent_path() / "browser-report";
@@ -803,7 +841,6 @@ BOOST_AUTO_TEST_CASE(configuration_fills_open_keys_and_keeps_the_cases_own) {
   harness::CaseRegistry reg;
   reg.add(make_case("verification/t/own", run));
   auto paper = make_case("validation/t/paper", run);
-  paper.kind = harness::CaseKind::validation;
   reg.add(paper);
   reg.add(make_case("verification/t/none", [](const harness::CaseContext&) {
     harness::Outcome o;

@@ -1,4 +1,7 @@
-#include "validation/coupled_cases.hpp"
+// Validation of the coupled wheelset-track simulation against the paper's Section 5:
+// the boundary calibration against Table 2 and the wheel-flat impact on tangent track (Fig. 13).
+// Their decks live in validation/cases/. Long runs: none is quick.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <array>
@@ -297,31 +300,33 @@ harness::Outcome table2_prediction(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_coupled_cases(harness::CaseRegistry& registry) {
-  registry.add({"validation/coupled/calibration",
-                "Boundary forces calibrated with Ceres to Table 2's rigid multi-body steady state (flexible wheelset, curve)",
-                harness::CaseKind::validation, false, boundary_calibration,
-                {"validation/cases/paper-curve.toml", "validation/cases/curve-wheel-flat.toml", "validation/cases/curve-corrugation.toml", "validation/cases/curve-random-roughness.toml"}});
-  registry.add({"validation/coupled/table2-prediction",
-                "Table 2 as prediction: the calibrated flexible steady state against the flexible column (lateral split from the contact model)",
-                harness::CaseKind::validation, false, table2_prediction,
-                {"validation/cases/paper-curve.toml"}});
-  registry.add({"validation/coupled/wheel-flat-curve",
-                "50 mm wheel flat in the curve at 150 km/h: peak vertical forces, lateral peaks and loss of contact (Figs. 10-12)",
-                harness::CaseKind::validation, false, wheel_flat_curve,
-                {"validation/cases/curve-wheel-flat.toml"}});
-  registry.add({"validation/coupled/curve-against-tangent",
-                "Wheel flat: peak vertical force in the curve over that on tangent track (Section 5.3, Conclusions)",
-                harness::CaseKind::validation, false, curve_against_tangent,
-                {"validation/cases/curve-wheel-flat.toml", "validation/cases/tangent-wheel-flat.toml"}});
-  registry.add({"validation/coupled/rigid-against-flexible",
-                "Wheel flat in the curve: rigid over flexible wheelset, outer peak forces (Section 5.3)",
-                harness::CaseKind::validation, false, rigid_against_flexible,
-                {"validation/cases/curve-wheel-flat.toml"}});
-  registry.add({"validation/coupled/wheel-flat-tangent",
-                "50 mm wheel flat on tangent track at 150 km/h: peak vertical force and loss of contact (Fig. 13)",
-                harness::CaseKind::validation, false, wheel_flat_tangent,
-                {"validation/cases/tangent-wheel-flat.toml"}});
+harness::CaseTable coupled_cases() {
+  return {
+      {"validation/coupled/calibration",
+       "Boundary forces calibrated with Ceres to Table 2's rigid multi-body steady state (flexible wheelset, curve)",
+       false, boundary_calibration,
+       {"validation/cases/paper-curve.toml", "validation/cases/curve-wheel-flat.toml", "validation/cases/curve-corrugation.toml", "validation/cases/curve-random-roughness.toml"}},
+      {"validation/coupled/table2-prediction",
+       "Table 2 as prediction: the calibrated flexible steady state against the flexible column (lateral split from the contact model)",
+       false, table2_prediction,
+       {"validation/cases/paper-curve.toml"}},
+      {"validation/coupled/wheel-flat-curve",
+       "50 mm wheel flat in the curve at 150 km/h: peak vertical forces, lateral peaks and loss of contact (Figs. 10-12)",
+       false, wheel_flat_curve,
+       {"validation/cases/curve-wheel-flat.toml"}},
+      {"validation/coupled/curve-against-tangent",
+       "Wheel flat: peak vertical force in the curve over that on tangent track (Section 5.3, Conclusions)",
+       false, curve_against_tangent,
+       {"validation/cases/curve-wheel-flat.toml", "validation/cases/tangent-wheel-flat.toml"}},
+      {"validation/coupled/rigid-against-flexible",
+       "Wheel flat in the curve: rigid over flexible wheelset, outer peak forces (Section 5.3)",
+       false, rigid_against_flexible,
+       {"validation/cases/curve-wheel-flat.toml"}},
+      {"validation/coupled/wheel-flat-tangent",
+       "50 mm wheel flat on tangent track at 150 km/h: peak vertical force and loss of contact (Fig. 13)",
+       false, wheel_flat_tangent,
+       {"validation/cases/tangent-wheel-flat.toml"}},
+  };
 }
 
 }  // namespace railvv::validation

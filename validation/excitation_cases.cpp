@@ -1,4 +1,7 @@
-#include "validation/excitation_cases.hpp"
+// Validation of the coupled simulation under rail corrugation against the paper's Section 5.1
+// (docs/modelling.md#corrugation-and-roughness): the harmonics of the contact force and the
+// rigid/flexible difference. Long runs.
+#include "bench/case.hpp"
 
 #include <unsupported/Eigen/FFT>
 
@@ -174,11 +177,13 @@ harness::Outcome harmonic_corrugation(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_excitation_cases(harness::CaseRegistry& registry) {
-  registry.add({"validation/excitation/harmonic-corrugation",
-                "60 mm, 2.42 um corrugation in the curve at 150 km/h: force harmonics and rigid/flexible peak-to-peak (Figs 3-4)",
-                harness::CaseKind::validation, false, harmonic_corrugation,
-                {"validation/cases/curve-corrugation.toml"}});
+harness::CaseTable excitation_cases() {
+  return {
+      {"validation/excitation/harmonic-corrugation",
+       "60 mm, 2.42 um corrugation in the curve at 150 km/h: force harmonics and rigid/flexible peak-to-peak (Figs 3-4)",
+       false, harmonic_corrugation,
+       {"validation/cases/curve-corrugation.toml"}},
+  };
 }
 
 }  // namespace railvv::validation

@@ -1,4 +1,6 @@
-#include "verification/contact_cases.hpp"
+// The wheel-rail contact's verification cases (docs/modelling.md#contact), ids
+// verification/contact/<name>: profiles, geometry, flange-jump, hertz, creep, conicity.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -497,22 +499,23 @@ harness::Outcome conicity(const harness::CaseContext&) {
 
 }  // namespace
 
-void add_contact_cases(harness::CaseRegistry& registry) {
-  using harness::CaseKind;
-  registry.add({"verification/contact/profiles",
-                "Generated S1002 against MBench_S1002_v3, UIC60 1:40 against the analytic 60E1 head (MBench rail reported)",
-                CaseKind::verification, true, profiles});
-  registry.add({"verification/contact/geometry",
-                "Contact table: rolling-radius symmetry and contact points against a brute-force gap minimisation",
-                CaseKind::verification, true, geometry_case});
-  registry.add({"verification/contact/flange-jump", "Jump of the contact point to the flange root, with secondary points",
-                CaseKind::verification, true, flange_jump});
-  registry.add({"verification/contact/hertz", "Hertz: sphere on plane, crossed cylinders, ellipses for B/A 1..100",
-                CaseKind::verification, true, hertz});
-  registry.add({"verification/contact/creep", "Kalker linear limit, Shen-Hedrick-Elkins saturation, FASTSIM",
-                CaseKind::verification, true, creep});
-  registry.add({"verification/contact/conicity", "Equivalent conicity of S1002 / UIC60 1:40 / 1435 / 1360",
-                CaseKind::verification, true, conicity});
+harness::CaseTable contact_cases() {
+  return {
+      {"verification/contact/profiles",
+       "Generated S1002 against MBench_S1002_v3, UIC60 1:40 against the analytic 60E1 head (MBench rail reported)",
+       true, profiles},
+      {"verification/contact/geometry",
+       "Contact table: rolling-radius symmetry and contact points against a brute-force gap minimisation",
+       true, geometry_case},
+      {"verification/contact/flange-jump", "Jump of the contact point to the flange root, with secondary points",
+       true, flange_jump},
+      {"verification/contact/hertz", "Hertz: sphere on plane, crossed cylinders, ellipses for B/A 1..100",
+       true, hertz},
+      {"verification/contact/creep", "Kalker linear limit, Shen-Hedrick-Elkins saturation, FASTSIM",
+       true, creep},
+      {"verification/contact/conicity", "Equivalent conicity of S1002 / UIC60 1:40 / 1435 / 1360",
+       true, conicity},
+  };
 }
 
 }  // namespace railvv::verification

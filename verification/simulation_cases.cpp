@@ -1,4 +1,7 @@
-#include "verification/simulation_cases.hpp"
+// Verification of the coupled simulation (docs/modelling.md#steady-state-first): the steady state's
+// equilibrium against the closed-form load balance, and the integrator's convergence in the time
+// step on the wheel-flat impact.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -106,14 +109,16 @@ harness::Outcome time_step_convergence(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_simulation_cases(harness::CaseRegistry& registry) {
-  registry.add({"verification/simulation/steady-state-balance",
-                "Steady state in the curve: contact forces balance seat forces, weight and frame inertia (closed form)",
-                harness::CaseKind::verification, true, steady_state_balance});
-  registry.add({"verification/simulation/time-step",
-                "Time-step convergence of the wheel-flat impact peak (h, h/2, h/4) and the integrator's observed order",
-                harness::CaseKind::verification, false, time_step_convergence,
-                {"validation/cases/tangent-wheel-flat.toml"}});
+harness::CaseTable simulation_cases() {
+  return {
+      {"verification/simulation/steady-state-balance",
+       "Steady state in the curve: contact forces balance seat forces, weight and frame inertia (closed form)",
+       true, steady_state_balance},
+      {"verification/simulation/time-step",
+       "Time-step convergence of the wheel-flat impact peak (h, h/2, h/4) and the integrator's observed order",
+       false, time_step_convergence,
+       {"validation/cases/tangent-wheel-flat.toml"}},
+  };
 }
 
 }  // namespace railvv::verification

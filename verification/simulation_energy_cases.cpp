@@ -1,4 +1,10 @@
-#include "verification/simulation_energy_cases.hpp"
+// Verification of the coupled simulation against two conservation/linear-theory closed forms
+// (docs/modelling.md#incremental-penetration): the total mechanical energy of an undamped,
+// frictionless free vibration of the standing wheelset on the track
+// (verification/simulation/energy), and the dynamic contact force of a tiny harmonic rail
+// irregularity against the receptance coupling of wheelset, Hertz spring and track
+// (verification/simulation/linear-limit).
+#include "bench/case.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>
@@ -329,13 +335,15 @@ residual_flexibility = false
 
 }  // namespace
 
-void add_simulation_energy_cases(harness::CaseRegistry& registry) {
-  registry.add({"verification/simulation/energy",
-                "Undamped frictionless free vibration of the standing wheelset on the track conserves the total energy",
-                harness::CaseKind::verification, false, energy_conservation});
-  registry.add({"verification/simulation/linear-limit",
-                "Tiny harmonic rail irregularity at low speed: contact force against the receptance coupling of wheelset, Hertz spring and track",
-                harness::CaseKind::verification, false, linear_limit});
+harness::CaseTable simulation_energy_cases() {
+  return {
+      {"verification/simulation/energy",
+       "Undamped frictionless free vibration of the standing wheelset on the track conserves the total energy",
+       false, energy_conservation},
+      {"verification/simulation/linear-limit",
+       "Tiny harmonic rail irregularity at low speed: contact force against the receptance coupling of wheelset, Hertz spring and track",
+       false, linear_limit},
+  };
 }
 
 }  // namespace railvv::verification

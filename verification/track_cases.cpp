@@ -1,4 +1,8 @@
-#include "verification/track_cases.hpp"
+// The verification cases of the cyclic track (ids verification/track/...): dispersion and
+// orthonormality of the free rail, pinned-pinned frequency, continuous-support limit, static
+// deflection, P2 resonance, modal truncation, sleeper-passing frequency. References and tolerances:
+// references/verification/track/<name>.csv.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -406,17 +410,16 @@ harness::Outcome sleeper_passing(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_track_cases(harness::CaseRegistry& registry) {
-  const auto add = [&](const char* name, const char* title, bool quick, auto run) {
-    registry.add(std::string("verification/track/") + name, title, quick, run);
+harness::CaseTable track_cases() {
+  return {
+      {"verification/track/free-rail-modes", "Free cyclic rail: Timoshenko dispersion and mass orthonormality", true, free_rail},
+      {"verification/track/pinned-pinned", "Pinned-pinned frequency against the simply supported Timoshenko span", true, pinned_pinned},
+      {"verification/track/continuous-limit", "Smeared supports against the Timoshenko beam on a continuous foundation", true, continuous_limit},
+      {"verification/track/static-deflection", "Static deflection against the Timoshenko beam on elastic foundation", true, static_deflection},
+      {"verification/track/p2-resonance", "P2 resonance: discrete track against the continuous two-layer model", true, p2},
+      {"verification/track/modal-truncation", "Modal truncation: cut-off 8 to 12 kHz", true, truncation},
+      {"verification/track/sleeper-passing", "Sleeper-passing frequency under a moving constant load", true, sleeper_passing},
   };
-  add("free-rail-modes", "Free cyclic rail: Timoshenko dispersion and mass orthonormality", true, free_rail);
-  add("pinned-pinned", "Pinned-pinned frequency against the simply supported Timoshenko span", true, pinned_pinned);
-  add("continuous-limit", "Smeared supports against the Timoshenko beam on a continuous foundation", true, continuous_limit);
-  add("static-deflection", "Static deflection against the Timoshenko beam on elastic foundation", true, static_deflection);
-  add("p2-resonance", "P2 resonance: discrete track against the continuous two-layer model", true, p2);
-  add("modal-truncation", "Modal truncation: cut-off 8 to 12 kHz", true, truncation);
-  add("sleeper-passing", "Sleeper-passing frequency under a moving constant load", true, sleeper_passing);
 }
 
 }  // namespace railvv::verification

@@ -1,4 +1,9 @@
-#include "verification/wheelset_cases.hpp"
+// The verification cases of the flexible rotating wheelset (ids verification/wheelset/...): mass and
+// inertia against the exact polygon integrals, rigid-body modes, mesh convergence (with mode-shape
+// figures), a free-free cylinder against closed forms, the structure of the eq. (26) matrices,
+// gyroscopic splitting, energy conservation in a constant curve, and the rigid option. References
+// and tolerances: references/verification/wheelset/<name>.csv.
+#include "bench/case.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -593,19 +598,18 @@ harness::Outcome rigid_option(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_wheelset_cases(harness::CaseRegistry& registry) {
-  const auto add = [&](const char* name, const char* title, bool quick, auto run) {
-    registry.add(std::string("verification/wheelset/") + name, title, quick, run);
+harness::CaseTable wheelset_cases() {
+  return {
+      {"verification/wheelset/mass-inertia", "Mass, centre of mass and inertia from the FE mass matrices against the exact polygon integrals", true, mass_inertia},
+      {"verification/wheelset/table1-mass", "The shipped wheelset section's mass against Table 1 of the paper", true, table1_mass},
+      {"verification/wheelset/rigid-modes", "Six rigid-body modes: near-zero eigenvalues, exact translations and rotations", true, rigid_modes},
+      {"verification/wheelset/mesh-convergence", "First 30 elastic frequencies: default mesh against the mesh refined twice in each direction", false, mesh_convergence},
+      {"verification/wheelset/cylinder", "Free-free cylinder: Timoshenko bending, Love axial and Saint-Venant torsion modes", true, cylinder},
+      {"verification/wheelset/matrix-structure", "Eq. (26) matrices: skew V, P, R; symmetric A - C, S, B; signs; D = diag(omega^2)", true, matrix_structure},
+      {"verification/wheelset/gyroscopic-splitting", "Eigenvalues of the homogeneous eq. (26) at 150 and 300 km/h: travelling-wave splitting", true, gyroscopic_splitting},
+      {"verification/wheelset/energy", "Energy conservation of the undamped elastic modes over 1 s in a constant curve", true, energy},
+      {"verification/wheelset/rigid-option", "Rigid wheelset option: the rigid-body mass and inertia exactly", true, rigid_option},
   };
-  add("mass-inertia", "Mass, centre of mass and inertia from the FE mass matrices against the exact polygon integrals", true, mass_inertia);
-  add("table1-mass", "The shipped wheelset section's mass against Table 1 of the paper", true, table1_mass);
-  add("rigid-modes", "Six rigid-body modes: near-zero eigenvalues, exact translations and rotations", true, rigid_modes);
-  add("mesh-convergence", "First 30 elastic frequencies: default mesh against the mesh refined twice in each direction", false, mesh_convergence);
-  add("cylinder", "Free-free cylinder: Timoshenko bending, Love axial and Saint-Venant torsion modes", true, cylinder);
-  add("matrix-structure", "Eq. (26) matrices: skew V, P, R; symmetric A - C, S, B; signs; D = diag(omega^2)", true, matrix_structure);
-  add("gyroscopic-splitting", "Eigenvalues of the homogeneous eq. (26) at 150 and 300 km/h: travelling-wave splitting", true, gyroscopic_splitting);
-  add("energy", "Energy conservation of the undamped elastic modes over 1 s in a constant curve", true, energy);
-  add("rigid-option", "Rigid wheelset option: the rigid-body mass and inertia exactly", true, rigid_option);
 }
 
 }  // namespace railvv::verification

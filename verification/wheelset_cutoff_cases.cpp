@@ -1,4 +1,10 @@
-#include "verification/wheelset_cutoff_cases.hpp"
+// The verification case verification/wheelset/cutoff-convergence: the wheelset's 694 Hz point
+// receptance at the outer tread and the coupled corrugation force (validation/cases/
+// curve-corrugation.toml, fast integrator) against the modal cut-off wheelset.max_frequency_Hz
+// (2, 3, 4.3, 6 kHz), with the shapes at the contact point (contact_shape = "point", the paper's)
+// and averaged over the Hertz ellipse ("patch"). References and tolerances:
+// references/verification/wheelset/cutoff-convergence.csv.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <array>
@@ -244,15 +250,12 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_wheelset_cutoff_cases(harness::CaseRegistry& registry) {
-  harness::Case c;
-  c.id = "verification/wheelset/cutoff-convergence";
-  c.title = "694 Hz point receptance and corrugation force against the wheelset cut-off, shapes at the contact point and over the Hertz ellipse";
-  c.kind = harness::CaseKind::verification;
-  c.quick = false;
-  c.run = cutoff_convergence;
-  c.decks = {kDeck};
-  registry.add(std::move(c));
+harness::CaseTable wheelset_cutoff_cases() {
+  return {
+      {"verification/wheelset/cutoff-convergence",
+       "694 Hz point receptance and corrugation force against the wheelset cut-off, shapes at the contact point and over the Hertz ellipse",
+       false, cutoff_convergence, {kDeck}},
+  };
 }
 
 }  // namespace railvv::verification

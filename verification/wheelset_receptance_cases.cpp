@@ -1,4 +1,10 @@
-#include "verification/wheelset_receptance_cases.hpp"
+// The verification cases of the wheelset's receptance at its contact points (ids
+// verification/wheelset/receptance-...): the modal sum against a direct harmonic FE solve (their
+// difference the static residual of the modes above the cut-off), the rigid option against the
+// rigid-body closed form, and the n >= 1 peaks at speed against the split eigenfrequencies, with the
+// figures of the default wheelset's point receptances around the 694 Hz corrugation frequency.
+// References and tolerances: references/verification/wheelset/receptance-*.csv.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -481,13 +487,12 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_wheelset_receptance_cases(harness::CaseRegistry& registry) {
-  const auto add = [&](const char* name, const char* title, bool quick, auto run) {
-    registry.add(std::string("verification/wheelset/") + name, title, quick, run);
+harness::CaseTable wheelset_receptance_cases() {
+  return {
+      {"verification/wheelset/receptance-direct", "Wheelset point receptances: modal sum against a direct harmonic FE solve; the difference is the dropped modes' static residual", false, receptance_direct},
+      {"verification/wheelset/receptance-rigid", "Rigid wheelset receptances at the treads against the rigid-body closed form", true, receptance_rigid},
+      {"verification/wheelset/receptance-splitting", "At 150 km/h the n >= 1 receptance peaks sit at the split eigenfrequencies; receptance figures at 694 Hz", false, receptance_splitting},
   };
-  add("receptance-direct", "Wheelset point receptances: modal sum against a direct harmonic FE solve; the difference is the dropped modes' static residual", false, receptance_direct);
-  add("receptance-rigid", "Rigid wheelset receptances at the treads against the rigid-body closed form", true, receptance_rigid);
-  add("receptance-splitting", "At 150 km/h the n >= 1 receptance peaks sit at the split eigenfrequencies; receptance figures at 694 Hz", false, receptance_splitting);
 }
 
 }  // namespace railvv::verification

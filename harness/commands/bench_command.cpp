@@ -19,7 +19,7 @@ void add_list_command(CLI::App& app) {
   cmd->callback([only] {
     const CaseRegistry registry = all_cases();
     for (const Case* c : registry.select(*only, false)) {
-      std::cout << c->id << "  [" << to_string(c->kind) << (c->quick ? ", quick" : "") << "]  "
+      std::cout << c->id << "  [" << to_string(c->kind()) << (c->quick ? ", quick" : "") << "]  "
                 << c->title << "\n";
     }
   });

@@ -1,4 +1,9 @@
-#include "validation/roughness_cases.hpp"
+// Validation of the coupled simulation under random rail roughness against the paper's Section 5.2
+// (Figs. 5-9; docs/modelling.md#corrugation-and-roughness): the extreme vertical forces relative to
+// the steady state, over several seeds, and the third-octave band spectra of the vertical force for
+// the flexible and the rigid wheelset. Its deck is validation/cases/curve-random-roughness.toml. A
+// long run: not quick.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <array>
@@ -381,12 +386,14 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_roughness_cases(harness::CaseRegistry& registry) {
-  registry.add({"validation/excitation/random-roughness",
-                "ISO 3095 random roughness in the curve at 150 km/h, 5 seeds, flexible and rigid wheelset: extreme vertical "
-                "forces and band spectra (Figs 5-9)",
-                harness::CaseKind::validation, false, random_roughness,
-                {"validation/cases/curve-random-roughness.toml"}});
+harness::CaseTable excitation_roughness_cases() {
+  return {
+      {"validation/excitation/random-roughness",
+       "ISO 3095 random roughness in the curve at 150 km/h, 5 seeds, flexible and rigid wheelset: extreme vertical "
+       "forces and band spectra (Figs 5-9)",
+       false, random_roughness,
+       {"validation/cases/curve-random-roughness.toml"}},
+  };
 }
 
 }  // namespace railvv::validation

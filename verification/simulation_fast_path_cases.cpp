@@ -1,4 +1,7 @@
-#include "verification/fast_path_cases.hpp"
+// Verification of the fast integration path (docs/modelling.md#fast-path): it follows the reference
+// path (the paper-faithful substructured equations with central differences) through the wheel-flat
+// impact.
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <array>
@@ -161,15 +164,17 @@ harness::Outcome fast_path_scaling(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_fast_path_cases(harness::CaseRegistry& registry) {
-  registry.add({"verification/simulation/fast-path-agreement",
-                "Fast integration path against the reference path on the wheel-flat impact (peaks, RMS difference)",
-                harness::CaseKind::verification, false, fast_path_agreement,
-                {"validation/cases/tangent-wheel-flat.toml", "validation/cases/curve-wheel-flat.toml"}});
-  registry.add({"verification/simulation/fast-path-scaling",
-                "Fast path's real-time factor against wheelset modes, rail cut-off and sleepers (table and figures)",
-                harness::CaseKind::verification, false, fast_path_scaling,
-                {"validation/cases/tangent-wheel-flat.toml"}});
+harness::CaseTable simulation_fast_path_cases() {
+  return {
+      {"verification/simulation/fast-path-agreement",
+       "Fast integration path against the reference path on the wheel-flat impact (peaks, RMS difference)",
+       false, fast_path_agreement,
+       {"validation/cases/tangent-wheel-flat.toml", "validation/cases/curve-wheel-flat.toml"}},
+      {"verification/simulation/fast-path-scaling",
+       "Fast path's real-time factor against wheelset modes, rail cut-off and sleepers (table and figures)",
+       false, fast_path_scaling,
+       {"validation/cases/tangent-wheel-flat.toml"}},
+  };
 }
 
 }  // namespace railvv::verification

@@ -12,7 +12,7 @@
 #include <sstream>
 #include <tuple>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 #include "reports/claim_bands.hpp"
 #include "support.hpp"
 #include "uncertainty/band_study.hpp"

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "model/io/atomic_file.hpp"
-#include "reports/number_format.hpp"
+#include "bench/number_format.hpp"
 
 namespace railvv::uncertainty {
 
@@ -25,12 +25,12 @@ std::string point_text(const deck::Overrides& point) {
   std::string s;
   for (const auto& o : point) {
     const auto* d = std::get_if<double>(&o.value);
-    s += (s.empty() ? "" : ", ") + o.key + " = " + (d ? reports::format_number(*d, 4) : reading_text(o.value));
+    s += (s.empty() ? "" : ", ") + o.key + " = " + (d ? harness::format_number(*d, 4) : reading_text(o.value));
   }
   return s;
 }
 
-std::string value_cell(const ClaimValue& v) { return v.measured ? reports::format_number(v.value, 4) : "not measured"; }
+std::string value_cell(const ClaimValue& v) { return v.measured ? harness::format_number(v.value, 4) : "not measured"; }
 
 std::string verdict(const ClaimValue& v, double miss) { return !v.measured ? "not measured" : miss == 0.0 ? "met" : "missed"; }
 
@@ -70,9 +70,9 @@ harness::Table consistent_reading_table(const ConsistentReading& r) {
   const ReadingEvaluation& b = r.best();
   for (std::size_t i = 0; i < r.claims.size(); ++i) {
     const Claim& c = r.claims[i];
-    t.rows.push_back({c.case_id, c.quantity, c.unit, reports::format_number(c.reference, 4), reports::format_number(c.allowed, 3),
-                      value_cell(n.values[i]), reports::format_number(n.misses[i], 3), value_cell(b.values[i]),
-                      reports::format_number(b.misses[i], 3), verdict(b.values[i], b.misses[i])});
+    t.rows.push_back({c.case_id, c.quantity, c.unit, harness::format_number(c.reference, 4), harness::format_number(c.allowed, 3),
+                      value_cell(n.values[i]), harness::format_number(n.misses[i], 3), value_cell(b.values[i]),
+                      harness::format_number(b.misses[i], 3), verdict(b.values[i], b.misses[i])});
   }
   return t;
 }
@@ -91,15 +91,15 @@ std::vector<std::string> consistent_reading_summary(const ConsistentReading& r) 
   std::vector<std::string> s;
   s.push_back("Consistent reading (a diagnostic, never a default): " + point_text(b.point) + " (found in the " + to_string(b.stage) +
               " stage).");
-  s.push_back("Objective (the sum of the claims' misses in tolerances): " + reports::format_number(b.objective, 4) +
-              " at the point against " + reports::format_number(n.objective, 4) + " at the nominal reading.");
+  s.push_back("Objective (the sum of the claims' misses in tolerances): " + harness::format_number(b.objective, 4) +
+              " at the point against " + harness::format_number(n.objective, 4) + " at the nominal reading.");
   s.push_back("Claims met: " + std::to_string(b.met()) + " of " + std::to_string(total) + " at the point (" +
               std::to_string(met_of(r, b, true)) + " of the " + std::to_string(failing) + " that fail at the nominal reading, " +
               std::to_string(met_of(r, b, false)) + " of the " + std::to_string(total - failing) + " that pass there); " +
               std::to_string(n.met()) + " of " + std::to_string(total) + " at the nominal reading.");
   s.push_back("Search: " + std::to_string(r.evaluations.size() - 1) + " evaluations (" + std::to_string(lhs) + " Latin hypercube, seed " +
               std::to_string(r.options.seed) + "; " + std::to_string(local) + " " + r.options.local_algorithm + ", " + r.local_result +
-              "), " + reports::format_number(r.wall_s, 4) + " s wall.");
+              "), " + harness::format_number(r.wall_s, 4) + " s wall.");
   return s;
 }
 

@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 #include "uncertainty/consistent_reading.hpp"
 
 namespace railvv::uncertainty {

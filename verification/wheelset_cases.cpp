@@ -1,4 +1,9 @@
-#include "verification/wheelset_cases.hpp"
+// The verification cases of the flexible rotating wheelset (ids verification/wheelset/...): mass and
+// inertia against the exact polygon integrals, rigid-body modes, mesh convergence (with mode-shape
+// figures), a free-free cylinder against closed forms, the structure of the eq. (26) matrices,
+// gyroscopic splitting, energy conservation in a constant curve, and the rigid option. References
+// and tolerances: references/verification/wheelset/<name>.csv.
+#include "bench/case.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -8,8 +13,8 @@
 #include <cmath>
 #include <map>
 #include <numbers>
-#include <sstream>
 
+#include "bench/number_format.hpp"
 #include "model/deck/wheelset_deck.hpp"
 #include "model/wheelset/eulerian_integrals.hpp"
 #include "model/wheelset/fe_assembly.hpp"
@@ -69,13 +74,6 @@ std::array<SectionRun, 2> with_light_section(const harness::CaseContext& ctx, co
 // Which section a note or table of a run is about: its file's name.
 std::string section_label(const SectionRun& run) {
   return run.options.section.filename().string() + ": ";
-}
-
-std::string fmt(double v, int precision = 6) {
-  std::ostringstream s;
-  s.precision(precision);
-  s << v;
-  return s.str();
 }
 
 double asymmetry(const Eigen::MatrixXd& X, double sign) { return (X - sign * X.transpose()).norm() / X.norm(); }
@@ -151,7 +149,7 @@ harness::Outcome table1_mass(const harness::CaseContext& ctx) {
     const FeMassProperties fe = fe_mass_properties(geometry::read_wheelset_section(o.section), o);
     out.measure(run.prefix + "table1_mass_kg", fe.mass_kg);
     const auto ws = WheelsetModel::build(o, ctx.cache_dir);
-    out.report(run.prefix + "modes_below_" + fmt(o.max_frequency_Hz) + "_Hz", ws.mode_count(), "-");
+    out.report(run.prefix + "modes_below_" + harness::format_number(o.max_frequency_Hz) + "_Hz", ws.mode_count(), "-");
     out.note(section_label(run) + "mesh: " + fe.mesh_summary + ".");
   }
   out.note("The FE mass of harmonic n = 0 (exact for the polygon: verification/wheelset/mass-inertia). Modes: every "
@@ -198,7 +196,7 @@ harness::Figure mode_shape_figure(const ModalBasis& b, const geometry::WheelsetS
                                   const HarmonicShape& h, const std::string& name) {
   harness::Figure fig;
   fig.name = name;
-  fig.title = "Mode shape: " + h.type + ", n = " + std::to_string(h.n) + ", " + fmt(h.frequency_Hz, 5) +
+  fig.title = "Mode shape: " + h.type + ", n = " + std::to_string(h.n) + ", " + harness::format_number(h.frequency_Hz, 5) +
               " Hz (meridian section at theta = 0" +
               (drawn_circumferentially(h) ? "; circumferential displacement drawn radially" : "") + ")";
   fig.x_label = "y (m)";
@@ -229,7 +227,7 @@ harness::Figure first_elastic_modes_figure(const ModalBasis& b, const geometry::
     const HarmonicShape& h = *elastic[i];
     auto outlines = section_outlines(sampler, b, section, h, 0.6 * static_cast<double>(i),
                                      std::to_string(i + 1) + ": " + h.type + ", n = " + std::to_string(h.n) + ", " +
-                                         fmt(h.frequency_Hz, 4) + " Hz");
+                                         harness::format_number(h.frequency_Hz, 4) + " Hz");
     outlines[0].label = i == 0 ? "undeformed" : "";
     fig.series.push_back(std::move(outlines[0]));
     fig.series.push_back(std::move(outlines[1]));
@@ -342,8 +340,8 @@ harness::Outcome mesh_convergence(const harness::CaseContext& ctx) {
     const double f0 = a.at(k)->frequency_Hz, f1 = it == b.end() ? 0.0 : it->second->frequency_Hz;
     const double change = it == b.end() ? 1.0 : std::abs(f0 - f1) / f1;
     worst = std::max(worst, change);
-    table.rows.push_back({std::to_string(i + 1), std::to_string(k.n), a.at(k)->type, fmt(f0, 7), fmt(f1, 7),
-                          fmt(100.0 * change, 3)});
+    table.rows.push_back({std::to_string(i + 1), std::to_string(k.n), a.at(k)->type, harness::format_number(f0, 7), harness::format_number(f1, 7),
+                          harness::format_number(100.0 * change, 3)});
   }
   out.measure("max_rel_change_first_30", worst);
   out.add_table(std::move(table));
@@ -384,7 +382,7 @@ harness::Outcome cylinder(const harness::CaseContext& ctx) {
   const double eb = std::pow(4.730040745, 2) / (kTwoPi * c.length_m * c.length_m) * std::sqrt(210e9 * c.radius_m * c.radius_m / (4 * 7850.0));
   out.report("euler_bernoulli_bending_1_Hz", eb, "Hz");
   out.note("Cylinder R = 0.05 m, L = 1 m (L/D = 10), steel; mesh " + ws.basis().mesh.summary() +
-           "; Timoshenko shear coefficient (Cowper) " + fmt(wheelset_cf::cowper_shear_coefficient(0.3), 4) + ".");
+           "; Timoshenko shear coefficient (Cowper) " + harness::format_number(wheelset_cf::cowper_shear_coefficient(0.3), 4) + ".");
   return out;
 }
 
@@ -531,8 +529,8 @@ void gyroscopic_splitting_checks(harness::Outcome& out, const SectionRun& run, c
       const double plain = std::abs(half - expected) / expected, corrected = std::abs(half - coriolis) / expected;
       worst_plain = std::max(worst_plain, plain);
       worst_coriolis = std::max(worst_coriolis, corrected);
-      table.rows.push_back({fmt(kmh, 4), std::to_string(h.n), h.type, fmt(h.frequency_Hz, 6), fmt(half, 5),
-                            fmt(expected, 5), fmt(100.0 * plain, 3), fmt(coriolis, 5), fmt(100.0 * corrected, 3)});
+      table.rows.push_back({harness::format_number(kmh, 4), std::to_string(h.n), h.type, harness::format_number(h.frequency_Hz, 6), harness::format_number(half, 5),
+                            harness::format_number(expected, 5), harness::format_number(100.0 * plain, 3), harness::format_number(coriolis, 5), harness::format_number(100.0 * corrected, 3)});
     }
     const std::string v = std::to_string(static_cast<int>(kmh));
     out.measure(run.prefix + "worst_n2plus_split_error_" + v + "kmh", worst_coriolis);
@@ -659,19 +657,18 @@ harness::Outcome rigid_option(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_wheelset_cases(harness::CaseRegistry& registry) {
-  const auto add = [&](const char* name, const char* title, bool quick, auto run) {
-    registry.add(std::string("verification/wheelset/") + name, title, quick, run);
+harness::CaseTable wheelset_cases() {
+  return {
+      {"verification/wheelset/mass-inertia", "Mass, centre of mass and inertia from the FE mass matrices against the exact polygon integrals", true, mass_inertia},
+      {"verification/wheelset/table1-mass", "The shipped wheelset section's mass against Table 1 of the paper", true, table1_mass},
+      {"verification/wheelset/rigid-modes", "Six rigid-body modes: near-zero eigenvalues, exact translations and rotations", true, rigid_modes},
+      {"verification/wheelset/mesh-convergence", "First 30 elastic frequencies: default mesh against the mesh refined twice in each direction", false, mesh_convergence},
+      {"verification/wheelset/cylinder", "Free-free cylinder: Timoshenko bending, Love axial and Saint-Venant torsion modes", true, cylinder},
+      {"verification/wheelset/matrix-structure", "Eq. (26) matrices: skew V, P, R; symmetric A - C, S, B; signs; D = diag(omega^2)", true, matrix_structure},
+      {"verification/wheelset/gyroscopic-splitting", "Eigenvalues of the homogeneous eq. (26) at 150 and 300 km/h: travelling-wave splitting", true, gyroscopic_splitting},
+      {"verification/wheelset/energy", "Energy conservation of the undamped elastic modes over 1 s in a constant curve", true, energy},
+      {"verification/wheelset/rigid-option", "Rigid wheelset option: the rigid-body mass and inertia exactly", true, rigid_option},
   };
-  add("mass-inertia", "Mass, centre of mass and inertia from the FE mass matrices against the exact polygon integrals", true, mass_inertia);
-  add("table1-mass", "The shipped wheelset section's mass against Table 1 of the paper", true, table1_mass);
-  add("rigid-modes", "Six rigid-body modes: near-zero eigenvalues, exact translations and rotations", true, rigid_modes);
-  add("mesh-convergence", "First 30 elastic frequencies: default mesh against the mesh refined twice in each direction", false, mesh_convergence);
-  add("cylinder", "Free-free cylinder: Timoshenko bending, Love axial and Saint-Venant torsion modes", true, cylinder);
-  add("matrix-structure", "Eq. (26) matrices: skew V, P, R; symmetric A - C, S, B; signs; D = diag(omega^2)", true, matrix_structure);
-  add("gyroscopic-splitting", "Eigenvalues of the homogeneous eq. (26) at 150 and 300 km/h: travelling-wave splitting", true, gyroscopic_splitting);
-  add("energy", "Energy conservation of the undamped elastic modes over 1 s in a constant curve", true, energy);
-  add("rigid-option", "Rigid wheelset option: the rigid-body mass and inertia exactly", true, rigid_option);
 }
 
 }  // namespace railvv::verification

@@ -1,4 +1,4 @@
-#include "verification/flat_impact_cases.hpp"
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -219,13 +219,15 @@ harness::Outcome flat_bay_position(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_flat_impact_cases(harness::CaseRegistry& registry) {
-  registry.add("verification/simulation/flat-impact-rigid-track",
-               "Wheel flat's loss of contact and impact on a rigid track against an independent mass-Hertz model", false,
-               flat_impact_rigid_track);
-  registry.add({"verification/simulation/flat-bay-position",
-                "Wheel-flat impact over the positions of a sleeper bay, by the flat's angle and by the start position (envelope)",
-                harness::CaseKind::verification, false, flat_bay_position, {"validation/cases/tangent-wheel-flat.toml"}});
+harness::CaseTable simulation_flat_impact_cases() {
+  return {
+      {"verification/simulation/flat-impact-rigid-track",
+       "Wheel flat's loss of contact and impact on a rigid track against an independent mass-Hertz model", false,
+       flat_impact_rigid_track},
+      {"verification/simulation/flat-bay-position",
+       "Wheel-flat impact over the positions of a sleeper bay, by the flat's angle and by the start position (envelope)",
+       false, flat_bay_position, {"validation/cases/tangent-wheel-flat.toml"}},
+  };
 }
 
 }  // namespace railvv::verification

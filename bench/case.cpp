@@ -1,4 +1,4 @@
-#include "harness/case.hpp"
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include <toml++/toml.h>
 
-#include "harness/case_result.hpp"
+#include "bench/case_result.hpp"
 
 namespace railvv::harness {
 
@@ -18,6 +18,13 @@ const char* to_string(CaseKind kind) {
     case CaseKind::calibration: return "calibration";
   }
   return "?";
+}
+
+CaseKind kind_of(const std::string& id) {
+  for (CaseKind kind : {CaseKind::verification, CaseKind::validation, CaseKind::calibration}) {
+    if (id.rfind(std::string(to_string(kind)) + "/", 0) == 0) return kind;
+  }
+  throw std::logic_error("case id '" + id + "' must start with 'verification/', 'validation/' or 'calibration/'");
 }
 
 const char* to_string(Configuration configuration) {

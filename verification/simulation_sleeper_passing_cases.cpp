@@ -1,4 +1,4 @@
-#include "verification/sleeper_passing_cases.hpp"
+#include "bench/case.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -397,10 +397,12 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
 
 }  // namespace
 
-void add_sleeper_passing_cases(harness::CaseRegistry& registry) {
-  registry.add("verification/simulation/sleeper-passing-force",
-               "Sleeper-passing force on smooth tangent track against a harmonic balance over the periodic track's receptance",
-               false, sleeper_passing_force);
+harness::CaseTable simulation_sleeper_passing_cases() {
+  return {
+      {"verification/simulation/sleeper-passing-force",
+       "Sleeper-passing force on smooth tangent track against a harmonic balance over the periodic track's receptance",
+       false, sleeper_passing_force},
+  };
 }
 
 }  // namespace railvv::verification

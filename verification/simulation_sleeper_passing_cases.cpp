@@ -326,7 +326,8 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
     // is on the wheel's side alone.
     const double w1 = kTwoPi * V / d;
     const SleeperPassingEstimate with_run_wheel = estimate(
-        [&, model_D, w1](double w) { return std::abs(w - w1) < 1e-9 * w1 ? model_D : (*wheel)(w); }, exact_track);
+        [&wheel_of = *wheel, model_D, w1](double w) { return std::abs(w - w1) < 1e-9 * w1 ? model_D : wheel_of(w); },
+        exact_track);
     out.report(std::string(name) + "_estimate_with_the_runs_wheel_at_V_over_d_first_harmonic_N", with_run_wheel.amplitude_N(1), "N");
   }
   check("rigid", rigid, rigid_exact);

@@ -6,10 +6,11 @@ wheelset::WheelsetOptions read_wheelset_options(Table root) {
   Table t = root.table("wheelset");
   wheelset::WheelsetOptions o;
   o.rigid = t.choice("model", "flexible", {"flexible", "rigid"}) == "rigid";
-  // The shipped sections by name; anything else is a CSV path.
+  // The shipped sections by name, under the deck's data root like every built-in (model/deck/builtin_data.hpp);
+  // anything else is a CSV path.
   const std::string section = t.file_or_builtin("section", kDefaultWheelsetSection, {"trailer_920", "trailer_920_light"});
-  o.section = section == "trailer_920"         ? (source_dir() / kDefaultWheelsetSection).string()
-              : section == "trailer_920_light" ? (source_dir() / kLightWheelsetSection).string()
+  o.section = section == "trailer_920"         ? (t.data_root() / kDefaultWheelsetSection).string()
+              : section == "trailer_920_light" ? (t.data_root() / kLightWheelsetSection).string()
                                                : section;
   o.max_frequency_Hz = t.number("max_frequency_Hz", 4300.0, Range::positive("Hz"));
   o.modal_damping = t.number("modal_damping", 1e-3, {0.0, 1.0, true, false, ""});

@@ -1,5 +1,7 @@
 #include "harness/runner.hpp"
 
+#include "bench/parallel_for.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -115,20 +117,12 @@ BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& o) {
   BenchSummary summary;
   summary.cases.resize(selected.size());
   Progress progress(selected.size(), o.progress);
-  std::atomic<std::size_t> next{0};
-  auto worker = [&] {
-    for (std::size_t i = next++; i < selected.size(); i = next++) {
-      const Case& c = *selected[i];
-      progress.started(c.id);
-      summary.cases[i] = run_case(c, o, [&](double f) { progress.advanced(c.id, f); });
-      progress.finished(c.id, to_string(summary.cases[i].status));
-    }
-  };
-  const int jobs = std::max(1, std::min<int>(o.jobs, static_cast<int>(selected.size())));
-  std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+  parallel_for(selected.size(), o.jobs, [&](std::size_t i) {
+    const Case& c = *selected[i];
+    progress.started(c.id);
+    summary.cases[i] = run_case(c, o, [&](double f) { progress.advanced(c.id, f); });
+    progress.finished(c.id, to_string(summary.cases[i].status));
+  });
   summary.duration_s = seconds_since(t0);
   summary.user_deck = o.user_deck;
   if (baseline) {

@@ -1,5 +1,7 @@
 #include "uncertainty/band_study.hpp"
 
+#include "bench/parallel_for.hpp"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -49,33 +51,26 @@ Study run_study(const harness::CaseContext& ctx, const StudyOptions& o, const Ev
   s.threads = o.threads > 0 ? o.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   s.threads = std::min<int>(s.threads, static_cast<int>(s.points.size()));
   const auto start = std::chrono::steady_clock::now();
-  std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex progress_mutex;
-  const auto worker = [&] {
-    for (std::size_t i = next++; i < s.points.size(); i = next++) {
-      StudyPoint& p = s.points[i];
-      harness::CaseContext c = ctx;
-      c.progress = [](double) {};
-      c.decks_read = std::make_shared<std::atomic<int>>(0);
-      c.overrides.insert(c.overrides.end(), o.fixed.begin(), o.fixed.end());
-      c.overrides.insert(c.overrides.end(), p.overrides.begin(), p.overrides.end());
-      const auto t0 = std::chrono::steady_clock::now();
-      try {
-        p.quantities = evaluate(c);
-        p.ok = true;
-      } catch (const std::exception& e) {
-        p.message = e.what();
-      }
-      p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      const std::lock_guard lock(progress_mutex);
-      ctx.progress(static_cast<double>(++done) / s.points.size());
+  harness::parallel_for(s.points.size(), s.threads, [&](std::size_t i) {
+    StudyPoint& p = s.points[i];
+    harness::CaseContext c = ctx;
+    c.progress = [](double) {};
+    c.decks_read = std::make_shared<std::atomic<int>>(0);
+    c.overrides.insert(c.overrides.end(), o.fixed.begin(), o.fixed.end());
+    c.overrides.insert(c.overrides.end(), p.overrides.begin(), p.overrides.end());
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      p.quantities = evaluate(c);
+      p.ok = true;
+    } catch (const std::exception& e) {
+      p.message = e.what();
     }
-  };
-  std::vector<std::thread> threads;
-  for (int t = 1; t < s.threads; ++t) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
+    p.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const std::lock_guard lock(progress_mutex);
+    ctx.progress(static_cast<double>(++done) / s.points.size());
+  });
   s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return s;
 }

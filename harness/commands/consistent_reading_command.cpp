@@ -10,6 +10,7 @@
 #include <memory>
 #include <thread>
 
+#include "bench/parallel_for.hpp"
 #include "harness/all_cases.hpp"
 #include "harness/commands.hpp"
 #include "harness/runner.hpp"
@@ -41,21 +42,14 @@ class ClaimCases {
 
   std::vector<CaseResult> run(const deck::Overrides& point) const {
     std::vector<CaseResult> results(cases_.size());
-    std::atomic<std::size_t> next{0};
-    const auto worker = [&] {
-      for (std::size_t i = next++; i < cases_.size(); i = next++) {
-        BenchOptions o = base_;
-        o.overrides = {{"run.integrator", std::string("fast"), "consistent reading"}};
-        for (const auto& x : point) {
-          if (applies(x.key, cases_[i]->id)) o.overrides.push_back(x);
-        }
-        results[i] = run_case(*cases_[i], o);
+    parallel_for(cases_.size(), jobs_, [&](std::size_t i) {
+      BenchOptions o = base_;
+      o.overrides = {{"run.integrator", std::string("fast"), "consistent reading"}};
+      for (const auto& x : point) {
+        if (applies(x.key, cases_[i]->id)) o.overrides.push_back(x);
       }
-    };
-    std::vector<std::thread> threads;
-    for (int j = 1; j < std::min<int>(jobs_, static_cast<int>(cases_.size())); ++j) threads.emplace_back(worker);
-    worker();
-    for (auto& t : threads) t.join();
+      results[i] = run_case(*cases_[i], o);
+    });
     return results;
   }
 

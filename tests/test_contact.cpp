@@ -363,6 +363,52 @@ BOOST_AUTO_TEST_CASE(pure_rolling_load_signs) {
   }
 }
 
+// The table's slope force is the lateral force of the Hertz energy's potential in y:
+// -d/dy sum_i 2/5 C_i(y) p_i(y)^(5/2) with p_i = P - delta_i(y) (a common approach P on fixed
+// material), by central differences inside a table cell (the table is linear there), over the
+// whole table on both wheels (tread, flange root and flange points, two-point contacts).
+BOOST_AUTO_TEST_CASE(table_slope_force_is_minus_the_hertz_energy_gradient) {
+  const auto& t = default_table();
+  contact::ContactOptions o;
+  const contact::ContactForceModel model(o);
+  const contact::RunningConditions run{41.67, t.centred_rolling_radius_m(), 0.0, 0.75};
+  constexpr double approach_m = 200e-6;
+  const double dy = t.rows()[1].y_m - t.rows()[0].y_m, h = 1e-3 * dy;  // p^(5/2) is curved where p is small
+  auto inputs = [&](const contact::WheelContactGeometry& g) {
+    contact::WheelInput in;
+    for (int i = 0; i < 3; ++i) in.points[i].penetration_m = g.points[i].active ? approach_m - g.points[i].delta_m : 0.0;
+    return in;
+  };
+  auto energy_J = [&](Side w, double y) {
+    contact::WheelContactGeometry g;
+    t.interpolate(w, y, g);
+    const contact::WheelInput in = inputs(g);
+    double V = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double p = in.points[i].penetration_m;
+      if (g.points[i].active && p > 0.0) V += 0.4 * g.points[i].hertz_C * p * p * std::sqrt(p);
+    }
+    return V;
+  };
+  int loaded = 0;
+  for (Side w : geometry::kSides) {
+    for (std::size_t k = 0; k + 1 < t.rows().size(); k += 5) {
+      const double y = t.rows()[k].y_m + 0.37 * dy;
+      contact::WheelContactGeometry g;
+      t.interpolate(w, y, g);
+      const contact::WheelInput in = inputs(g);
+      contact::WheelForces f;
+      model.evaluate(w, g, in, run, f);
+      const double F = contact::table_slope_force_N(g, in, f);
+      const double gradient = (energy_J(w, y + h) - energy_J(w, y - h)) / (2.0 * h);
+      BOOST_TEST(std::abs(F + gradient) <= 1e-6 * std::abs(f.vertical_N) + 1e-9,
+                 "y = " << y * 1e3 << " mm, " << geometry::name(w) << ": slope force " << F << " N, -dV/dy " << -gradient);
+      if (std::abs(F) > 1.0) ++loaded;
+    }
+  }
+  BOOST_TEST(loaded > 10);  // the check is not on a force that is zero everywhere
+}
+
 BOOST_AUTO_TEST_CASE(yaw_and_curve_signs) {
   // A wheelset yawed towards the outer rail gets creep forces towards the outside of the curve on
   // both wheels, so it pushes the rails towards the inside (negative lateral on the rail).

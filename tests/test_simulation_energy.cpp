@@ -147,7 +147,7 @@ BOOST_AUTO_TEST_CASE(gradient_less_eq38_geometry_terms_is_the_models_force_on_ev
     x.q(m) += dq;
     simulation::Evaluation ex;
     model.evaluate(x, ex);
-    source = verification::table_geometry_energy_J(e, ex) + motion.energy_J(s, e, x, ex);
+    source = verification::table_geometry_energy_J(e, ex, false) + motion.energy_J(s, e, x, ex);
     const verification::EnergyBudget b = verification::energy_budget(model, x, ex);
     return b.total_J() - b.wheelset_kinetic_J - b.rail_kinetic_J - b.sleeper_kinetic_J;
   };
@@ -171,17 +171,20 @@ struct MaterialPointsFixture : Fixture {
 };
 
 // With [contact] penetration = "material_points" eq. (38)'s increments are the material's
-// displacement at the current points, the work-conjugate of the force applied there: the budget's
-// gradient less the table's terms alone is the model's force, with no ContactPointMotion term; the
-// paper's form, on the same modes, needs that term (the check can tell the two apart).
+// displacement at the current points, the work-conjugate of the force applied there, and the
+// table's slope force (contact::table_slope_force_N) does the work of the table's delta and C
+// changes: the budget's gradient itself is the model's force, nothing removed. The paper's form,
+// on the same modes, less the table's terms but not the ContactPointMotion term, is not (the check
+// can tell the two apart).
 BOOST_FIXTURE_TEST_SUITE(energy_budget_material_points, MaterialPointsFixture)
 
-BOOST_AUTO_TEST_CASE(gradient_less_table_terms_is_the_models_force_on_every_wheelset_mode) {
+BOOST_AUTO_TEST_CASE(gradient_of_the_budget_is_the_models_force_on_every_wheelset_mode) {
   const simulation::Scenario paper_scenario = conservative_scenario(false, contact::PenetrationIncrement::paper);
   const simulation::CoupledModel paper = simulation::CoupledModel::build(paper_scenario, cache_dir());
   const double h = 1e-10;
   // The largest |dV/dq + Q| / scale over the modes, without removing any contact-point travel.
   auto worst_mismatch = [&](const simulation::CoupledModel& m, const simulation::CoupledState& s, int& checked) {
+    const bool slopes_balanced = m.scenario().contact.penetration == contact::PenetrationIncrement::material_points;
     simulation::CoupledState tmp = s;
     simulation::Evaluation e;
     m.evaluate(tmp, e);
@@ -191,7 +194,7 @@ BOOST_AUTO_TEST_CASE(gradient_less_table_terms_is_the_models_force_on_every_whee
       x.q(mode) += dq;
       simulation::Evaluation ex;
       m.evaluate(x, ex);
-      source = verification::table_geometry_energy_J(e, ex);
+      source = verification::table_geometry_energy_J(e, ex, slopes_balanced);
       const verification::EnergyBudget b = verification::energy_budget(m, x, ex);
       return b.total_J() - b.wheelset_kinetic_J - b.rail_kinetic_J - b.sleeper_kinetic_J;
     };
@@ -218,7 +221,7 @@ BOOST_AUTO_TEST_CASE(gradient_less_table_terms_is_the_models_force_on_every_whee
   paper.evaluate(paper_off, e);
   const double paper_worst = worst_mismatch(paper, paper_off, checked_paper);
   BOOST_TEST(checked > 0);
-  BOOST_TEST(checked == checked_paper);
+  BOOST_TEST(checked_paper > 0);  // the slope force loads a mode or two the paper's form leaves below the threshold
   BOOST_TEST(material_worst <= 1e-4, "material_points: worst |dV/dq + Q| / max |Q| " << material_worst);
   BOOST_TEST(paper_worst > 1e-3, "paper: worst |dV/dq + Q| / max |Q| " << paper_worst);
 }

@@ -120,7 +120,8 @@ EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulati
   return e;
 }
 
-double table_geometry_energy_J(const simulation::Evaluation& before, const simulation::Evaluation& after) {
+double table_geometry_energy_J(const simulation::Evaluation& before, const simulation::Evaluation& after,
+                               bool slopes_balanced) {
   double source = 0.0;
   for (int j = 0; j < 2; ++j) {
     const simulation::WheelRail& b = before.wheels[j];
@@ -132,6 +133,7 @@ double table_geometry_energy_J(const simulation::Evaluation& before, const simul
         return 0.4 * w.geometry.points[k].hertz_C * p * p * std::sqrt(p);
       };
       if (in_b && in_a) {
+        if (slopes_balanced) continue;
         const double N = 0.5 * (b.forces.points[i].normal_N + a.forces.points[i].normal_N);
         const double H_per_C = 0.5 * (hertz(b, i) / b.geometry.points[i].hertz_C + hertz(a, i) / a.geometry.points[i].hertz_C);
         source += -N * (a.geometry.points[i].delta_m - b.geometry.points[i].delta_m) +

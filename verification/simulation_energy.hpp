@@ -67,8 +67,12 @@ EnergyBudget energy_budget(const simulation::CoupledModel& model, const simulati
 // its Hertz constant at penetration p (2/5 p^(5/2) dC), and the Hertz energy of a point that
 // enters or leaves the table's list while in contact. Trapezoidal in the step. With one contact
 // point per wheel (delta = 0) and a constant C it is zero; summed over a run, E(t) minus it is
-// what the rest of the coupling and the integrator must conserve.
-double table_geometry_energy_J(const simulation::Evaluation& before, const simulation::Evaluation& after);
+// what the rest of the coupling and the integrator must conserve. `slopes_balanced`: the model
+// applies the table's slope force (contact::table_slope_force_N, [contact] penetration =
+// "material_points"), whose work balances the delta and C terms: only the points that enter or
+// leave the list in contact remain.
+double table_geometry_energy_J(const simulation::Evaluation& before, const simulation::Evaluation& after,
+                               bool slopes_balanced);
 
 // The energy that eq. (38)'s increments add when a contact point moves over the deformed wheel or
 // rail: n . (r(s_after) - r(s_before)) at the step's mean configuration, the part of the

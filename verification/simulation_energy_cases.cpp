@@ -61,7 +61,7 @@ EnergyRun free_vibration(const simulation::CoupledModel& model, const simulation
   for (long k = 0; k <= steps; ++k) {
     if (k > 0) {
       integ.step();
-      table_source += table_geometry_energy_J(previous, integ.evaluation());
+      table_source += table_geometry_energy_J(previous, integ.evaluation(), !point_motion_in_increments);
       if (point_motion_in_increments) table_source += motion.energy_J(previous_state, previous, integ.state(), integ.evaluation());
       previous = integ.evaluation();
       previous_state = integ.state();
@@ -102,9 +102,10 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   // n . dr/ds ds, on which the normal force does no work (and the table's delta and C change with
   // the lateral position). energy_drift_less_eq38_geometry_rel removes exactly those terms
   // (verification/simulation_energy.hpp) and is what the coupling and integrator conserve.
-  // With penetration = "material_points" the travel term is gone from the dynamics (the budget less
-  // the table's terms alone is conserved to ~6e-5), but the plain budget moves by ~14 %: the table's
-  // Hertz C and delta changing with the lateral position, which the paper's travel term partly cancels.
+  // With penetration = "material_points" the travel term is gone from the dynamics, and the table's
+  // slope force (contact::table_slope_force_N) does the work of the table's delta and C changing
+  // with the lateral position: the plain budget is conserved, nothing removed (without that force
+  // it moved by ~14 %).
   const simulation::Scenario s = undamped_standing_scenario(ctx, false, 70, std::nullopt);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SteadyState ss = simulation::solve_steady_state(model);
@@ -122,8 +123,8 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
 
   // The same release with [contact] penetration = "material_points" (contact::PenetrationIncrement):
   // eq. (38)'s increments taken on the material at each step's contact points, so that the points'
-  // travel over the deformed wheel and rail adds nothing to the penetration. Its budget has no
-  // ContactPointMotion term to remove; the table's delta and C changes stay (both forms share them).
+  // travel over the deformed wheel and rail adds nothing to the penetration, and the table's slope
+  // force balancing its delta and C changes. Its budget is checked as it stands.
   simulation::Scenario s_material = s;
   s_material.contact.penetration = contact::PenetrationIncrement::material_points;
   const simulation::CoupledModel material = simulation::CoupledModel::build(s_material, ctx.cache_dir);
@@ -150,8 +151,9 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   out.measure("energy_drift_material_points_rel", fine_m.drift_rel);
   out.report("energy_drift_material_points_double_step_rel", coarse_m.drift_rel, "1");
   out.report("material_points_drift_ratio_double_step", coarse_m.drift_rel / fine_m.drift_rel, "1");
-  out.measure("energy_drift_material_points_less_table_rel", fine_m.table_corrected_rel);
-  out.report("energy_drift_material_points_less_table_double_step_rel", coarse_m.table_corrected_rel, "1");
+  // Points entering or leaving the table's list while in contact (table_geometry_energy_J), the one
+  // term left that no force balances: zero unless the release moves the wheels across such a row.
+  out.report("material_points_list_change_energy_rel", fine_m.drift_rel - fine_m.table_corrected_rel, "1");
   out.report("steady_total_difference_material_points_J", steady_material.total_J() - steady.total_J(), "J");
   out.report("time_step_s", h, "s");
   out.report("default_time_step_s", h_default, "s");

@@ -64,6 +64,16 @@ void ContactForceModel::evaluate(Side wheel, const WheelContactGeometry& g, cons
   out.vertical_N = out.on_wheel_N.z();
 }
 
+double table_slope_force_N(const WheelContactGeometry& g, const WheelInput& in, const WheelForces& forces) {
+  double F = 0.0;
+  for (int i = 0; i < kMaxContactPoints; ++i) {
+    if (!forces.points[i].in_contact) continue;
+    const double p = in.points[i].penetration_m;
+    F += forces.points[i].normal_N * g.slopes[i].delta - 0.4 * g.slopes[i].hertz_C * p * p * std::sqrt(p);
+  }
+  return F;
+}
+
 void PenetrationState::reset(Side wheel, const WheelContactGeometry& g,
                              const Displacements& rel, double approach_m) {
   (void)wheel;

@@ -90,6 +90,14 @@ class ContactForceModel {
   Fastsim fastsim_;
 };
 
+// The lateral force on the wheel along +Y_T (the table's y) that makes the table's Hertz energy a
+// potential in y: -d/dy of sum_i 2/5 C_i(y) p_i^(5/2), where each p_i moves by -d(delta_i) on fixed
+// material (eq. 38), i.e. sum_i N_i d(delta_i)/dy - 2/5 dC_i/dy p_i^(5/2) over the points in contact
+// (`forces` evaluated from `in` and `g`). Applied along y (the wheel at its taping line, the rail at
+// its head), it does the work that the table's delta and C changes add to the Hertz energy; no
+// other force does ([contact] penetration = "material_points": docs/modelling.md#incremental-penetration).
+double table_slope_force_N(const WheelContactGeometry& g, const WheelInput& in, const WheelForces& forces);
+
 // The incremental penetration of eq. (38) for the points of one wheel:
 //   p(t) = p(t - dt) + n^T (d(r_w - r_r)) - d(delta),
 // with n the normal at the mean contact angle of the step (the midpoint rule), so that the sum

@@ -19,7 +19,10 @@ namespace railvv::contact {
 //                    work (README, "Modelling decisions": verification/simulation/energy).
 //   material_points  both terms at this step's points on the tread and the rail head: the previous
 //                    step's deformation taken there, so that the increment is the material's
-//                    displacement under the point, the work-conjugate of the force applied there.
+//                    displacement under the point, the work-conjugate of the force applied there;
+//                    and the table's slope force (table_slope_force_N) along its lateral
+//                    coordinate, the work of the table's delta and C changing with it, so that the
+//                    contact conserves energy (verification/simulation/energy).
 //                    The rolling direction stays the paper's: the rail's previous motion is that at
 //                    the previous step's x, and the irregularities are geometry the contact runs
 //                    over (taking them, or the rail at this step's x, on fixed material would let a

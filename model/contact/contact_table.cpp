@@ -282,8 +282,10 @@ void ContactTable::interpolate(Side wheel, double y_m, WheelContactGeometry& out
   for (int i = 0; i < kMaxContactPoints; ++i) {
     if (a.points[i].active && b.points[i].active) {
       out.points[i] = lerp(a.points[i], b.points[i], t);
+      out.slopes[i] = {(b.points[i].delta_m - a.points[i].delta_m) * inv_dy_, (b.points[i].hertz_C - a.points[i].hertz_C) * inv_dy_};
     } else {
       out.points[i].active = false;
+      out.slopes[i] = {};
     }
   }
 }

@@ -59,8 +59,18 @@ struct ContactPoint {
   double c11 = 0.0, c22 = 0.0, c23 = 0.0;  // Kalker at a/b and nu
 };
 
+// The slopes along the table's lateral coordinate y of the two fields the Hertz energy
+// 2/5 C p^(5/2) of a point depends on besides its penetration (piecewise constant in y: the table
+// interpolates linearly). They give the lateral force that makes the table's contact conservative
+// (contact::table_slope_force_N).
+struct PointSlopes {
+  double delta = 0.0;    // d(delta)/dy, m/m
+  double hertz_C = 0.0;  // dC/dy, N/m^1.5 per m
+};
+
 struct WheelContactGeometry {
   std::array<ContactPoint, kMaxContactPoints> points{};
+  std::array<PointSlopes, kMaxContactPoints> slopes{};  // zero where a point is not active
   int count = kMaxContactPoints;
 };
 

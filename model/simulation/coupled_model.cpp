@@ -231,13 +231,22 @@ track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state
     in.points[i].relative_velocity_m_s = velocity[i];
   }
   forces_->evaluate(wheel, out.geometry, in, running_, out.forces);
+  track::AxisVector rail_load = track::AxisVector::Zero();  // on the rail axis at x (eq. 33's E^T F)
+  if (scenario_->contact.penetration == contact::PenetrationIncrement::material_points) {
+    // The table's slope force, work-conjugate to y_rel: on the wheel's taping line and the rail
+    // head's nominal point, as y_rel is measured (contact::table_slope_force_N).
+    const double F = contact::table_slope_force_N(out.geometry, in, out.forces);
+    out.forces.on_wheel_N.y() += F;
+    out.forces.lateral_N = -out.forces.on_wheel_N.y();
+    Q_wheelset.noalias() += F * taping_phi_[j].row(1).transpose();
+    rail_load.noalias() -= F * track::offset_matrix(nominal).row(1).transpose();
+  }
   if (inputs) {
     inputs->input = in;
     inputs->phi.resize(n, 3);
     surface_[j]->shapes(y_surface[primary], inputs->phi);
     inputs->rail_offset_m = offset;
   }
-  track::AxisVector rail_load = track::AxisVector::Zero();  // on the rail axis at x (eq. 33's E^T F)
   for (int i = 0; i < contact::kMaxContactPoints; ++i) {
     const contact::PointForce& f = out.forces.points[i];
     if (!out.geometry.points[i].active || !f.in_contact) continue;

@@ -221,11 +221,15 @@ double angle_of_attack_rad(const simulation::Evaluation& e) { return -e.wheels[0
 constexpr const char* kCurveDecks[] = {"paper-curve.toml", "curve-wheel-flat.toml", "curve-corrugation.toml",
                                        "curve-random-roughness.toml"};
 
+// The boundary fitted to Table 2 on the paper's curve as `ctx` reads it.
+calibration::BoundaryCalibration calibrated_boundary(const harness::CaseContext& ctx, const simulation::CoupledModel& model) {
+  return calibration::calibrate_boundary(model, calibration_cases::boundary_targets_from(ctx.reference("validation/coupled/calibration.csv")));
+}
+
 harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   const simulation::Scenario s = deck_scenario(ctx, "paper-curve.toml", false);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
-  const auto targets = calibration_cases::boundary_targets_from(ctx.reference("validation/coupled/calibration.csv"));
-  const calibration::BoundaryCalibration c = calibration::calibrate_boundary(model, targets);
+  const calibration::BoundaryCalibration c = calibrated_boundary(ctx, model);
   const auto& o = c.steady.evaluation.wheels[0].forces;
   const auto& i = c.steady.evaluation.wheels[1].forces;
   harness::Outcome out;
@@ -258,7 +262,19 @@ harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   out.report("inner_lateral_N", i.lateral_N, "N");
   out.report("ceres_iterations", c.iterations, "-");
   out.report("ceres_converged", c.converged ? 1.0 : 0.0, "-");
+  // The steady spin's moment balance F_o R_o = -F_i R_i fixes the pair's asymmetry by the rolling
+  // radii at the fitted position: |F_i| - |F_o|, against the 100 N the two tolerances allow.
+  out.report("longitudinal_pair_asymmetry_N", std::abs(i.longitudinal_N) - std::abs(o.longitudinal_N), "N");
   out.note(c.summary());
+  // Each point refits the boundary (a Ceres solve), so the band is one at a time only, over the
+  // inputs that move a steady state (input_ranges.csv's applies_to).
+  validation::add_bands(out, ctx, {"validation/coupled/calibration", {"outer_longitudinal_N", "inner_longitudinal_N"}, 0, {}},
+                        [](const harness::CaseContext& c) {
+                          const simulation::CoupledModel m = simulation::CoupledModel::build(deck_scenario(c, "paper-curve.toml", false), c.cache_dir);
+                          const calibration::BoundaryCalibration b = calibrated_boundary(c, m);
+                          return uncertainty::Quantities{{"outer_longitudinal_N", b.steady.evaluation.wheels[0].forces.longitudinal_N},
+                                                         {"inner_longitudinal_N", b.steady.evaluation.wheels[1].forces.longitudinal_N}};
+                        });
   return out;
 }
 

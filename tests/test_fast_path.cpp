@@ -16,6 +16,7 @@
 #include "model/simulation/implicit_contact.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
+#include "model/simulation/wheel_compliance.hpp"
 #include "model/track/bloch_supports.hpp"
 #include "model/track/rail_point_sampler.hpp"
 
@@ -427,6 +428,79 @@ BOOST_AUTO_TEST_CASE(known_increments_enter_the_linearisation) {
     BOOST_TEST(relative_difference(d.displacement[w][0], q) < 1e-12);
     BOOST_TEST(relative_difference(d.velocity[w][0], v) < 1e-12);
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(wheel_compliance)
+
+// WheelCompliance finds the rows of the table where CoupledModel::evaluate_contact samples the
+// primary point's shapes: the table's shapes at primary_surface_y_m are the contact's, bit for bit.
+BOOST_AUTO_TEST_CASE(the_primary_point_is_where_the_contact_samples_the_table) {
+  const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
+  simulation::CoupledState s = simulation::solve_steady_state(model).state;
+  for (geometry::Side w : geometry::kSides) {
+    const int j = geometry::index(w);
+    const track::CyclicRail& rail = model.track().rail(w);
+    track::ModeShapes shapes(rail.mode_count());
+    rail.shapes(model.rail_position_m(w, s.t_s), shapes);
+    const track::RailMotion motion = track::motion(shapes, s.track.q[j], s.track.qdot[j]);
+    simulation::WheelRail at;
+    simulation::ContactInputs inputs;
+    Eigen::VectorXd Q = Eigen::VectorXd::Zero(model.wheelset_modes());
+    simulation::EvaluationWorkspace workspace;
+    model.evaluate_contact(w, s, motion, at, Q, workspace, &inputs);
+    Eigen::Matrix<double, Eigen::Dynamic, 3> phi(model.wheelset_modes(), 3);
+    model.surface_table(w).shapes(simulation::primary_surface_y_m(model, w, at), phi);
+    BOOST_TEST((phi.array() == inputs.phi.array()).all());
+  }
+}
+
+// The step compliance from the cached products of the table's rows against the direct weighted
+// sums Phi^T diag(r) Phi at the interpolated shapes, along a walk of both points that stays
+// within rows, moves one wheel's point to other rows, or both (each caches differently). Round-
+// off only: 1e-13 of the matrix; a wrong weight, row or stale product gives 1e-3 or more.
+BOOST_AUTO_TEST_CASE(the_cached_row_products_give_the_direct_sums) {
+  const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
+  const int modes = model.wheelset_modes();
+  std::mt19937 g(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::ArrayXd rq = Eigen::ArrayXd::NullaryExpr(modes, [&] { return 1e-6 * (0.5 + u(g)); });
+  const Eigen::ArrayXd rv = Eigen::ArrayXd::NullaryExpr(modes, [&] { return 1e-1 * (0.5 + u(g)); });
+  std::array<const wheelset::SurfaceModeTable*, 2> tables{&model.surface_table(geometry::Side::outer),
+                                                          &model.surface_table(geometry::Side::inner)};
+  simulation::WheelCompliance c(tables, rq, rv);
+  std::array<double, 2> y{};
+  for (int w = 0; w < 2; ++w) y[w] = tables[w]->y_from() + 0.4 * (tables[w]->y_to() - tables[w]->y_from());
+  const double row_step = 0.5e-3;
+  std::array<int, 2> last_rows{-1, -1};
+  std::array<int, 3> walks{};  // steps with no, one, both wheels' rows moved
+  for (int n = 0; n < 60; ++n) {
+    // In turn: a step within the rows (mostly), one wheel to other rows, both.
+    for (int w = 0; w < 2; ++w) {
+      const bool jump = (n % 3 == 1 && w == n % 2) || n % 3 == 2;
+      const double dy = jump ? (u(g) - 0.5) * 20.0 * row_step : (u(g) - 0.5) * 0.2 * row_step;
+      y[w] = std::clamp(y[w] + dy, tables[w]->y_from(), tables[w]->y_to());
+    }
+    c.update(y);
+    Eigen::Matrix<double, Eigen::Dynamic, 6> phi(modes, 6);
+    for (int w = 0; w < 2; ++w) {
+      Eigen::Matrix<double, Eigen::Dynamic, 3> p(modes, 3);
+      tables[w]->shapes(y[w], p);
+      phi.middleCols<3>(3 * w) = p;
+    }
+    const Eigen::MatrixXd Gq = phi.transpose() * rq.matrix().asDiagonal() * phi;
+    const Eigen::MatrixXd Gv = phi.transpose() * rv.matrix().asDiagonal() * phi;
+    BOOST_TEST(relative_difference(c.position(), Gq) < 1e-13);
+    BOOST_TEST(relative_difference(c.velocity(), Gv) < 1e-13);
+    int moved = 0;
+    for (int w = 0; w < 2; ++w) {
+      moved += tables[w]->stencil(y[w]).row != last_rows[w];
+      last_rows[w] = tables[w]->stencil(y[w]).row;
+    }
+    if (n > 0) ++walks[moved];
+  }
+  for (int k = 0; k < 3; ++k) BOOST_TEST(walks[k] > 0, k << " wheels' rows moved in no step of the walk");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

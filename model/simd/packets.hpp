@@ -8,8 +8,9 @@
 // Why: written as one loop over packets of variable width (min(kLanes, n - i0)), GCC 12
 // vectorised the packets worse (FastRail's pass 5-10 % slower, the wheel's surface sums twice as
 // slow, in microbenchmarks). The body must be inlined (RAILVV_ALWAYS_INLINE) to be compiled for the
-// caller's target clone (AVX-512, AVX2, baseline). Not every kernel gains: the wheel's step
-// compliance (FastIntegrator's weighted Gram sums) is twice as slow this way and keeps its loop.
+// caller's target clone (AVX-512, AVX2, baseline). Not every kernel gains: the weighted dot
+// products of the wheel's step compliance (WheelCompliance) are twice as slow this way and keep
+// their loop.
 #pragma once
 
 #define RAILVV_ALWAYS_INLINE __attribute__((always_inline))

@@ -119,6 +119,8 @@ class CoupledModel {
   const BoundaryConditions& boundary() const { return boundary_; }
   const contact::ContactForceModel& contact_forces() const { return *forces_; }
   const contact::RunningConditions& running_conditions() const { return running_; }
+  // The wheel's mode shapes on its running surface, where evaluate_contact samples them.
+  const wheelset::SurfaceModeTable& surface_table(Side wheel) const { return *surface_[geometry::index(wheel)]; }
   int wheelset_modes() const { return static_cast<int>(stiffness_.rows()); }
   // The rigid spin mode (the rigid mode with the largest projection on the spin field J u). Its
   // coordinate is cyclic: a rigid spin maps the axisymmetric wheelset onto itself, so only its

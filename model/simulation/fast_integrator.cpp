@@ -39,32 +39,12 @@ BlockSparseMatrix off_diagonal(const CoupledModel& model) {
   return BlockSparseMatrix(off, row_group, col_group);
 }
 
-// The wheel's step compliance at the two primary points, G = P^T diag(r) P for the position and
-// the velocity ramps (P modes x 6, column-major: a point's shape component per mode), the 21
-// entries of each symmetric 6 x 6 as weighted dot products over the modes in kLanes partial
-// sums; compiled for the machine's widest vectors.
-constexpr int kLanes = 8;
-__attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void weighted_grams(
-    int modes, const double* __restrict P, const double* __restrict rq, const double* __restrict rv, double* __restrict Gq,
-    double* __restrict Gv) {
-  for (int a = 0; a < 6; ++a) {
-    for (int b = a; b < 6; ++b) {
-      const double *__restrict pa = P + static_cast<std::ptrdiff_t>(modes) * a, *__restrict pb = P + static_cast<std::ptrdiff_t>(modes) * b;
-      double sq[kLanes] = {}, sv[kLanes] = {};
-      for (int m0 = 0; m0 < modes; m0 += kLanes) {
-        const int width = std::min(kLanes, modes - m0);
-        for (int l = 0; l < width; ++l) {
-          const double ab = pa[m0 + l] * pb[m0 + l];
-          sq[l] += rq[m0 + l] * ab;
-          sv[l] += rv[m0 + l] * ab;
-        }
-      }
-      double q = 0.0, v = 0.0;
-      for (int l = 0; l < kLanes; ++l) q += sq[l], v += sv[l];
-      Gq[6 * b + a] = Gq[6 * a + b] = q;
-      Gv[6 * b + a] = Gv[6 * a + b] = v;
-    }
-  }
+// The wheelset's position ramp with the spin mode's entry zero: the spin mode's coordinate moves
+// nothing (CoupledModel::configuration), so it adds no compliance.
+Eigen::ArrayXd position_ramp_without_spin(const ExactOscillators& wheelset, int spin_mode) {
+  Eigen::ArrayXd r = wheelset.position_ramp();
+  r(spin_mode) = 0.0;
+  return r;
 }
 
 double positive_step(double h) {
@@ -99,10 +79,10 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
       rails_{FastRail(model.track().rail(track::Side::outer), track::Side::outer, *supports_, h),
              FastRail(model.track().rail(track::Side::inner), track::Side::inner, *supports_, h)},
       sleepers_(Eigen::VectorXd::Zero(3 * model.track().sleepers()), Eigen::VectorXd::Zero(3 * model.track().sleepers()), h),
-      coupling_off_(off_diagonal(model)) {
-  // The spin mode's coordinate moves nothing (CoupledModel::configuration): no compliance.
-  wheelset_position_ramp_ = wheelset_.position_ramp();
-  wheelset_position_ramp_(model.spin_mode()) = 0.0;
+      coupling_off_(off_diagonal(model)),
+      wheelset_position_ramp_(position_ramp_without_spin(wheelset_, model.spin_mode())),
+      wheel_compliance_({&model.surface_table(Side::outer), &model.surface_table(Side::inner)}, wheelset_position_ramp_,
+                        wheelset_.velocity_ramp()) {
   supports_->set_step_response({rails_[0].oscillators().position_ramp(), rails_[1].oscillators().position_ramp()},
                                {rails_[0].oscillators().velocity_ramp(), rails_[1].oscillators().velocity_ramp()},
                                sleepers_.position_ramp()(0), sleepers_.velocity_ramp()(0));
@@ -180,13 +160,11 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
   const auto t0 = Clock::now();
   if (implicit) {
     ImplicitContactSystem sys;
-    // Both wheels' primary-point shapes, modes x 6 (P^T of the 6 x modes shapes).
-    Eigen::Matrix<double, Eigen::Dynamic, 6>& phi = contact_phi_;
-    phi.resize(state_.q.size(), 6);
+    std::array<double, 2> primary_y{};
     for (Side w : geometry::kSides) {
       const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
-      phi.middleCols<3>(3 * k) = contact_inputs_[k].phi;
+      primary_y[k] = primary_surface_y_m(model_, w, e.wheels[k]);
       sys.rail_position[k] = rails_[k].point_compliance()[0];
       sys.rail_velocity[k] = rails_[k].point_compliance()[1];
       // The supports' step moves the rail at the contact too (solved first, solve_supports).
@@ -202,8 +180,9 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
         sys.known_velocity[k][i] = -(E * dv);
       }
     }
-    weighted_grams(static_cast<int>(phi.rows()), phi.data(), wheelset_position_ramp_.data(), wheelset_.velocity_ramp().data(),
-                   sys.wheel_position.data(), sys.wheel_velocity.data());
+    wheel_compliance_.update(primary_y);
+    sys.wheel_position = wheel_compliance_.position();
+    sys.wheel_velocity = wheel_compliance_.velocity();
     const ContactIncrements d = solve_contact_increments(sys);
     // F_{n+1} - F* into the generalised forces: on the wheel at its primary point, on the rail at
     // each point's offset.
@@ -216,8 +195,8 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
         rail_load_[k].noalias() -= track::offset_matrix(sys.rail_offset_m[k][i]).transpose() * d.force_change[k][i];
       }
       apply_increments(w, d, e.wheels[k]);
+      e.qdd.noalias() += contact_inputs_[k].phi * wheel_change.segment<3>(3 * k);
     }
-    e.qdd.noalias() += phi * wheel_change;
   }
   for (Side w : geometry::kSides) {
     const int k = geometry::index(w);

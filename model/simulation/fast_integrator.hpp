@@ -23,8 +23,10 @@
 //    step's prediction, the sums at the moving contact and the fold onto the sleepers' harmonics
 //    in one vectorised pass per step;
 //  * eq. (26)'s off-diagonal coupling by its blocks between harmonics (BlockSparseMatrix);
-//  * the dense products left (those blocks, the wheel's step compliance, the supports' implicit
-//    step, the wheel's surface sums) as plain loops compiled as target clones (AVX-512, AVX2,
+//  * the wheel's step compliance at the contact from its surface tables' rows, their products
+//    summed over the modes only when a point moves to other rows (WheelCompliance);
+//  * the dense products left (those blocks, the supports' implicit step, the wheel's surface
+//    sums) as plain loops compiled as target clones (AVX-512, AVX2,
 //    baseline: the machine's widest vectors, picked at load time).
 //
 // The step is then set by accuracy (fast_time_step_s(): three times the reference's default).
@@ -60,6 +62,7 @@
 #include "model/simulation/fast_rail.hpp"
 #include "model/simulation/implicit_contact.hpp"
 #include "model/simulation/integrator.hpp"
+#include "model/simulation/wheel_compliance.hpp"
 #include "model/track/bloch_supports.hpp"
 
 namespace railvv::simulation {
@@ -144,10 +147,10 @@ class FastIntegrator {
   std::array<track::AxisVector, 2> rail_load_;
   std::array<ContactInputs, 2> contact_inputs_;
   PerPoint<Eigen::Vector3d> contact_force_old_{};
-  // Scratch: both wheels' primary-point shapes (modes x 6).
-  Eigen::Matrix<double, Eigen::Dynamic, 6> contact_phi_;
   // The wheelset's position ramp with the spin mode's entry zero.
   Eigen::ArrayXd wheelset_position_ramp_;
+  // The wheel's step compliance at both primary points (through wheelset_position_ramp_).
+  WheelCompliance wheel_compliance_;
   // f_n, kept for the velocity ramp.
   Eigen::VectorXd wheelset_force_old_;
   // The sleepers in station harmonics (3 x N): coordinates, rates, explicit accelerations.

@@ -87,7 +87,7 @@ SurfaceModeTable::SurfaceModeTable(const ModalBasis& basis, const geometry::Whee
   }
 }
 
-std::pair<int, double> SurfaceModeTable::node(double y) const {
+SurfaceModeTable::Stencil SurfaceModeTable::stencil(double y) const {
   const double x = (y - y0_) / step_;
   const int last = static_cast<int>(phi_.size()) - 1;
   if (!(x >= -1e-9 && x <= last + 1e-9))
@@ -98,12 +98,12 @@ std::pair<int, double> SurfaceModeTable::node(double y) const {
 }
 
 void SurfaceModeTable::shapes(double y, Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, 3>> phi) const {
-  const auto [k, t] = node(y);
+  const auto [k, t] = stencil(y);
   phi = (1.0 - t) * phi_[k] + t * phi_[k + 1];
 }
 
 void SurfaceModeTable::evaluate(double y, Eigen::Ref<Eigen::Matrix3Xd> phi, Eigen::Ref<Eigen::Matrix3Xd> L_phi) const {
-  const auto [k, t] = node(y);
+  const auto [k, t] = stencil(y);
   phi = ((1.0 - t) * phi_[k] + t * phi_[k + 1]).transpose();
   L_phi = ((1.0 - t) * L_phi_[k] + t * L_phi_[k + 1]).transpose();
 }
@@ -140,7 +140,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
 }  // namespace
 
 SurfaceModeTable::Motion SurfaceModeTable::motion(double y, const Eigen::VectorXd& q, const Eigen::VectorXd& qdot) const {
-  const auto [k, t] = node(y);
+  const auto [k, t] = stencil(y);
   double s[18];
   surface_sums(static_cast<int>(q.size()), phi_[k].data(), phi_[k + 1].data(), L_phi_[k].data(), L_phi_[k + 1].data(), q.data(),
                qdot.data(), s);
@@ -155,7 +155,7 @@ SurfaceModeTable::Motion SurfaceModeTable::motion(double y, const Eigen::VectorX
 }
 
 void SurfaceModeTable::add_generalised_force(double y, const Eigen::Vector3d& f, Eigen::VectorXd& Q) const {
-  const auto [k, t] = node(y);
+  const auto [k, t] = stencil(y);
   const Eigen::Vector3d fa = (1.0 - t) * f, fb = t * f;
   Q.noalias() += phi_[k] * fa + phi_[k + 1] * fb;
 }

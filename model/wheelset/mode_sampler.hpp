@@ -15,7 +15,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <utility>
 #include <vector>
 
 #include "model/geometry/wheelset_section.hpp"
@@ -75,9 +74,17 @@ class SurfaceModeTable {
   double y_to() const { return y0_ + step_ * (static_cast<double>(phi_.size()) - 1); }
   double theta() const { return theta_; }
 
+  // Where y falls in the table: Phi(y) = (1 - weight) Phi(row) + weight Phi(row + 1), the rows'
+  // shapes row_shapes(), for products precomputed per pair of rows (the fast integrator's
+  // WheelCompliance). Throws std::out_of_range outside [y_from, y_to].
+  struct Stencil {
+    int row = 0;
+    double weight = 0.0;
+  };
+  Stencil stencil(double y_m) const;
+  const Eigen::Matrix<double, Eigen::Dynamic, 3>& row_shapes(int row) const { return phi_[row]; }
+
  private:
-  // The table row below y and the weight of the one above it.
-  std::pair<int, double> node(double y_m) const;
   double y0_, step_, theta_;
   // Per table row, modes x 3 (a component's shapes contiguous, for the sums over the modes).
   std::vector<Eigen::Matrix<double, Eigen::Dynamic, 3>> phi_, L_phi_;

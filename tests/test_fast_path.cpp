@@ -290,7 +290,8 @@ BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_th
                kSinglePrecision);
     BOOST_TEST(relative_difference(bloch.to_stations(V.middleRows(3 * j, 3)), dense.support_displacements(side, s.qdot[j])) <
                kSinglePrecision);
-    fast.load(load0, F0, false);
+    fast.support_forces(F0);
+    fast.load(load0, false);
     const Eigen::VectorXd Q0 = dense_generalised_forces(t, side, bloch, x0, load0, F0);
 
     // One step: predict under f_0 held, sample at x1, load and correct.
@@ -300,7 +301,8 @@ BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_th
     BOOST_TEST(relative_difference(m1.axis, r1.axis) < kSinglePrecision);
     BOOST_TEST(relative_difference(m1.rate, r1.rate) < kSinglePrecision);
     fast.oscillators().correct(q, v, Q0, dense_generalised_forces(t, side, bloch, x1, load1, F1));
-    fast.load(load1, F1, true);
+    fast.support_forces(F1);
+    fast.load(load1, true);
     Eigen::VectorXd fq, fv;
     fast.state(fq, fv);
     BOOST_TEST(relative_difference(fq, q) < kSinglePrecision);
@@ -309,13 +311,15 @@ BOOST_AUTO_TEST_CASE(a_step_of_the_paired_modes_equals_the_per_mode_step_with_th
 }
 
 // What the contact's implicit step sees of the supports' step: the ramp's correction under a
-// change of the support forces, at the sampled point, from the pass's sums by Bloch index.
+// change dF of the support forces (from a load's F0 to F0 + dF), at the sampled point, from the
+// pass's sums by Bloch index.
 BOOST_AUTO_TEST_CASE(the_support_response_is_the_ramp_correction_at_the_sampled_point) {
   const track::Track t = curved_track(70, 8000.0);
   const track::TrackState s = random_state(t, 9);
   track::BlochSupports bloch(t);
   std::mt19937 g(13);
   std::normal_distribution<double> n(0.0, 1e3);
+  const Eigen::MatrixXd F0 = Eigen::MatrixXd::NullaryExpr(9, t.sleepers(), [&] { return n(g); });
   const Eigen::MatrixXd dF = Eigen::MatrixXd::NullaryExpr(9, t.sleepers(), [&] { return n(g); });
   for (track::Side side : track::kSides) {
     const int j = geometry::index(side);
@@ -325,8 +329,11 @@ BOOST_AUTO_TEST_CASE(the_support_response_is_the_ramp_correction_at_the_sampled_
     Eigen::MatrixXd U(9, t.sleepers()), V(9, t.sleepers());
     const double x = 2.468;
     fast.sample(x, false, U, V);
+    fast.support_forces(F0);
+    fast.load(track::AxisVector::Zero(), false);
+    fast.support_forces(F0 + dF);
     track::AxisVector du, dv;
-    fast.support_response(dF, du, dv);
+    fast.support_response(du, dv);
     const Eigen::VectorXd Q = dense_generalised_forces(t, side, bloch, x, track::AxisVector::Zero(), dF);
     track::ModeShapes phi(rail.mode_count());
     rail.shapes(x, phi);

@@ -169,7 +169,7 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
       sys.rail_velocity[k] = rails_[k].point_compliance()[1];
       // The supports' step moves the rail at the contact too (solved first, solve_supports).
       track::AxisVector du, dv;
-      rails_[k].support_response(support_change_, du, dv);
+      rails_[k].support_response(du, dv);
       for (int i = 0; i < kPoints; ++i) {
         const contact::PointForce& f = e.wheels[k].forces.points[i];
         sys.in_contact[k][i] = f.in_contact;
@@ -213,11 +213,10 @@ FastIntegrator::SupportsSolved FastIntegrator::solve_supports(Forces forces, Eva
   station_v_.bottomRows(3) = sleeper_rate_;
   if (implicit) {
     supports_->implicit_forces(support_force_old_, station_u_, station_v_, support_force_);
-    support_change_ = support_force_ - support_force_old_;
   } else {
     supports_->harmonic_forces(station_u_, station_v_, support_force_);
-    support_change_.setZero(support_force_.rows(), support_force_.cols());
   }
+  for (FastRail& rail : rails_) rail.support_forces(support_force_);
   timing_.track_s += seconds(t0, Clock::now());
   return {};
 }
@@ -228,7 +227,7 @@ void FastIntegrator::finish_supports(Forces forces, ContactSolved) {
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
   for (Side w : geometry::kSides) {
     const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
-    rails_[k].load(rail_load_[k], support_force_, correct);
+    rails_[k].load(rail_load_[k], correct);
   }
   timing_.track_s += seconds(t0, Clock::now());
 }

@@ -112,7 +112,7 @@ class FastIntegrator {
   // off-diagonal eq. (26); the rails' station motion folded into station_u_, station_v_.
   Evaluated evaluate(Forces forces);
   // The supports' forces; in a step, those at the end of the step (BlochSupports::implicit_forces)
-  // in place of those at the predicted state, and their change over the step.
+  // in place of those at the predicted state. Given to the rails (FastRail::support_forces).
   SupportsSolved solve_supports(Forces forces, Evaluated);
   // The contact's rail loads; in a step, first the force at the end of the step (ImplicitContact)
   // in place of the predicted one.
@@ -158,7 +158,7 @@ class FastIntegrator {
   // The station harmonics' motion (9 x N: the rails' rows folded by FastRail, the sleepers'), and
   // the support forces in harmonics now and at f_n.
   Eigen::MatrixXd station_u_, station_v_;
-  Eigen::MatrixXd support_force_, support_force_old_, support_change_;
+  Eigen::MatrixXd support_force_, support_force_old_;
 };
 
 static_assert(CoupledIntegrator<FastIntegrator>);

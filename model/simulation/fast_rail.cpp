@@ -203,18 +203,26 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   fold_out_.resize(sleepers_, 4);
   for (Eigen::ArrayXX<Real>& u : unfold_) u.setZero(sleepers_, 2);
   for (Eigen::ArrayXX<Real>& t : transfer_) t.setZero(sleepers_, 8);
-  factors_.setZero(sleepers_, 2);
+  for (Eigen::ArrayXXd& f : support_factors_) f.setZero(sleepers_, 2);
+  for (Eigen::ArrayXXd& f : loaded_factors_) f.setZero(sleepers_, 2);
   response_factors_.setZero(sleepers_, 2);
 }
 
-void FastRail::support_response(const Eigen::MatrixXd& dF, track::AxisVector& displacement, track::AxisVector& rate) {
+void FastRail::support_forces(const Eigen::MatrixXd& F) {
+  for (int f = 0; f < 3; ++f) {
+    supports_->unfold_row(F, blocks_[f].fold_row, support_factors_[f].col(0).data(), support_factors_[f].col(1).data());
+  }
+  support_given_ = true;
+}
+
+void FastRail::support_response(track::AxisVector& displacement, track::AxisVector& rate) {
   if (sampled_ < 0) throw std::logic_error("FastRail::support_response: no sample() gave the point");
+  if (loaded_ < 0 || !support_given_) throw std::logic_error("FastRail::support_response: no load() and support_forces() to change between");
   displacement.setZero();
   rate.setZero();
   for (int f = 0; f < 3; ++f) {
     const Block& b = blocks_[f];
-    supports_->unfold_row(dF, b.fold_row, factors_.col(0).data(), factors_.col(1).data());
-    response_factors_ = factors_.cast<Real>();
+    response_factors_ = (support_factors_[f] - loaded_factors_[f]).cast<Real>();
     const Eigen::ArrayXX<Real>& t = transfer_[f];
     const auto gc = response_factors_.col(0), gs = response_factors_.col(1);
     displacement(b.displacement_row) = double((t.col(0) * gc + t.col(1) * gs).sum());
@@ -305,14 +313,16 @@ track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd& U,
   return pass(advance, true, &U, &V);
 }
 
-void FastRail::load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F, bool correct) {
+void FastRail::load(const track::AxisVector& rail_load, bool correct) {
   if (pending_ != Pending::none) throw std::logic_error("FastRail::load: the previous load was not applied");
   if (sampled_ < 0) throw std::logic_error("FastRail::load: no sample() gave the load's point");
+  if (!support_given_) throw std::logic_error("FastRail::load: no support_forces() since the last load");
   load_ = rail_load;
   for (int f = 0; f < 3; ++f) {
-    supports_->unfold_row(F, blocks_[f].fold_row, factors_.col(0).data(), factors_.col(1).data());
-    unfold_[f] = factors_.cast<Real>();
+    unfold_[f] = support_factors_[f].cast<Real>();
+    loaded_factors_[f].swap(support_factors_[f]);  // support_forces() overwrites the other
   }
+  support_given_ = false;
   pending_ = correct ? Pending::load_and_correct : Pending::load;
   loaded_ = sampled_;  // the load is at the last sample's x
 }

@@ -29,8 +29,10 @@
 //   RailMotion m = rail.sample(x, /*advance=*/true, U, V);      // the last load's correction, then
 //                                                             // predict with f_n held; motion at x,
 //                                                             // this rail's rows of U, V folded
-//   ...contact and supports solved at the step's end...
-//   rail.load(rail_load, F, /*correct=*/true);                // f_{n+1}: applied by the next pass
+//   rail.support_forces(F);                                   // the supports solved at the step's end
+//   rail.support_response(du, dv);                            // what their change moves at x
+//   ...contact solved...
+//   rail.load(rail_load, /*correct=*/true);                   // f_{n+1}: applied by the next pass
 //   rail.state(q, qdot);                                      // back in CyclicRail's order
 #pragma once
 
@@ -70,16 +72,22 @@ class FastRail {
   // (ExactOscillators::correct, ::predict). Then the axis's motion at x, and this rail's three
   // rows of the station harmonics' motion U, V (9 x N, BlochSupports' rows; overwritten).
   track::RailMotion sample(double x_m, bool advance, Eigen::MatrixXd& U, Eigen::MatrixXd& V);
+  // The harmonic support forces F (9 x N) of the next load(), unfolded onto this rail's Bloch
+  // indices once for both support_response() and that load().
+  void support_forces(const Eigen::MatrixXd& F);
+  // The axis's displacement and rate at the last sample's x that the support forces' change from
+  // the last load()'s to support_forces()', ramped in over the step, adds (the ramp's correction
+  // through the modes): what the contact's implicit step must see of the supports' step
+  // (FastIntegrator). From sums the sample's pass keeps per Bloch index, so no pass over the
+  // modes; the change unfolded as the difference of the two forces' unfolded factors (unfolding
+  // is linear), so that each step unfolds the support forces once.
+  void support_response(track::AxisVector& displacement, track::AxisVector& rate);
   // At the x of the last sample(): f_{n+1} = shapes(x)^T rail_load + the generalised forces of
-  // the harmonic support forces F (9 x N); with `correct`, the ramp's correction
+  // the support forces given to support_forces(); with `correct`, the ramp's correction
   // (ExactOscillators::correct). Kept until the next pass over the modes applies it; f_{n+1}
-  // becomes the next step's f_n.
-  void load(const track::AxisVector& rail_load, const Eigen::MatrixXd& F, bool correct);
-  // The axis's displacement and rate at the last sample's x that a change dF (9 x N harmonics) of
-  // the support forces ramped in over the step adds (the ramp's correction through the modes):
-  // what the contact's implicit step must see of the supports' step (FastIntegrator). From sums the
-  // sample's pass keeps per Bloch index, so no pass over the modes.
-  void support_response(const Eigen::MatrixXd& dF, track::AxisVector& displacement, track::AxisVector& rate);
+  // becomes the next step's f_n. Throws std::logic_error when no support_forces() came since
+  // the last load.
+  void load(const track::AxisVector& rail_load, bool correct);
   // The modes' bare exact step over h with their f_n held: no load applied, nothing sampled or
   // folded. It advances the state (a pending load() is applied first, as by any pass), so it is
   // no step of a run: it is the floor a step over the rails' modes cannot beat, which `railvv perf
@@ -127,12 +135,14 @@ class FastRail {
   Eigen::ArrayXXd fold_out_;
   std::array<Eigen::ArrayXX<Real>, 3> unfold_;
   // Per family, by Bloch index (N x 8): the sample's transfer sums, sum over the p's pairs of
-  // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row); and the
-  // scratch of BlochSupports::unfold_row's factors (load(), support_response()) and of
-  // support_response()'s factors in Real.
+  // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row).
   std::array<Eigen::ArrayXX<Real>, 3> transfer_;
-  Eigen::ArrayXXd factors_;
+  // Per family, by Bloch index (N x 2: cos, sin): BlochSupports::unfold_row's factors of the
+  // forces given to support_forces() and of the last load's, in double; the scratch of
+  // support_response()'s change in Real. support_given_: support_forces() came since the last load.
+  std::array<Eigen::ArrayXXd, 3> support_factors_, loaded_factors_;
   Eigen::ArrayXX<Real> response_factors_;
+  bool support_given_ = false;
   // The last load, until a pass applies it: its axis load, whether it corrects.
   enum class Pending { none, load, load_and_correct };
   Pending pending_ = Pending::none;

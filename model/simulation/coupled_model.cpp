@@ -257,7 +257,7 @@ void CoupledModel::evaluate(CoupledState& state, Evaluation& out) const {
   // noalias: Eigen then assigns Q and subtracts each product in place; without it, it evaluates
   // the expression into a temporary first (the same arithmetic).
   out.qdd.noalias() = ws.generalised_force - damping_ * state.qd - stiffness_ * state.q;
-  out.track = dynamics_->rates(state.track, ws.rail_force);
+  dynamics_->rates(state.track, ws.rail_force, out.track);
 }
 
 void CoupledModel::add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q) const {

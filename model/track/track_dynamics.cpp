@@ -66,29 +66,43 @@ Eigen::MatrixXd TrackDynamics::support_displacements(Side side, const Eigen::Vec
   return u;
 }
 
-TrackRates TrackDynamics::rates(const TrackState& s,
-                                const std::array<Eigen::VectorXd, 2>& modal_forces) const {
-  const int N = track_.sleepers();
-  // Station coordinates (9 x N) and their rates.
-  Eigen::MatrixXd U(9, N), V(9, N);
-  for (int j = 0; j < 2; ++j) {
-    U.middleRows(3 * j, 3) = support_displacements(kSides[j], s.q[j]);
-    V.middleRows(3 * j, 3) = support_displacements(kSides[j], s.qdot[j]);
-  }
-  U.bottomRows(3) = s.sleeper;
-  V.bottomRows(3) = s.sleeper_rate;
-  const Eigen::MatrixXd F = -(K_ * U + C_ * V);  // forces on the 9 station coordinates
+TrackRates TrackDynamics::rates(const TrackState& s, const std::array<Eigen::VectorXd, 2>& modal_forces) const {
   TrackRates r;
+  rates(s, modal_forces, r);
+  return r;
+}
+
+void TrackDynamics::rates(const TrackState& s, const std::array<Eigen::VectorXd, 2>& modal_forces, TrackRates& r) const {
+  const int N = track_.sleepers();
+  TrackRates::Scratch& w = r.scratch;
+  // Station coordinates (9 x N) and their rates, each row's product into a contiguous vector first
+  // (as support_displacements() evaluates it).
+  w.U.resize(9, N);
+  w.V.resize(9, N);
+  for (int j = 0; j < 2; ++j) {
+    for (int a = 0; a < 3; ++a) {
+      const FamilyBlock& b = support_modes_[j][a];
+      w.row.noalias() = b.shapes * s.q[j].segment(b.first, b.shapes.cols());
+      w.U.row(3 * j + a) = w.row.transpose();
+      w.row.noalias() = b.shapes * s.qdot[j].segment(b.first, b.shapes.cols());
+      w.V.row(3 * j + a) = w.row.transpose();
+    }
+  }
+  w.U.bottomRows(3) = s.sleeper;
+  w.V.bottomRows(3) = s.sleeper_rate;
+  // The forces on the 9 station coordinates, -(K U + C V), each product evaluated apart as the
+  // one expression evaluates them.
+  w.KU.noalias() = K_ * w.U;
+  w.CV.noalias() = C_ * w.V;
+  w.F = -(w.KU + w.CV);
   for (int j = 0; j < 2; ++j) {
     r.qddot[j] = modal_forces[j] - two_xi_omega_[j].cwiseProduct(s.qdot[j]) - omega2_[j].cwiseProduct(s.q[j]);
     for (int a = 0; a < 3; ++a) {
       const FamilyBlock& b = support_modes_[j][a];
-      r.qddot[j].segment(b.first, b.shapes.cols()).noalias() += b.shapes.transpose() * F.row(3 * j + a).transpose();
+      r.qddot[j].segment(b.first, b.shapes.cols()).noalias() += b.shapes.transpose() * w.F.row(3 * j + a).transpose();
     }
   }
-  r.sleeper_acceleration =
-      track_.station().sleeper_inertia().cwiseInverse().asDiagonal() * F.bottomRows(3);
-  return r;
+  r.sleeper_acceleration = track_.station().sleeper_inertia().cwiseInverse().asDiagonal() * w.F.bottomRows(3);
 }
 
 void TrackDynamics::step(TrackState& s, double dt,

@@ -6,6 +6,8 @@
 //   track::TrackDynamics dyn(track);
 //   track::TrackState s = dyn.rest_state();
 //   track::TrackRates r = dyn.rates(s, {Q_outer, Q_inner});   // accelerations of all coordinates
+//   dyn.rates(s, {Q_outer, Q_inner}, r);                        // the same into r, allocating
+//                                                               // nothing once r is sized
 //   dyn.step(s, dt, {Q_outer, Q_inner});                        // one semi-implicit Euler step
 //
 // The cost of one evaluation is two products with the support-mode matrices (3N x modes per rail);
@@ -27,6 +29,13 @@ struct TrackState {
 struct TrackRates {
   std::array<Eigen::VectorXd, 2> qddot;
   Eigen::MatrixXd sleeper_acceleration;  // 3 x N
+  // TrackDynamics::rates' scratch (one station row's product, N; the stations' coordinates, rates,
+  // the two products and the forces, 9 x N), kept with the rates it computes so that the reference path's step, which
+  // evaluates into the same rates each step, allocates nothing. Meaningless between calls.
+  struct Scratch {
+    Eigen::VectorXd row;
+    Eigen::MatrixXd U, V, KU, CV, F;
+  } scratch;
 };
 
 class TrackDynamics {
@@ -36,6 +45,8 @@ class TrackDynamics {
   const Track& track() const { return track_; }
   TrackState rest_state() const;
   TrackRates rates(const TrackState& s, const std::array<Eigen::VectorXd, 2>& modal_forces) const;
+  // The same into `out`: no allocation once out has been sized by a call of the same track.
+  void rates(const TrackState& s, const std::array<Eigen::VectorXd, 2>& modal_forces, TrackRates& out) const;
   // Semi-implicit (symplectic) Euler: velocities first, then positions with the new velocities.
   // Stable for dt * omega_max < 2; see stable_time_step_s().
   void step(TrackState& s, double dt, const std::array<Eigen::VectorXd, 2>& modal_forces) const;

@@ -125,6 +125,30 @@ RAILVV_TEMPLATE_TARGET_CLONES void segment(
   });
 }
 
+// support_response()'s sums for one family, in one pass over the Bloch indices: the transfer sums
+// t (N x 8, FastRail::transfer_'s layout) against the change of the support force factors
+// (cos, sin: the forces' unfolded factors less the last load's, rounded to Real), out: the
+// displacement row's displacement and rate, then the rotation row's. In kLanes partial sums.
+template <bool kRotation>
+RAILVV_TEMPLATE_TARGET_CLONES void response_sums(int n, const Real* __restrict t, const double* __restrict new_c,
+                                                 const double* __restrict new_s, const double* __restrict old_c,
+                                                 const double* __restrict old_s, double* __restrict out) {
+  Real s[4][kLanes] = {};
+  simd::for_each_in_packets<kLanes>(n, [&](int p, int l) RAILVV_ALWAYS_INLINE {
+    const Real gc = Real(new_c[p] - old_c[p]), gs = Real(new_s[p] - old_s[p]);
+    s[0][l] += t[p] * gc + t[n + p] * gs;
+    s[1][l] += t[2 * n + p] * gc + t[3 * n + p] * gs;
+    if constexpr (kRotation) {
+      s[2][l] += t[4 * n + p] * gc + t[5 * n + p] * gs;
+      s[3][l] += t[6 * n + p] * gc + t[7 * n + p] * gs;
+    }
+  });
+  for (int a = 0; a < 4; ++a) {
+    out[a] = 0.0;
+    for (int l = 0; l < kLanes; ++l) out[a] += double(s[a][l]);
+  }
+}
+
 using Segment = decltype(&segment<true, true, true, true, true>);
 using Grid = std::array<std::array<Segment, 2>, 2>;  // [advance][sample]
 template <bool kRotation, bool kLoad, bool kCorrect>
@@ -205,7 +229,6 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   for (Eigen::ArrayXX<Real>& t : transfer_) t.setZero(sleepers_, 8);
   for (Eigen::ArrayXXd& f : support_factors_) f.setZero(sleepers_, 2);
   for (Eigen::ArrayXXd& f : loaded_factors_) f.setZero(sleepers_, 2);
-  response_factors_.setZero(sleepers_, 2);
 }
 
 void FastRail::support_forces(const Eigen::MatrixXd& F) {
@@ -217,19 +240,23 @@ void FastRail::support_forces(const Eigen::MatrixXd& F) {
 
 void FastRail::support_response(track::AxisVector& displacement, track::AxisVector& rate) {
   if (sampled_ < 0) throw std::logic_error("FastRail::support_response: no sample() gave the point");
-  if (loaded_ < 0 || !support_given_) throw std::logic_error("FastRail::support_response: no load() and support_forces() to change between");
+  if (loaded_ < 0 || !support_given_) {
+    throw std::logic_error("FastRail::support_response: no load() and support_forces() to change between");
+  }
   displacement.setZero();
   rate.setZero();
   for (int f = 0; f < 3; ++f) {
     const Block& b = blocks_[f];
-    response_factors_ = (support_factors_[f] - loaded_factors_[f]).cast<Real>();
-    const Eigen::ArrayXX<Real>& t = transfer_[f];
-    const auto gc = response_factors_.col(0), gs = response_factors_.col(1);
-    displacement(b.displacement_row) = double((t.col(0) * gc + t.col(1) * gs).sum());
-    rate(b.displacement_row) = double((t.col(2) * gc + t.col(3) * gs).sum());
+    const Eigen::ArrayXXd &now = support_factors_[f], &loaded = loaded_factors_[f];
+    double sums[4];
+    (b.rotation_row >= 0 ? response_sums<true> : response_sums<false>)(sleepers_, transfer_[f].data(), now.col(0).data(),
+                                                                         now.col(1).data(), loaded.col(0).data(),
+                                                                         loaded.col(1).data(), sums);
+    displacement(b.displacement_row) = sums[0];
+    rate(b.displacement_row) = sums[1];
     if (b.rotation_row >= 0) {
-      displacement(b.rotation_row) = double((t.col(4) * gc + t.col(5) * gs).sum());
-      rate(b.rotation_row) = double((t.col(6) * gc + t.col(7) * gs).sum());
+      displacement(b.rotation_row) = sums[2];
+      rate(b.rotation_row) = sums[3];
     }
   }
 }

@@ -138,10 +138,9 @@ class FastRail {
   // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row).
   std::array<Eigen::ArrayXX<Real>, 3> transfer_;
   // Per family, by Bloch index (N x 2: cos, sin): BlochSupports::unfold_row's factors of the
-  // forces given to support_forces() and of the last load's, in double; the scratch of
-  // support_response()'s change in Real. support_given_: support_forces() came since the last load.
+  // forces given to support_forces() and of the last load's, in double. support_given_:
+  // support_forces() came since the last load.
   std::array<Eigen::ArrayXXd, 3> support_factors_, loaded_factors_;
-  Eigen::ArrayXX<Real> response_factors_;
   bool support_given_ = false;
   // The last load, until a pass applies it: its axis load, whether it corrects.
   enum class Pending { none, load, load_and_correct };

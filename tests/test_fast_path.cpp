@@ -441,28 +441,6 @@ BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(wheel_compliance)
 
-// WheelCompliance finds the rows of the table where CoupledModel::evaluate_contact samples the
-// primary point's shapes: the table's shapes at primary_surface_y_m are the contact's, bit for bit.
-BOOST_AUTO_TEST_CASE(the_primary_point_is_where_the_contact_samples_the_table) {
-  const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
-  simulation::CoupledState s = simulation::solve_steady_state(model).state;
-  for (geometry::Side w : geometry::kSides) {
-    const int j = geometry::index(w);
-    const track::CyclicRail& rail = model.track().rail(w);
-    track::ModeShapes shapes(rail.mode_count());
-    rail.shapes(model.rail_position_m(w, s.t_s), shapes);
-    const track::RailMotion motion = track::motion(shapes, s.track.q[j], s.track.qdot[j]);
-    simulation::WheelRail at;
-    simulation::ContactInputs inputs;
-    Eigen::VectorXd Q = Eigen::VectorXd::Zero(model.wheelset_modes());
-    simulation::EvaluationWorkspace workspace;
-    model.evaluate_contact(w, s, motion, at, Q, workspace, &inputs);
-    Eigen::Matrix<double, Eigen::Dynamic, 3> phi(model.wheelset_modes(), 3);
-    model.surface_table(w).shapes(simulation::primary_surface_y_m(model, w, at), phi);
-    BOOST_TEST((phi.array() == inputs.phi.array()).all());
-  }
-}
-
 // The step compliance from the cached products of the table's rows against the direct weighted
 // sums Phi^T diag(r) Phi at the interpolated shapes, along a walk of both points that stays
 // within rows, moves one wheel's point to other rows, or both (each caches differently). Round-

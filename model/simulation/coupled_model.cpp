@@ -243,6 +243,7 @@ track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state
   }
   if (inputs) {
     inputs->input = in;
+    inputs->primary_surface_y_m = y_surface[primary];
     inputs->phi.resize(n, 3);
     surface_[j]->shapes(y_surface[primary], inputs->phi);
     inputs->rail_offset_m = offset;

@@ -79,6 +79,7 @@ struct WheelRail {
 // point's rail offset of eq. (33).
 struct ContactInputs {
   contact::WheelInput input;
+  double primary_surface_y_m = 0.0;  // where phi is sampled: the primary point on the wheel's surface table
   Eigen::Matrix<double, Eigen::Dynamic, 3> phi;
   std::array<Eigen::Vector2d, contact::kMaxContactPoints> rail_offset_m{};
 };

@@ -164,7 +164,7 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
     for (Side w : geometry::kSides) {
       const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
-      primary_y[k] = primary_surface_y_m(model_, w, e.wheels[k]);
+      primary_y[k] = contact_inputs_[k].primary_surface_y_m;
       sys.rail_position[k] = rails_[k].point_compliance()[0];
       sys.rail_velocity[k] = rails_[k].point_compliance()[1];
       // The supports' step moves the rail at the contact too (solved first, solve_supports).

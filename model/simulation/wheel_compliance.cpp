@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-
 namespace railvv::simulation {
 
 namespace {
@@ -31,11 +30,6 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
 }
 
 }  // namespace
-
-double primary_surface_y_m(const CoupledModel& model, Side wheel, const WheelRail& at) {
-  return geometry::side_sign(wheel) *
-         (model.scenario().contact.layout.taping_half_distance_m() + at.geometry.points[at.primary].y_wheel_m);
-}
 
 WheelCompliance::WheelCompliance(std::array<const wheelset::SurfaceModeTable*, 2> tables, const Eigen::ArrayXd& position_ramp,
                                  const Eigen::ArrayXd& velocity_ramp)

@@ -14,7 +14,7 @@
 //
 //   WheelCompliance c({&model.surface_table(Side::outer), &model.surface_table(Side::inner)},
 //                     position_ramp, velocity_ramp);
-//   c.update({primary_surface_y_m(model, Side::outer, wheel_outer), ...});   // per step
+//   c.update({inputs_outer.primary_surface_y_m, inputs_inner.primary_surface_y_m});  // per step (ContactInputs)
 //   c.position(), c.velocity();                                              // G_q, G_v
 #pragma once
 
@@ -25,11 +25,6 @@
 #include "model/wheelset/mode_sampler.hpp"
 
 namespace railvv::simulation {
-
-// Where CoupledModel::evaluate_contact samples the wheel's surface table for the wheel's primary
-// contact point (`at`, from that evaluation): its lateral position on the wheel,
-// sigma (s_w + y_wheel), the side's sign and the taping line's half distance.
-double primary_surface_y_m(const CoupledModel& model, Side wheel, const WheelRail& at);
 
 class WheelCompliance {
  public:

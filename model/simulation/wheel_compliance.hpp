@@ -21,7 +21,6 @@
 #include <Eigen/Dense>
 #include <array>
 
-#include "model/simulation/coupled_model.hpp"
 #include "model/wheelset/mode_sampler.hpp"
 
 namespace railvv::simulation {

@@ -409,6 +409,76 @@ BOOST_AUTO_TEST_CASE(table_slope_force_is_minus_the_hertz_energy_gradient) {
   BOOST_TEST(loaded > 10);  // the check is not on a force that is zero everywhere
 }
 
+// The force model's derivatives (the implicit contact step's Jacobian) against central differences
+// of evaluate() in the same inputs, over states from pure rolling to full sliding (beta from 0 to
+// beyond Shen-Hedrick-Elkins' 3), tread and flange points, both wheels. Shen-Hedrick-Elkins is
+// closed form: central differences of steps h carry the force's third derivative times h^2 / 6,
+// below 1e-7 of the column here, so 1e-6 tells a wrong term from the differences' own error (a
+// dropped d(ab)/dp term is 1/3 of the penetration column, a wrong saturation slope 1e-2 or more).
+// FASTSIM's are forward differences: their error is the curvature over half a step, up to 1e-4 of
+// the column where the traction saturates (the fast path's test's argument), so 1e-3.
+BOOST_AUTO_TEST_CASE(derivatives_are_the_forces_derivatives) {
+  const auto& t = default_table();
+  int checked = 0, saturated = 0;
+  for (const contact::CreepLaw law : {contact::CreepLaw::shen_hedrick_elkins, contact::CreepLaw::fastsim}) {
+    contact::ContactOptions o;
+    o.creep_law = law;
+    const contact::ContactForceModel model(o);
+    const double tolerance = law == contact::CreepLaw::shen_hedrick_elkins ? 1e-6 : 1e-3;
+    const contact::RunningConditions run{41.67, t.centred_rolling_radius_m(), 1e-3, 0.75};
+    for (Side w : geometry::kSides) {
+      for (const double y : {0.0, 4e-3, 6.5e-3}) {  // tread; near and in flange contact (outer)
+        contact::WheelContactGeometry g;
+        t.interpolate(w, y, g);
+        for (const double creep_m_s : {0.0, 0.02, 0.1, 0.6}) {
+          contact::WheelInput in;
+          in.angle_of_attack_rad = 1e-3;
+          for (int i = 0; i < 3; ++i) {
+            in.points[i].penetration_m = g.points[i].active ? 90e-6 - g.points[i].delta_m : 0.0;
+            in.points[i].relative_velocity_m_s = {creep_m_s, -0.7 * creep_m_s, 0.2 * creep_m_s};
+            in.points[i].relative_spin_rad_s = 0.3;
+          }
+          contact::WheelForces f;
+          model.evaluate(w, g, in, run, f);
+          contact::WheelForceDerivatives d;
+          model.derivatives(w, g, in, run, f, d);
+          for (int i = 0; i < 3; ++i) {
+            if (!f.points[i].in_contact) {
+              BOOST_TEST(d[i].penetration_N_per_m.isZero());
+              continue;
+            }
+            const Eigen::Vector3d tangent = contact::lateral_tangent(w, g.points[i].gamma_rad);
+            for (int k = 0; k < 3; ++k) {
+              const double h = k == 0 ? 1e-9 : 1e-6;
+              std::array<contact::WheelForces, 2> fp;
+              for (int sign = 0; sign < 2; ++sign) {
+                contact::WheelInput p = in;
+                const double step = sign == 0 ? h : -h;
+                if (k == 0) p.points[i].penetration_m += step;
+                if (k == 1) p.points[i].relative_velocity_m_s.x() += step;
+                if (k == 2) p.points[i].relative_velocity_m_s += step * tangent;
+                model.evaluate(w, g, p, run, fp[sign]);
+              }
+              const Eigen::Vector3d central = (fp[0].points[i].on_wheel_N - fp[1].points[i].on_wheel_N) / (2.0 * h);
+              const Eigen::Vector3d& analytic = k == 0 ? d[i].penetration_N_per_m
+                                                : k == 1 ? d[i].longitudinal_velocity_N_s_per_m
+                                                         : d[i].lateral_velocity_N_s_per_m;
+              BOOST_TEST((analytic - central).norm() <= tolerance * central.norm() + 1e-9,
+                         (law == contact::CreepLaw::fastsim ? "fastsim " : "she ") << geometry::name(w) << " y " << y * 1e3 << " mm, creep " << creep_m_s << " m/s, point "
+                                            << i << ", input " << k << ": " << analytic.transpose() << " against " << central.transpose());
+              ++checked;
+            }
+            const double resultant = std::hypot(f.points[i].creep.longitudinal_N, f.points[i].creep.lateral_N);
+            if (resultant > 0.99 * o.friction * f.points[i].normal_N) ++saturated;
+          }
+        }
+      }
+    }
+  }
+  BOOST_TEST(checked > 100);
+  BOOST_TEST(saturated > 5);  // the sliding branch (beta > 3) is among the states
+}
+
 BOOST_AUTO_TEST_CASE(yaw_and_curve_signs) {
   // A wheelset yawed towards the outer rail gets creep forces towards the outside of the curve on
   // both wheels, so it pushes the rails towards the inside (negative lateral on the rail).

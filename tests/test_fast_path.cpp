@@ -350,9 +350,11 @@ BOOST_AUTO_TEST_SUITE(implicit_contact)
 
 // The contact's Jacobian against central differences of the force model at the steady state:
 // the displacement columns through the penetration, p + n . dr (dF/dp n^T), and the velocity
-// columns. Tolerance 1e-3 of the column: the Jacobian's forward differences (steps 1e-8 m, 1e-5
-// m/s) against central ones of the same steps differ by the force's curvature over half a step,
-// up to 1.1e-4 here (the creep force's saturation in the velocity columns).
+// columns. Tolerance 1e-6 of the column: the Jacobian is the force model's closed-form derivative
+// (Shen-Hedrick-Elkins, the deck's law), and central differences of steps 1e-8 m and 1e-5 m/s
+// carry the force's third derivative over h^2 / 6, about 1e-8 and 1e-7 of the column at a 1e-4 m
+// penetration and a 1e-3 creepage (the finite differences that the Jacobian once was were 1.1e-4
+// off here).
 BOOST_AUTO_TEST_CASE(the_jacobian_is_the_force_models_derivative) {
   const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
   simulation::CoupledState s = simulation::solve_steady_state(model).state;
@@ -390,7 +392,7 @@ BOOST_AUTO_TEST_CASE(the_jacobian_is_the_force_models_derivative) {
         const double scale = std::max(J.point[i].col(k).norm(), central.norm());
         BOOST_TEST_MESSAGE(geometry::name(w) << " point " << i << " column " << k << ": " << J.point[i].col(k).transpose() << " vs "
                                              << central.transpose());
-        BOOST_TEST((J.point[i].col(k) - central).norm() <= 1e-3 * scale + 1e-6);
+        BOOST_TEST((J.point[i].col(k) - central).norm() <= 1e-6 * scale + 1e-6);
       }
       ++checked;
     }

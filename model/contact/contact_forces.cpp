@@ -17,6 +17,16 @@ Eigen::Vector3d lateral_tangent(Side wheel, double gamma) {
   return {0.0, std::cos(gamma), sigma * std::sin(gamma)};
 }
 
+namespace {
+
+// A point's force on the wheel from its normal and creep forces (evaluate()'s last step), linear in
+// them: so also the change of the force from theirs.
+Eigen::Vector3d on_wheel(double sigma, double sg, double cg, double normal_N, const CreepForce& creep) {
+  return {creep.longitudinal_N, -normal_N * sigma * sg + creep.lateral_N * cg, normal_N * cg + creep.lateral_N * sigma * sg};
+}
+
+}  // namespace
+
 ContactForceModel::ContactForceModel(const ContactOptions& o)
     : shear_modulus_Pa_(o.shear_modulus_Pa()),
       friction_(o.friction),
@@ -55,13 +65,64 @@ void ContactForceModel::evaluate(Side wheel, const WheelContactGeometry& g, cons
                   ? fastsim_.solve(c, f.creepage, shear_modulus_Pa_, friction_)
                   : shen_hedrick_elkins(c, f.creepage, shear_modulus_Pa_, friction_);
     // On the wheel: N along -n (out of the rail), creep along l and t.
-    f.on_wheel_N = {f.creep.longitudinal_N, -f.normal_N * sigma * sg + f.creep.lateral_N * cg,
-                    f.normal_N * cg + f.creep.lateral_N * sigma * sg};
+    f.on_wheel_N = on_wheel(sigma, sg, cg, f.normal_N, f.creep);
     out.on_wheel_N += f.on_wheel_N;
   }
   out.longitudinal_N = -out.on_wheel_N.x();
   out.lateral_N = -out.on_wheel_N.y();
   out.vertical_N = out.on_wheel_N.z();
+}
+
+void ContactForceModel::derivatives(Side wheel, const WheelContactGeometry& g, const WheelInput& in,
+                                    const RunningConditions& run, const WheelForces& forces, WheelForceDerivatives& out) const {
+  if (law_ == CreepLaw::fastsim) {
+    constexpr double kPenetrationStep_m = 1e-8, kVelocityStep_m_s = 1e-5;
+    WheelForces perturbed;
+    for (int k = 0; k < 3; ++k) {
+      WheelInput p = in;
+      const double step = k == 0 ? kPenetrationStep_m : kVelocityStep_m_s;
+      for (int i = 0; i < kMaxContactPoints; ++i) {
+        if (!g.points[i].active) continue;
+        if (k == 0) {
+          p.points[i].penetration_m += step;
+        } else if (k == 1) {
+          p.points[i].relative_velocity_m_s.x() += step;
+        } else {
+          p.points[i].relative_velocity_m_s += step * lateral_tangent(wheel, g.points[i].gamma_rad);
+        }
+      }
+      evaluate(wheel, g, p, run, perturbed);
+      for (int i = 0; i < kMaxContactPoints; ++i) {
+        const Eigen::Vector3d d = (perturbed.points[i].on_wheel_N - forces.points[i].on_wheel_N) / step;
+        (k == 0 ? out[i].penetration_N_per_m : k == 1 ? out[i].longitudinal_velocity_N_s_per_m : out[i].lateral_velocity_N_s_per_m) = d;
+      }
+    }
+    return;
+  }
+  const double sigma = geometry::side_sign(wheel);
+  const double inv_v = 1.0 / run.speed_m_s;
+  for (int i = 0; i < kMaxContactPoints; ++i) {
+    const PointForce& f = forces.points[i];
+    PointForceDerivatives& d = out[i];
+    if (!f.in_contact) {
+      d = PointForceDerivatives{};
+      continue;
+    }
+    const ContactPoint& q = g.points[i];
+    const double sg = std::sin(q.gamma_rad), cg = std::cos(q.gamma_rad);
+    const EllipticContact c{f.a_m, f.b_m, f.normal_N, {q.c11, q.c22, q.c23}};
+    // N = C p^1.5: dN/dp = 1.5 N / p; a, b ~ N^(1/3): da/dp = a / (2 p).
+    const double p = in.points[i].penetration_m;
+    const EllipticContact dc{0.5 * f.a_m / p, 0.5 * f.b_m / p, 1.5 * f.normal_N / p, c.kalker};
+    d.penetration_N_per_m =
+        on_wheel(sigma, sg, cg, dc.normal_N, shen_hedrick_elkins_derivative(c, f.creepage, shear_modulus_Pa_, friction_, dc, {}));
+    // The creepages move by dv / V along their own axes (evaluate()'s xi_x and xi_y).
+    const EllipticContact held{0.0, 0.0, 0.0, c.kalker};
+    d.longitudinal_velocity_N_s_per_m = on_wheel(
+        sigma, sg, cg, 0.0, shen_hedrick_elkins_derivative(c, f.creepage, shear_modulus_Pa_, friction_, held, {inv_v, 0.0, 0.0}));
+    d.lateral_velocity_N_s_per_m = on_wheel(
+        sigma, sg, cg, 0.0, shen_hedrick_elkins_derivative(c, f.creepage, shear_modulus_Pa_, friction_, held, {0.0, inv_v, 0.0}));
+  }
 }
 
 double table_slope_force_N(const WheelContactGeometry& g, const WheelInput& in, const WheelForces& forces) {

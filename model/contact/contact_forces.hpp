@@ -14,6 +14,8 @@
 //   pen.update(g, relative_displacement);                 // eq. (38), or reset(...) at start
 //   for (int i = 0; i < kMaxContactPoints; ++i) in.points[i].penetration_m = pen.penetration(i);
 //   model.evaluate(Side::outer, g, in, run, f);          // f.vertical_N, f.lateral_N, ...
+//   WheelForceDerivatives d;
+//   model.derivatives(Side::outer, g, in, run, f, d);    // d[i]: point i's force in its inputs
 //
 // Directions of point i on a wheel of side sign sigma (frame.hpp), trajectory frame:
 //   normal into the rail  n = (0,  sigma sin(gamma), -cos(gamma))   (eq. 38's n_i)
@@ -74,6 +76,16 @@ struct WheelForces {
   double longitudinal_N = 0.0;  // positive along +X_T, the direction of travel
 };
 
+// The derivatives of a point's force on the wheel (PointForce::on_wheel_N, trajectory frame) in
+// the three inputs its motion enters the force through: the penetration, and the relative
+// velocity along l (x) and along the lateral tangent t.
+struct PointForceDerivatives {
+  Eigen::Vector3d penetration_N_per_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d longitudinal_velocity_N_s_per_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lateral_velocity_N_s_per_m = Eigen::Vector3d::Zero();
+};
+using WheelForceDerivatives = std::array<PointForceDerivatives, kMaxContactPoints>;
+
 // Unit vectors of a point (see the header comment).
 Eigen::Vector3d normal_into_rail(geometry::Side wheel, double gamma_rad);
 Eigen::Vector3d lateral_tangent(geometry::Side wheel, double gamma_rad);
@@ -83,6 +95,13 @@ class ContactForceModel {
   explicit ContactForceModel(const ContactOptions& options);
   void evaluate(geometry::Side wheel, const WheelContactGeometry& geometry, const WheelInput& in,
                 const RunningConditions& run, WheelForces& out) const;
+  // evaluate()'s derivatives at `in`, `forces` being evaluate()'s result there; zero for the points
+  // not in contact. Shen-Hedrick-Elkins in closed form (Hertz N ~ p^1.5, the ellipse's a, b ~
+  // N^(1/3), shen_hedrick_elkins_derivative); FASTSIM, whose traction march has no closed-form
+  // derivative, by forward differences (steps 1e-8 m of penetration, 1e-5 m/s of velocity: small
+  // against a 0.1 mm penetration and a 1e-3 creepage at 40 m/s, well above the force's round-off).
+  void derivatives(geometry::Side wheel, const WheelContactGeometry& geometry, const WheelInput& in,
+                   const RunningConditions& run, const WheelForces& forces, WheelForceDerivatives& out) const;
 
  private:
   double shear_modulus_Pa_, friction_, reference_load_N_;

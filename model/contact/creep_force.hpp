@@ -8,6 +8,7 @@
 //
 //   EllipticContact c{a, b, N, kalker.at(a / b, nu)};
 //   CreepForce f = shen_hedrick_elkins(c, {xi_x, xi_y, phi}, G, mu);
+//   CreepForce df = shen_hedrick_elkins_derivative(c, xi, G, mu, dc, dxi);   // along (dc, dxi)
 //   Fastsim fastsim(30, 30);                       // cells along x and strips along y
 //   CreepForce g = fastsim.solve(c, creep, G, mu);
 #pragma once
@@ -43,6 +44,13 @@ CreepForce kalker_linear(const EllipticContact& c, const Creepage& xi, double sh
 // beta = F_R / (mu N), for beta <= 3, and mu N beyond (Shen, Hedrick, Elkins 1983).
 CreepForce shen_hedrick_elkins(const EllipticContact& c, const Creepage& xi,
                                double shear_modulus_Pa, double friction);
+
+// The derivative of shen_hedrick_elkins along a change of its inputs: of the ellipse and the load
+// (dc: da, db, dN; its Kalker coefficients held) and of the creepages (dxi). In closed form, by the
+// chain rule through the linear forces, their resultant and the saturation's polynomial; zero
+// where the force is (no load). The implicit contact step linearises the creep force with it.
+CreepForce shen_hedrick_elkins_derivative(const EllipticContact& c, const Creepage& xi, double shear_modulus_Pa,
+                                          double friction, const EllipticContact& dc, const Creepage& dxi);
 
 // Kalker's simplified theory with the three flexibilities L1 = 8a/(3 G C11), L2 = 8a/(3 G C22),
 // L3 = pi a sqrt(a/b) / (4 G C23) (so that it reproduces the linear theory at small creepage),

@@ -8,11 +8,6 @@ namespace railvv::simulation {
 
 namespace {
 
-// Finite-difference steps: a small fraction of a typical 0.1 mm penetration and of a typical
-// creep velocity (creepage 1e-3 at 40 m/s), well above round-off in the force.
-constexpr double kDisplacementStep_m = 1e-8;
-constexpr double kVelocityStep_m_s = 1e-5;
-
 // The points in contact (wheel, point), in order; each has 3 unknowns.
 struct Unknowns {
   std::array<int, 2 * kPoints> wheel_of{}, point_of{};
@@ -71,40 +66,20 @@ ContactIncrements solve_fixed(const ImplicitContactSystem& sys, const Unknowns& 
 }  // namespace
 
 ContactJacobian contact_jacobian(const CoupledModel& model, Side wheel, const WheelRail& at, const contact::WheelInput& in) {
-  // Each point's force depends on its own input alone: one perturbation of all points at once
-  // gives every point's derivative. And its motion enters the force model (ContactForceModel::
-  // evaluate) through three numbers only: the penetration, the relative displacement along the
-  // normal into the rail n; the relative velocity along x; and along the contact plane's lateral
-  // direction t (the creepages). So J = [dF/dp n^T, dF/dv_x e_x^T + dF/dv_t t^T] from three
-  // perturbations, not six (tests/test_fast_path.cpp checks all six columns against central
-  // differences, which a force model with another input would fail).
+  // Each point's force depends on its own input alone, and its motion enters the force model
+  // (ContactForceModel) through three numbers only: the penetration, the relative displacement
+  // along the normal into the rail n; the relative velocity along x; and along the contact plane's
+  // lateral direction t (the creepages). So J = [dF/dp n^T, dF/dv_x e_x^T + dF/dv_t t^T]
+  // (tests/test_fast_path.cpp checks all six columns against central differences, which a force
+  // model with another input would fail).
+  contact::WheelForceDerivatives d;
+  model.contact_forces().derivatives(wheel, at.geometry, in, model.running_conditions(), at.forces, d);
   ContactJacobian J;
-  contact::WheelForces perturbed;
-  auto lateral = [&](int i) { return contact::lateral_tangent(wheel, at.geometry.points[i].gamma_rad); };
-  for (int k = 0; k < 3; ++k) {
-    contact::WheelInput p = in;
-    const double step = k == 0 ? kDisplacementStep_m : kVelocityStep_m_s;
-    for (int i = 0; i < kPoints; ++i) {
-      if (!at.geometry.points[i].active) continue;
-      if (k == 0) {
-        p.points[i].penetration_m += step;
-      } else if (k == 1) {
-        p.points[i].relative_velocity_m_s.x() += step;
-      } else {
-        p.points[i].relative_velocity_m_s += step * lateral(i);
-      }
-    }
-    model.contact_forces().evaluate(wheel, at.geometry, p, model.running_conditions(), perturbed);
-    for (int i = 0; i < kPoints; ++i) {
-      const Eigen::Vector3d derivative = (perturbed.points[i].on_wheel_N - at.forces.points[i].on_wheel_N) / step;
-      if (k == 0) {
-        J.point[i].leftCols<3>() = derivative * contact::normal_into_rail(wheel, at.geometry.points[i].gamma_rad).transpose();
-      } else if (k == 1) {
-        J.point[i].rightCols<3>() = derivative * Eigen::RowVector3d::UnitX();
-      } else {
-        J.point[i].rightCols<3>() += derivative * lateral(i).transpose();
-      }
-    }
+  for (int i = 0; i < kPoints; ++i) {
+    const double gamma = at.geometry.points[i].gamma_rad;
+    J.point[i].leftCols<3>() = d[i].penetration_N_per_m * contact::normal_into_rail(wheel, gamma).transpose();
+    J.point[i].rightCols<3>() = d[i].longitudinal_velocity_N_s_per_m * Eigen::RowVector3d::UnitX() +
+                                d[i].lateral_velocity_N_s_per_m * contact::lateral_tangent(wheel, gamma).transpose();
   }
   return J;
 }

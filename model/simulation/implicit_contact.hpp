@@ -16,7 +16,7 @@
 // linearisation miss the rail's motion at the contact by a quarter at 4x the reference step and
 // the contact ring at period two steps).
 // J_x, J_v each point's force derivatives in its relative displacement and velocity
-// (contact_jacobian, finite differences of the force model, so Hertz, the ellipse's growth and
+// (contact_jacobian, the force model's own derivatives, so Hertz, the ellipse's growth and
 // the creep law's saturation are all in). Unknowns per point, not per wheel: two points on one
 // rail head load the rail's torsion with opposite moments, a stiff, light motion that a wheel's
 // total force cannot see. The wheel's compliance is taken at its primary point for all of its

@@ -114,14 +114,12 @@ void ContactForceModel::derivatives(Side wheel, const WheelContactGeometry& g, c
     // N = C p^1.5: dN/dp = 1.5 N / p; a, b ~ N^(1/3): da/dp = a / (2 p).
     const double p = in.points[i].penetration_m;
     const EllipticContact dc{0.5 * f.a_m / p, 0.5 * f.b_m / p, 1.5 * f.normal_N / p, c.kalker};
-    d.penetration_N_per_m =
-        on_wheel(sigma, sg, cg, dc.normal_N, shen_hedrick_elkins_derivative(c, f.creepage, shear_modulus_Pa_, friction_, dc, {}));
+    const ShenHedrickElkinsTangent tangent(c, f.creepage, shear_modulus_Pa_, friction_);
+    d.penetration_N_per_m = on_wheel(sigma, sg, cg, dc.normal_N, tangent.along(dc, {}));
     // The creepages move by dv / V along their own axes (evaluate()'s xi_x and xi_y).
     const EllipticContact held{0.0, 0.0, 0.0, c.kalker};
-    d.longitudinal_velocity_N_s_per_m = on_wheel(
-        sigma, sg, cg, 0.0, shen_hedrick_elkins_derivative(c, f.creepage, shear_modulus_Pa_, friction_, held, {inv_v, 0.0, 0.0}));
-    d.lateral_velocity_N_s_per_m = on_wheel(
-        sigma, sg, cg, 0.0, shen_hedrick_elkins_derivative(c, f.creepage, shear_modulus_Pa_, friction_, held, {0.0, inv_v, 0.0}));
+    d.longitudinal_velocity_N_s_per_m = on_wheel(sigma, sg, cg, 0.0, tangent.along(held, {inv_v, 0.0, 0.0}));
+    d.lateral_velocity_N_s_per_m = on_wheel(sigma, sg, cg, 0.0, tangent.along(held, {0.0, inv_v, 0.0}));
   }
 }
 

@@ -97,7 +97,7 @@ class ContactForceModel {
                 const RunningConditions& run, WheelForces& out) const;
   // evaluate()'s derivatives at `in`, `forces` being evaluate()'s result there; zero for the points
   // not in contact. Shen-Hedrick-Elkins in closed form (Hertz N ~ p^1.5, the ellipse's a, b ~
-  // N^(1/3), shen_hedrick_elkins_derivative); FASTSIM, whose traction march has no closed-form
+  // N^(1/3), ShenHedrickElkinsTangent); FASTSIM, whose traction march has no closed-form
   // derivative, by forward differences (steps 1e-8 m of penetration, 1e-5 m/s of velocity: small
   // against a 0.1 mm penetration and a 1e-3 creepage at 40 m/s, well above the force's round-off).
   void derivatives(geometry::Side wheel, const WheelContactGeometry& geometry, const WheelInput& in,

@@ -29,26 +29,27 @@ CreepForce shen_hedrick_elkins(const EllipticContact& c, const Creepage& xi, dou
   return {f.longitudinal_N * scale, f.lateral_N * scale};
 }
 
-CreepForce shen_hedrick_elkins_derivative(const EllipticContact& c, const Creepage& xi, double G, double mu,
-                                          const EllipticContact& dc, const Creepage& dxi) {
-  const double limit = mu * c.normal_N;
-  if (limit <= 0.0) return {0.0, 0.0};
-  // The linear forces f and their change df: f_x ~ ab, f_y ~ ab xi_y and (ab)^1.5 phi.
-  const double ab = c.a_m * c.b_m, sab = std::sqrt(ab);
-  const double d_ab = dc.a_m * c.b_m + c.a_m * dc.b_m, d_ab15 = 1.5 * sab * d_ab;
-  const CreepForce f = kalker_linear(c, xi, G);
-  const CreepForce df{-G * c.kalker.c11 * (d_ab * xi.longitudinal + ab * dxi.longitudinal),
-                      -G * (c.kalker.c22 * (d_ab * xi.lateral + ab * dxi.lateral) +
-                            c.kalker.c23 * (d_ab15 * xi.spin_per_m + ab * sab * dxi.spin_per_m))};
+ShenHedrickElkinsTangent::ShenHedrickElkinsTangent(const EllipticContact& c, const Creepage& xi, double G, double mu)
+    : c_(c), xi_(xi), G_(G), mu_(mu), limit_(mu * c.normal_N), ab_(c.a_m * c.b_m), sab_(std::sqrt(ab_)), f_(kalker_linear(c, xi, G)) {
   // F = f g(beta), beta = |f| / (mu N): g = 1 - beta/3 + beta^2/27 up to beta = 3, 1/beta beyond.
-  const double fr = std::hypot(f.longitudinal_N, f.lateral_N);
-  if (fr <= 0.0) return df;  // g(0) = 1
-  const double beta = fr / limit;
-  const double g = beta <= 3.0 ? 1.0 - beta / 3.0 + beta * beta / 27.0 : 1.0 / beta;
-  const double dg = beta <= 3.0 ? -1.0 / 3.0 + 2.0 * beta / 27.0 : -1.0 / (beta * beta);
-  const double d_beta = (f.longitudinal_N * df.longitudinal_N + f.lateral_N * df.lateral_N) / (fr * limit) -
-                        beta * (mu * dc.normal_N) / limit;
-  return {df.longitudinal_N * g + f.longitudinal_N * dg * d_beta, df.lateral_N * g + f.lateral_N * dg * d_beta};
+  fr_ = std::hypot(f_.longitudinal_N, f_.lateral_N);
+  if (limit_ <= 0.0 || fr_ <= 0.0) return;  // g(0) = 1
+  beta_ = fr_ / limit_;
+  g_ = beta_ <= 3.0 ? 1.0 - beta_ / 3.0 + beta_ * beta_ / 27.0 : 1.0 / beta_;
+  dg_ = beta_ <= 3.0 ? -1.0 / 3.0 + 2.0 * beta_ / 27.0 : -1.0 / (beta_ * beta_);
+}
+
+CreepForce ShenHedrickElkinsTangent::along(const EllipticContact& dc, const Creepage& dxi) const {
+  if (limit_ <= 0.0) return {0.0, 0.0};
+  // The linear forces' change: f_x ~ ab, f_y ~ ab xi_y and (ab)^1.5 phi.
+  const double d_ab = dc.a_m * c_.b_m + c_.a_m * dc.b_m, d_ab15 = 1.5 * sab_ * d_ab;
+  const CreepForce df{-G_ * c_.kalker.c11 * (d_ab * xi_.longitudinal + ab_ * dxi.longitudinal),
+                      -G_ * (c_.kalker.c22 * (d_ab * xi_.lateral + ab_ * dxi.lateral) +
+                             c_.kalker.c23 * (d_ab15 * xi_.spin_per_m + ab_ * sab_ * dxi.spin_per_m))};
+  if (fr_ <= 0.0) return df;
+  const double d_beta = (f_.longitudinal_N * df.longitudinal_N + f_.lateral_N * df.lateral_N) / (fr_ * limit_) -
+                        beta_ * (mu_ * dc.normal_N) / limit_;
+  return {df.longitudinal_N * g_ + f_.longitudinal_N * dg_ * d_beta, df.lateral_N * g_ + f_.lateral_N * dg_ * d_beta};
 }
 
 Fastsim::Fastsim(int nx, int ny) : nx_(nx), ny_(ny) {

@@ -8,7 +8,7 @@
 //
 //   EllipticContact c{a, b, N, kalker.at(a / b, nu)};
 //   CreepForce f = shen_hedrick_elkins(c, {xi_x, xi_y, phi}, G, mu);
-//   CreepForce df = shen_hedrick_elkins_derivative(c, xi, G, mu, dc, dxi);   // along (dc, dxi)
+//   CreepForce df = ShenHedrickElkinsTangent(c, xi, G, mu).along(dc, dxi);
 //   Fastsim fastsim(30, 30);                       // cells along x and strips along y
 //   CreepForce g = fastsim.solve(c, creep, G, mu);
 #pragma once
@@ -45,12 +45,28 @@ CreepForce kalker_linear(const EllipticContact& c, const Creepage& xi, double sh
 CreepForce shen_hedrick_elkins(const EllipticContact& c, const Creepage& xi,
                                double shear_modulus_Pa, double friction);
 
-// The derivative of shen_hedrick_elkins along a change of its inputs: of the ellipse and the load
-// (dc: da, db, dN; its Kalker coefficients held) and of the creepages (dxi). In closed form, by the
-// chain rule through the linear forces, their resultant and the saturation's polynomial; zero
-// where the force is (no load). The implicit contact step linearises the creep force with it.
-CreepForce shen_hedrick_elkins_derivative(const EllipticContact& c, const Creepage& xi, double shear_modulus_Pa,
-                                          double friction, const EllipticContact& dc, const Creepage& dxi);
+// The derivative of shen_hedrick_elkins at one state along changes of its inputs: of the ellipse
+// and the load (dc: da, db, dN; its Kalker coefficients held) and of the creepages (dxi). In closed
+// form, by the chain rule through the linear forces, their resultant and the saturation's
+// polynomial; zero where the force is (no load). What every direction shares (the linear forces,
+// their resultant, the saturation's slope) is computed once, at construction. The implicit contact
+// step linearises the creep force with it.
+//
+//   const ShenHedrickElkinsTangent tangent(c, xi, G, mu);
+//   CreepForce dF = tangent.along(dc, dxi);
+class ShenHedrickElkinsTangent {
+ public:
+  ShenHedrickElkinsTangent(const EllipticContact& c, const Creepage& xi, double shear_modulus_Pa, double friction);
+  CreepForce along(const EllipticContact& dc, const Creepage& dxi) const;
+
+ private:
+  EllipticContact c_;
+  Creepage xi_;
+  double G_, mu_, limit_, ab_, sab_;
+  CreepForce f_;                  // the linear forces
+  double fr_ = 0.0, beta_ = 0.0;  // their resultant, over mu N
+  double g_ = 1.0, dg_ = 0.0;     // the saturation's factor F / f and its slope in beta
+};
 
 // Kalker's simplified theory with the three flexibilities L1 = 8a/(3 G C11), L2 = 8a/(3 G C22),
 // L3 = pi a sqrt(a/b) / (4 G C23) (so that it reproduces the linear theory at small creepage),

@@ -24,6 +24,16 @@ ContactIncrements solve_fixed(const ImplicitContactSystem& sys, const Unknowns& 
   const auto& wheel_of = u.wheel_of;
   const auto& point_of = u.point_of;
   ContactIncrements r;
+  // Per point its offset matrix E and its rail's compliance through it, R E^T: each pair of a
+  // wheel's points then adds E_a (R E_b^T).
+  std::array<Eigen::Matrix<double, 3, 5>, M> E;
+  std::array<Eigen::Matrix<double, 5, 3>, M> RqEt, RvEt;
+  for (int a = 0; a < M; ++a) {
+    const int w = wheel_of[a];
+    E[a] = track::offset_matrix(sys.rail_offset_m[w][point_of[a]]);
+    RqEt[a].noalias() = sys.rail_position[w] * E[a].transpose();
+    RvEt[a].noalias() = sys.rail_velocity[w] * E[a].transpose();
+  }
   Square Gq, Gv;
   for (int a = 0; a < M; ++a) {
     for (int b = 0; b < M; ++b) {
@@ -32,10 +42,8 @@ ContactIncrements solve_fixed(const ImplicitContactSystem& sys, const Unknowns& 
       Gv.template block<3, 3>(3 * a, 3 * b) = sys.wheel_velocity.block<3, 3>(3 * wa, 3 * wb);
       if (wa != wb) continue;
       // The rail moves against the wheel (its load is -F): its compliance adds.
-      const auto Ea = track::offset_matrix(sys.rail_offset_m[wa][point_of[a]]);
-      const auto Eb = track::offset_matrix(sys.rail_offset_m[wb][point_of[b]]);
-      Gq.template block<3, 3>(3 * a, 3 * b) += Ea * sys.rail_position[wa] * Eb.transpose();
-      Gv.template block<3, 3>(3 * a, 3 * b) += Ea * sys.rail_velocity[wa] * Eb.transpose();
+      Gq.template block<3, 3>(3 * a, 3 * b).noalias() += E[a] * RqEt[b];
+      Gv.template block<3, 3>(3 * a, 3 * b).noalias() += E[a] * RvEt[b];
     }
   }
   Square JG;

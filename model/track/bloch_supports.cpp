@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace railvv::track {
@@ -137,8 +138,19 @@ void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_
   }
   gq.bottomRows(3).colwise() = sleeper_position * inverse_sleeper_inertia_;
   gv.bottomRows(3).colwise() = sleeper_velocity * inverse_sleeper_inertia_;
-  implicit_.resize(static_cast<std::size_t>(kImplicitSize) * N_);
-  for (int p = 0; p < N_; ++p) {
+  // The cos and the sin harmonic of one Bloch index p gather the same modes (each wavenumber's cos /
+  // sin pair, one frequency: CyclicRail's header) with the same D, so they share the step's matrix:
+  // one per p = 0..N/2, which halves what the kernel streams through the cache per step.
+  const int half = N_ / 2;
+  for (int p = 1; 2 * p < N_; ++p) {
+    const double scale = gq.col(p).norm() + gv.col(p).norm();
+    if ((gq.col(half + p) - gq.col(p)).norm() + (gv.col(half + p) - gv.col(p)).norm() > 1e-12 * scale) {
+      throw std::logic_error("BlochSupports::set_step_response: the cos and sin harmonics of Bloch index " + std::to_string(p) +
+                             " respond differently (a mode without its cos / sin partner)");
+    }
+  }
+  implicit_.resize(static_cast<std::size_t>(kImplicitSize) * (half + 1));
+  for (int p = 0; p <= half; ++p) {
     const Matrix9d A = Matrix9d::Identity() + K_ * gq.col(p).asDiagonal() + C_ * gv.col(p).asDiagonal();
     const Matrix9d M = A.inverse();
     Eigen::Map<Eigen::Matrix<double, 9, 27>> T(implicit_.data() + static_cast<std::size_t>(kImplicitSize) * p);
@@ -148,23 +160,33 @@ void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_
 
 namespace {
 
-// F(:, p) = T_p [F_n(:, p); U(:, p); V(:, p)] for every harmonic p, 27 column updates of 9 rows
-// each, compiled for the machine's widest vectors.
+// F(:, c) = T_p [F_n(:, c); U(:, c); V(:, c)] for the harmonics c = p (cos) and half + p (sin, 0 <
+// p < N/2) of every Bloch index p = 0..N/2, one T_p for both (27 column updates of 9 rows each,
+// each column loaded once for the two), compiled for the machine's widest vectors.
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) void implicit_kernel(
     int N, const double* __restrict T, const double* __restrict old, const double* __restrict U, const double* __restrict V,
     double* __restrict F) {
-  for (int p = 0; p < N; ++p) {
+  const int half = N / 2;
+  for (int p = 0; p <= half; ++p) {
     const double* __restrict t = T + 9 * 27 * p;
-    double out[9] = {};
+    const bool has_sin = p > 0 && 2 * p < N;
+    const int c = p, s = has_sin ? half + p : p;  // without a sin harmonic, the cos twice
+    double out_c[9] = {}, out_s[9] = {};
     for (int block = 0; block < 3; ++block) {
-      const double* __restrict x = (block == 0 ? old : block == 1 ? U : V) + 9 * p;
+      const double* __restrict x = block == 0 ? old : block == 1 ? U : V;
       for (int k = 0; k < 9; ++k) {
-        const double xk = x[k];
+        const double xc = x[9 * c + k], xs = x[9 * s + k];
         const double* __restrict column = t + 9 * (9 * block + k);
-        for (int i = 0; i < 9; ++i) out[i] += column[i] * xk;
+        for (int i = 0; i < 9; ++i) {
+          out_c[i] += column[i] * xc;
+          out_s[i] += column[i] * xs;
+        }
       }
     }
-    for (int i = 0; i < 9; ++i) F[9 * p + i] = out[i];
+    for (int i = 0; i < 9; ++i) F[9 * c + i] = out_c[i];
+    if (has_sin) {
+      for (int i = 0; i < 9; ++i) F[9 * s + i] = out_s[i];
+    }
   }
 }
 
@@ -172,7 +194,7 @@ __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"))) vo
 
 void BlochSupports::implicit_forces(const Eigen::MatrixXd& old, const Eigen::MatrixXd& U, const Eigen::MatrixXd& V,
                                     Eigen::MatrixXd& F) const {
-  if (static_cast<int>(implicit_.size()) != kImplicitSize * N_) {
+  if (static_cast<int>(implicit_.size()) != kImplicitSize * (N_ / 2 + 1)) {
     throw std::logic_error("BlochSupports::implicit_forces before set_step_response");
   }
   F.resize(9, N_);

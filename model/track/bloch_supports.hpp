@@ -57,8 +57,9 @@ class BlochSupports {
   void sleeper_accelerations(const Eigen::MatrixXd& F, Eigen::MatrixXd& sleeper_acceleration) const;
   // The step's responses: displacement and rate of each rail mode per unit generalised force
   // ramped in over the step, and of a free sleeper per unit acceleration (ExactOscillators'
-  // position_ramp() and velocity_ramp()). Precomputes, per harmonic, the implicit step's matrix
-  // (I + K G_q + C G_v)^-1, G the station coordinates' response to a harmonic force increment.
+  // position_ramp() and velocity_ramp()). Precomputes, per Bloch index (its cos and sin harmonics
+  // share it), the implicit step's matrix (I + K G_q + C G_v)^-1, G the station coordinates'
+  // response to a harmonic force increment. Throws std::logic_error where the two differ.
   void set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_position, const std::array<Eigen::ArrayXd, 2>& rail_velocity,
                          double sleeper_position, double sleeper_velocity);
   // F = F_n + M (F* - F_n), M = (I + K G_q + C G_v)^-1, F* = -(K U + C V): the forces at the end
@@ -85,8 +86,8 @@ class BlochSupports {
   Eigen::VectorXd D_;  // W^T W (diagonal)
   Matrix9d K_, C_;
   Eigen::Vector3d inverse_sleeper_inertia_;
-  // Per harmonic, set_step_response(): [I - M, -M K, -M C] (9 x 27, column-major, harmonic after
-  // harmonic).
+  // Per Bloch index p = 0..N/2 (its cos and sin harmonics share it), set_step_response(): [I - M,
+  // -M K, -M C] (9 x 27, column-major, p after p).
   static constexpr int kImplicitSize = 9 * 27;
   std::vector<double> implicit_;
 };

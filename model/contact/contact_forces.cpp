@@ -17,6 +17,16 @@ Eigen::Vector3d lateral_tangent(Side wheel, double gamma) {
   return {0.0, std::cos(gamma), sigma * std::sin(gamma)};
 }
 
+Eigen::Vector3d normal_into_rail(Side wheel, const WheelContactGeometry& g, int i) {
+  const double sigma = geometry::side_sign(wheel);
+  return {0.0, sigma * g.sin_gamma[i], -g.cos_gamma[i]};
+}
+
+Eigen::Vector3d lateral_tangent(Side wheel, const WheelContactGeometry& g, int i) {
+  const double sigma = geometry::side_sign(wheel);
+  return {0.0, g.cos_gamma[i], sigma * g.sin_gamma[i]};
+}
+
 namespace {
 
 // A point's force on the wheel from its normal and creep forces (evaluate()'s last step), linear in
@@ -52,7 +62,7 @@ void ContactForceModel::evaluate(Side wheel, const WheelContactGeometry& g, cons
     const double scale = std::cbrt(f.normal_N / reference_load_N_);
     f.a_m = p.a_ref_m * scale;
     f.b_m = p.b_ref_m * scale;
-    const double sg = std::sin(p.gamma_rad), cg = std::cos(p.gamma_rad);
+    const double sg = g.sin_gamma[i], cg = g.cos_gamma[i];
     const Eigen::Vector3d& dv = in.points[i].relative_velocity_m_s;
     const double dv_t = cg * dv.y() + sigma * sg * dv.z();
     f.creepage.longitudinal = dv.x() * inv_v - p.dR_m / run.rolling_radius_m +
@@ -88,7 +98,7 @@ void ContactForceModel::derivatives(Side wheel, const WheelContactGeometry& g, c
         } else if (k == 1) {
           p.points[i].relative_velocity_m_s.x() += step;
         } else {
-          p.points[i].relative_velocity_m_s += step * lateral_tangent(wheel, g.points[i].gamma_rad);
+          p.points[i].relative_velocity_m_s += step * lateral_tangent(wheel, g, i);
         }
       }
       evaluate(wheel, g, p, run, perturbed);
@@ -109,7 +119,7 @@ void ContactForceModel::derivatives(Side wheel, const WheelContactGeometry& g, c
       continue;
     }
     const ContactPoint& q = g.points[i];
-    const double sg = std::sin(q.gamma_rad), cg = std::cos(q.gamma_rad);
+    const double sg = g.sin_gamma[i], cg = g.cos_gamma[i];
     const EllipticContact c{f.a_m, f.b_m, f.normal_N, {q.c11, q.c22, q.c23}};
     // N = C p^1.5: dN/dp = 1.5 N / p; a, b ~ N^(1/3): da/dp = a / (2 p).
     const double p = in.points[i].penetration_m;

@@ -86,9 +86,12 @@ struct PointForceDerivatives {
 };
 using WheelForceDerivatives = std::array<PointForceDerivatives, kMaxContactPoints>;
 
-// Unit vectors of a point (see the header comment).
+// Unit vectors of a point (see the header comment): at a contact angle, or of point i of an
+// interpolated geometry (from its sin_gamma, cos_gamma).
 Eigen::Vector3d normal_into_rail(geometry::Side wheel, double gamma_rad);
 Eigen::Vector3d lateral_tangent(geometry::Side wheel, double gamma_rad);
+Eigen::Vector3d normal_into_rail(geometry::Side wheel, const WheelContactGeometry& g, int i);
+Eigen::Vector3d lateral_tangent(geometry::Side wheel, const WheelContactGeometry& g, int i);
 
 class ContactForceModel {
  public:

@@ -167,7 +167,10 @@ void assign_slots(const std::vector<ContactPoint>& found, const WheelContactGeom
     taken[s] = true;
   }
   for (size_t f = 0; f < found.size(); ++f) {
-    if (slot_of[f] >= 0) out.points[slot_of[f]] = found[f];
+    if (slot_of[f] < 0) continue;
+    out.points[slot_of[f]] = found[f];
+    out.sin_gamma[slot_of[f]] = std::sin(found[f].gamma_rad);
+    out.cos_gamma[slot_of[f]] = std::cos(found[f].gamma_rad);
   }
 }
 
@@ -283,6 +286,8 @@ void ContactTable::interpolate(Side wheel, double y_m, WheelContactGeometry& out
     if (a.points[i].active && b.points[i].active) {
       out.points[i] = lerp(a.points[i], b.points[i], t);
       out.slopes[i] = {(b.points[i].delta_m - a.points[i].delta_m) * inv_dy_, (b.points[i].hertz_C - a.points[i].hertz_C) * inv_dy_};
+      out.sin_gamma[i] = std::sin(out.points[i].gamma_rad);
+      out.cos_gamma[i] = std::cos(out.points[i].gamma_rad);
     } else {
       out.points[i].active = false;
       out.slopes[i] = {};

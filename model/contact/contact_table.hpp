@@ -71,6 +71,9 @@ struct PointSlopes {
 struct WheelContactGeometry {
   std::array<ContactPoint, kMaxContactPoints> points{};
   std::array<PointSlopes, kMaxContactPoints> slopes{};  // zero where a point is not active
+  // sin and cos of each active point's gamma_rad, taken once (a step uses each point's directions
+  // a dozen times: contact_forces.hpp's normal_into_rail and lateral_tangent).
+  std::array<double, kMaxContactPoints> sin_gamma{}, cos_gamma{};
   int count = kMaxContactPoints;
 };
 

@@ -196,7 +196,7 @@ track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state
     const double Y = sigma * (s_w + pp.y_wheel_m);
     const Eigen::Vector3d kinematic = Eigen::Vector3d(0.0, y_rel, table_->centre_height(y_rel) - table_->centre_height(0.0)) +
                                       table_->roll(y_rel) * Eigen::Vector3d(0.0, pp.rolling_radius_m, Y);
-    const double approach = contact::normal_into_rail(wheel, pp.gamma_rad).dot(rel[primary] - kinematic);
+    const double approach = contact::normal_into_rail(wheel, out.geometry, primary).dot(rel[primary] - kinematic);
     state.penetration[j].reset(wheel, out.geometry, rel, approach);
   } else if (scenario_->contact.penetration == contact::PenetrationIncrement::material_points) {
     // The previous step's deformation at this step's points (contact::PenetrationIncrement).

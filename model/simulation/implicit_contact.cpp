@@ -84,10 +84,9 @@ ContactJacobian contact_jacobian(const CoupledModel& model, Side wheel, const Wh
   model.contact_forces().derivatives(wheel, at.geometry, in, model.running_conditions(), at.forces, d);
   ContactJacobian J;
   for (int i = 0; i < kPoints; ++i) {
-    const double gamma = at.geometry.points[i].gamma_rad;
-    J.point[i].leftCols<3>() = d[i].penetration_N_per_m * contact::normal_into_rail(wheel, gamma).transpose();
+    J.point[i].leftCols<3>() = d[i].penetration_N_per_m * contact::normal_into_rail(wheel, at.geometry, i).transpose();
     J.point[i].rightCols<3>() = d[i].longitudinal_velocity_N_s_per_m * Eigen::RowVector3d::UnitX() +
-                                d[i].lateral_velocity_N_s_per_m * contact::lateral_tangent(wheel, gamma).transpose();
+                                d[i].lateral_velocity_N_s_per_m * contact::lateral_tangent(wheel, at.geometry, i).transpose();
   }
   return J;
 }
@@ -123,7 +122,7 @@ void apply_increments(Side wheel, const ContactIncrements& d, WheelRail& out) {
   contact::WheelForces& f = out.forces;
   for (int i = 0; i < kPoints; ++i) {
     if (!f.points[i].in_contact) continue;
-    const Eigen::Vector3d n = contact::normal_into_rail(wheel, out.geometry.points[i].gamma_rad);
+    const Eigen::Vector3d n = contact::normal_into_rail(wheel, out.geometry, i);
     const Eigen::Vector3d& dF = d.force_change[w][i];
     f.points[i].on_wheel_N += dF;
     // The normal force is along -n on the wheel; the creep forces are normal to n.

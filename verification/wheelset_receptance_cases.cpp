@@ -139,9 +139,11 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
     difference[k] = {std::string(axis_name(kAxes[k])) + ": direct - modal", {}, {}, harness::Series::Style::linespoints};
     residual[k] = {std::string(axis_name(kAxes[k])) + ": static residual of the dropped modes", {}, {}, harness::Series::Style::lines};
   }
+  Eigen::MatrixXcd Hd20;  // the direct solve at the first test frequency, 20 Hz
   for (std::size_t j = 0; j < freqs.size(); ++j) {
     const double f = freqs[j], w = kTwoPi * f;
     const Eigen::MatrixXcd Hd = direct.receptance(f, forces, forces);
+    if (j == 0) Hd20 = Hd;
     const Eigen::MatrixXcd Hm = modal.at(f, t.probe, t.load);
     const double x = std::pow(f / o.max_frequency_Hz, 2), eps = w * beta, bound = (x + eps) / (1.0 - x);
     for (std::size_t q = 0; q < pairs.size(); ++q) {
@@ -169,7 +171,6 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
   }
   for (std::size_t q = 0; q < pairs.size(); ++q) out.measure(names[q] + "_worst_excess_over_bound", worst[q]);
   // The difference is the residual at every cut-off, and falls as the cut-off rises (20 Hz, vertical point).
-  const Eigen::MatrixXcd Hd20 = direct.receptance(freqs.front(), forces, forces);
   std::vector<double> difference_by_cut;
   harness::Table truncation{"truncation_694Hz", "Point receptances at the outer tread at 694 Hz against the cut-off (at rest, modal damping " +
                                                     harness::format_number(o.modal_damping) + "), and the static residual of the modes above it",

@@ -7,27 +7,11 @@ namespace railvv::contact {
 
 using geometry::Side;
 
-Eigen::Vector3d normal_into_rail(Side wheel, double gamma) {
-  const double sigma = geometry::side_sign(wheel);
-  return {0.0, sigma * std::sin(gamma), -std::cos(gamma)};
-}
-
-Eigen::Vector3d lateral_tangent(Side wheel, double gamma) {
-  const double sigma = geometry::side_sign(wheel);
-  return {0.0, std::cos(gamma), sigma * std::sin(gamma)};
-}
-
-Eigen::Vector3d normal_into_rail(Side wheel, const WheelContactGeometry& g, int i) {
-  const double sigma = geometry::side_sign(wheel);
-  return {0.0, sigma * g.sin_gamma[i], -g.cos_gamma[i]};
-}
-
-Eigen::Vector3d lateral_tangent(Side wheel, const WheelContactGeometry& g, int i) {
-  const double sigma = geometry::side_sign(wheel);
-  return {0.0, g.cos_gamma[i], sigma * g.sin_gamma[i]};
-}
-
 namespace {
+
+// The point's directions (the header comment) from sigma and its sin, cos of gamma.
+Eigen::Vector3d normal(double sigma, double sg, double cg) { return {0.0, sigma * sg, -cg}; }
+Eigen::Vector3d tangent(double sigma, double sg, double cg) { return {0.0, cg, sigma * sg}; }
 
 // A point's force on the wheel from its normal and creep forces (evaluate()'s last step), linear in
 // them: so also the change of the force from theirs.
@@ -36,6 +20,22 @@ Eigen::Vector3d on_wheel(double sigma, double sg, double cg, double normal_N, co
 }
 
 }  // namespace
+
+Eigen::Vector3d normal_into_rail(Side wheel, double gamma) {
+  return normal(geometry::side_sign(wheel), std::sin(gamma), std::cos(gamma));
+}
+
+Eigen::Vector3d lateral_tangent(Side wheel, double gamma) {
+  return tangent(geometry::side_sign(wheel), std::sin(gamma), std::cos(gamma));
+}
+
+Eigen::Vector3d normal_into_rail(Side wheel, const WheelContactGeometry& g, int i) {
+  return normal(geometry::side_sign(wheel), g.sin_gamma[i], g.cos_gamma[i]);
+}
+
+Eigen::Vector3d lateral_tangent(Side wheel, const WheelContactGeometry& g, int i) {
+  return tangent(geometry::side_sign(wheel), g.sin_gamma[i], g.cos_gamma[i]);
+}
 
 ContactForceModel::ContactForceModel(const ContactOptions& o)
     : shear_modulus_Pa_(o.shear_modulus_Pa()),

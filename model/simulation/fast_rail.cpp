@@ -37,19 +37,20 @@ double signed_rotation(const track::RailMode& m) {
 // One segment of a family's pairs (e^{i n theta} and the Bloch index contiguous with the pairs:
 // every pointer is at the segment's first pair, its wavenumber n and its p; k_n = k_first +
 // k_step j): the last load and its correction, the step with f_n held, the motion's sums at the
-// sampled x and the fold, pair by pair. Plain loops on restricted pointers in packets of kLanes
-// (the sums in kLanes partial sums), so that the compiler vectorises them for each target clone.
+// sampled x and the fold, pair by pair. Plain loops on restricted pointers over whole packets of
+// kLanes (the segments are padded; the sums in kLanes partial sums), so that the compiler
+// vectorises them for each target clone without a scalar tail.
 // In FastRail::Real (single precision; the header says why), the sums' partial sums too.
 // A pair (q_c, q_s) moves the displacement row by A (cos q_c + sin q_s) and the rotation row by
 // B (sin q_c - cos q_s) (RailPointSampler's c_r, s_r of a cosine and a sine mode), the slopes
 // follow with k; its members' generalised forces are A (l_d cos + G_c) + B l_r sin and
 // A (l_d sin + G_s) - B l_r cos, G the unfolded support force factors.
-constexpr int kLanes = 8;
 using Real = FastRail::Real;
+constexpr int kLanes = FastRail::kPacket;
 
 template <bool kRotation, bool kLoad, bool kCorrect, bool kAdvance, bool kSample>
 RAILVV_TEMPLATE_TARGET_CLONES void segment(
-    int len, const Real* __restrict qq, const Real* __restrict qv, const Real* __restrict vq, const Real* __restrict vv,
+    int packets, const Real* __restrict qq, const Real* __restrict qv, const Real* __restrict vq, const Real* __restrict vv,
     const Real* __restrict fq, const Real* __restrict fv, const Real* __restrict rq, const Real* __restrict rv,
     const Real* __restrict a_amp, const Real* __restrict b_amp, Real k_first, Real k_step, Real* __restrict qc, Real* __restrict qs,
     Real* __restrict vc, Real* __restrict vs, Real* __restrict fc, Real* __restrict fs, const Real* __restrict cos_now,
@@ -57,7 +58,7 @@ RAILVV_TEMPLATE_TARGET_CLONES void segment(
     const Real* __restrict gs, Real* __restrict fold_qc, Real* __restrict fold_qs, Real* __restrict fold_vc, Real* __restrict fold_vs,
     Real* __restrict tq_c, Real* __restrict tq_s, Real* __restrict tv_c, Real* __restrict tv_s, Real* __restrict uq_s,
     Real* __restrict uq_c, Real* __restrict uv_s, Real* __restrict uv_c, Real ld, Real lr, Real* __restrict sums) {
-  simd::for_each_in_packets<kLanes>(len, [&](int j, int l) RAILVV_ALWAYS_INLINE {
+  simd::for_each_in_packets<kLanes>(packets * kLanes, [&](int j, int l) RAILVV_ALWAYS_INLINE {
     Real q_c = qc[j], q_s = qs[j], v_c = vc[j], v_s = vs[j], f_c = fc[j], f_s = fs[j];
     if constexpr (kLoad) {
       const Real c = cos_load[j], s = sin_load[j];
@@ -129,18 +130,19 @@ RAILVV_TEMPLATE_TARGET_CLONES void segment(
 // t (N x 8, FastRail::transfer_'s layout) against the change of the support force factors
 // (cos, sin: the forces' unfolded factors less the last load's, rounded to Real), out: the
 // displacement row's displacement and rate, then the rotation row's. In kLanes partial sums.
+// t's columns are `stride` apart.
 template <bool kRotation>
-RAILVV_TEMPLATE_TARGET_CLONES void response_sums(int n, const Real* __restrict t, const double* __restrict new_c,
+RAILVV_TEMPLATE_TARGET_CLONES void response_sums(int n, int stride, const Real* __restrict t, const double* __restrict new_c,
                                                  const double* __restrict new_s, const double* __restrict old_c,
                                                  const double* __restrict old_s, double* __restrict out) {
   Real s[4][kLanes] = {};
   simd::for_each_in_packets<kLanes>(n, [&](int p, int l) RAILVV_ALWAYS_INLINE {
     const Real gc = Real(new_c[p] - old_c[p]), gs = Real(new_s[p] - old_s[p]);
-    s[0][l] += t[p] * gc + t[n + p] * gs;
-    s[1][l] += t[2 * n + p] * gc + t[3 * n + p] * gs;
+    s[0][l] += t[p] * gc + t[stride + p] * gs;
+    s[1][l] += t[2 * stride + p] * gc + t[3 * stride + p] * gs;
     if constexpr (kRotation) {
-      s[2][l] += t[4 * n + p] * gc + t[5 * n + p] * gs;
-      s[3][l] += t[6 * n + p] * gc + t[7 * n + p] * gs;
+      s[2][l] += t[4 * stride + p] * gc + t[5 * stride + p] * gs;
+      s[3][l] += t[6 * stride + p] * gc + t[7 * stride + p] * gs;
     }
   });
   for (int a = 0; a < 4; ++a) {
@@ -149,12 +151,12 @@ RAILVV_TEMPLATE_TARGET_CLONES void response_sums(int n, const Real* __restrict t
   }
 }
 
-using Segment = decltype(&segment<true, true, true, true, true>);
-using Grid = std::array<std::array<Segment, 2>, 2>;  // [advance][sample]
+using Kernel = decltype(&segment<true, true, true, true, true>);
+using Grid = std::array<std::array<Kernel, 2>, 2>;  // [advance][sample]
 template <bool kRotation, bool kLoad, bool kCorrect>
 constexpr Grid grid() {
-  return {std::array<Segment, 2>{segment<kRotation, kLoad, kCorrect, false, false>, segment<kRotation, kLoad, kCorrect, false, true>},
-          std::array<Segment, 2>{segment<kRotation, kLoad, kCorrect, true, false>, segment<kRotation, kLoad, kCorrect, true, true>}};
+  return {std::array<Kernel, 2>{segment<kRotation, kLoad, kCorrect, false, false>, segment<kRotation, kLoad, kCorrect, false, true>},
+          std::array<Kernel, 2>{segment<kRotation, kLoad, kCorrect, true, false>, segment<kRotation, kLoad, kCorrect, true, true>}};
 }
 
 }  // namespace
@@ -163,6 +165,7 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
     : modes_(rail.mode_count()),
       k1_(2.0 * std::numbers::pi / rail.length_m()),
       sleepers_(supports.sleepers()),
+      stride_(sleepers_ + kLanes - 1),
       supports_(&supports),
       oscillators_(rail_oscillators(rail, h)),
       sampler_(rail) {
@@ -196,37 +199,57 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
     const track::RailMode &a = mode_of(x), &b = mode_of(y);
     return std::tie(a.family, a.branch, a.n) < std::tie(b.family, b.branch, b.n);
   });
-  const int P = static_cast<int>(pairs.size());
+  // The sorted pairs into segments (a family branch's pairs split where p = n mod N wraps), each
+  // padded to whole packets: layout[i] is the pair at position i, -1 for padding.
+  const int N = sleepers_;
+  std::vector<int> layout;
+  for (int i = 0; i < static_cast<int>(pairs.size());) {
+    const track::RailMode& first = mode_of(pairs[i]);
+    Segment seg{static_cast<int>(layout.size()), 0, 0, first.n, first.n % N};
+    for (; i < static_cast<int>(pairs.size()) && seg.p0 + seg.real < N; ++i, ++seg.real) {
+      const track::RailMode& m = mode_of(pairs[i]);
+      if (m.family != first.family || m.branch != first.branch) break;
+      if (m.n != seg.n0 + seg.real) throw std::logic_error("FastRail: a family branch of the rail skips a wavenumber");
+      layout.push_back(i);
+    }
+    seg.count = (seg.real + kLanes - 1) / kLanes * kLanes;
+    layout.resize(seg.first + seg.count, -1);
+    segments_[track::index_of(first.family)].push_back(seg);
+  }
+  const int P = static_cast<int>(layout.size());
   for (Eigen::ArrayX<Real>* x : {&qq_, &qv_, &vq_, &vv_, &fq_, &fv_, &rq_, &rv_, &a_, &b_}) x->setZero(P);
+  members_.assign(P, Members{});
   for (int i = 0; i < P; ++i) {
-    const track::RailMode& m = mode_of(pairs[i]);
-    std::vector<Run>& family_runs = runs_[track::index_of(m.family)];
-    if (family_runs.empty() || mode_of(pairs[i - 1]).branch != m.branch) family_runs.push_back({i, 0, m.n});
-    Run& run = family_runs.back();
-    if (m.n != run.n0 + run.count) throw std::logic_error("FastRail: a family branch of the rail skips a wavenumber");
-    ++run.count;
-    const ExactOscillators::Coefficients e = oscillators_.coefficients(pairs[i].cosine >= 0 ? pairs[i].cosine : pairs[i].sine);
+    if (layout[i] < 0) continue;
+    const Members& pair = pairs[layout[i]];
+    const track::RailMode& m = mode_of(pair);
+    const ExactOscillators::Coefficients e = oscillators_.coefficients(pair.cosine >= 0 ? pair.cosine : pair.sine);
     qq_(i) = Real(e.qq), qv_(i) = Real(e.qv), vq_(i) = Real(e.vq), vv_(i) = Real(e.vv);
     fq_(i) = Real(e.fq), fv_(i) = Real(e.fv), rq_(i) = Real(e.rq), rv_(i) = Real(e.rv);
     // A pair's members share A and B. An absent member (n = 0 has one) must then move nothing and
     // take no load: the translation (cosine) has B = 0, the rotation (sine) A = 0, and sin(0) = 0.
     a_(i) = Real(m.displacement_amplitude);
     b_(i) = Real(signed_rotation(m));
-    if (pairs[i].cosine < 0 || pairs[i].sine < 0) {
-      if (m.n != 0 || (pairs[i].sine < 0 ? b_(i) : a_(i)) != 0.0f) {
+    if (pair.cosine < 0 || pair.sine < 0) {
+      if (m.n != 0 || (pair.sine < 0 ? b_(i) : a_(i)) != 0.0f) {
         throw std::logic_error("FastRail: a mode without its cos / sin partner would move the partner's coordinate");
       }
-    } else if (rail.mode(pairs[i].sine).displacement_amplitude != m.displacement_amplitude ||
-               signed_rotation(rail.mode(pairs[i].sine)) != signed_rotation(m)) {
+    } else if (rail.mode(pair.sine).displacement_amplitude != m.displacement_amplitude ||
+               signed_rotation(rail.mode(pair.sine)) != signed_rotation(m)) {
       throw std::logic_error("FastRail: a cos / sin pair differs in amplitude");
     }
+    members_[i] = pair;
   }
-  members_ = std::move(pairs);
   for (Eigen::ArrayX<Real>* x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
-  fold_.resize(sleepers_, 4);
-  fold_out_.resize(sleepers_, 4);
-  for (Eigen::ArrayXX<Real>& u : unfold_) u.setZero(sleepers_, 2);
-  for (Eigen::ArrayXX<Real>& t : transfer_) t.setZero(sleepers_, 8);
+  // The padding reads e^{i n theta} up to kLanes - 1 past the largest n, and the Bloch index
+  // arrays up to row N + kLanes - 2.
+  int max_n = 0;
+  for (int r = 0; r < modes_; ++r) max_n = std::max(max_n, rail.mode(r).n);
+  for (Eigen::ArrayX<Real>* x : {&cos_n_[0], &cos_n_[1], &sin_n_[0], &sin_n_[1]}) x->setZero(max_n + kLanes);
+  fold_.resize(stride_, 4);
+  fold_out_.resize(stride_, 4);
+  for (Eigen::ArrayXX<Real>& u : unfold_) u.setZero(stride_, 2);
+  for (Eigen::ArrayXX<Real>& t : transfer_) t.setZero(stride_, 8);
   for (Eigen::ArrayXXd& f : support_factors_) f.setZero(sleepers_, 2);
   for (Eigen::ArrayXXd& f : loaded_factors_) f.setZero(sleepers_, 2);
 }
@@ -249,7 +272,7 @@ void FastRail::support_response(track::AxisVector& displacement, track::AxisVect
     const Block& b = blocks_[f];
     const Eigen::ArrayXXd &now = support_factors_[f], &loaded = loaded_factors_[f];
     double sums[4];
-    (b.rotation_row >= 0 ? response_sums<true> : response_sums<false>)(sleepers_, transfer_[f].data(), now.col(0).data(),
+    (b.rotation_row >= 0 ? response_sums<true> : response_sums<false>)(sleepers_, stride_, transfer_[f].data(), now.col(0).data(),
                                                                          now.col(1).data(), loaded.col(0).data(),
                                                                          loaded.col(1).data(), sums);
     displacement(b.displacement_row) = sums[0];
@@ -283,12 +306,12 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
       std::array<Grid, 3>{grid<false, false, false>(), grid<false, true, false>(), grid<false, true, true>()},
       std::array<Grid, 3>{grid<true, false, false>(), grid<true, true, false>(), grid<true, true, true>()}};
   const int pending = pending_ == Pending::none ? 0 : pending_ == Pending::load ? 1 : 2;
-  const int N = sleepers_;
+  const int S = stride_;
   track::RailMotion m;
   for (int f = 0; f < 3; ++f) {
     const Block& b = blocks_[f];
     const bool rotation = b.rotation_row >= 0;
-    const Segment kernel = kSegments[rotation][pending][advance][sample];
+    const Kernel kernel = kSegments[rotation][pending][advance][sample];
     // Arrays a kernel does not read point at valid ones (an empty table has no
     // data; free_step() may run before any sample).
     const int now = sample ? sampled_ : std::max(loaded_, 0), at_load = pending > 0 ? loaded_ : std::max(sampled_, 0);
@@ -298,16 +321,13 @@ track::RailMotion FastRail::pass(bool advance, bool sample, Eigen::MatrixXd* U, 
     if (sample) fold_.setZero(), transfer_[f].setZero();
     Real sums[6 * kLanes] = {};
     Real* t = transfer_[f].data();
-    for (const Run& r : runs_[f]) {
-      for (int i = r.first; i < r.first + r.count;) {
-        const int n = r.n0 + (i - r.first), p = n % N, len = std::min(r.first + r.count - i, N - p);
-        kernel(len, qq_.data() + i, qv_.data() + i, vq_.data() + i, vv_.data() + i, fq_.data() + i, fv_.data() + i, rq_.data() + i,
-               rv_.data() + i, a_.data() + i, b_.data() + i, Real(k1_ * n), Real(k1_), qc_.data() + i, qs_.data() + i, vc_.data() + i,
-               vs_.data() + i, fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n, sin_load + n, unfold_[f].data() + p,
-               unfold_[f].data() + N + p, fold_.data() + p, fold_.data() + N + p, fold_.data() + 2 * N + p, fold_.data() + 3 * N + p, t + p,
-               t + N + p, t + 2 * N + p, t + 3 * N + p, t + 4 * N + p, t + 5 * N + p, t + 6 * N + p, t + 7 * N + p, ld, lr, sums);
-        i += len;
-      }
+    for (const Segment& g : segments_[f]) {
+      const int i = g.first, n = g.n0, p = g.p0;
+      kernel(g.count / kLanes, qq_.data() + i, qv_.data() + i, vq_.data() + i, vv_.data() + i, fq_.data() + i, fv_.data() + i, rq_.data() + i,
+             rv_.data() + i, a_.data() + i, b_.data() + i, Real(k1_ * n), Real(k1_), qc_.data() + i, qs_.data() + i, vc_.data() + i,
+             vs_.data() + i, fc_.data() + i, fs_.data() + i, cos_now + n, sin_now + n, cos_load + n, sin_load + n, unfold_[f].data() + p,
+             unfold_[f].data() + S + p, fold_.data() + p, fold_.data() + S + p, fold_.data() + 2 * S + p, fold_.data() + 3 * S + p, t + p,
+             t + S + p, t + 2 * S + p, t + 3 * S + p, t + 4 * S + p, t + 5 * S + p, t + 6 * S + p, t + 7 * S + p, ld, lr, sums);
     }
     if (!sample) continue;
     fold_out_ = fold_.cast<double>();
@@ -335,8 +355,8 @@ track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd& U,
   // Into the buffer the pending load does not use.
   sampled_ = pending_ != Pending::none ? 1 - loaded_ : 0;
   sampler_.wavenumber_trig(x_m, trig_);
-  cos_n_[sampled_] = trig_.cos_n.cast<Real>();
-  sin_n_[sampled_] = trig_.sin_n.cast<Real>();
+  cos_n_[sampled_].head(trig_.cos_n.size()) = trig_.cos_n.cast<Real>();
+  sin_n_[sampled_].head(trig_.sin_n.size()) = trig_.sin_n.cast<Real>();
   return pass(advance, true, &U, &V);
 }
 
@@ -346,7 +366,7 @@ void FastRail::load(const track::AxisVector& rail_load, bool correct) {
   if (!support_given_) throw std::logic_error("FastRail::load: no support_forces() since the last load");
   load_ = rail_load;
   for (int f = 0; f < 3; ++f) {
-    unfold_[f] = support_factors_[f].cast<Real>();
+    unfold_[f].topRows(sleepers_) = support_factors_[f].cast<Real>();
     loaded_factors_[f].swap(support_factors_[f]);  // support_forces() overwrites the other
   }
   support_given_ = false;

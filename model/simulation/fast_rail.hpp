@@ -50,6 +50,7 @@ namespace railvv::simulation {
 class FastRail {
  public:
   using Real = float;  // the pass's arithmetic and per-mode storage (the header says why)
+  static constexpr int kPacket = 8;  // the pass's packets of pairs: its kernels' lanes and partial sums
 
   // Throws std::logic_error when the rail's modes are not in CyclicRail's order (a wavenumber's
   // sine mode right after its cosine mode, every n from 0 up in each family branch). Keeps a
@@ -95,10 +96,13 @@ class FastRail {
   void free_step();
 
  private:
-  // One family branch's pairs, n = n0, n0 + 1, ... contiguous, so that e^{i n theta} and the Bloch
-  // index p = n mod N run contiguously with the pairs (no gather, packets of four).
-  struct Run {
-    int first = 0, count = 0, n0 = 0;
+  // A family branch's pairs of one span of Bloch indices: n = n0, n0 + 1, ... and p = p0, p0 + 1,
+  // ... < N contiguous with the pairs (no gather). Padded to whole packets (count, a multiple of
+  // kPacket; real, the pairs that are modes) with pairs of zero coefficients and amplitudes, which
+  // move, load and sum nothing: a segment of N = 70 pairs in packets of 8 left 6 to a scalar tail
+  // that cost nearly as much as the 64 before it.
+  struct Segment {
+    int first = 0, count = 0, real = 0, n0 = 0, p0 = 0;
   };
   struct Block {  // one family's rows
     int displacement_row = 0, rotation_row = -1;  // RailAxis rows; -1: none (torsion)
@@ -111,30 +115,33 @@ class FastRail {
   int modes_;
   double k1_;  // k of n = 1: k_n = n k1
   int sleepers_;
+  int stride_;  // rows of the arrays by Bloch index: sleepers_ + kPacket - 1
   const track::BlochSupports* supports_;
   ExactOscillators oscillators_;
   track::RailPointSampler sampler_;
   // e^{i n theta} at the last sample's x (cos_n_, sin_n_[sampled_]) and at the pending load's
-  // ([loaded_]); -1: none yet. trig_ is the sampler's output in double.
+  // ([loaded_]); -1: none yet; kPacket - 1 zeros past the largest n for the last segments'
+  // padding. trig_ is the sampler's output in double.
   track::RailPointSampler::Trig trig_;
   std::array<Eigen::ArrayX<Real>, 2> cos_n_, sin_n_;
   int sampled_ = -1, loaded_ = -1;
   std::array<Eigen::Matrix<double, 5, 5>, 2> compliance_;
   std::array<Block, 3> blocks_;
-  std::array<std::vector<Run>, 3> runs_;  // by family
-  std::vector<Members> members_;
-  // Per pair, structure of arrays in run order: the step (ExactOscillators' coefficients), the
+  std::array<std::vector<Segment>, 3> segments_;  // by family
+  std::vector<Members> members_;                   // -1, -1: a segment's padding
+  // Per pair, structure of arrays in segment order: the step (ExactOscillators' coefficients), the
   // members' amplitude A (displacement, also the fold's weight) and signed B (rotation).
   Eigen::ArrayX<Real> qq_, qv_, vq_, vv_, fq_, fv_, rq_, rv_, a_, b_;
   // Per pair: coordinates, rates and generalised forces f_n of the cos and the sin member.
   Eigen::ArrayX<Real> qc_, qs_, vc_, vs_, fc_, fs_;
-  // By Bloch index (N rows): the fold's sums (A q_c, A q_s, A v_c, A v_s) of the pass (and in
+  // By Bloch index (N rows, then the padded segments' kPacket - 1 rows that only they touch:
+  // stride_ rows in all): the fold's sums (A q_c, A q_s, A v_c, A v_s) of the pass (and in
   // double for BlochSupports::fold_row), and per family the last load's unfolded support force
   // factors (cos, sin).
   Eigen::ArrayXX<Real> fold_;
   Eigen::ArrayXXd fold_out_;
   std::array<Eigen::ArrayXX<Real>, 3> unfold_;
-  // Per family, by Bloch index (N x 8): the sample's transfer sums, sum over the p's pairs of
+  // Per family, by Bloch index (stride_ x 8): the sample's transfer sums, sum over the p's pairs of
   // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row).
   std::array<Eigen::ArrayXX<Real>, 3> transfer_;
   // Per family, by Bloch index (N x 2: cos, sin): BlochSupports::unfold_row's factors of the

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "model/io/atomic_file.hpp"
+#include "reports/line_envelope.hpp"
 
 namespace railvv::reports {
 
@@ -56,8 +57,10 @@ const char* style_of(harness::Series::Style s) {
   return "lines";
 }
 
-void draw(const harness::Figure& figure, const std::string& terminal,
-          const std::filesystem::path& file) {
+// Draws into `file`; line series denser than the figure's `width_px` columns through
+// line_envelope(). The data go to gnuplot in binary: it reads inline text data from its pipe a
+// byte per system call (100 000 points in 10 s, in binary 0.7 s).
+void draw(const harness::Figure& figure, const std::string& terminal, int width_px, const std::filesystem::path& file) {
   std::ostringstream script;
   script << "set terminal " << terminal << "\n"
          << "set output " << quoted(file.string()) << "\n"
@@ -74,10 +77,13 @@ void draw(const harness::Figure& figure, const std::string& terminal,
   using Columns = std::tuple<std::vector<double>, std::vector<double>, std::vector<double>>;
   std::vector<Columns> data;
   std::vector<std::string> clauses;
+  auto inline_binary = [](const Columns& c) {
+    return "'-' binary format='%float64%float64%float64' record=(" + std::to_string(std::get<0>(c).size()) + ")";
+  };
   for (const auto& b : figure.bands) {
     auto cols = drawable(b.x, b.lower, b.upper, figure.axes);
     if (std::get<0>(cols).empty()) continue;
-    clauses.push_back("'-' using 1:2:3 with filledcurves fs transparent solid 0.25 noborder title " +
+    clauses.push_back(inline_binary(cols) + " using 1:2:3 with filledcurves fs transparent solid 0.25 noborder title " +
                       quoted(b.label));
     data.push_back(std::move(cols));
   }
@@ -85,7 +91,13 @@ void draw(const harness::Figure& figure, const std::string& terminal,
     auto cols = drawable(s.x, s.y, {}, figure.axes);
     if (std::get<0>(cols).empty()) continue;
     const bool dropped = std::get<0>(cols).size() < std::min(s.x.size(), s.y.size());
-    clauses.push_back(std::string("'-' using 1:2 with ") + style_of(s.style) + " title " +
+    if (s.style == harness::Series::Style::lines) {
+      Polyline drawn = line_envelope(std::get<0>(cols), std::get<1>(cols), width_px, log_x(figure.axes));
+      std::get<2>(cols) = drawn.y;  // the third column is not plotted for a series
+      std::get<0>(cols) = std::move(drawn.x);
+      std::get<1>(cols) = std::move(drawn.y);
+    }
+    clauses.push_back(inline_binary(cols) + " using 1:2 with " + style_of(s.style) + " title " +
                       quoted(s.label + (dropped ? " (non-drawable points omitted)" : "")));
     data.push_back(std::move(cols));
   }
@@ -100,7 +112,7 @@ void draw(const harness::Figure& figure, const std::string& terminal,
 
   Gnuplot gp("gnuplot 2>/dev/null");
   gp << script.str();
-  for (const auto& cols : data) gp.send1d(std::make_tuple(std::get<0>(cols), std::get<1>(cols), std::get<2>(cols)));
+  for (const auto& cols : data) gp.sendBinary1d(std::make_tuple(std::get<0>(cols), std::get<1>(cols), std::get<2>(cols)));
   gp << "unset output\n";
 }
 
@@ -114,9 +126,9 @@ std::vector<std::filesystem::path> plot_figure(const harness::Figure& figure,
   io::AtomicFile png(out_dir / (figure.name + ".png"), std::ios::binary);
   io::AtomicFile svg(out_dir / (figure.name + ".svg"), std::ios::binary);
   const std::string font = " font \"Sans," + std::to_string(o.font_size_pt) + "\"";
-  draw(figure, "pngcairo size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + font,
+  draw(figure, "pngcairo size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + font, o.width_px,
        png.temporary());
-  draw(figure, "svg size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + " dynamic" + font,
+  draw(figure, "svg size " + std::to_string(o.width_px) + "," + std::to_string(o.height_px) + " dynamic" + font, o.width_px,
        svg.temporary());
   for (io::AtomicFile* f : {&png, &svg}) {
     if (std::filesystem::file_size(f->temporary()) == 0) {

@@ -3,6 +3,7 @@
 
 #include "tests/support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -19,6 +20,7 @@
 #include <nlohmann/json.hpp>
 #include "references/check_table.hpp"
 #include "bench/number_format.hpp"
+#include "reports/line_envelope.hpp"
 #include "reports/regression.hpp"
 #include "reports/report.hpp"
 #include "tests/support.hpp"
@@ -433,6 +435,75 @@ BOOST_AUTO_TEST_CASE(one_job_and_two_jobs_measure_bit_for_bit_the_same) {
       BOOST_TEST(value.dump() == two.at(what).dump());  // the shortest text that reads back to the same double
     }
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(figures)
+
+// A long signal drawn through line_envelope: each of the 2 * columns equal x bins must keep its
+// own lowest and highest value (a thinning that averaged, or kept every k-th point, would lose
+// the narrow spikes planted here), its first and last point, and nothing not in the data.
+BOOST_AUTO_TEST_CASE(a_long_line_keeps_every_bins_extremes) {
+  const int columns = 100, bins = 2 * columns;
+  const std::size_t n = 200003;
+  std::vector<double> x(n), y(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = 1e-5 * double(i);
+    y[i] = std::sin(40.0 * x[i]) + 0.1 * std::sin(1.7e4 * x[i]) + (i % 997 == 0 ? 5.0 * std::cos(double(i)) : 0.0);
+  }
+  const reports::Polyline drawn = reports::line_envelope(x, y, columns, false);
+  BOOST_TEST(drawn.x.size() == drawn.y.size());
+  BOOST_TEST(drawn.x.size() <= std::size_t(4 * bins));
+  BOOST_TEST(drawn.x.size() >= std::size_t(2 * bins));
+  BOOST_TEST(drawn.x.front() == x.front());
+  BOOST_TEST(drawn.x.back() == x.back());
+  BOOST_TEST(std::is_sorted(drawn.x.begin(), drawn.x.end()));
+  const double span = x.back() - x.front();
+  auto bin_of = [&](double v) { return std::min(bins - 1, int((v - x.front()) / span * bins)); };
+  std::vector<double> low(bins, 1e300), high(bins, -1e300), drawn_low(bins, 1e300), drawn_high(bins, -1e300);
+  for (std::size_t i = 0; i < n; ++i) {
+    low[bin_of(x[i])] = std::min(low[bin_of(x[i])], y[i]);
+    high[bin_of(x[i])] = std::max(high[bin_of(x[i])], y[i]);
+  }
+  for (std::size_t k = 0; k < drawn.x.size(); ++k) {
+    const auto i = std::size_t(std::llround(drawn.x[k] / 1e-5));
+    BOOST_TEST_REQUIRE(i < n);
+    BOOST_TEST(drawn.y[k] == y[i]);  // a sample of the data, not a new value
+    drawn_low[bin_of(drawn.x[k])] = std::min(drawn_low[bin_of(drawn.x[k])], drawn.y[k]);
+    drawn_high[bin_of(drawn.x[k])] = std::max(drawn_high[bin_of(drawn.x[k])], drawn.y[k]);
+  }
+  for (int b = 0; b < bins; ++b) {
+    BOOST_TEST(drawn_low[b] == low[b]);
+    BOOST_TEST(drawn_high[b] == high[b]);
+  }
+}
+
+// On a log axis the bins are equal in log10 x: a log-spaced spectrum of 100 000 points keeps the
+// peak of its lowest decade (a linear binning would merge the whole decade into one bin's 4 points).
+BOOST_AUTO_TEST_CASE(a_log_axis_bins_in_decades) {
+  const std::size_t n = 100000;
+  std::vector<double> f(n), a(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    f[i] = std::pow(10.0, 1.0 + 3.0 * double(i) / double(n - 1));  // 10 Hz .. 10 kHz
+    a[i] = 1.0 / f[i] + (i == 1234 ? 1.0 : 0.0);
+  }
+  const reports::Polyline drawn = reports::line_envelope(f, a, 50, true);
+  BOOST_TEST(drawn.x.size() <= std::size_t(4 * 100));
+  const std::size_t in_first_decade = std::count_if(drawn.x.begin(), drawn.x.end(), [](double v) { return v < 100.0; });
+  BOOST_TEST(in_first_decade >= std::size_t(2 * 100 / 3));
+  BOOST_TEST((std::find(drawn.x.begin(), drawn.x.end(), f[1234]) != drawn.x.end()));
+}
+
+BOOST_AUTO_TEST_CASE(short_or_unordered_series_are_drawn_whole) {
+  std::vector<double> x(800), y(800);
+  for (std::size_t i = 0; i < x.size(); ++i) x[i] = double(i), y[i] = std::sin(double(i));
+  BOOST_TEST(reports::line_envelope(x, y, 100, false).x.size() == x.size());  // at most 8 points per column
+  std::vector<double> loop_x(10000), loop_y(10000);
+  for (std::size_t i = 0; i < loop_x.size(); ++i) loop_x[i] = std::cos(1e-3 * double(i)), loop_y[i] = std::sin(1e-3 * double(i));
+  BOOST_TEST(reports::line_envelope(loop_x, loop_y, 100, false).x.size() == loop_x.size());  // x goes back: not a signal
+  BOOST_TEST(test::error_of([&] { reports::line_envelope(x, {1.0}, 100, false); }).find("800 x values for 1 y values") !=
+             std::string::npos);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,10 +1,12 @@
 #include "model/simulation/signals.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "model/io/atomic_file.hpp"
 #include "model/parsing/parse_number.hpp"
@@ -64,14 +66,29 @@ void Signals::write_csv(const std::filesystem::path& file) const {
   if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
   io::AtomicFile csv(file);
   std::ostream& out = csv.stream();
-  out.precision(10);
   out << "t_s";
   for (const auto& name : order_) out << "," << name;
   out << "\n";
+  // Ten significant digits, as printf's %.10g (std::to_chars' general format at a precision is
+  // that by definition); a row formatted in a buffer and the channels looked up once, so that a
+  // long run's file (10^5..10^6 rows of 28 channels) writes in a fraction of its stream formatting.
+  std::vector<const std::vector<double>*> columns;
+  for (const auto& name : order_) columns.push_back(&channels_.at(name));
+  std::string row;
+  char number[32];
+  auto append = [&](double v) {
+    const std::to_chars_result r = std::to_chars(number, number + sizeof number, v, std::chars_format::general, 10);
+    row.append(number, r.ptr);
+  };
   for (std::size_t i = 0; i < time_s_.size(); ++i) {
-    out << time_s_[i];
-    for (const auto& name : order_) out << "," << channels_.at(name)[i];
-    out << "\n";
+    row.clear();
+    append(time_s_[i]);
+    for (const std::vector<double>* c : columns) {
+      row += ',';
+      append((*c)[i]);
+    }
+    row += '\n';
+    out.write(row.data(), static_cast<std::streamsize>(row.size()));
   }
   csv.commit();
 }

@@ -354,9 +354,7 @@ track::RailMotion FastRail::sample(double x_m, bool advance, Eigen::MatrixXd& U,
   if (!advance && pending_ != Pending::none) throw std::logic_error("FastRail::sample: a load is pending and the step is not advanced");
   // Into the buffer the pending load does not use.
   sampled_ = pending_ != Pending::none ? 1 - loaded_ : 0;
-  sampler_.wavenumber_trig(x_m, trig_);
-  cos_n_[sampled_].head(trig_.cos_n.size()) = trig_.cos_n.cast<Real>();
-  sin_n_[sampled_].head(trig_.sin_n.size()) = trig_.sin_n.cast<Real>();
+  sampler_.wavenumber_trig(x_m, trig_, cos_n_[sampled_].data(), sin_n_[sampled_].data());
   return pass(advance, true, &U, &V);
 }
 

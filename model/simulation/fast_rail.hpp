@@ -121,7 +121,7 @@ class FastRail {
   track::RailPointSampler sampler_;
   // e^{i n theta} at the last sample's x (cos_n_, sin_n_[sampled_]) and at the pending load's
   // ([loaded_]); -1: none yet; kPacket - 1 zeros past the largest n for the last segments'
-  // padding. trig_ is the sampler's output in double.
+  // padding. trig_ is the sampler's scratch (its tabulated factors).
   track::RailPointSampler::Trig trig_;
   std::array<Eigen::ArrayX<Real>, 2> cos_n_, sin_n_;
   int sampled_ = -1, loaded_ = -1;

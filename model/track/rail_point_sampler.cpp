@@ -54,7 +54,7 @@ void RailPointSampler::evaluate(double x, Trig& out) const {
   }
 }
 
-void RailPointSampler::wavenumber_trig(double x, Trig& out) const {
+void RailPointSampler::factors(double x, Trig& out) const {
   const double theta = two_pi_over_L_ * x;
   const int coarse_count = max_n_ / kBlock + 1;
   out.fine_cos.resize(kBlock);
@@ -70,18 +70,34 @@ void RailPointSampler::wavenumber_trig(double x, Trig& out) const {
     out.coarse_cos(a) = e.real();
     out.coarse_sin(a) = e.imag();
   }
-  // e^{i n theta} for every n once (modes share n: cos / sin pairs, two bending branches).
-  out.cos_n.resize(max_n_ + 1);
-  out.sin_n.resize(max_n_ + 1);
+}
+
+template <class Real>
+void RailPointSampler::products(const Trig& f, Real* cos_n, Real* sin_n) const {
+  // e^{i n theta} for every n once (modes share n: cos / sin pairs, two bending branches), in
+  // double and then rounded to Real.
+  const int coarse_count = static_cast<int>(f.coarse_cos.size());
   for (int a = 0; a < coarse_count; ++a) {
-    const double ca = out.coarse_cos(a), sa = out.coarse_sin(a);
+    const double ca = f.coarse_cos(a), sa = f.coarse_sin(a);
     const int first = kBlock * a, count = std::min(kBlock, max_n_ + 1 - first);
     for (int b = 0; b < count; ++b) {
-      const double cb = out.fine_cos(b), sb = out.fine_sin(b);
-      out.cos_n(first + b) = ca * cb - sa * sb;
-      out.sin_n(first + b) = sa * cb + ca * sb;
+      const double cb = f.fine_cos(b), sb = f.fine_sin(b);
+      cos_n[first + b] = Real(ca * cb - sa * sb);
+      sin_n[first + b] = Real(sa * cb + ca * sb);
     }
   }
+}
+
+void RailPointSampler::wavenumber_trig(double x, Trig& out) const {
+  factors(x, out);
+  out.cos_n.resize(max_n_ + 1);
+  out.sin_n.resize(max_n_ + 1);
+  products(out, out.cos_n.data(), out.sin_n.data());
+}
+
+void RailPointSampler::wavenumber_trig(double x, Trig& scratch, float* cos_n, float* sin_n) const {
+  factors(x, scratch);
+  products(scratch, cos_n, sin_n);
 }
 
 Eigen::Matrix<double, 5, 5> RailPointSampler::axis_compliance(const Trig& at, const Eigen::ArrayXd& gain) const {

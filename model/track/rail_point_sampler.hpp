@@ -42,6 +42,11 @@ class RailPointSampler {
   // The part of evaluate() per wavenumber only: out.cos_n, out.sin_n = cos, sin(2 pi n x / L) for
   // n = 0 up to the rail's highest (for kernels that pair a wavenumber's cos and sin modes).
   void wavenumber_trig(double x, Trig& out) const;
+  // The same cos, sin(2 pi n x / L), rounded to float, into cos_n[n], sin_n[n] for n = 0 up to
+  // the rail's highest (that many plus one entries each), in place of out.cos_n, out.sin_n: for
+  // FastRail's single-precision pass, which would otherwise round them in a second pass. `scratch`
+  // holds the tabulated factors.
+  void wavenumber_trig(double x, Trig& scratch, float* cos_n, float* sin_n) const;
   // The axis's response at x to a unit load on the axis at x when mode r responds by gain(r) per
   // unit generalised force (the exact step's ramp coefficients give the step's point compliance).
   Eigen::Matrix<double, 5, 5> axis_compliance(const Trig& at, const Eigen::ArrayXd& gain) const;
@@ -51,6 +56,10 @@ class RailPointSampler {
     int first = 0, count = 0;
     int displacement_row = 0, rotation_row = -1;  // RailAxis rows; -1: none (torsion)
   };
+  // Trig's coarse and fine factors at x, and their products into cos_n, sin_n (max_n_ + 1 each).
+  void factors(double x, Trig& out) const;
+  template <class Real>
+  void products(const Trig& factors, Real* cos_n, Real* sin_n) const;
   double two_pi_over_L_;
   int max_n_ = 0;
   Eigen::ArrayXi n_;

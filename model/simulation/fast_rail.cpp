@@ -127,16 +127,17 @@ RAILVV_TEMPLATE_TARGET_CLONES void segment(
 }
 
 // support_response()'s sums for one family, in one pass over the Bloch indices: the transfer sums
-// t (N x 8, FastRail::transfer_'s layout) against the change of the support force factors
+// t (stride x 8, FastRail::transfer_'s layout) against the change of the support force factors
 // (cos, sin: the forces' unfolded factors less the last load's, rounded to Real), out: the
-// displacement row's displacement and rate, then the rotation row's. In kLanes partial sums.
-// t's columns are `stride` apart.
+// displacement row's displacement and rate, then the rotation row's. In kLanes partial sums, over
+// whole packets of Bloch indices (the rows past N are zero in t and the factors); t's columns
+// and the factors' are `stride` apart.
 template <bool kRotation>
-RAILVV_TEMPLATE_TARGET_CLONES void response_sums(int n, int stride, const Real* __restrict t, const double* __restrict new_c,
+RAILVV_TEMPLATE_TARGET_CLONES void response_sums(int packets, int stride, const Real* __restrict t, const double* __restrict new_c,
                                                  const double* __restrict new_s, const double* __restrict old_c,
                                                  const double* __restrict old_s, double* __restrict out) {
   Real s[4][kLanes] = {};
-  simd::for_each_in_packets<kLanes>(n, [&](int p, int l) RAILVV_ALWAYS_INLINE {
+  simd::for_each_in_packets<kLanes>(packets * kLanes, [&](int p, int l) RAILVV_ALWAYS_INLINE {
     const Real gc = Real(new_c[p] - old_c[p]), gs = Real(new_s[p] - old_s[p]);
     s[0][l] += t[p] * gc + t[stride + p] * gs;
     s[1][l] += t[2 * stride + p] * gc + t[3 * stride + p] * gs;
@@ -205,6 +206,11 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   std::vector<int> layout;
   for (int i = 0; i < static_cast<int>(pairs.size());) {
     const track::RailMode& first = mode_of(pairs[i]);
+    // A segment that goes on its branch after a wrap of p starts at the next wavenumber.
+    if (i > 0 && mode_of(pairs[i - 1]).family == first.family && mode_of(pairs[i - 1]).branch == first.branch &&
+        mode_of(pairs[i - 1]).n + 1 != first.n) {
+      throw std::logic_error("FastRail: a family branch of the rail skips a wavenumber");
+    }
     Segment seg{static_cast<int>(layout.size()), 0, 0, first.n, first.n % N};
     for (; i < static_cast<int>(pairs.size()) && seg.p0 + seg.real < N; ++i, ++seg.real) {
       const track::RailMode& m = mode_of(pairs[i]);
@@ -250,8 +256,8 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   fold_out_.resize(stride_, 4);
   for (Eigen::ArrayXX<Real>& u : unfold_) u.setZero(stride_, 2);
   for (Eigen::ArrayXX<Real>& t : transfer_) t.setZero(stride_, 8);
-  for (Eigen::ArrayXXd& f : support_factors_) f.setZero(sleepers_, 2);
-  for (Eigen::ArrayXXd& f : loaded_factors_) f.setZero(sleepers_, 2);
+  for (Eigen::ArrayXXd& f : support_factors_) f.setZero(stride_, 2);
+  for (Eigen::ArrayXXd& f : loaded_factors_) f.setZero(stride_, 2);
 }
 
 void FastRail::support_forces(const Eigen::MatrixXd& F) {
@@ -268,11 +274,12 @@ void FastRail::support_response(track::AxisVector& displacement, track::AxisVect
   }
   displacement.setZero();
   rate.setZero();
+  const int packets = (sleepers_ + kLanes - 1) / kLanes;  // the zero rows past N complete the last
   for (int f = 0; f < 3; ++f) {
     const Block& b = blocks_[f];
     const Eigen::ArrayXXd &now = support_factors_[f], &loaded = loaded_factors_[f];
     double sums[4];
-    (b.rotation_row >= 0 ? response_sums<true> : response_sums<false>)(sleepers_, stride_, transfer_[f].data(), now.col(0).data(),
+    (b.rotation_row >= 0 ? response_sums<true> : response_sums<false>)(packets, stride_, transfer_[f].data(), now.col(0).data(),
                                                                          now.col(1).data(), loaded.col(0).data(),
                                                                          loaded.col(1).data(), sums);
     displacement(b.displacement_row) = sums[0];
@@ -364,7 +371,7 @@ void FastRail::load(const track::AxisVector& rail_load, bool correct) {
   if (!support_given_) throw std::logic_error("FastRail::load: no support_forces() since the last load");
   load_ = rail_load;
   for (int f = 0; f < 3; ++f) {
-    unfold_[f].topRows(sleepers_) = support_factors_[f].cast<Real>();
+    unfold_[f] = support_factors_[f].cast<Real>();
     loaded_factors_[f].swap(support_factors_[f]);  // support_forces() overwrites the other
   }
   support_given_ = false;

@@ -144,8 +144,8 @@ class FastRail {
   // Per family, by Bloch index (stride_ x 8): the sample's transfer sums, sum over the p's pairs of
   // r A^2 (cos, sin) for r = rq, rv (displacement row), r A B (sin, -cos) (rotation row).
   std::array<Eigen::ArrayXX<Real>, 3> transfer_;
-  // Per family, by Bloch index (N x 2: cos, sin): BlochSupports::unfold_row's factors of the
-  // forces given to support_forces() and of the last load's, in double. support_given_:
+  // Per family, by Bloch index (stride_ x 2: cos, sin; zero past N): BlochSupports::unfold_row's
+  // factors of the forces given to support_forces() and of the last load's, in double. support_given_:
   // support_forces() came since the last load.
   std::array<Eigen::ArrayXXd, 3> support_factors_, loaded_factors_;
   bool support_given_ = false;

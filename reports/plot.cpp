@@ -59,7 +59,7 @@ const char* style_of(harness::Series::Style s) {
 
 // Draws into `file`; line series denser than the figure's `width_px` columns through
 // line_envelope(). The data go to gnuplot in binary: it reads inline text data from its pipe a
-// byte per system call (100 000 points in 10 s, in binary 0.7 s).
+// byte per system call.
 void draw(const harness::Figure& figure, const std::string& terminal, int width_px, const std::filesystem::path& file) {
   std::ostringstream script;
   script << "set terminal " << terminal << "\n"

@@ -249,9 +249,7 @@ FastRail::FastRail(const track::CyclicRail& rail, track::Side side, const track:
   for (Eigen::ArrayX<Real>* x : {&qc_, &qs_, &vc_, &vs_, &fc_, &fs_}) x->setZero(P);
   // The padding reads e^{i n theta} up to kLanes - 1 past the largest n, and the Bloch index
   // arrays up to row N + kLanes - 2.
-  int max_n = 0;
-  for (int r = 0; r < modes_; ++r) max_n = std::max(max_n, rail.mode(r).n);
-  for (Eigen::ArrayX<Real>* x : {&cos_n_[0], &cos_n_[1], &sin_n_[0], &sin_n_[1]}) x->setZero(max_n + kLanes);
+  for (Eigen::ArrayX<Real>* x : {&cos_n_[0], &cos_n_[1], &sin_n_[0], &sin_n_[1]}) x->setZero(sampler_.max_wavenumber() + kLanes);
   fold_.resize(stride_, 4);
   fold_out_.resize(stride_, 4);
   for (Eigen::ArrayXX<Real>& u : unfold_) u.setZero(stride_, 2);

@@ -99,8 +99,8 @@ class FastRail {
   // A family branch's pairs of one span of Bloch indices: n = n0, n0 + 1, ... and p = p0, p0 + 1,
   // ... < N contiguous with the pairs (no gather). Padded to whole packets (count, a multiple of
   // kPacket; real, the pairs that are modes) with pairs of zero coefficients and amplitudes, which
-  // move, load and sum nothing: a segment of N = 70 pairs in packets of 8 left 6 to a scalar tail
-  // that cost nearly as much as the 64 before it.
+  // move, load and sum nothing, so that the kernels run no scalar tail (a segment of N = 70 pairs
+  // in packets of 8 left 6 to one).
   struct Segment {
     int first = 0, count = 0, real = 0, n0 = 0, p0 = 0;
   };

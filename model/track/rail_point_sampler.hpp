@@ -38,6 +38,7 @@ class RailPointSampler {
   explicit RailPointSampler(const CyclicRail& rail);
 
   int mode_count() const { return static_cast<int>(n_.size()); }
+  int max_wavenumber() const { return max_n_; }  // the highest n of the rail's modes
   void evaluate(double x, Trig& out) const;
   // The part of evaluate() per wavenumber only: out.cos_n, out.sin_n = cos, sin(2 pi n x / L) for
   // n = 0 up to the rail's highest (for kernels that pair a wavenumber's cos and sin modes).

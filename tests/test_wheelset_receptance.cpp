@@ -182,6 +182,34 @@ BOOST_AUTO_TEST_CASE(low_frequency_limit_is_the_rigid_body_plus_the_static_flexi
   BOOST_TEST(std::abs(H(0, 1) - H(1, 0)) <= 1e-6 * H.cwiseAbs().maxCoeff());
 }
 
+BOOST_AUTO_TEST_CASE(split_damping_and_the_complex_factorisation_give_one_solution) {
+  // The default route factorises K - w^2 M and iterates the damping; the other factorises the
+  // complex matrix. Below the first elastic mode the split route holds alone and agrees with the
+  // complex one to rounding; at that mode's frequency K - w^2 M is singular, the splitting cannot
+  // contract, and the solve must fall back (counted) and still agree.
+  const WheelsetModel& ws = coarse_model();
+  const ModalBasis& b = ws.basis();
+  const double f_mode = b.first_elastic_Hz();
+  const double beta = 2.0 * 0.02 / (kTwoPi * f_mode);  // 2 % damping at that mode
+  using Route = verification::DirectHarmonicSolve::Route;
+  verification::DirectHarmonicSolve split(b.mesh, b.material, b.highest_harmonic, beta);
+  verification::DirectHarmonicSolve complex(b.mesh, b.material, b.highest_harmonic, beta, Route::complex_factorisation);
+  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const std::vector<verification::MeridianForce> forces = {{p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitZ()},
+                                                           {p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitY()}};
+  auto agree = [](const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& c) {
+    return (a - c).cwiseAbs().maxCoeff() <= 1e-9 * c.cwiseAbs().maxCoeff();
+  };
+  const Eigen::MatrixXcd below = split.receptance(0.5 * f_mode, forces, forces);
+  BOOST_TEST(split.complex_factorisations() == 0);
+  BOOST_TEST(agree(below, complex.receptance(0.5 * f_mode, forces, forces)));
+  const Eigen::MatrixXcd at = split.receptance(f_mode, forces, forces);
+  BOOST_TEST(split.complex_factorisations() >= 1);
+  BOOST_TEST(split.complex_factorisations() < b.highest_harmonic + 1);  // the mode's harmonic, not all
+  BOOST_TEST(agree(at, complex.receptance(f_mode, forces, forces)));
+  BOOST_TEST(complex.complex_factorisations() == 2 * (b.highest_harmonic + 1));
+}
+
 BOOST_AUTO_TEST_CASE(static_flexibility_holds_more_than_the_kept_modes) {
   // The elastic static flexibility is sum_i phi phi / omega_i^2 over every FE mode: symmetric,
   // positive, and larger than the part of the kept modes (the dropped modes add positive terms).

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <numbers>
 #include <stdexcept>
 
@@ -19,6 +21,21 @@ using SpMat = Eigen::SparseMatrix<double>;
 using cd = std::complex<double>;
 
 int sets_of(int n) { return n == 0 ? 1 : 2; }
+
+// The splitting's sweeps (at most kMaxSweeps) run until an update is below kConverged of the
+// solution, or while each is below kContractionLimit of the one before. When one is not, the
+// update is either at rounding, below kRounding of the solution (the sweeps stall at 1e-15 to
+// 3e-13 at the receptance case's frequencies), or it is not contracting (a factor of 0.5 or more
+// leaves an update of that order of the solution): then the complex matrix is factorised. The
+// result is taken only if the residual of the damped equations is within kResidual of the size of
+// their terms: both this solve and the complex factorisation leave up to 8e-10 at 20 Hz (the
+// rigid modes make K - w^2 M nearly singular there and the residual's own sum cancels), 3e-14
+// away from it; an unpivoted LDL^T that broke down leaves orders more.
+constexpr int kMaxSweeps = 60;
+constexpr double kConverged = 1e-15;
+constexpr double kRounding = 1e-9;
+constexpr double kResidual = 1e-7;
+constexpr double kContractionLimit = 0.5;
 
 // The reduced column of each full dof that T maps one to one (T(row, col) = 1), -1 for the others.
 std::vector<int> reduced_column_of(const SpMat& T) {
@@ -65,8 +82,8 @@ SpMat selection_without(int size, const std::array<int, 2>& drop) {
 }  // namespace
 
 DirectHarmonicSolve::DirectHarmonicSolve(const wheelset::SectionMesh& mesh, const wheelset::Material& material,
-                                         int highest_harmonic, double stiffness_damping_s)
-    : mesh_(mesh), beta_(stiffness_damping_s) {
+                                         int highest_harmonic, double stiffness_damping_s, Route route)
+    : mesh_(mesh), beta_(stiffness_damping_s), route_(route) {
   for (int n = 0; n <= highest_harmonic; ++n) {
     const wheelset::HarmonicMatrices full = wheelset::harmonic_matrices(mesh, material, n);
     Harmonic h;
@@ -74,8 +91,8 @@ DirectHarmonicSolve::DirectHarmonicSolve(const wheelset::SectionMesh& mesh, cons
     h.K = h.T.transpose() * full.K * h.T;
     h.M = h.T.transpose() * full.M * h.T;
     // K and M share one pattern (the element connectivity), so every frequency's matrix has it too.
-    h.lu = std::make_unique<Harmonic::LU>();
-    h.lu->analyzePattern(Eigen::SparseMatrix<cd>(h.K.cast<cd>() + h.M.cast<cd>()));
+    h.real_ldlt = std::make_unique<Harmonic::RealLDLT>();
+    h.real_ldlt->analyzePattern(SpMat(h.K + h.M));
     harmonics_.push_back(std::move(h));
   }
 }
@@ -93,22 +110,67 @@ Eigen::MatrixXd DirectHarmonicSolve::reduced_forces(int n, int s, const std::vec
   return harmonics_[n].T.transpose() * full;
 }
 
+std::optional<Eigen::MatrixXcd> DirectHarmonicSolve::split_solve(Harmonic& h, double w, const Eigen::MatrixXd& forces) const {
+  const double wb = w * beta_;
+  Harmonic::RealLDLT& ldlt = *h.real_ldlt;
+  ldlt.factorize(SpMat(h.K - (w * w) * h.M));
+  if (ldlt.info() != Eigen::Success) return std::nullopt;
+  // a = x + i y: A x = f + wb K y, A y = -wb K x, each sweep using the other's latest.
+  Eigen::MatrixXd x = ldlt.solve(forces), y = Eigen::MatrixXd::Zero(x.rows(), x.cols());
+  double previous = std::numeric_limits<double>::infinity();
+  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
+    Eigen::MatrixXd y_next = ldlt.solve(-wb * (h.K * x));
+    Eigen::MatrixXd x_next = ldlt.solve(forces + wb * (h.K * y_next));
+    const double change = std::sqrt((x_next - x).squaredNorm() + (y_next - y).squaredNorm());
+    const double size = std::sqrt(x_next.squaredNorm() + y_next.squaredNorm());
+    x.swap(x_next);
+    y.swap(y_next);
+    if (change > kConverged * size && change <= kContractionLimit * previous) {
+      previous = change;
+      continue;
+    }
+    // Converged, or the update stopped shrinking: at rounding, or far from it (no contraction).
+    if (!(change <= kRounding * size)) return std::nullopt;
+    const Eigen::MatrixXd Kx = h.K * x, Ky = h.K * y, Mx = (w * w) * (h.M * x), My = (w * w) * (h.M * y);
+    const Eigen::MatrixXd real_part = Kx - Mx - wb * Ky - forces, imaginary_part = Ky - My + wb * Kx;
+    const double terms = Kx.norm() + Ky.norm() + Mx.norm() + My.norm() + forces.norm();
+    if (!(std::sqrt(real_part.squaredNorm() + imaginary_part.squaredNorm()) <= kResidual * terms)) return std::nullopt;
+    Eigen::MatrixXcd a(x.rows(), x.cols());
+    a.real() = x;
+    a.imag() = y;
+    return a;
+  }
+  return std::nullopt;
+}
+
+Eigen::MatrixXcd DirectHarmonicSolve::solve(Harmonic& h, int n, double f_Hz, const Eigen::MatrixXd& forces) {
+  const double w = 2.0 * std::numbers::pi * f_Hz;
+  if (route_ == Route::split_damping) {
+    if (std::optional<Eigen::MatrixXcd> a = split_solve(h, w, forces)) return *a;
+  }
+  ++complex_factorisations_;
+  if (!h.complex_lu) {
+    h.complex_lu = std::make_unique<Harmonic::ComplexLU>();
+    h.complex_lu->analyzePattern(Eigen::SparseMatrix<cd>(h.K.cast<cd>() + h.M.cast<cd>()));
+  }
+  Harmonic::ComplexLU& lu = *h.complex_lu;
+  lu.factorize(Eigen::SparseMatrix<cd>(cd(1.0, w * beta_) * h.K.cast<cd>() - cd(w * w) * h.M.cast<cd>()));
+  if (lu.info() != Eigen::Success)
+    throw std::runtime_error("direct harmonic solve: the factorisation of harmonic " + std::to_string(n) + " at " + std::to_string(f_Hz) +
+                             " Hz failed (" + lu.lastErrorMessage() + ")");
+  return lu.solve(forces.cast<cd>());
+}
+
 Eigen::MatrixXcd DirectHarmonicSolve::receptance(double f_Hz, const std::vector<MeridianForce>& loads,
                                                  const std::vector<MeridianForce>& probes) {
-  const double w = 2.0 * std::numbers::pi * f_Hz;
   Eigen::MatrixXcd h = Eigen::MatrixXcd::Zero(static_cast<Eigen::Index>(probes.size()), static_cast<Eigen::Index>(loads.size()));
+  const Eigen::Index l = static_cast<Eigen::Index>(loads.size());
   for (int n = 0; n <= highest_harmonic(); ++n) {
-    Harmonic& H = harmonics_[n];
-    const Eigen::SparseMatrix<cd> A = cd(1.0, w * beta_) * H.K.cast<cd>() - cd(w * w) * H.M.cast<cd>();
-    Harmonic::LU& lu = *H.lu;
-    lu.factorize(A);
-    if (lu.info() != Eigen::Success)
-      throw std::runtime_error("direct harmonic solve: the factorisation of harmonic " + std::to_string(n) + " at " +
-                               std::to_string(f_Hz) + " Hz failed (" + lu.lastErrorMessage() + ")");
-    for (int s = 0; s < sets_of(n); ++s) {
-      const Eigen::MatrixXcd x = lu.solve(reduced_forces(n, s, loads).cast<cd>());
-      h += reduced_forces(n, s, probes).transpose().cast<cd>() * x;
-    }
+    // Both sets' loads in one solve: they share the harmonic's matrices.
+    Eigen::MatrixXd f(harmonics_[n].K.rows(), sets_of(n) * l);
+    for (int s = 0; s < sets_of(n); ++s) f.middleCols(s * l, l) = reduced_forces(n, s, loads);
+    const Eigen::MatrixXcd x = solve(harmonics_[n], n, f_Hz, f);
+    for (int s = 0; s < sets_of(n); ++s) h += reduced_forces(n, s, probes).transpose().cast<cd>() * x.middleCols(s * l, l);
   }
   return h;
 }

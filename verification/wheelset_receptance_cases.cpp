@@ -170,6 +170,7 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
     ctx.progress(0.4 + 0.5 * (j + 1.0) / freqs.size());
   }
   for (std::size_t q = 0; q < pairs.size(); ++q) out.measure(names[q] + "_worst_excess_over_bound", worst[q]);
+  out.report("direct_solves_by_the_complex_factorisation", direct.complex_factorisations(), "-");
   // The difference is the residual at every cut-off, and falls as the cut-off rises (20 Hz, vertical point).
   std::vector<double> difference_by_cut;
   harness::Table truncation{"truncation_694Hz", "Point receptances at the outer tread at 694 Hz against the cut-off (at rest, modal damping " +

@@ -46,6 +46,19 @@ BOOST_AUTO_TEST_CASE(integer_accepted_as_number) {
   BOOST_TEST(t.number("speed_kmh", 0.0, deck::Range::positive("km/h")) == 150.0);
 }
 
+BOOST_AUTO_TEST_CASE(same_settings_compares_the_documents_overrides_applied) {
+  // What a study point reads equals the deck as it is when its overrides set the file's own values.
+  const std::string text = "[run]\nintegrator = \"fast\"\n[contact]\nfriction = 0.35\n";
+  const deck::Deck plain = deck::Deck::parse(text, "a.toml");
+  const deck::Override fast{"run.integrator", std::string("fast"), "test"};
+  const deck::Override same{"contact.friction", 0.3 + (0.4 - 0.3) * 1 / 2, "test"};  // 0.35 exactly
+  BOOST_TEST(plain.same_settings(deck::Deck::parse(text, "b.toml", {fast, same})));
+  BOOST_TEST(!plain.same_settings(deck::Deck::parse(text, "a.toml", {{"contact.friction", 0.4, "test"}})));
+  BOOST_TEST(!plain.same_settings(deck::Deck::parse(text, "a.toml", {{"contact.friction", 0.35000000000000003, "test"}})));
+  BOOST_TEST(!plain.same_settings(deck::Deck::parse(text, "a.toml", {{"run.speed_kmh", 150.0, "test"}})));  // a key the file lacks
+  BOOST_TEST(!plain.same_settings(deck::Deck::parse(text, "a.toml", {{"run.integrator", std::string("reference"), "test"}})));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(deck_errors)

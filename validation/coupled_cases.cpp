@@ -6,6 +6,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
+#include <future>
+#include <mutex>
+#include <utility>
+#include <vector>
 
 #include "calibration/boundary_targets.hpp"
 #include "model/deck/scenario_deck.hpp"
@@ -226,10 +231,44 @@ calibration::BoundaryCalibration calibrated_boundary(const harness::CaseContext&
   return calibration::calibrate_boundary(model, calibration_cases::boundary_targets_from(ctx.reference("validation/coupled/calibration.csv")));
 }
 
+// The calibration of paper-curve.toml as a context reads it, once per distinct deck: the case's
+// own fit, its band's nominal point and the one-at-a-time reading equal to the deck's friction
+// are one Ceres solve (each is some 50 s), not three. A fit depends on the deck alone (the model,
+// its steady state and the targets), so decks with the same settings share it; the band's
+// threads wait for a fit another has begun.
+class CalibrationsByDeck {
+ public:
+  calibration::BoundaryCalibration of(const harness::CaseContext& ctx) {
+    const deck::Deck d = ctx.load_deck("validation/cases/paper-curve.toml");
+    std::promise<calibration::BoundaryCalibration> mine;
+    std::shared_future<calibration::BoundaryCalibration> fit;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const auto known = std::find_if(fits_.begin(), fits_.end(), [&](const auto& f) { return f.first.same_settings(d); });
+      if (known != fits_.end()) return known->second.get();
+      fit = mine.get_future().share();
+      fits_.emplace_back(d, fit);
+    }
+    try {
+      simulation::Scenario s = deck::read_scenario(d);
+      s.wheelset.rigid = false;
+      mine.set_value(calibrated_boundary(ctx, simulation::CoupledModel::build(s, ctx.cache_dir)));
+    } catch (...) {
+      mine.set_exception(std::current_exception());
+    }
+    return fit.get();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::vector<std::pair<deck::Deck, std::shared_future<calibration::BoundaryCalibration>>> fits_;
+};
+
 harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   const simulation::Scenario s = deck_scenario(ctx, "paper-curve.toml", false);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
-  const calibration::BoundaryCalibration c = calibrated_boundary(ctx, model);
+  CalibrationsByDeck calibrations;
+  const calibration::BoundaryCalibration c = calibrations.of(ctx);
   const auto& o = c.steady.evaluation.wheels[0].forces;
   const auto& i = c.steady.evaluation.wheels[1].forces;
   harness::Outcome out;
@@ -269,9 +308,8 @@ harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   // Each point refits the boundary (a Ceres solve), so the band is one at a time only, over the
   // inputs that move a steady state (input_ranges.csv's applies_to).
   validation::add_bands(out, ctx, {"validation/coupled/calibration", {"outer_longitudinal_N", "inner_longitudinal_N"}, 0, {}},
-                        [](const harness::CaseContext& c) {
-                          const simulation::CoupledModel m = simulation::CoupledModel::build(deck_scenario(c, "paper-curve.toml", false), c.cache_dir);
-                          const calibration::BoundaryCalibration b = calibrated_boundary(c, m);
+                        [&calibrations](const harness::CaseContext& c) {
+                          const calibration::BoundaryCalibration b = calibrations.of(c);
                           return uncertainty::Quantities{{"outer_longitudinal_N", b.steady.evaluation.wheels[0].forces.longitudinal_N},
                                                          {"inner_longitudinal_N", b.steady.evaluation.wheels[1].forces.longitudinal_N}};
                         });

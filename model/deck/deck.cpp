@@ -320,6 +320,8 @@ Table Deck::root() const { return Table(shared_, &shared_->document, ""); }
 
 const std::filesystem::path& Deck::file() const { return shared_->file; }
 
+bool Deck::same_settings(const Deck& other) const { return shared_->document == other.shared_->document; }
+
 std::filesystem::path Deck::resolve(const std::string& value) const {
   const std::filesystem::path p(value);
   if (p.is_absolute()) return p;

@@ -158,6 +158,10 @@ class Deck {
   const std::filesystem::path& file() const;
   // Resolves a relative path against the deck's folder, then the data root.
   std::filesystem::path resolve(const std::string& value) const;
+  // Whether the two documents, overrides applied, hold the same keys with the same types and
+  // values (toml++'s equality: 0.35 set by an override equals 0.35 in the file; 0.35 and
+  // 0.35000000000000003 differ). Files, data roots and where values came from are not compared.
+  bool same_settings(const Deck& other) const;
 
  private:
   friend class Table;

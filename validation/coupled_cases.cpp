@@ -233,7 +233,7 @@ calibration::BoundaryCalibration calibrated_boundary(const harness::CaseContext&
 
 // The calibration of paper-curve.toml as a context reads it, once per distinct deck: the case's
 // own fit, its band's nominal point and the one-at-a-time reading equal to the deck's friction
-// are one Ceres solve (each is some 50 s), not three. A fit depends on the deck alone (the model,
+// are one Ceres solve, not three. A fit depends on the deck alone (the model,
 // its steady state and the targets), so decks with the same settings share it; the band's
 // threads wait for a fit another has begun.
 class CalibrationsByDeck {

@@ -49,10 +49,14 @@ struct FlatRun {
   }
 };
 
-simulation::Scenario deck_scenario(const harness::CaseContext& ctx, const char* deck, bool rigid) {
-  simulation::Scenario s = deck::read_scenario(ctx.load_deck(std::string("validation/cases/") + deck));
+simulation::Scenario scenario_of(const deck::Deck& d, bool rigid) {
+  simulation::Scenario s = deck::read_scenario(d);
   s.wheelset.rigid = rigid;
   return s;
+}
+
+simulation::Scenario deck_scenario(const harness::CaseContext& ctx, const char* deck, bool rigid) {
+  return scenario_of(ctx.load_deck(std::string("validation/cases/") + deck), rigid);
 }
 
 FlatRun run_flat(const harness::CaseContext& ctx, const char* deck, bool rigid) {
@@ -250,9 +254,7 @@ class CalibrationsByDeck {
       fits_.emplace_back(d, fit);
     }
     try {
-      simulation::Scenario s = deck::read_scenario(d);
-      s.wheelset.rigid = false;
-      mine.set_value(calibrated_boundary(ctx, simulation::CoupledModel::build(s, ctx.cache_dir)));
+      mine.set_value(calibrated_boundary(ctx, simulation::CoupledModel::build(scenario_of(d, false), ctx.cache_dir)));
     } catch (...) {
       mine.set_exception(std::current_exception());
     }
@@ -305,8 +307,8 @@ harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   // radii at the fitted position: |F_i| - |F_o|, against the 100 N the two tolerances allow.
   out.report("longitudinal_pair_asymmetry_N", std::abs(i.longitudinal_N) - std::abs(o.longitudinal_N), "N");
   out.note(c.summary());
-  // Each point refits the boundary (a Ceres solve), so the band is one at a time only, over the
-  // inputs that move a steady state (input_ranges.csv's applies_to).
+  // Each point whose deck differs from those fitted refits the boundary (a Ceres solve), so the band
+  // is one at a time only, over the inputs that move a steady state (input_ranges.csv's applies_to).
   validation::add_bands(out, ctx, {"validation/coupled/calibration", {"outer_longitudinal_N", "inner_longitudinal_N"}, 0, {}},
                         [&calibrations](const harness::CaseContext& c) {
                           const calibration::BoundaryCalibration b = calibrations.of(c);

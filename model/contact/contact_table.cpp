@@ -295,6 +295,27 @@ void ContactTable::interpolate(Side wheel, double y_m, WheelContactGeometry& out
   }
 }
 
+void ContactTable::interpolate_fading(Side wheel, double y_m, WheelContactGeometry& out,
+                                      std::array<double, kMaxContactPoints>& weight) const {
+  interpolate(wheel, y_m, out);
+  const int last = static_cast<int>(rows_.size()) - 1;
+  const double u = (y_m - y0_) * inv_dy_;
+  const int k = std::clamp(static_cast<int>(u), 0, last - 1);
+  const double t = u - k;
+  const auto& a = rows_[k].wheels[geometry::index(wheel)];
+  const auto& b = rows_[k + 1].wheels[geometry::index(wheel)];
+  for (int i = 0; i < kMaxContactPoints; ++i) {
+    weight[i] = out.points[i].active ? 1.0 : 0.0;
+    if (out.points[i].active || a.points[i].active == b.points[i].active) continue;
+    const bool at_a = a.points[i].active;
+    out.points[i] = at_a ? a.points[i] : b.points[i];
+    out.slopes[i] = {};
+    out.sin_gamma[i] = std::sin(out.points[i].gamma_rad);
+    out.cos_gamma[i] = std::cos(out.points[i].gamma_rad);
+    weight[i] = at_a ? 1.0 - t : t;
+  }
+}
+
 namespace {
 // Linear interpolation of one row field over the table's lateral grid.
 template <class Field>

@@ -97,6 +97,15 @@ class ContactTable {
                             geometry::Profile rail);
 
   void interpolate(geometry::Side wheel, double y_m, WheelContactGeometry& out) const;
+  // As interpolate(), and besides its points those active in only one of the two rows around y,
+  // each with that row's geometry and a weight that fades it linearly over the interval (1 at its
+  // row, 0 at the other); weight 1 for interpolate()'s points, 0 for inactive slots. A caller
+  // that scales each point's force by its weight sees a contact force continuous in y where a
+  // potential point appears or vanishes (interpolate() drops such a point over the whole interval,
+  // and the force steps at the row). The steady curving of the vehicle uses it
+  // (model/vehicle/vehicle_model.hpp).
+  void interpolate_fading(geometry::Side wheel, double y_m, WheelContactGeometry& out,
+                          std::array<double, kMaxContactPoints>& weight) const;
   // Interpolated wheelset roll and axle height above the rail tops at which both wheels touch:
   // the rigid kinematics of the contact at lateral displacement y.
   double roll(double y_m) const;

@@ -1,0 +1,64 @@
+// The vehicle's steady state in a constant-radius curve with cant (Section 2.2 of the paper: the
+// low-frequency multibody run that gives the single wheelset its boundary conditions), solved as
+// the equilibrium of VehicleModel with Ceres Solver, continued from level tangent track.
+//
+//   SteadyCurving s = solve_steady_curving(model, {speed_m_s, 1.0 / 1000.0, cant_rad});
+//   s.state.wheelsets[0].wheels[0].forces.vertical_N;   // wheelset 1, outer wheel, on the rail
+//   SeatLoads seats = s.state.wheelsets[0].seats;       // what [boundary] source = "vehicle" uses
+//   std::cout << s.summary();
+//
+// The continuation: level tangent track first (the wheels lowered by their Hertz approach, every
+// other unknown zero: the static state, solved), then curvature and cant raised together in
+// steps to the deck's, each started from the last (a step that does not converge is halved, down
+// to min_step, and doubled again after each that does). The branch followed is therefore the one connected to the centred
+// tangent-track state; a fold of that branch (no neighbouring equilibrium: flange climb, a wheel
+// lifting) stops the continuation with a CurvingError that says where. Every converged step is an
+// equilibrium to force_tolerance_N on every body and moment arm of a metre.
+// Levenberg-Marquardt with dense QR on central-difference derivatives (the contact table is
+// piecewise linear in y, so its derivatives are one-sided at its rows; central differences at
+// 1e-6 of a unit straddle a row only at it).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "model/vehicle/vehicle_model.hpp"
+
+namespace railvv::vehicle {
+
+// What went wrong, for the deck layer to name the key a user would change.
+class CurvingError : public std::runtime_error {
+ public:
+  enum class Kind { no_equilibrium, wheel_lift, outside_table };
+  CurvingError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
+  Kind kind() const { return kind_; }
+
+ private:
+  Kind kind_;
+};
+
+struct SteadyCurvingOptions {
+  int continuation_steps = 8;         // steps of curvature and cant from tangent track, at most
+  double min_step = 1.0 / 512.0;      // of the whole change, below which a failing step stops it
+  double force_tolerance_N = 1e-3;    // every residual (N, or N m for the moments) at convergence
+  int max_iterations = 100;           // of Levenberg-Marquardt per step
+  double min_wheel_load_N = 500.0;    // a wheel below it has lifted (its Hertz contact unloaded)
+  std::string summary() const;
+};
+
+struct SteadyCurving {
+  VehicleState state;
+  CurvingConditions conditions;
+  int continuation_steps = 0;   // taken, halvings included
+  int iterations = 0;           // Levenberg-Marquardt's, summed over the steps
+  double max_residual_N = 0.0;  // the largest residual at the solution (N or N m)
+  std::string termination;      // Ceres's last message
+  // True where a flanging wheel's Y/Q exceeds Nadal's limit at its contact angle.
+  bool flange_climb() const;
+  std::string summary() const;
+};
+
+SteadyCurving solve_steady_curving(const VehicleModel& model, const CurvingConditions& conditions,
+                                   const SteadyCurvingOptions& options = {});
+
+}  // namespace railvv::vehicle

@@ -1,0 +1,116 @@
+#define BOOST_TEST_MODULE vehicle
+#include <boost/test/unit_test.hpp>
+
+#include "tests/support.hpp"
+
+#include <cmath>
+
+#include "model/contact/contact_forces.hpp"
+#include "model/contact/contact_table.hpp"
+#include "model/vehicle/steady_curving.hpp"
+
+using namespace railvv;
+using geometry::Side;
+
+namespace {
+
+struct PaperVehicle {
+  contact::ContactOptions contact;
+  contact::ContactTable table;
+  contact::ContactForceModel forces;
+  vehicle::VehicleModel model;
+  PaperVehicle()
+      : contact(options()), table(contact::ContactTable::build(contact)), forces(contact),
+        model(vehicle::VehicleOptions{}, table, forces, contact) {}
+  static contact::ContactOptions options() {
+    contact::ContactOptions o;
+    o.kalker_table_file = test::kalker_table_file();
+    o.friction = 0.35;
+    return o;
+  }
+  static vehicle::CurvingConditions paper_curve() {
+    return {150.0 / 3.6, 1.0 / 1000.0, std::asin(0.150 / 1.5)};
+  }
+};
+
+const PaperVehicle& paper() {
+  static const PaperVehicle v;
+  return v;
+}
+
+}  // namespace
+
+const vehicle::SteadyCurving& paper_solution() {
+  static const vehicle::SteadyCurving s = vehicle::solve_steady_curving(paper().model, PaperVehicle::paper_curve());
+  return s;
+}
+
+BOOST_AUTO_TEST_CASE(paper_curve_is_an_equilibrium_of_every_body) {
+  const vehicle::SteadyCurving& s = paper_solution();
+  BOOST_TEST(s.max_residual_N < 1e-3);
+  for (double r : s.state.residual) BOOST_TEST(std::abs(r) * 1e3 < 1e-3);
+  // The leading wheelset against the outer rail: lateral forces that widen the gauge (Section 5.1).
+  const vehicle::WheelsetCurving& w1 = s.state.wheelsets[0];
+  BOOST_TEST(w1.lateral_m > 0.0);
+  BOOST_TEST(w1.wheels[0].forces.lateral_N > 0.0);
+  BOOST_TEST(w1.wheels[1].forces.lateral_N < 0.0);
+  BOOST_TEST(w1.wheels[0].forces.vertical_N > w1.wheels[1].forces.vertical_N);
+  // A trailed car's wheelsets roll free on their journals: no torque about the axle, the force
+  // along each wheel's heading (turned by the angle of attack psi) times its radius summed. The
+  // bound: the terms of second order in the axle's turn left out here (psi^2, psi roll: 1e-6).
+  for (const vehicle::WheelsetCurving& w : s.state.wheelsets) {
+    double torque = 0.0, scale = 0.0;
+    for (const vehicle::WheelCurving& wheel : w.wheels) {
+      for (int i = 0; i < contact::kMaxContactPoints; ++i) {
+        const Eigen::Vector3d& F = wheel.forces.points[i].on_wheel_N;
+        const double t = (F.x() + w.angle_of_attack_rad * F.y()) * wheel.geometry.points[i].rolling_radius_m;
+        torque += t;
+        scale += std::abs(t);
+      }
+    }
+    BOOST_TEST(std::abs(torque) < 1e-5 * scale);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(tangent_track_carries_no_lateral_force_and_no_yaw) {
+  vehicle::CurvingConditions c = PaperVehicle::paper_curve();
+  c.curvature_1_per_m = 0.0;
+  c.cant_angle_rad = 0.0;
+  const vehicle::SteadyCurving s = vehicle::solve_steady_curving(paper().model, c);
+  const double wheel_load = 0.5 * vehicle::VehicleOptions{}.axle_load_N;
+  double total_N = 0.0;
+  for (const vehicle::WheelsetCurving& w : s.state.wheelsets) {
+    BOOST_TEST(std::abs(w.lateral_m) < 1e-9);
+    BOOST_TEST(std::abs(w.angle_of_attack_rad) < 1e-9);
+    // Each wheel pushes its rail outwards by its normal force's lateral part; the two cancel.
+    BOOST_TEST(std::abs(w.wheels[0].forces.lateral_N + w.wheels[1].forces.lateral_N) < 1e-3);
+    BOOST_TEST(std::abs(w.wheels[0].forces.vertical_N - w.wheels[1].forces.vertical_N) < 1e-3);
+    // S1002 on UIC60 touches in two points at the centred position, of rolling radii 0.1 mm
+    // apart: the wheel slips at both, and the opposite creep forces leave a rolling resistance
+    // of about 2 N per wheel, whose pitch moment moves a few N between the axles.
+    BOOST_TEST(w.wheels[0].points_in_contact == 2);
+    BOOST_TEST(std::abs(w.wheels[0].forces.vertical_N - wheel_load) < 5.0);
+    total_N += w.wheels[0].forces.vertical_N + w.wheels[1].forces.vertical_N;
+    BOOST_TEST(std::abs(w.seats.lateral_N) < 1e-3);
+  }
+  BOOST_TEST(std::abs(total_N - 4.0 * 2.0 * wheel_load) < 1e-3);
+}
+
+BOOST_AUTO_TEST_CASE(the_mirrored_curve_mirrors_every_output) {
+  vehicle::CurvingConditions c = PaperVehicle::paper_curve();
+  c.curvature_1_per_m = -c.curvature_1_per_m;
+  c.cant_angle_rad = -c.cant_angle_rad;
+  const vehicle::SteadyCurving m = vehicle::solve_steady_curving(paper().model, c);
+  const vehicle::SteadyCurving& s = paper_solution();
+  for (int w = 0; w < vehicle::kWheelsets; ++w) {
+    const vehicle::WheelsetCurving &a = s.state.wheelsets[w], &b = m.state.wheelsets[w];
+    BOOST_TEST(std::abs(a.lateral_m + b.lateral_m) < 1e-8);
+    BOOST_TEST(std::abs(a.angle_of_attack_rad + b.angle_of_attack_rad) < 1e-8);
+    for (int j = 0; j < 2; ++j) {
+      const contact::WheelForces &fa = a.wheels[j].forces, &fb = b.wheels[1 - j].forces;
+      BOOST_TEST(std::abs(fa.vertical_N - fb.vertical_N) < 1e-2);
+      BOOST_TEST(std::abs(fa.lateral_N + fb.lateral_N) < 1e-2);
+      BOOST_TEST(std::abs(fa.longitudinal_N - fb.longitudinal_N) < 1e-2);
+    }
+  }
+}

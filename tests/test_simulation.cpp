@@ -41,6 +41,8 @@ model = "rigid"
 [track]
 sleepers = 20
 max_frequency_Hz = 2000.0
+[boundary]
+source = "explicit"
 )";
   return deck::read_scenario(deck::Deck::parse(text, "small.toml"));
 }

@@ -26,6 +26,9 @@ rail_modal_damping = 0.0
 pad_damping_Ns_per_m = 0.0
 ballast_damping_Ns_per_m = 0.0
 pad_roll_damping_Nms_per_rad = 0.0
+[boundary]
+# At rest (speed 0, below) no vehicle rolls: the seat forces are the default ones.
+source = "explicit"
 )";
   simulation::Scenario s = deck::read_scenario(ctx.parse_deck(deck.str(), "verification/simulation/energy"));
   s.run.speed_m_s = 0.0;

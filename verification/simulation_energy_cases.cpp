@@ -250,6 +250,10 @@ speed_m_s = 0.1
 start_position_m = 0.3
 [track]
 residual_flexibility = false
+[boundary]
+# The free wheelset under its weight's share: the closed form knows no bogie (and friction 0
+# leaves a vehicle no creep to steer by).
+source = "explicit"
 )";
   simulation::Scenario base = deck::read_scenario(ctx.parse_deck(text, "verification/simulation/linear-limit"));
   base.contact.friction = 0.0;

@@ -116,7 +116,12 @@ void run_boundary(const BoundaryArgs& a) {
   std::ostringstream header;
   header << "# railvv calibrate boundary " << a.deck << ", targets from " << targets_source << "\n# residuals [N]: "
          << c.residual_N.transpose() << " (Ceres: " << c.termination << ")\n";
-  io::write_file_atomically(a.out, deck::boundary_deck_text(a.deck, c.boundary, header.str()));
+  // Fitted to Table 2 on the paper's running condition, the deck says so (source = "table2");
+  // any other fit is the user's own numbers.
+  simulation::BoundaryConditions fitted = c.boundary;
+  fitted.source = a.targets.empty() && chosen.empty() && scenario.paper_running_condition() ? simulation::BoundarySource::table2
+                                                                                             : simulation::BoundarySource::given;
+  io::write_file_atomically(a.out, deck::boundary_deck_text(a.deck, fitted, header.str()));
   std::cout << "wrote " << a.out << "\n";
 }
 

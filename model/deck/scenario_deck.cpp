@@ -10,6 +10,7 @@
 #include "model/deck/excitation_deck.hpp"
 #include "model/deck/receptance_deck.hpp"
 #include "model/deck/track_deck.hpp"
+#include "model/deck/vehicle_deck.hpp"
 #include "model/deck/wheelset_deck.hpp"
 #include "model/excitation/wheel_flat.hpp"
 
@@ -50,14 +51,42 @@ simulation::PrimarySuspension read_primary_suspension(Table root) {
 simulation::BoundaryConditions read_boundary(Table root) {
   Table t = root.table("boundary");
   simulation::BoundaryConditions o;
+  static const std::vector<std::string> kNumbers = {"outer_vertical_N", "inner_vertical_N", "lateral_N",
+                                                    "outer_longitudinal_offset_m", "inner_longitudinal_offset_m"};
+  std::string given;  // the first number the table gives
+  for (const std::string& key : kNumbers) {
+    if (given.empty() && t.has(key)) given = key;
+  }
+  // Numbers without a source are the user's own; no numbers, the vehicle's steady curving.
+  const std::string source = t.choice("source", given.empty() ? "vehicle" : "explicit", {"vehicle", "table2", "explicit"});
+  o.source = source == "vehicle" ? simulation::BoundarySource::vehicle
+             : source == "table2" ? simulation::BoundarySource::table2
+                                  : simulation::BoundarySource::given;
+  if (o.source == simulation::BoundarySource::vehicle && !given.empty()) {
+    t.fail(given, "source = \"vehicle\" computes the seat forces from the vehicle's steady curving: remove the numbers, "
+                  "or set source = \"explicit\" to run on them");
+  }
   o.outer_vertical_N = t.optional_number("outer_vertical_N", Range::non_negative("N"));
   o.inner_vertical_N = t.optional_number("inner_vertical_N", Range::non_negative("N"));
   o.lateral_N = t.number("lateral_N", o.lateral_N, Range::any("N"));
   o.outer_longitudinal_offset_m = t.number("outer_longitudinal_offset_m", 0.0, Range::between(-0.05, 0.05, "m"));
   o.inner_longitudinal_offset_m = t.number("inner_longitudinal_offset_m", 0.0, Range::between(-0.05, 0.05, "m"));
+  if (o.source == simulation::BoundarySource::table2) {
+    for (const std::string& key : kNumbers) {
+      if (!t.has(key)) t.fail("source", "source = \"table2\" runs on the forces `railvv calibrate boundary` fitted to Table 2: " + key + " is missing");
+    }
+  }
   if (t.has("targets")) read_boundary_targets(root);  // validated here, used by `railvv calibrate boundary`
   t.finish();
   return o;
+}
+
+// Table 2's boundary belongs to the paper's running condition only: elsewhere the deck must say
+// where its forces come from.
+void check_table2_condition(Table root, const simulation::Scenario& s) {
+  if (s.boundary.source != simulation::BoundarySource::table2 || s.paper_running_condition()) return;
+  root.table("boundary").fail("source", "\"table2\" holds for the paper's running condition only (R = 1000 m, cant 0.150 m, "
+                                         "150 km/h); this deck runs another: set source = \"vehicle\"");
 }
 
 std::vector<std::pair<std::string, double>> read_boundary_targets(Table root) {
@@ -79,6 +108,7 @@ simulation::Scenario read_scenario(const Deck& deck) {
   s.wheelset = read_wheelset_options(root);
   s.suspension = read_primary_suspension(root);
   s.boundary = read_boundary(root);
+  s.vehicle = read_vehicle(root, s.wheelset, s.suspension);
   s.track = read_track(root);
   check_receptance(root);  // a receptance deck's [receptance] may sit beside a run
   Table contact = root.table("contact");
@@ -101,6 +131,8 @@ simulation::Scenario read_scenario(const Deck& deck) {
       root.table("excitation").fail(what.find("depth") != std::string::npos ? "flat_depth_m" : "flat_length_m", what);
     }
   }
+  check_table2_condition(root, s);
+  s.deck_name = deck.file().string();
   root.finish();
   return s;
 }
@@ -114,6 +146,7 @@ std::string boundary_deck_text(const std::filesystem::path& input, const simulat
     throw DeckError(input.string() + ": not valid TOML: " + std::string(e.description()));
   }
   toml::table boundary;
+  boundary.insert("source", simulation::to_string(b.source));
   boundary.insert("outer_vertical_N", *b.outer_vertical_N);
   boundary.insert("inner_vertical_N", *b.inner_vertical_N);
   boundary.insert("lateral_N", b.lateral_N);

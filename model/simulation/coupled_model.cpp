@@ -1,6 +1,7 @@
 #include "model/simulation/coupled_model.hpp"
 
 #include "model/simulation/contact_patches.hpp"
+#include "model/simulation/vehicle_boundary.hpp"
 #include "model/wheelset/modal_receptance.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -45,7 +46,13 @@ CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem
   m.track_ = std::make_shared<const track::Track>(track::Track::build(s.track, s.curve));
   m.dynamics_ = std::make_shared<const track::TrackDynamics>(*m.track_);
   m.excitation_ = excitation::build_excitation(s.excitation, s.wheelset.nominal_radius_m);
-  m.boundary_ = s.resolved_boundary(m.wheelset_->section().integrals(s.wheelset.material.density_kg_per_m3).mass_kg);
+  if (s.boundary.source == BoundarySource::vehicle) {
+    VehicleBoundary v = vehicle_boundary(s, *m.table_, *m.forces_);
+    m.boundary_ = v.boundary;
+    m.curving_ = std::make_shared<const vehicle::SteadyCurving>(std::move(v.curving));
+  } else {
+    m.boundary_ = s.resolved_boundary(m.wheelset_->section().integrals(s.wheelset.material.density_kg_per_m3).mass_kg);
+  }
 
   const double s_w = s.contact.layout.taping_half_distance_m();
   m.seat_y_m_ = s.wheelset.axle_box_y_m;
@@ -73,6 +80,7 @@ CoupledModel CoupledModel::with_boundary(const BoundaryConditions& boundary) con
   scenario->boundary = boundary;
   m.scenario_ = scenario;
   m.boundary_ = scenario->resolved_boundary(wheelset_->section().integrals(scenario->wheelset.material.density_kg_per_m3).mass_kg);
+  m.curving_ = nullptr;
   return m;
 }
 

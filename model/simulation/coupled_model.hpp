@@ -32,6 +32,7 @@
 #include "model/track/rail_motion.hpp"
 #include "model/track/track.hpp"
 #include "model/track/track_dynamics.hpp"
+#include "model/vehicle/steady_curving.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 
 namespace railvv::simulation {
@@ -118,6 +119,9 @@ class CoupledModel {
   const contact::ContactTable& contact_table() const { return *table_; }
   const excitation::Excitation& excitation() const { return excitation_; }
   const BoundaryConditions& boundary() const { return boundary_; }
+  // The vehicle's steady curving the boundary came from ([boundary] source = "vehicle"); null
+  // otherwise, and after with_boundary().
+  const vehicle::SteadyCurving* vehicle_curving() const { return curving_.get(); }
   const contact::ContactForceModel& contact_forces() const { return *forces_; }
   const contact::RunningConditions& running_conditions() const { return running_; }
   // The wheel's mode shapes on its running surface, where evaluate_contact samples them.
@@ -198,6 +202,7 @@ class CoupledModel {
   std::array<PointShapes, 2> seat_phi_, taping_phi_;
   excitation::Excitation excitation_;
   BoundaryConditions boundary_;
+  std::shared_ptr<const vehicle::SteadyCurving> curving_;
   contact::RunningConditions running_;
   Eigen::MatrixXd damping_, stiffness_;
   Eigen::VectorXd inertial_force_;

@@ -22,10 +22,19 @@ std::string PrimarySuspension::summary() const {
   return s.str();
 }
 
+const char* to_string(BoundarySource s) {
+  switch (s) {
+    case BoundarySource::vehicle: return "vehicle";
+    case BoundarySource::table2: return "table2";
+    case BoundarySource::given: return "explicit";
+  }
+  return "?";
+}
+
 std::string BoundaryConditions::summary() const {
   std::ostringstream s;
   auto force = [](const std::optional<double>& f) { return f ? std::to_string(*f) + " N" : std::string("default"); };
-  s << "boundary: vertical outer " << force(outer_vertical_N) << ", inner " << force(inner_vertical_N) << ", lateral "
+  s << "boundary (" << to_string(source) << "): vertical outer " << force(outer_vertical_N) << ", inner " << force(inner_vertical_N) << ", lateral "
     << lateral_N << " N, bogie offsets outer " << outer_longitudinal_offset_m << " m, inner "
     << inner_longitudinal_offset_m << " m";
   return s.str();

@@ -44,9 +44,22 @@ struct PrimarySuspension {
   std::string summary() const;
 };
 
-// Section 2.2. Where a seat force is not given, each seat carries half of the axle load less
-// the wheelset's weight (an uncalibrated but balanced start; see Scenario::resolved_boundary).
+// Where the seat forces come from ([boundary] source;
+// docs/modelling.md#boundary-conditions-at-the-suspension-seats):
+//   vehicle  the steady curving of the whole rigid vehicle (model/vehicle/steady_curving.hpp) on
+//            the deck's own curve, cant, speed, friction and profiles, at [vehicle] wheelset:
+//            CoupledModel::build computes them; the deck gives no forces. The default.
+//   table2   forces fitted to the paper's Table 2 by `railvv calibrate boundary` (Ceres), written
+//            into the deck and checked by validation/coupled/calibration: the paper's curve only.
+//   given    the deck's own numbers (deck value "explicit"). Where a seat force is not given,
+//            each seat carries half of the axle load less the wheelset's weight (a balanced
+//            start; see Scenario::resolved_boundary).
+enum class BoundarySource { vehicle, table2, given };
+const char* to_string(BoundarySource s);  // the deck's words: "vehicle", "table2", "explicit"
+
+// Section 2.2.
 struct BoundaryConditions {
+  BoundarySource source = BoundarySource::given;  // the deck reader's default is vehicle
   std::optional<double> outer_vertical_N;
   std::optional<double> inner_vertical_N;
   double lateral_N = 0.0;

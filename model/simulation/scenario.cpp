@@ -9,6 +9,11 @@ double Scenario::cant_angle_rad() const {
   return std::asin(curve.cant_m / (2.0 * contact.layout.taping_half_distance_m()));
 }
 
+bool Scenario::paper_running_condition() const {
+  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::abs(b); };
+  return !curve.tangent() && near(*curve.radius_m, 1000.0) && near(curve.cant_m, 0.150) && near(run.speed_m_s, 150.0 / 3.6);
+}
+
 BoundaryConditions Scenario::resolved_boundary(double wheelset_mass_kg) const {
   constexpr double g = 9.81;
   BoundaryConditions b = boundary;
@@ -26,6 +31,7 @@ std::string Scenario::summary() const {
     << "wheelset: " << wheelset.summary() << "\n"
     << suspension.summary() << "\n"
     << boundary.summary() << "\n"
+    << vehicle.summary() << "\n"
     << "track: " << track.summary() << "\n"
     << "contact: " << contact.summary() << "\n"
     << "excitation: " << excitation.summary() << "\n";

@@ -1,5 +1,5 @@
-// The equilibrium equations of the rigid vehicle in steady curving (docs/modelling.md#the-vehicles-
-// steady-curving): seven rigid bodies (carbody, two bogie frames, four wheelsets), linear springs
+// The equilibrium equations of the rigid vehicle in steady curving
+// (docs/modelling.md#the-vehicles-steady-curving): seven rigid bodies (carbody, two bogie frames, four wheelsets), linear springs
 // between them, and every wheel on its rail through the flexible model's own contact table and
 // creep force model, so that the two models cannot differ in how a wheel touches its rail.
 //

@@ -7,6 +7,8 @@
 
 #include "model/contact/contact_forces.hpp"
 #include "model/contact/contact_table.hpp"
+#include "model/deck/scenario_deck.hpp"
+#include "model/simulation/vehicle_boundary.hpp"
 #include "model/vehicle/steady_curving.hpp"
 
 using namespace railvv;
@@ -113,4 +115,62 @@ BOOST_AUTO_TEST_CASE(the_mirrored_curve_mirrors_every_output) {
       BOOST_TEST(std::abs(fa.longitudinal_N - fb.longitudinal_N) < 1e-2);
     }
   }
+}
+
+// Bad input: named errors (deck, key, what is allowed), never a hang or a NaN.
+namespace {
+
+simulation::Scenario scenario_of(const std::string& text) {
+  return deck::read_scenario(deck::Deck::parse(text, "user.toml"));
+}
+
+std::string vehicle_boundary_error(const std::string& text) {
+  const simulation::Scenario s = scenario_of(text);
+  contact::ContactOptions c = s.contact;
+  const contact::ContactTable table = contact::ContactTable::build(c);
+  const contact::ContactForceModel forces(c);
+  return test::error_of<std::runtime_error>([&] { simulation::vehicle_boundary(s, table, forces); });
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(bad_vehicle_input_names_the_key) {
+  const std::string zero_wheelbase = test::error_of<deck::DeckError>([] { scenario_of("[vehicle]\nhalf_wheelbase_m = 0.0\n"); });
+  BOOST_TEST(zero_wheelbase.find("half_wheelbase_m") != std::string::npos, zero_wheelbase);
+  BOOST_TEST(zero_wheelbase.find("> 0") != std::string::npos, zero_wheelbase);
+  const std::string negative = test::error_of<deck::DeckError>([] { scenario_of("[vehicle]\nsecondary_lateral_stiffness_N_per_m = -1.0\n"); });
+  BOOST_TEST(negative.find("secondary_lateral_stiffness_N_per_m") != std::string::npos, negative);
+  const std::string primary = test::error_of<deck::DeckError>([] { scenario_of("[primary_suspension]\nlateral_stiffness_N_per_m = -7.1e6\n"); });
+  BOOST_TEST(primary.find("lateral_stiffness_N_per_m") != std::string::npos, primary);
+  const std::string overlap = test::error_of<deck::DeckError>([] { scenario_of("[vehicle]\nhalf_bogie_distance_m = 1.0\n"); });
+  BOOST_TEST(overlap.find("half_wheelbase_m") != std::string::npos, overlap);
+  const std::string wheelset = test::error_of<deck::DeckError>([] { scenario_of("[vehicle]\nwheelset = 5\n"); });
+  BOOST_TEST(wheelset.find("[1, 4]") != std::string::npos, wheelset);
+}
+
+BOOST_AUTO_TEST_CASE(a_boundary_source_that_contradicts_the_deck_is_refused) {
+  const std::string numbers = test::error_of<deck::DeckError>([] { scenario_of("[boundary]\nsource = \"vehicle\"\nlateral_N = 100.0\n"); });
+  BOOST_TEST(numbers.find("lateral_N") != std::string::npos, numbers);
+  const std::string elsewhere = test::error_of<deck::DeckError>([] {
+    scenario_of("[curve]\nradius_m = 600.0\ncant_m = 0.1\n[boundary]\nsource = \"table2\"\nouter_vertical_N = 5e4\ninner_vertical_N = 5e4\n"
+                "lateral_N = 0.0\nouter_longitudinal_offset_m = 0.0\ninner_longitudinal_offset_m = 0.0\n");
+  });
+  BOOST_TEST(elsewhere.find("source") != std::string::npos, elsewhere);
+  BOOST_TEST(elsewhere.find("R = 1000 m") != std::string::npos, elsewhere);
+  BOOST_TEST((scenario_of("").boundary.source == simulation::BoundarySource::vehicle));
+  BOOST_TEST((scenario_of("[boundary]\nlateral_N = 1.0\n").boundary.source == simulation::BoundarySource::given));
+}
+
+BOOST_AUTO_TEST_CASE(a_curve_the_vehicle_cannot_negotiate_names_the_running_condition) {
+  // Far beyond the overturning speed of the paper's curve: a wheel lifts, a flange climbs or no
+  // equilibrium is found, and the message says which curve and speed.
+  const std::string fast = vehicle_boundary_error("[run]\nspeed_kmh = 320.0\n[curve]\nradius_m = 1000.0\ncant_m = 0.0\n[contact]\nfriction = 0.35\n");
+  BOOST_TEST(fast.find("user.toml") != std::string::npos, fast);
+  BOOST_TEST(fast.find("speed 320 km/h") != std::string::npos, fast);
+  BOOST_TEST(fast.find("radius_m = 1000") != std::string::npos, fast);
+  // Tighter than the bogie can steer on S1002 / UIC60 (at 40 m its leading wheelset's inner wheel
+  // carries 0.5 kN, flanging at 37 mrad; below 35 m no equilibrium).
+  const std::string tight = vehicle_boundary_error("[run]\nspeed_kmh = 40.0\n[curve]\nradius_m = 30.0\ncant_m = 0.0\n");
+  BOOST_TEST(tight.find("radius_m = 30") != std::string::npos, tight);
+  BOOST_TEST_MESSAGE(fast << "\n" << tight);
 }

@@ -38,29 +38,59 @@ double max_residual_N(const VehicleModel& model, const VehicleModel::Unknowns& x
 StepResult solve_at(const VehicleModel& model, const CurvingConditions& c, VehicleModel::Unknowns& x,
                     const SteadyCurvingOptions& options) {
   VehicleModel::Unknowns trial = x;
-  ceres::Problem problem;
-  auto* cost = new ceres::DynamicNumericDiffCostFunction<Equilibrium, ceres::CENTRAL>(new Equilibrium{&model, c});
-  cost->AddParameterBlock(kUnknowns);
-  cost->SetNumResiduals(kUnknowns);
-  problem.AddResidualBlock(cost, nullptr, trial.data());
-  ceres::Solver::Options o;
-  o.linear_solver_type = ceres::DENSE_QR;
-  o.max_num_iterations = options.max_iterations;
-  // The residual is an equilibrium (zero at the solution): tolerances at rounding, and the
-  // verdict is the residual itself, checked below.
-  o.function_tolerance = 1e-20;
-  o.gradient_tolerance = 1e-20;
-  o.parameter_tolerance = 1e-14;
-  o.logging_type = ceres::SILENT;
-  ceres::Solver::Summary summary;
-  ceres::Solve(o, &problem, &summary);
   StepResult s;
-  s.iterations = static_cast<int>(summary.iterations.size());
-  s.termination = summary.message;
-  s.max_residual_N = max_residual_N(model, trial, c);
-  s.converged = s.max_residual_N <= options.force_tolerance_N;
+  // The contact table's fields are piecewise linear in y, so the residual has kinks; where an
+  // equilibrium lies at one, the trust region can shrink onto it without reaching the root. A
+  // fresh start from where it stopped (a new trust region) crosses the kink.
+  for (int attempt = 0; attempt < options.restarts + 1 && !s.converged; ++attempt) {
+    ceres::Problem problem;
+    auto* cost = new ceres::DynamicNumericDiffCostFunction<Equilibrium, ceres::CENTRAL>(new Equilibrium{&model, c});
+    cost->AddParameterBlock(kUnknowns);
+    cost->SetNumResiduals(kUnknowns);
+    problem.AddResidualBlock(cost, nullptr, trial.data());
+    ceres::Solver::Options o;
+    o.linear_solver_type = ceres::DENSE_QR;
+    o.max_num_iterations = options.max_iterations;
+    // The residual is an equilibrium (zero at the solution): tolerances at rounding, and the
+    // verdict is the residual itself, checked below.
+    o.function_tolerance = 1e-20;
+    o.gradient_tolerance = 1e-20;
+    o.parameter_tolerance = 1e-14;
+    o.logging_type = ceres::SILENT;
+    ceres::Solver::Summary summary;
+    ceres::Solve(o, &problem, &summary);
+    s.iterations += static_cast<int>(summary.iterations.size());
+    s.termination = summary.message;
+    s.max_residual_N = max_residual_N(model, trial, c);
+    s.converged = s.max_residual_N <= options.force_tolerance_N;
+  }
   if (s.converged) x = trial;
   return s;
+}
+
+// Where the branch followed from tangent track folds (a contact point's jump across the tread
+// leaves the lateral equilibrium with no neighbour), the vehicle jumps: the wheelsets shifted
+// together by a few mm either way, the first shift that converges at c is the branch taken, and
+// the jump is recorded. False where none converges.
+bool jump(const VehicleModel& model, const CurvingConditions& c, VehicleModel::Unknowns& x, const SteadyCurvingOptions& options,
+          SteadyCurving& out) {
+  for (double shift_mm : {0.5, 1.0, 2.0, 4.0, -0.5, -1.0, -2.0, -4.0}) {
+    VehicleModel::Unknowns trial = x;
+    for (int w = 1; w <= kWheelsets; ++w) trial[VehicleModel::lateral_unknown(w)] += shift_mm;
+    const StepResult step = solve_at(model, c, trial, options);
+    out.iterations += step.iterations;
+    ++out.continuation_steps;
+    if (!step.converged) continue;
+    double moved_m = 0.0;
+    for (int w = 1; w <= kWheelsets; ++w) {
+      const int i = VehicleModel::lateral_unknown(w);
+      moved_m = std::max(moved_m, 1e-3 * std::abs(trial[i] - x[i]));
+    }
+    out.jumps.push_back({c.curvature_1_per_m, moved_m});
+    x = trial;
+    return true;
+  }
+  return false;
 }
 
 std::string describe(const CurvingConditions& c) {
@@ -98,7 +128,7 @@ bool SteadyCurving::flange_climb() const {
 std::string SteadyCurving::summary() const {
   std::ostringstream s;
   s << "steady curving at " << describe(conditions) << ": " << continuation_steps << " steps, " << iterations
-    << " iterations, largest residual " << max_residual_N << " N"
+    << " iterations, " << jumps.size() << " jump(s) to another branch, largest residual " << max_residual_N << " N"
     << " (" << termination << ")\n";
   for (int w = 0; w < kWheelsets; ++w) {
     const WheelsetCurving& ws = state.wheelsets[w];
@@ -134,17 +164,40 @@ SteadyCurving solve_steady_curving(const VehicleModel& model, const CurvingCondi
   const bool curved = conditions.curvature_1_per_m != 0.0 || conditions.cant_angle_rad != 0.0;
   const double full_step = 1.0 / std::max(1, options.continuation_steps);
   double lambda = 0.0, h = full_step;
+  // The last two converged states: the next step starts from their secant's extrapolation (the
+  // path's tangent), and from the last state alone where that fails.
+  VehicleModel::Unknowns previous = x;
+  double previous_lambda = -1.0;
   while (curved && lambda < 1.0) {
     const double next = std::min(1.0, lambda + h);
-    step = solve_at(model, at(next), x, options);
+    VehicleModel::Unknowns trial = x;
+    if (previous_lambda >= 0.0) {
+      const double ratio = (next - lambda) / (lambda - previous_lambda);
+      for (int i = 0; i < kUnknowns; ++i) trial[i] += ratio * (x[i] - previous[i]);
+    }
+    step = solve_at(model, at(next), trial, options);
+    if (!step.converged && previous_lambda >= 0.0) {
+      out.iterations += step.iterations;
+      trial = x;
+      step = solve_at(model, at(next), trial, options);
+    }
     out.iterations += step.iterations;
     ++out.continuation_steps;
     if (step.converged) {
+      previous = x;
+      previous_lambda = lambda;
+      x = trial;
       lambda = next;
       h = std::min(full_step, 2.0 * h);
       continue;
     }
     h *= 0.5;
+    if (h < options.min_step && jump(model, at(lambda + h), x, options, out)) {
+      previous_lambda = -1.0;  // a new branch: no secant across the jump
+      lambda += h;
+      h = full_step;
+      continue;
+    }
     if (h < options.min_step) {
       throw CurvingError(CurvingError::Kind::no_equilibrium,
                          "vehicle: the steady curving has no equilibrium beyond " + describe(at(lambda)) + " on the way to " +

@@ -9,10 +9,14 @@
 //
 // The continuation: level tangent track first (the wheels lowered by their Hertz approach, every
 // other unknown zero: the static state, solved), then curvature and cant raised together in
-// steps to the deck's, each started from the last (a step that does not converge is halved, down
-// to min_step, and doubled again after each that does). The branch followed is therefore the one connected to the centred
-// tangent-track state; a fold of that branch (no neighbouring equilibrium: flange climb, a wheel
-// lifting) stops the continuation with a CurvingError that says where. Every converged step is an
+// steps to the deck's, each started from the secant through the last two solutions, or from the
+// last where that fails (a step that does not converge is halved, down to min_step, and doubled
+// again after each that does). The branch followed is therefore the one connected to the centred
+// tangent-track state. Where it folds (no neighbouring equilibrium: a contact point's jump across
+// the tread, which a vehicle runs through as a lateral jump), the wheelsets are shifted together by
+// a few mm either way and the first shift that converges is taken: the jump is reported
+// (SteadyCurving::jumps), so that a result on another branch never passes unnoticed. Where no
+// shift converges (flange climb, a wheel lifting) a CurvingError says where. Every converged step is an
 // equilibrium to force_tolerance_N on every body and moment arm of a metre.
 // Levenberg-Marquardt with dense QR on central-difference derivatives (the contact table is
 // piecewise linear in y, so its derivatives are one-sided at its rows; central differences at
@@ -21,6 +25,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "model/vehicle/vehicle_model.hpp"
 
@@ -41,7 +46,8 @@ struct SteadyCurvingOptions {
   int continuation_steps = 8;         // steps of curvature and cant from tangent track, at most
   double min_step = 1.0 / 512.0;      // of the whole change, below which a failing step stops it
   double force_tolerance_N = 1e-3;    // every residual (N, or N m for the moments) at convergence
-  int max_iterations = 100;           // of Levenberg-Marquardt per step
+  int max_iterations = 100;           // of Levenberg-Marquardt per step and start
+  int restarts = 3;                   // fresh starts of a step from where the last one stopped
   double min_wheel_load_N = 500.0;    // a wheel below it has lifted (its Hertz contact unloaded)
   std::string summary() const;
 };
@@ -52,6 +58,13 @@ struct SteadyCurving {
   int continuation_steps = 0;   // taken, halvings included
   int iterations = 0;           // Levenberg-Marquardt's, summed over the steps
   double max_residual_N = 0.0;  // the largest residual at the solution (N or N m)
+  // Each jump of the continuation to another branch: at which curvature, and how far the
+  // wheelsets moved laterally (the largest of the four).
+  struct Jump {
+    double curvature_1_per_m = 0.0;
+    double lateral_m = 0.0;
+  };
+  std::vector<Jump> jumps;
   std::string termination;      // Ceres's last message
   // True where a flanging wheel's Y/Q exceeds Nadal's limit at its contact angle.
   bool flange_climb() const;

@@ -1,5 +1,6 @@
 #include "model/vehicle/vehicle_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,6 +16,7 @@ namespace {
 
 constexpr int kCarbody = 0;
 constexpr double kScale = 1e-3;  // unknowns in mm and mrad (and e in 1e-3); residuals in kN and kN m
+constexpr double kWallStiffness_N_per_m = 1e9;  // of the order of a wheel's Hertz contact
 
 // Where body b's six unknowns start in x (the carbody has no x: its entries start at its y).
 int offset(int body) { return body == kCarbody ? -1 : 6 * body - 1; }
@@ -109,7 +111,7 @@ bool VehicleModel::residual(const double* x, const CurvingConditions& c, double*
 VehicleState VehicleModel::state(const double* x, const CurvingConditions& c) const {
   VehicleState s;
   if (!evaluate(x, c, &s, s.residual.data())) {
-    throw std::runtime_error("vehicle: a wheelset lies outside the contact table's lateral range");
+    throw std::invalid_argument("vehicle: the state is not finite");
   }
   return s;
 }
@@ -137,8 +139,13 @@ bool VehicleModel::evaluate(const double* x, const CurvingConditions& c, Vehicle
   for (int w = 1; w <= kWheelsets; ++w) {
     const int b = wheelset_body(w);
     BodyDisplacement& d = pose[b];
-    const double y = d.translation_m.y();
-    if (!(y >= table_->lateral_min_m() && y <= table_->lateral_max_m())) return false;
+    // Beyond the table's range the contact is taken at its edge and a stiff wall pushes the
+    // wheelset back: the solver's trial steps may leave the range, a solution never does
+    // (solve_steady_curving refuses one near the edge), and Ceres sees no failed evaluation.
+    const double y_trial = d.translation_m.y();
+    if (!std::isfinite(y_trial)) return false;
+    const double y = std::clamp(y_trial, table_->lateral_min_m(), table_->lateral_max_m());
+    force[b].y() -= kWallStiffness_N_per_m * (y_trial - y);
     const double dz = d.translation_m.z(), droll = d.rotation_rad.x(), spin_creepage = d.rotation_rad.y();
     const double height = table_->centre_height(y) + dz;
     d.translation_m.z() = height - axle_height_m_;
@@ -149,7 +156,7 @@ bool VehicleModel::evaluate(const double* x, const CurvingConditions& c, Vehicle
     moment[b] -= frame.angular_velocity_rad_s.cross(options_.wheelset_spin_inertia_kg_m2 * spin * axle_direction(d));
     WheelsetCurving* report = out ? &out->wheelsets[w - 1] : nullptr;
     if (report) {
-      report->lateral_m = y;
+      report->lateral_m = y_trial;
       report->angle_of_attack_rad = d.rotation_rad.z();
       report->roll_rad = d.rotation_rad.x();
       report->spin_creepage = spin_creepage;

@@ -7,7 +7,7 @@
 //   CurvingConditions c{speed_m_s, 1.0 / 1000.0, cant_rad};
 //   VehicleModel::Unknowns x = model.tangent_start();
 //   VehicleModel::Unknowns r;
-//   if (model.residual(x.data(), c, r.data())) ...         // false: a wheel left the table
+//   model.residual(x.data(), c, r.data());
 //   VehicleState s = model.state(x.data(), c);              // forces, creepages, seats
 //
 // Each body's displacements are taken in its own trajectory frame, the frame that follows the
@@ -99,11 +99,14 @@ struct VehicleState {
 class VehicleModel {
  public:
   using Unknowns = std::array<double, kUnknowns>;
+  // Where wheelset 1..4's lateral displacement (in mm) is in the unknowns.
+  static int lateral_unknown(int wheelset) { return 6 * wheelset_body(wheelset); }
 
   VehicleModel(const VehicleOptions& options, const contact::ContactTable& table,
                const contact::ContactForceModel& forces, const contact::ContactOptions& contact);
 
-  // The residual at unknowns x; false where a wheelset leaves the contact table's lateral range.
+  // The residual at unknowns x; false only where x is not finite. Beyond the contact table's
+  // lateral range a wheel touches at the range's edge and a wall pushes it back.
   bool residual(const double* x, const CurvingConditions& c, double* r) const;
   // Everything the equilibrium computes at x (residual included).
   VehicleState state(const double* x, const CurvingConditions& c) const;

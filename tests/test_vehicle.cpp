@@ -174,3 +174,16 @@ BOOST_AUTO_TEST_CASE(a_curve_the_vehicle_cannot_negotiate_names_the_running_cond
   BOOST_TEST(tight.find("radius_m = 30") != std::string::npos, tight);
   BOOST_TEST_MESSAGE(fast << "\n" << tight);
 }
+
+BOOST_AUTO_TEST_CASE(an_override_of_a_boundary_input_takes_the_vehicle_in_place_of_table2) {
+  const std::filesystem::path paper = deck::source_dir() / "validation/cases/paper-curve.toml";
+  const simulation::Scenario nominal = deck::read_scenario(deck::Deck::load(paper));
+  BOOST_TEST((nominal.boundary.source == simulation::BoundarySource::table2));
+  const simulation::Scenario friction = deck::read_scenario(deck::Deck::load(paper, {{"contact.friction", 0.3, "--vary"}}));
+  BOOST_TEST((friction.boundary.source == simulation::BoundarySource::vehicle));
+  BOOST_TEST(friction.boundary.replaced_table2_because == "contact.friction");
+  BOOST_TEST(!friction.boundary.outer_vertical_N.has_value());
+  // An input the boundary does not depend on keeps the fit.
+  const simulation::Scenario damping = deck::read_scenario(deck::Deck::load(paper, {{"wheelset.modal_damping", 1e-2, "--vary"}}));
+  BOOST_TEST((damping.boundary.source == simulation::BoundarySource::table2));
+}

@@ -320,6 +320,12 @@ Table Deck::root() const { return Table(shared_, &shared_->document, ""); }
 
 const std::filesystem::path& Deck::file() const { return shared_->file; }
 
+std::vector<std::string> Deck::overridden_keys() const {
+  std::vector<std::string> keys;
+  for (const auto& [key, origin] : shared_->overridden) keys.push_back(key);
+  return keys;
+}
+
 bool Deck::same_settings(const Deck& other) const { return shared_->document == other.shared_->document; }
 
 std::filesystem::path Deck::resolve(const std::string& value) const {

@@ -162,6 +162,8 @@ class Deck {
   // values (toml++'s equality: 0.35 set by an override equals 0.35 in the file; 0.35 and
   // 0.35000000000000003 differ). Files, data roots and where values came from are not compared.
   bool same_settings(const Deck& other) const;
+  // The dotted keys that overrides set, in order of the key.
+  std::vector<std::string> overridden_keys() const;
 
  private:
   friend class Table;

@@ -81,6 +81,20 @@ simulation::BoundaryConditions read_boundary(Table root) {
   return o;
 }
 
+// An override of an input the vehicle's steady curving depends on (a band point's friction or
+// profile, a sweep's curve or speed) leaves the conditions Table 2's forces were fitted at: the
+// point runs on its own vehicle's boundary instead. The first such key, or "".
+std::string boundary_input_overridden(const Deck& deck) {
+  static const std::vector<std::string> kInputs = {"contact.", "curve.", "run.speed", "vehicle.", "primary_suspension.",
+                                                   "wheelset.nominal_radius_m", "wheelset.axle_load_N", "wheelset.axle_box_y_m"};
+  for (const std::string& key : deck.overridden_keys()) {
+    for (const std::string& input : kInputs) {
+      if (key.rfind(input, 0) == 0) return key;
+    }
+  }
+  return "";
+}
+
 // Table 2's boundary belongs to the paper's running condition only: elsewhere the deck must say
 // where its forces come from.
 void check_table2_condition(Table root, const simulation::Scenario& s) {
@@ -129,6 +143,14 @@ simulation::Scenario read_scenario(const Deck& deck) {
     } catch (const std::invalid_argument& e) {
       const std::string what = e.what();
       root.table("excitation").fail(what.find("depth") != std::string::npos ? "flat_depth_m" : "flat_length_m", what);
+    }
+  }
+  if (s.boundary.source == simulation::BoundarySource::table2) {
+    const std::string key = boundary_input_overridden(deck);
+    if (!key.empty()) {
+      s.boundary = simulation::BoundaryConditions{};
+      s.boundary.source = simulation::BoundarySource::vehicle;
+      s.boundary.replaced_table2_because = key;
     }
   }
   check_table2_condition(root, s);

@@ -7,6 +7,9 @@
 // [run]: speed_kmh or speed_m_s (not both; default 150 km/h), duration_s, time_step_s,
 // output_step_s, start_position_m. [primary_suspension] and [boundary]: README "Deck reference"
 // and docs/modelling.md#boundary-conditions-at-the-suspension-seats.
+// [boundary] source = "table2" under overrides of an input of the boundary (contact.*, curve.*,
+// run.speed_*, vehicle.*, primary_suspension.*, the wheelset's radius, axle load or journals: a
+// band point or a sweep) becomes source = "vehicle" (BoundaryConditions::replaced_table2_because).
 // The nominal rolling radius is wheelset.nominal_radius_m; contact.nominal_radius_m may repeat it
 // but must not contradict it.
 #pragma once

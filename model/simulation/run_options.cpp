@@ -34,7 +34,9 @@ const char* to_string(BoundarySource s) {
 std::string BoundaryConditions::summary() const {
   std::ostringstream s;
   auto force = [](const std::optional<double>& f) { return f ? std::to_string(*f) + " N" : std::string("default"); };
-  s << "boundary (" << to_string(source) << "): vertical outer " << force(outer_vertical_N) << ", inner " << force(inner_vertical_N) << ", lateral "
+  s << "boundary (" << to_string(source)
+    << (replaced_table2_because.empty() ? std::string() : ", in place of table2: " + replaced_table2_because + " is overridden")
+    << "): vertical outer " << force(outer_vertical_N) << ", inner " << force(inner_vertical_N) << ", lateral "
     << lateral_N << " N, bogie offsets outer " << outer_longitudinal_offset_m << " m, inner "
     << inner_longitudinal_offset_m << " m";
   return s.str();

@@ -65,6 +65,9 @@ struct BoundaryConditions {
   double lateral_N = 0.0;
   double outer_longitudinal_offset_m = 0.0;
   double inner_longitudinal_offset_m = 0.0;
+  // A deck's source = "table2" whose overrides change an input of the boundary (the key named
+  // here) runs on the vehicle instead (model/deck/scenario_deck.hpp); "" otherwise.
+  std::string replaced_table2_because;
   std::string summary() const;
 };
 

@@ -21,6 +21,7 @@ void add_simulate_command(CLI::App& app);
 void add_spectrum_command(CLI::App& app);
 void add_modes_command(CLI::App& app);
 void add_calibrate_command(CLI::App& app);
+void add_curving_command(CLI::App& app);
 // The sweep and the consistent reading record the command line as typed (sweep.json, consistent_reading.json).
 void add_sweep_command(CLI::App& app, int argc, char** argv);
 void add_consistent_reading_command(CLI::App& app, int argc, char** argv);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   railvv::harness::add_spectrum_command(app);
   railvv::harness::add_modes_command(app);
   railvv::harness::add_calibrate_command(app);
+  railvv::harness::add_curving_command(app);
   railvv::harness::add_sweep_command(app, argc, argv);
   railvv::harness::add_consistent_reading_command(app, argc, argv);
   try {

@@ -37,11 +37,11 @@ VehicleBoundary vehicle_boundary(const Scenario& s, const contact::ContactTable&
   for (int w = 0; w < vehicle::kWheelsets; ++w) {
     for (Side side : geometry::kSides) {
       const vehicle::WheelCurving& wheel = out.curving.state.wheelsets[w].wheels[geometry::index(side)];
-      if (wheel.flange_contact && wheel.y_over_q > wheel.nadal_limit) {
+      if (wheel.climbs_flange()) {
         std::ostringstream m;
         m << running_condition(s) << ": [boundary] source = \"vehicle\": the " << geometry::name(side) << " wheel of wheelset "
           << w + 1 << " climbs its flange (Y/Q " << wheel.y_over_q << " above Nadal's limit " << wheel.nadal_limit
-          << " at its contact angle " << wheel.largest_contact_angle_rad << " rad): the vehicle cannot negotiate this curve";
+          << " at the flange's steepest angle): the vehicle cannot negotiate this curve";
         throw std::runtime_error(m.str());
       }
     }

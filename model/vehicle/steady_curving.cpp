@@ -93,6 +93,29 @@ bool jump(const VehicleModel& model, const CurvingConditions& c, VehicleModel::U
   return false;
 }
 
+// The path's last resort where its continuation stalls short of c (the path raises curvature and
+// cant together, through conditions the target itself never has): c solved at once, from the
+// last state and then from tangent track, recorded as a jump. False where neither converges.
+bool direct(const VehicleModel& model, const CurvingConditions& c, VehicleModel::Unknowns& x, const SteadyCurvingOptions& options,
+            SteadyCurving& out) {
+  for (const VehicleModel::Unknowns& start : {x, model.tangent_start()}) {
+    VehicleModel::Unknowns trial = start;
+    const StepResult step = solve_at(model, c, trial, options);
+    out.iterations += step.iterations;
+    ++out.continuation_steps;
+    if (!step.converged) continue;
+    double moved_m = 0.0;
+    for (int w = 1; w <= kWheelsets; ++w) {
+      const int i = VehicleModel::lateral_unknown(w);
+      moved_m = std::max(moved_m, 1e-3 * std::abs(trial[i] - x[i]));
+    }
+    out.jumps.push_back({c.curvature_1_per_m, moved_m});
+    x = trial;
+    return true;
+  }
+  return false;
+}
+
 std::string describe(const CurvingConditions& c) {
   std::ostringstream s;
   s << "V = " << c.speed_m_s * 3.6 << " km/h, ";
@@ -110,16 +133,17 @@ std::string describe(const CurvingConditions& c) {
 std::string SteadyCurvingOptions::summary() const {
   std::ostringstream s;
   s << "steady curving: Ceres Levenberg-Marquardt (dense QR, central differences), " << continuation_steps
-    << " continuation steps from level tangent track (halved to " << min_step << " of the change at most), residual <= "
-    << force_tolerance_N << " N on every body, at most " << max_iterations << " iterations a step, wheel lift below "
-    << min_wheel_load_N << " N";
+    << " continuation steps from level tangent track on the secant (halved to " << min_step
+    << " of the change at most, then a jump of the wheelsets by 0.5-4 mm, then the target at once), residual <= "
+    << force_tolerance_N << " N on every body, at most " << max_iterations << " iterations a start and " << restarts
+    << " restarts a step, wheel lift below " << min_wheel_load_N << " N";
   return s.str();
 }
 
 bool SteadyCurving::flange_climb() const {
   for (const WheelsetCurving& w : state.wheelsets) {
     for (const WheelCurving& wheel : w.wheels) {
-      if (wheel.flange_contact && wheel.y_over_q > wheel.nadal_limit) return true;
+      if (wheel.climbs_flange()) return true;
     }
   }
   return false;
@@ -197,6 +221,10 @@ SteadyCurving solve_steady_curving(const VehicleModel& model, const CurvingCondi
       lambda += h;
       h = full_step;
       continue;
+    }
+    if (h < options.min_step && direct(model, conditions, x, options, out)) {
+      lambda = 1.0;
+      break;
     }
     if (h < options.min_step) {
       throw CurvingError(CurvingError::Kind::no_equilibrium,

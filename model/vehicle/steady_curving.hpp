@@ -14,9 +14,10 @@
 // again after each that does). The branch followed is therefore the one connected to the centred
 // tangent-track state. Where it folds (no neighbouring equilibrium: a contact point's jump across
 // the tread, which a vehicle runs through as a lateral jump), the wheelsets are shifted together by
-// a few mm either way and the first shift that converges is taken: the jump is reported
-// (SteadyCurving::jumps), so that a result on another branch never passes unnoticed. Where no
-// shift converges (flange climb, a wheel lifting) a CurvingError says where. Every converged step is an
+// a few mm either way and the first shift that converges is taken; where none does, the target
+// is solved at once (from the last state, then from tangent track). Each such jump is reported
+// (SteadyCurving::jumps), so that a result on another branch never passes unnoticed. Where
+// nothing converges (flange climb, a wheel lifting) a CurvingError says where. Every converged step is an
 // equilibrium to force_tolerance_N on every body and moment arm of a metre.
 // Levenberg-Marquardt with dense QR on central-difference derivatives (the contact table is
 // piecewise linear in y, so its derivatives are one-sided at its rows; central differences at

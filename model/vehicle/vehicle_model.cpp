@@ -59,6 +59,16 @@ const char* body_name(int body) {
 VehicleModel::VehicleModel(const VehicleOptions& options, const contact::ContactTable& table,
                            const contact::ContactForceModel& forces, const contact::ContactOptions& contact)
     : options_(options), table_(&table), forces_(&forces), contact_(contact), axle_height_m_(table.centre_height(0.0)) {
+  double steepest_rad = 0.0;
+  for (const contact::ContactTableRow& row : table.rows()) {
+    for (const contact::WheelContactGeometry& wheel : row.wheels) {
+      for (const contact::ContactPoint& p : wheel.points) {
+        if (p.active) steepest_rad = std::max(steepest_rad, p.gamma_rad);
+      }
+    }
+  }
+  const double t = std::tan(steepest_rad), mu = contact.friction;
+  nadal_limit_ = (t - mu) / (1.0 + mu * t);
   const VehicleOptions& o = options_;
   const double g = gravity_m_s2();
   const double L = o.half_bogie_distance_m, a = o.half_wheelbase_m;
@@ -222,8 +232,7 @@ bool VehicleModel::evaluate(const double* x, const CurvingConditions& c, Vehicle
         wc.t_gamma_N += std::abs(pf.creep.longitudinal_N * pf.creepage.longitudinal + pf.creep.lateral_N * pf.creepage.lateral);
       }
       wc.y_over_q = sigma * f.lateral_N / f.vertical_N;
-      const double t = std::tan(wc.largest_contact_angle_rad), mu = contact_.friction;
-      wc.nadal_limit = (t - mu) / (1.0 + mu * t);
+      wc.nadal_limit = nadal_limit_;
     }
   }
 

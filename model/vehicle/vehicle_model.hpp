@@ -63,8 +63,13 @@ struct WheelCurving {
   double largest_contact_angle_rad = 0.0;  // of the points in contact
   bool flange_contact = false;           // a point in contact above 0.9 rad (contact::classify)
   double y_over_q = 0.0;                 // the lateral force pushing the rail outwards over the vertical
-  double nadal_limit = 0.0;              // (tan g - mu) / (1 + mu tan g) at the largest contact angle
+  // Nadal's limit (tan g - mu) / (1 + mu tan g) at the flange's steepest angle on the table (the
+  // criterion's reading in the standards: a point's own angle would put every unsaturated
+  // single-point flange contact above its own limit).
+  double nadal_limit = 0.0;
   double t_gamma_N = 0.0;                // sum over points of |Fx xi_x + Fy xi_y| (wear number)
+  // A flanging wheel above Nadal's limit: it would climb its rail.
+  bool climbs_flange() const { return flange_contact && y_over_q > nadal_limit; }
 };
 
 // What the primary suspension does to one wheelset, in the form the flexible model's boundary
@@ -140,6 +145,7 @@ class VehicleModel {
   std::array<Body, kBodies> bodies_{};
   std::vector<Spring> springs_;
   double axle_height_m_ = 0.0;  // the centred wheelset's axle above the rail tops (the table's)
+  double nadal_limit_ = 0.0;    // at the steepest contact angle of the table's points
 };
 
 }  // namespace railvv::vehicle

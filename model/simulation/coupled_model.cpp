@@ -326,6 +326,7 @@ std::string CoupledModel::summary() const {
   s << "coupled model: " << wheelset_modes() << " wheelset modes (" << wheelset_->summary() << "); "
     << track_->summary() << "; " << table_->summary() << "; spin " << spin_rad_s_ << " rad/s; "
     << boundary_.summary();
+  if (curving_) s << "\nfrom the vehicle's " << curving_->summary();
   return s.str();
 }
 

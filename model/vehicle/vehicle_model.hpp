@@ -68,8 +68,11 @@ struct WheelCurving {
   // single-point flange contact above its own limit).
   double nadal_limit = 0.0;
   double t_gamma_N = 0.0;                // sum over points of |Fx xi_x + Fy xi_y| (wear number)
-  // A flanging wheel above Nadal's limit: it would climb its rail.
-  bool climbs_flange() const { return flange_contact && y_over_q > nadal_limit; }
+  // Y/Q above Nadal's limit: the wheel would climb its rail. Not conditioned on flange_contact:
+  // the table interpolates one slot across the flange root's jump to the flange (0.62 to 1.22 rad
+  // between y = 6.25 and 6.30 mm on S1002 / UIC60), where a wheel is on its flange with an
+  // interpolated angle below 0.9 rad; a tread contact never reaches the limit (about 1.2).
+  bool climbs_flange() const { return y_over_q > nadal_limit; }
 };
 
 // What the primary suspension does to one wheelset, in the form the flexible model's boundary

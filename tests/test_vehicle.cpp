@@ -187,3 +187,19 @@ BOOST_AUTO_TEST_CASE(an_override_of_a_boundary_input_takes_the_vehicle_in_place_
   const simulation::Scenario damping = deck::read_scenario(deck::Deck::load(paper, {{"wheelset.modal_damping", 1e-2, "--vary"}}));
   BOOST_TEST((damping.boundary.source == simulation::BoundarySource::table2));
 }
+
+BOOST_AUTO_TEST_CASE(material_points_penetration_has_a_steady_curving) {
+  // The table's slope force is piecewise constant in y; interpolate_fading blends it, so that the
+  // vehicle's equilibrium exists under material_points too (tangent track and the paper's curve).
+  contact::ContactOptions o = PaperVehicle::options();
+  o.penetration = contact::PenetrationIncrement::material_points;
+  const contact::ContactTable table = contact::ContactTable::build(o);
+  const contact::ContactForceModel forces(o);
+  const vehicle::VehicleModel model(vehicle::VehicleOptions{}, table, forces, o);
+  const vehicle::SteadyCurving s = vehicle::solve_steady_curving(model, PaperVehicle::paper_curve());
+  BOOST_TEST(s.max_residual_N < 1e-3);
+  // The slope force moves wheelset 1's forces by little against the paper reading.
+  const vehicle::WheelsetCurving& w = s.state.wheelsets[0];
+  const vehicle::WheelsetCurving& p = paper_solution().state.wheelsets[0];
+  BOOST_TEST(std::abs(w.wheels[0].forces.vertical_N - p.wheels[0].forces.vertical_N) < 0.02 * p.wheels[0].forces.vertical_N);
+}

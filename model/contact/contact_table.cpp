@@ -314,6 +314,21 @@ void ContactTable::interpolate_fading(Side wheel, double y_m, WheelContactGeomet
     out.cos_gamma[i] = std::cos(out.points[i].gamma_rad);
     weight[i] = at_a ? 1.0 - t : t;
   }
+  // The slopes, piecewise constant in y, blended linearly between the midpoints of this interval
+  // and its neighbour on the near side, so that the slope force is continuous across the rows.
+  const int j = t < 0.5 ? k - 1 : k + 1;
+  if (j < 0 || j + 1 > last) return;
+  const double w = t < 0.5 ? 0.5 - t : t - 0.5;  // the neighbour's share, 0 at the midpoint
+  const auto& near = rows_[t < 0.5 ? k - 1 : k + 2].wheels[geometry::index(wheel)];  // the neighbour's far row
+  const auto& shared = t < 0.5 ? a : b;  // the row this interval shares with it
+  for (int i = 0; i < kMaxContactPoints; ++i) {
+    if (weight[i] != 1.0 || !near.points[i].active || !shared.points[i].active) continue;
+    const double sign = t < 0.5 ? -1.0 : 1.0;  // the neighbour's slope: (far - shared) / (sign dy)
+    const PointSlopes neighbour{sign * (near.points[i].delta_m - shared.points[i].delta_m) * inv_dy_,
+                                sign * (near.points[i].hertz_C - shared.points[i].hertz_C) * inv_dy_};
+    out.slopes[i].delta += w * (neighbour.delta - out.slopes[i].delta);
+    out.slopes[i].hertz_C += w * (neighbour.hertz_C - out.slopes[i].hertz_C);
+  }
 }
 
 namespace {

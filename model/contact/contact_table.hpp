@@ -102,8 +102,9 @@ class ContactTable {
   // row, 0 at the other); weight 1 for interpolate()'s points, 0 for inactive slots. A caller
   // that scales each point's force by its weight sees a contact force continuous in y where a
   // potential point appears or vanishes (interpolate() drops such a point over the whole interval,
-  // and the force steps at the row). The steady curving of the vehicle uses it
-  // (model/vehicle/vehicle_model.hpp).
+  // and the force steps at the row). Its slopes are blended between the midpoints of neighbouring
+  // intervals, so that table_slope_force_N is continuous too. The steady curving of the vehicle
+  // uses it (model/vehicle/vehicle_model.hpp).
   void interpolate_fading(geometry::Side wheel, double y_m, WheelContactGeometry& out,
                           std::array<double, kMaxContactPoints>& weight) const;
   // Interpolated wheelset roll and axle height above the rail tops at which both wheels touch:

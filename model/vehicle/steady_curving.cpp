@@ -68,52 +68,43 @@ StepResult solve_at(const VehicleModel& model, const CurvingConditions& c, Vehic
   return s;
 }
 
+// One start of a jump to another branch at c: where it converges, the jump is recorded (the
+// largest lateral move of the four wheelsets) and x becomes its solution.
+bool jump_from(const VehicleModel& model, const CurvingConditions& c, VehicleModel::Unknowns start, VehicleModel::Unknowns& x,
+               const SteadyCurvingOptions& options, SteadyCurving& out) {
+  const StepResult step = solve_at(model, c, start, options);
+  out.iterations += step.iterations;
+  ++out.continuation_steps;
+  if (!step.converged) return false;
+  double moved_m = 0.0;
+  for (int w = 1; w <= kWheelsets; ++w) {
+    const int i = VehicleModel::lateral_unknown(w);
+    moved_m = std::max(moved_m, 1e-3 * std::abs(start[i] - x[i]));
+  }
+  out.jumps.push_back({c.curvature_1_per_m, moved_m});
+  x = start;
+  return true;
+}
+
 // Where the branch followed from tangent track folds (a contact point's jump across the tread
 // leaves the lateral equilibrium with no neighbour), the vehicle jumps: the wheelsets shifted
-// together by a few mm either way, the first shift that converges at c is the branch taken, and
-// the jump is recorded. False where none converges.
+// together by a few mm either way, the first shift that converges at c is the branch taken.
 bool jump(const VehicleModel& model, const CurvingConditions& c, VehicleModel::Unknowns& x, const SteadyCurvingOptions& options,
           SteadyCurving& out) {
   for (double shift_mm : {0.5, 1.0, 2.0, 4.0, -0.5, -1.0, -2.0, -4.0}) {
-    VehicleModel::Unknowns trial = x;
-    for (int w = 1; w <= kWheelsets; ++w) trial[VehicleModel::lateral_unknown(w)] += shift_mm;
-    const StepResult step = solve_at(model, c, trial, options);
-    out.iterations += step.iterations;
-    ++out.continuation_steps;
-    if (!step.converged) continue;
-    double moved_m = 0.0;
-    for (int w = 1; w <= kWheelsets; ++w) {
-      const int i = VehicleModel::lateral_unknown(w);
-      moved_m = std::max(moved_m, 1e-3 * std::abs(trial[i] - x[i]));
-    }
-    out.jumps.push_back({c.curvature_1_per_m, moved_m});
-    x = trial;
-    return true;
+    VehicleModel::Unknowns start = x;
+    for (int w = 1; w <= kWheelsets; ++w) start[VehicleModel::lateral_unknown(w)] += shift_mm;
+    if (jump_from(model, c, start, x, options, out)) return true;
   }
   return false;
 }
 
 // The path's last resort where its continuation stalls short of c (the path raises curvature and
 // cant together, through conditions the target itself never has): c solved at once, from the
-// last state and then from tangent track, recorded as a jump. False where neither converges.
+// last state and then from tangent track.
 bool direct(const VehicleModel& model, const CurvingConditions& c, VehicleModel::Unknowns& x, const SteadyCurvingOptions& options,
             SteadyCurving& out) {
-  for (const VehicleModel::Unknowns& start : {x, model.tangent_start()}) {
-    VehicleModel::Unknowns trial = start;
-    const StepResult step = solve_at(model, c, trial, options);
-    out.iterations += step.iterations;
-    ++out.continuation_steps;
-    if (!step.converged) continue;
-    double moved_m = 0.0;
-    for (int w = 1; w <= kWheelsets; ++w) {
-      const int i = VehicleModel::lateral_unknown(w);
-      moved_m = std::max(moved_m, 1e-3 * std::abs(trial[i] - x[i]));
-    }
-    out.jumps.push_back({c.curvature_1_per_m, moved_m});
-    x = trial;
-    return true;
-  }
-  return false;
+  return jump_from(model, c, x, x, options, out) || jump_from(model, c, model.tangent_start(), x, options, out);
 }
 
 std::string describe(const CurvingConditions& c) {

@@ -85,6 +85,42 @@ double axle_vertical_closed_form_N(const simulation::Scenario& s) {
   return s.wheelset.axle_load_N * (std::cos(phi) + a / g * std::sin(phi));
 }
 
+// The classic curving diagram of the paper's car: every wheelset's angle of attack against 1/R
+// from 10 km to 300 m at the paper's cant (150 mm), each radius at the speed that keeps the
+// paper's curve's lateral acceleration in the track plane (0.75 m/s^2: 150 km/h on 1000 m), so
+// that the diagram is the curve's geometry at one cant deficiency. A radius without equilibrium
+// is left out and noted.
+harness::Figure curving_diagram(const simulation::Scenario& paper, harness::Outcome& out) {
+  const contact::ContactTable table = contact::ContactTable::build(paper.contact);
+  const contact::ContactForceModel forces(paper.contact);
+  const vehicle::VehicleModel model(paper.vehicle, table, forces, paper.contact);
+  const vehicle::CurvingConditions nominal = simulation::curving_conditions(paper);
+  const double g = model.gravity_m_s2(), phi = nominal.cant_angle_rad;
+  const double deficiency_m_s2 = nominal.speed_m_s * nominal.speed_m_s * nominal.curvature_1_per_m * std::cos(phi) - g * std::sin(phi);
+  harness::Figure f{"curving_diagram",
+                    "The paper's car at 150 mm cant and the paper's cant deficiency: angle of attack of each wheelset",
+                    "curvature 1/R [1/m]", "angle of attack [mrad]", harness::Figure::Axes::linear, {}, {}};
+  for (int w = 1; w <= vehicle::kWheelsets; ++w) {
+    f.series.push_back({"wheelset " + std::to_string(w), {}, {}, harness::Series::Style::linespoints});
+  }
+  constexpr int kRadii = 12;
+  const double k_min = 1.0 / 10000.0, k_max = 1.0 / 300.0;
+  for (int i = 0; i < kRadii; ++i) {
+    const double kappa = k_min + (k_max - k_min) * i / (kRadii - 1);
+    const vehicle::CurvingConditions c{std::sqrt((deficiency_m_s2 + g * std::sin(phi)) / (kappa * std::cos(phi))), kappa, phi};
+    try {
+      const vehicle::SteadyCurving s = vehicle::solve_steady_curving(model, c);
+      for (int w = 0; w < vehicle::kWheelsets; ++w) {
+        f.series[w].x.push_back(kappa);
+        f.series[w].y.push_back(1e3 * s.state.wheelsets[w].angle_of_attack_rad);
+      }
+    } catch (const vehicle::CurvingError& e) {
+      out.note(std::string("curving diagram: ") + e.what());
+    }
+  }
+  return f;
+}
+
 harness::Outcome table2_rigid(const harness::CaseContext& ctx) {
   const PaperCurving p = paper_curving(ctx);
   const vehicle::SteadyCurving& c = p.curving;
@@ -113,6 +149,7 @@ harness::Outcome table2_rigid(const harness::CaseContext& ctx) {
   out.report("max_residual_N", c.max_residual_N, "N");
   out.note(c.summary());
   out.note(p.scenario.vehicle.summary());
+  out.add_figure(curving_diagram(p.scenario, out));
   validation::add_bands(out, ctx,
                         {"validation/vehicle/table2-rigid",
                          {"outer_vertical_N", "inner_vertical_N", "outer_lateral_N", "inner_lateral_N", "outer_longitudinal_N",

@@ -1,6 +1,6 @@
 // How the bench shows a number, everywhere it shows one: the bench table, the report, the
 // regression list, the cases' tables and notes, the sweep's files. One place, so that the same
-// value reads the same wherever it appears.
+// value reads the same wherever it appears. And how a text cell goes into a CSV file (csv_field).
 //
 //   format_number(1067.3712)          // "1067.37": six significant digits, enough to read a check
 //                                     // against its tolerance
@@ -25,6 +25,10 @@ std::string format_fixed(double value, int decimals);
 
 // One digit before the point and `decimals` after it, with an exponent (std::scientific).
 std::string format_scientific(double value, int decimals);
+
+// A text as one CSV field: as it is, or quoted where it holds a comma, a quote or a line break
+// (quotes doubled, line breaks made spaces, so that every row stays one line).
+std::string csv_field(const std::string& text);
 
 // The smallest precision from 6 to 17 significant digits at which a and b format differently
 // (17 when they never do: equal values, or NaNs).

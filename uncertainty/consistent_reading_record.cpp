@@ -13,6 +13,7 @@ namespace railvv::uncertainty {
 namespace {
 
 using nlohmann::json;
+using harness::csv_field;
 
 std::string reading_text(const deck::Override::Value& v) {
   if (const auto* s = std::get_if<std::string>(&v)) return *s;
@@ -43,13 +44,6 @@ int met_of(const ConsistentReading& r, const ReadingEvaluation& e, bool failing_
 }
 
 json table_json(const harness::Table& t) { return {{"name", t.name}, {"title", t.title}, {"columns", t.columns}, {"rows", t.rows}}; }
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
 
 std::string read_text(const std::filesystem::path& file) {
   std::ifstream in(file);

@@ -143,13 +143,6 @@ int loaded_point(const contact::WheelForces& f) {
   return primary;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, (c == '\n' || c == '\r') ? ' ' : c);
-  return out + "\"";
-}
-
 // A cell's number; a value that is none (the CSV's readers would take "nan" for data) leaves it empty.
 std::string number(double v) { return std::isfinite(v) ? format_number(v, 10) : std::string(); }
 

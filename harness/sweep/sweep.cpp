@@ -132,16 +132,6 @@ PointResult from_json(const json& j) {
   return r;
 }
 
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char ch : s) {
-    if (ch == '"') out += "\"\"";
-    else out += (ch == '\n' || ch == '\r') ? ' ' : ch;
-  }
-  return out + "\"";
-}
-
 // The output folder: sweep.json, the journal, points.csv. Only one process writes it.
 class Folder {
  public:

@@ -31,22 +31,27 @@ constexpr const char* kPaperCurveDeck = "validation/cases/paper-curve.toml";
 // one-at-a-time sweep, which alone names the dominant input.
 constexpr int kLhsPoints = 32;
 
-struct PaperCurving {
+// The paper's car as `ctx` reads paper-curve.toml, through the flexible model's own contact table
+// and creep force model (the deck's [contact]), as CoupledModel::build builds it for [boundary]
+// source = "vehicle"; built in place (the model refers to the table and forces beside it).
+struct PaperCar {
   simulation::Scenario scenario;
-  vehicle::SteadyCurving curving;
-};
+  contact::ContactTable table;
+  contact::ContactForceModel forces;
+  vehicle::VehicleModel model;
+  explicit PaperCar(const harness::CaseContext& ctx)
+      : scenario(deck::read_scenario(ctx.load_deck(kPaperCurveDeck))),
+        table(contact::ContactTable::build(scenario.contact)),
+        forces(scenario.contact),
+        model(scenario.vehicle, table, forces, scenario.contact) {}
+  PaperCar(const PaperCar&) = delete;
+  PaperCar& operator=(const PaperCar&) = delete;
 
-// The car's steady curving on the paper's curve as `ctx` reads the deck, through the flexible
-// model's own contact table and creep force model (the deck's [contact]), as CoupledModel::build
-// does for [boundary] source = "vehicle".
-PaperCurving paper_curving(const harness::CaseContext& ctx) {
-  PaperCurving p{deck::read_scenario(ctx.load_deck(kPaperCurveDeck)), {}};
-  const contact::ContactTable table = contact::ContactTable::build(p.scenario.contact);
-  const contact::ContactForceModel forces(p.scenario.contact);
-  const vehicle::VehicleModel model(p.scenario.vehicle, table, forces, p.scenario.contact);
-  p.curving = vehicle::solve_steady_curving(model, simulation::curving_conditions(p.scenario));
-  return p;
-}
+  // Its steady curving on the paper's curve.
+  vehicle::SteadyCurving on_paper_curve() const {
+    return vehicle::solve_steady_curving(model, simulation::curving_conditions(scenario));
+  }
+};
 
 const vehicle::WheelCurving& wheel(const vehicle::SteadyCurving& c, Side side) {
   return c.state.wheelsets[0].wheels[geometry::index(side)];
@@ -90,11 +95,9 @@ double axle_vertical_closed_form_N(const simulation::Scenario& s) {
 // paper's curve's lateral acceleration in the track plane (0.75 m/s^2: 150 km/h on 1000 m), so
 // that the diagram is the curve's geometry at one cant deficiency. A radius without equilibrium
 // is left out and noted.
-harness::Figure curving_diagram(const simulation::Scenario& paper, harness::Outcome& out) {
-  const contact::ContactTable table = contact::ContactTable::build(paper.contact);
-  const contact::ContactForceModel forces(paper.contact);
-  const vehicle::VehicleModel model(paper.vehicle, table, forces, paper.contact);
-  const vehicle::CurvingConditions nominal = simulation::curving_conditions(paper);
+harness::Figure curving_diagram(const PaperCar& car, harness::Outcome& out) {
+  const vehicle::VehicleModel& model = car.model;
+  const vehicle::CurvingConditions nominal = simulation::curving_conditions(car.scenario);
   const double g = model.gravity_m_s2(), phi = nominal.cant_angle_rad;
   const double deficiency_m_s2 = nominal.speed_m_s * nominal.speed_m_s * nominal.curvature_1_per_m * std::cos(phi) - g * std::sin(phi);
   harness::Figure f{"curving_diagram",
@@ -122,8 +125,8 @@ harness::Figure curving_diagram(const simulation::Scenario& paper, harness::Outc
 }
 
 harness::Outcome table2_rigid(const harness::CaseContext& ctx) {
-  const PaperCurving p = paper_curving(ctx);
-  const vehicle::SteadyCurving& c = p.curving;
+  const PaperCar car(ctx);
+  const vehicle::SteadyCurving c = car.on_paper_curve();
   harness::Outcome out;
   for (const auto& [q, v] : table2_claims(c)) out.measure(q, v);
 
@@ -135,7 +138,7 @@ harness::Outcome table2_rigid(const harness::CaseContext& ctx) {
   out.report("longitudinal_pair_sum_N", outer.forces.longitudinal_N + inner.forces.longitudinal_N, "N");
   out.report("longitudinal_pair_moment_Nm", longitudinal_moment_Nm(outer) + longitudinal_moment_Nm(inner), "N m");
   out.report("vertical_sum_N", outer.forces.vertical_N + inner.forces.vertical_N, "N");
-  out.report("vertical_sum_closed_form_N", axle_vertical_closed_form_N(p.scenario), "N");
+  out.report("vertical_sum_closed_form_N", axle_vertical_closed_form_N(car.scenario), "N");
   out.report("lateral_sum_N", outer.forces.lateral_N + inner.forces.lateral_N, "N");
   out.report("wheelset1_lateral_m", c.state.wheelsets[0].lateral_m, "m");
   // The paper's angle of attack is minus ours (calibration.csv's header: its Y_T points inwards).
@@ -148,14 +151,14 @@ harness::Outcome table2_rigid(const harness::CaseContext& ctx) {
   out.report("carbody_lateral_m", c.state.bodies[0].translation_m.y(), "m");
   out.report("max_residual_N", c.max_residual_N, "N");
   out.note(c.summary());
-  out.note(p.scenario.vehicle.summary());
-  out.add_figure(curving_diagram(p.scenario, out));
+  out.note(car.scenario.vehicle.summary());
+  out.add_figure(curving_diagram(car, out));
   validation::add_bands(out, ctx,
                         {"validation/vehicle/table2-rigid",
                          {"outer_vertical_N", "inner_vertical_N", "outer_lateral_N", "inner_lateral_N", "outer_longitudinal_N",
                           "inner_longitudinal_N"},
                          kLhsPoints, {}},
-                        [](const harness::CaseContext& point) { return table2_claims(paper_curving(point).curving); });
+                        [](const harness::CaseContext& point) { return table2_claims(PaperCar(point).on_paper_curve()); });
   return out;
 }
 

@@ -51,11 +51,6 @@ int wheelset_body(int wheelset) {
   return 2 + wheelset;
 }
 
-const char* body_name(int body) {
-  static const char* const names[kBodies] = {"carbody", "front bogie", "rear bogie", "wheelset 1", "wheelset 2", "wheelset 3", "wheelset 4"};
-  return names[body];
-}
-
 VehicleModel::VehicleModel(const VehicleOptions& options, const contact::ContactTable& table,
                            const contact::ContactForceModel& forces, const contact::ContactOptions& contact)
     : options_(options), table_(&table), forces_(&forces), contact_(contact), axle_height_m_(table.centre_height(0.0)) {

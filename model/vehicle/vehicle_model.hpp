@@ -46,7 +46,6 @@ inline constexpr int kBodies = 7;     // carbody, front bogie, rear bogie, wheel
 inline constexpr int kWheelsets = 4;  // 1, 2 in the front bogie (1 leading), 3, 4 in the rear one
 inline constexpr int kUnknowns = 41;  // VehicleModel's unknowns and residuals
 int wheelset_body(int wheelset);      // the body index of wheelset 1..4
-const char* body_name(int body);
 
 // The running condition the equilibrium is solved at (a continuation scales curvature and cant).
 struct CurvingConditions {
@@ -122,7 +121,6 @@ class VehicleModel {
   // Hertz approach of their static load, every other unknown zero.
   Unknowns tangent_start() const;
 
-  const VehicleOptions& options() const { return options_; }
   const contact::ContactTable& table() const { return *table_; }
   double gravity_m_s2() const { return 9.81; }
 

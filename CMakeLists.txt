@@ -157,7 +157,7 @@ target_link_libraries(railvv PRIVATE railvv_harness railvv_warnings)
 enable_testing()
 # Layers and citations (docs/architecture.md#the-layer-check): model/ includes only model/, no code cites an issue.
 add_test(NAME layers COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${PROJECT_SOURCE_DIR}/tests/check_layers.cmake)
-# README "Adding a case", done in a scratch copy of the tree and built there (tests/add_case.cmake).
+# docs/cases.md#adding-a-case, done in a scratch copy of the tree and built there (tests/add_case.cmake).
 add_test(NAME add_case COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
   -DWORK_DIR=${PROJECT_BINARY_DIR}/add_case -P ${PROJECT_SOURCE_DIR}/tests/add_case.cmake)
 set_tests_properties(add_case PROPERTIES TIMEOUT 900)

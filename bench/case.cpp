@@ -100,7 +100,27 @@ void Outcome::measure(std::string quantity, double value, double closed_form_ref
 }
 
 void Outcome::report(std::string quantity, double value, std::string unit) {
-  reported_.push_back({std::move(quantity), value, std::move(unit)});
+  add_reported({std::move(quantity), value, std::move(unit)});
+}
+
+void Outcome::report_timing(std::string quantity, double value, std::string unit) {
+  add_reported({std::move(quantity), value, std::move(unit), Reported::Comparison::timing});
+}
+
+void Outcome::report_zero_in_theory(std::string quantity, double value, std::string unit, double absolute_scale) {
+  if (!(absolute_scale > 0.0)) {
+    throw std::logic_error("reported quantity '" + quantity + "': the absolute scale of a zero in theory must be positive");
+  }
+  add_reported({std::move(quantity), value, std::move(unit), Reported::Comparison::zero_in_theory, absolute_scale});
+}
+
+// A baseline comparison pairs quantities by name: a name given twice would pair one run's first
+// value with the other's second.
+void Outcome::add_reported(Reported r) {
+  const bool twice = std::any_of(reported_.begin(), reported_.end(),
+                                 [&](const Reported& p) { return p.quantity == r.quantity; });
+  if (twice) throw std::logic_error("reported quantity '" + r.quantity + "' reported twice");
+  reported_.push_back(std::move(r));
 }
 
 void Outcome::add_figure(Figure figure) { figures_.push_back(std::move(figure)); }

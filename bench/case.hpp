@@ -11,6 +11,7 @@
 //     out.measure("pinned_pinned_Hz", f_model, f_closed_form);  // row says reference = closed-form
 //     out.measure("p2_Hz", f_p2);                               // row carries a published number
 //     out.report("n1_split_Hz", split, "Hz");                   // shown, not checked
+//     out.report_timing("solve_wall_s", wall, "s");             // shown, never compared with a baseline
 //     out.add_figure(fig);
 //     return out;
 //   }
@@ -50,8 +51,10 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "bench/run_memo.hpp"
 #include "model/deck/deck.hpp"
 
 namespace railvv::harness {
@@ -67,7 +70,8 @@ struct Series {
   enum class Style { lines, points, linespoints, bars } style = Style::lines;
 };
 
-// A reference overlay drawn as a filled band [lower, upper] over x (a tolerance band).
+// A reference overlay drawn as a filled band [lower, upper] over x (a tolerance band). Bands of
+// one label are one band in pieces: one colour, one key entry (a tornado's bars).
 struct Band {
   std::string label;
   std::vector<double> x;
@@ -85,6 +89,8 @@ struct Figure {
   Axes axes = Axes::linear;
   std::vector<Series> series;
   std::vector<Band> bands;
+  // Labelled positions drawn on the y axis in place of its numbers (a tornado's inputs).
+  std::vector<std::pair<double, std::string>> y_ticks;
 };
 
 // A table shown in the report (e.g. a convergence table). Cells are preformatted text.
@@ -105,6 +111,10 @@ struct Reported {
   std::string quantity;
   double value = 0.0;
   std::string unit;
+  // How a comparison with a baseline (reports/regression.hpp) treats it: relatively, not at all
+  // (a timing), or against an absolute scale (a quantity zero in theory).
+  enum class Comparison { relative, timing, zero_in_theory } comparison = Comparison::relative;
+  double absolute_scale = 0.0;  // zero_in_theory: the change that matters, in `unit`
 };
 
 // What a case's run returns: measured quantities, reported-only quantities, figures, tables, notes.
@@ -112,7 +122,15 @@ class Outcome {
  public:
   void measure(std::string quantity, double value);
   void measure(std::string quantity, double value, double closed_form_reference);
+  // Shown, not checked; compared with a baseline, relatively. A quantity is reported once.
   void report(std::string quantity, double value, std::string unit);
+  // A wall-clock time, or a figure derived from one (a real-time factor): shown, never compared
+  // with a baseline, since an unchanged rerun on a busy machine gives another.
+  void report_timing(std::string quantity, double value, std::string unit);
+  // A quantity that is zero in theory, what the run gives being round-off (a free body's
+  // near-zero eigenfrequencies): compared with a baseline against `absolute_scale` (in `unit`),
+  // the change the caller argues would matter; argue it in a comment at the call.
+  void report_zero_in_theory(std::string quantity, double value, std::string unit, double absolute_scale);
   void add_figure(Figure figure);
   void add_table(Table table);
   void note(std::string text);
@@ -125,6 +143,8 @@ class Outcome {
 
  private:
   std::vector<Measurement> measurements_;
+  void add_reported(Reported r);
+
   std::vector<Reported> reported_;
   std::vector<Figure> figures_;
   std::vector<Table> tables_;
@@ -150,7 +170,7 @@ struct CaseContext {
   bool quick = false;                // the case runs in --quick mode (may shorten itself)
   std::function<void(double)> progress = [](double) {};
   deck::Overrides overrides;               // applied to every deck the case reads (railvv sweep)
-  // The user's configuration (`bench --deck USER.toml`; README, "Accepting your own configuration"): set on every key
+  // The user's configuration (`bench --deck USER.toml`; docs/cases.md#accepting-your-own-configuration): set on every key
   // that the deck being read does not set itself, because a key a case's deck sets is a choice
   // its check depends on (linear-limit's track without residual flexibility); `overrides` are
   // applied after it, over everything.
@@ -161,6 +181,9 @@ struct CaseContext {
   std::shared_ptr<std::atomic<int>> decks_read = std::make_shared<std::atomic<int>>(0);
   // The keys of `configuration` that a deck of the case set itself and so kept (shared as above).
   std::shared_ptr<KeptKeys> kept_keys = std::make_shared<KeptKeys>();
+  // The runs shared with the other cases of the bench process (bench/run_memo.hpp); a context of
+  // its own, outside a bench, shares with its copies only.
+  std::shared_ptr<RunMemo> runs = std::make_shared<RunMemo>();
 
   std::filesystem::path reference(const std::string& relative) const {
     return source_dir / "references" / relative;

@@ -35,7 +35,7 @@ struct CheckResult {
 };
 
 // On which configuration a case ran. Without `bench --deck` every case runs on its own decks (the
-// paper's configuration); with it (README, "Accepting your own configuration") a case whose
+// paper's configuration); with it (docs/cases.md#accepting-your-own-configuration) a case whose
 // references are analytic runs on the user's configuration, one whose references are the paper's
 // (or measured on the paper's configuration) on the paper's decks, and an analytic case that reads
 // no deck, its configuration being part of what it checks (a steel cylinder), on its own.

@@ -122,7 +122,7 @@ harness::Outcome identifiability(const harness::CaseContext& ctx) {
   out.report("misfit_fitted", r.misfit, "-");
   out.report("evaluations", r.global_evaluations + r.local_evaluations, "-");
   out.report("data_points", objective.point_count(), "-");
-  out.report("fit_time_s", r.seconds, "s");
+  out.report_timing("fit_time_s", r.seconds, "s");
   for (auto& f : calibration_figures(objective, r)) out.add_figure(std::move(f));
   out.add_table(identifiability_table("identifiability", "Fitted parameters and their identifiability",
                                       r.identifiability));
@@ -237,7 +237,7 @@ harness::Outcome bad_data(const harness::CaseContext& ctx) {
         read_decay_csv(path, limits);
       else
         read_receptance_csv(path, limits);
-    } catch (const DataError& e) {
+    } catch (const MeasuredDataError& e) {
       message = e.what();
     }
     const bool ok = message.find(path.string() + ":" + std::to_string(f.line) + ":") != std::string::npos &&

@@ -32,7 +32,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     each(deck::read_receptance);
     each(deck::read_contact_options);
     each(deck::read_excitation);
-    each([](deck::Table root) { deck::read_calibration(root, track::TrackOptions{}); });
+    each([](deck::DeckTable root) { deck::read_calibration(root, track::TrackOptions{}); });
     fuzz::accept<deck::DeckError>([&] { deck::read_scenario(d); });
     fuzz::accept<deck::DeckError>([&] {
       deck::fitted_deck_text(file, track::TrackOptions{}, calibration::default_fitted_parameters(), "# fitted\n");

@@ -1,5 +1,5 @@
 // Fuzz target: measured track data as `railvv calibrate track --data` reads it: the kind from the
-// header, then the receptance or decay-rate reader; calibration::DataError is the documented
+// header, then the receptance or decay-rate reader; calibration::MeasuredDataError is the documented
 // outcome of a bad file.
 //   ./railvv fuzz measured_data
 #include "fuzz/fuzz_reader.hpp"
@@ -7,7 +7,7 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace railvv::calibration;
-  return railvv::fuzz::read_file<DataError>(data, size, ".csv", [](const std::filesystem::path& p) {
+  return railvv::fuzz::read_file<MeasuredDataError>(data, size, ".csv", [](const std::filesystem::path& p) {
     const FrequencyLimits limits;
     if (measured_data_kind(p) == "receptance") {
       read_receptance_csv(p, limits);

@@ -1,35 +1,51 @@
-// build/railvv: the command line. Each subcommand lives in harness/commands/.
+// build/railvv: the command line. Each subcommand lives in harness/commands/, listed once in
+// harness/command_registry.cpp; how a run ends is harness/exit_codes.hpp.
 #include <CLI/CLI.hpp>
 
 #include <iostream>
 
+#include "harness/command_registry.hpp"
 #include "harness/commands.hpp"
+#include "harness/exit_codes.hpp"
+#include "harness/version.hpp"
 #include "model/io/atomic_file.hpp"
+
+namespace {
+
+using namespace railvv::harness;
+
+// CLI11's own exit codes (106 for a missing subcommand, ...) say nothing to a user: every parse
+// error is a usage error, but help and version, which are not errors.
+int parse_error_exit(CLI::App& app, const CLI::ParseError& e) {
+  if (e.get_exit_code() == 0) return app.exit(e);  // --help, --help-all, --version
+  if (dynamic_cast<const CLI::RequiredError*>(&e) && app.get_subcommands().empty()) {
+    std::cerr << "railvv: no command given; one of:\n" << app.help();
+    return exit_code::usage;
+  }
+  app.exit(e);  // CLI11's message and its hint at --help
+  return exit_code::usage;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   railvv::io::remove_temporaries_on_signals();  // Ctrl-C leaves no temporary output behind
-  CLI::App app{"railvv: verification and validation of wheelset-track interaction in curves"};
-  app.require_subcommand(1);
-  railvv::harness::add_list_command(app);
-  railvv::harness::add_bench_command(app);
-  railvv::harness::add_perf_command(app);
-  railvv::harness::add_contact_table_command(app);
-  railvv::harness::add_receptance_command(app);
-  railvv::harness::add_simulate_command(app);
-  railvv::harness::add_spectrum_command(app);
-  railvv::harness::add_modes_command(app);
-  railvv::harness::add_calibrate_command(app);
-  railvv::harness::add_curving_command(app);
-  railvv::harness::add_sweep_command(app, argc, argv);
-  railvv::harness::add_consistent_reading_command(app, argc, argv);
+  const std::string context = std::string("railvv ") + kVersion + ", command line: " + command_line(argc, argv);
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    CLI::App app{"railvv: verification and validation of wheelset-track interaction in curves"};
+    app.require_subcommand(1);
+    add_all_commands(app, argc, argv);
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::RuntimeError& e) {
+      return e.get_exit_code();  // a command's verdict (a failed check), its results already printed
+    } catch (const CLI::ParseError& e) {
+      return parse_error_exit(app, e);
+    }
   } catch (const std::exception& e) {
-    // Bad input (a deck, a reference table, a data file): the message names the file and key.
-    std::cerr << "railvv: " << e.what() << "\n";
-    return 2;
+    return report_failure(e, std::cerr, context);
+  } catch (...) {
+    return report_failure(std::runtime_error("an exception that is not a std::exception"), std::cerr, context);
   }
-  return 0;
+  return exit_code::success;
 }

@@ -1,7 +1,14 @@
-// Progress of a long run on stderr: a redrawn bar when stderr is a terminal, plain periodic lines
-// otherwise (CI logs). Thread-safe: cases running on several threads report into one Progress.
+// Progress of a long run on stderr: which cases are running and how many remain. Thread-safe:
+// cases running on several threads report into one Progress.
 //
-//   Progress progress(cases.size(), ProgressOptions{});
+// On a terminal, one line redrawn in place (a bar, done / total, how many run and which, with
+// their fractions, cut to the terminal's width) below the lines of the finished cases. Otherwise (a CI
+// log, a pipe) plain lines only, never a redrawn one: a line when a case starts, a line when it
+// ends (verdict, its time, how many remain) and, when a case reports progress after nothing was
+// written for `plain_interval`, one line with the running cases' fractions and times; so a log
+// grows with the cases and the run's length, not with the reports of progress.
+//
+//   Progress progress(cases.size(), ProgressOptions::for_stderr());
 //   progress.started(id);  progress.advanced(id, 0.4);  progress.finished(id, "PASS");
 #pragma once
 
@@ -9,6 +16,7 @@
 #include <cstdio>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <string>
 
 namespace railvv::harness {
@@ -17,8 +25,10 @@ struct ProgressOptions {
   // Terminal or not; by default whether stderr is a terminal.
   bool terminal = false;
   bool quiet = false;                                 // print nothing
-  std::chrono::seconds plain_interval{10};            // plain mode: at most one running line per interval
+  std::chrono::seconds plain_interval{10};            // plain mode: the quiet time before a running line
+  std::size_t width = 80;                             // terminal mode: the redrawn line's columns
   std::FILE* out = stderr;
+  // Terminal or not and, on a terminal, its width, from stderr.
   static ProgressOptions for_stderr();
 };
 
@@ -34,13 +44,22 @@ class Progress {
   void finished(const std::string& id, const std::string& verdict);
 
  private:
-  void draw_locked();
+  using Clock = std::chrono::steady_clock;
+  struct Running {
+    double fraction = 0.0;
+    Clock::time_point since;
+  };
+  std::string counter_locked() const;
+  std::string running_locked(std::optional<Clock::time_point> now) const;
+  void redraw_locked();
+  void line_locked(const std::string& text);
+
   std::mutex mutex_;
   std::size_t total_;
   std::size_t done_ = 0;
   ProgressOptions options_;
-  std::map<std::string, double> running_;
-  std::chrono::steady_clock::time_point last_plain_;
+  std::map<std::string, Running> running_;
+  Clock::time_point last_plain_;
 };
 
 }  // namespace railvv::harness

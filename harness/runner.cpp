@@ -55,7 +55,8 @@ void draw_figures(CaseResult& r, const std::vector<Figure>& figures, const Bench
 
 }  // namespace
 
-CaseResult run_case(const Case& c, const BenchOptions& o, const std::function<void(double)>& progress) {
+CaseResult run_case(const Case& c, const BenchOptions& o, const std::function<void(double)>& progress,
+                    const std::shared_ptr<RunMemo>& runs) {
   CaseResult r;
   r.id = c.id;
   r.title = c.title;
@@ -77,6 +78,7 @@ CaseResult run_case(const Case& c, const BenchOptions& o, const std::function<vo
     if (!paper_only) ctx.configuration = o.configuration;
     ctx.declared_decks = c.decks;
     ctx.progress = progress;
+    ctx.runs = runs;
     std::filesystem::create_directories(ctx.cache_dir);
     const Outcome outcome = c.run(ctx);
     r.decks_read = *ctx.decks_read;
@@ -117,14 +119,16 @@ BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& o) {
   BenchSummary summary;
   summary.cases.resize(selected.size());
   Progress progress(selected.size(), o.progress);
+  const auto runs = std::make_shared<RunMemo>();
   parallel_for(selected.size(), o.jobs, [&](std::size_t i) {
     const Case& c = *selected[i];
     progress.started(c.id);
-    summary.cases[i] = run_case(c, o, [&](double f) { progress.advanced(c.id, f); });
+    summary.cases[i] = run_case(c, o, [&](double f) { progress.advanced(c.id, f); }, runs);
     progress.finished(c.id, to_string(summary.cases[i].status));
   });
   summary.duration_s = seconds_since(t0);
   summary.user_deck = o.user_deck;
+  summary.runs = runs->counts();
   if (baseline) {
     const auto& all = registry.cases();
     summary.regression = reports::compare_with_baseline(
@@ -231,6 +235,10 @@ std::string BenchSummary::bands() const {
     s << "\n";
   }
   return s.str();
+}
+
+std::string BenchSummary::runs_text() const {
+  return "runs: " + std::to_string(runs.computed) + " computed, " + std::to_string(runs.shared) + " shared";
 }
 
 std::string BenchSummary::totals() const {

@@ -7,7 +7,8 @@
 //   return summary.exit_code();       // 1 when any check FAILs or ERRORs
 //
 // A case that throws is an ERROR with its message; the others still run. Cases run on
-// `jobs` threads; results keep registration order.
+// `jobs` threads; results keep registration order. The cases of one run share one memo of runs
+// (bench/run_memo.hpp): a run two of them ask for with the same deck is computed once.
 //
 // With `baseline` (an earlier run's results.json) every measured and reported quantity of the
 // cases that ran in both is compared with it (reports/regression.hpp); a regression makes the
@@ -52,6 +53,7 @@ struct BenchSummary {
   double duration_s = 0.0;
   std::optional<reports::RegressionComparison> regression;  // when run with a baseline
   std::filesystem::path user_deck;                          // bench --deck, when given
+  RunMemo::Counts runs;                                     // of the runs the cases shared (bench/run_memo.hpp)
 
   std::size_t count(Status s) const;          // cases with that status
   std::size_t check_count(Status s) const;    // checks with that status
@@ -62,11 +64,15 @@ struct BenchSummary {
   std::string bands() const;
   // "N passed, N failed[; N regressions][; on USER.toml: ...]" closing line
   std::string totals() const;
+  // "runs: N computed, N shared": what the cases asked of the memo
+  std::string runs_text() const;
 };
 
-// Runs one case and judges it (no figures drawn, nothing written).
+// Runs one case and judges it (no figures drawn, nothing written); it shares runs with the other
+// cases that get the same memo.
 CaseResult run_case(const Case& c, const BenchOptions& options,
-                    const std::function<void(double)>& progress = [](double) {});
+                    const std::function<void(double)>& progress = [](double) {},
+                    const std::shared_ptr<RunMemo>& runs = std::make_shared<RunMemo>());
 
 BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& options);
 

@@ -14,8 +14,8 @@
 // |measured - reference| <= max(abs_tol, rel_tol * |reference|). `rationale` argues the tolerance.
 //
 // The first line says what kind of references the whole table holds, because that decides on
-// which configuration the case can be judged (`railvv bench --deck USER.toml`, README "Accepting
-// your own configuration"); a table without it is a ReferenceError:
+// which configuration the case can be judged (`railvv bench --deck USER.toml`,
+// docs/cases.md#accepting-your-own-configuration); a table without it is a ReferenceError:
 //   analytic  closed forms or exact properties computed from the configuration the case runs
 //             (a dispersion relation, a rigid body's mass, zero drift, agreement of two paths):
 //             they hold on any configuration, so the case runs on the user's;
@@ -31,12 +31,14 @@
 #include <string>
 #include <vector>
 
+#include "model/io/input_error.hpp"
+
 namespace railvv::references {
 
 // A missing file, column or row, or a malformed value: the message names file and line.
-class ReferenceError : public std::runtime_error {
+class ReferenceError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 enum class ReferenceKind { analytic, paper, measured };

@@ -1,7 +1,7 @@
 // What a line plot of a long series shows at a figure's resolution, in a few points: the
 // plotting layer (plot.hpp) draws a series of many more points than the figure has pixel columns
 // through it, because sending and drawing every sample of a long run's signals cost far more than
-// the run (the README's Performance section has the figures).
+// the run (docs/performance.md#signals-and-figures-of-long-runs has the figures).
 //
 //   const Polyline drawn = line_envelope(x, y, /*columns=*/900, /*log_x=*/false);
 //

@@ -2,6 +2,7 @@
 
 #include <gnuplot-iostream.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -47,14 +48,15 @@ std::tuple<std::vector<double>, std::vector<double>, std::vector<double>> drawab
   return {xs, ys, y2s};
 }
 
-const char* style_of(harness::Series::Style s) {
+std::string style_of(harness::Series::Style s, int line_type) {
+  const std::string lt = " lt " + std::to_string(line_type);
   switch (s) {
-    case harness::Series::Style::lines: return "lines lw 1.5";
-    case harness::Series::Style::points: return "points pt 7 ps 0.6";
-    case harness::Series::Style::linespoints: return "linespoints lw 1.5 pt 7 ps 0.6";
-    case harness::Series::Style::bars: return "boxes fs solid 0.6 border -1";
+    case harness::Series::Style::lines: return "lines" + lt + " lw 1.5";
+    case harness::Series::Style::points: return "points" + lt + " pt 7 ps 0.6";
+    case harness::Series::Style::linespoints: return "linespoints" + lt + " lw 1.5 pt 7 ps 0.6";
+    case harness::Series::Style::bars: return "boxes" + lt + " fs solid 0.6 border -1";
   }
-  return "lines";
+  return "lines" + lt;
 }
 
 // Draws into `file`; line series denser than the figure's `width_px` columns through
@@ -67,7 +69,18 @@ void draw(const harness::Figure& figure, const std::string& terminal, int width_
          << "set title " << quoted(figure.title) << " noenhanced\n"
          << "set xlabel " << quoted(figure.x_label) << " noenhanced\n"
          << "set ylabel " << quoted(figure.y_label) << " noenhanced\n"
-         << "set grid\nset key noenhanced outside bottom center horizontal\n";
+         << "set key noenhanced outside bottom center horizontal\n";
+  if (figure.y_ticks.empty()) {
+    script << "set grid\n";
+  } else {
+    // Categories, not numbers: the y axis spans the data exactly, the grid marks only the x
+    // values, and the bars that reach the ends of the x range keep off the frame.
+    script << "set grid xtics\nset autoscale fix\nset offsets graph 0.03, graph 0.03, 0, 0\nset ytics noenhanced (";
+    for (std::size_t i = 0; i < figure.y_ticks.size(); ++i) {
+      script << (i ? ", " : "") << quoted(figure.y_ticks[i].second) << " " << figure.y_ticks[i].first;
+    }
+    script << ")\n";
+  }
   if (log_x(figure.axes)) script << "set logscale x\nset format x \"%g\"\n";
   if (log_y(figure.axes)) script << "set logscale y\nset format y \"%g\"\n";
   bool bars = false;
@@ -80,11 +93,19 @@ void draw(const harness::Figure& figure, const std::string& terminal, int width_
   auto inline_binary = [](const Columns& c) {
     return "'-' binary format='%float64%float64%float64' record=(" + std::to_string(std::get<0>(c).size()) + ")";
   };
+  // Every clause gets its line type: gnuplot's own count, except that the pieces of one band
+  // (bands of one label) share the first piece's colour and key entry.
+  int line_type = 0;
+  std::vector<std::pair<std::string, int>> band_types;
   for (const auto& b : figure.bands) {
     auto cols = drawable(b.x, b.lower, b.upper, figure.axes);
     if (std::get<0>(cols).empty()) continue;
-    clauses.push_back(inline_binary(cols) + " using 1:2:3 with filledcurves fs transparent solid 0.25 noborder title " +
-                      quoted(b.label));
+    const auto seen = std::find_if(band_types.begin(), band_types.end(), [&](const auto& t) { return t.first == b.label; });
+    const bool first_piece = seen == band_types.end();
+    if (first_piece) band_types.emplace_back(b.label, ++line_type);
+    clauses.push_back(inline_binary(cols) + " using 1:2:3 with filledcurves lt " +
+                      std::to_string(first_piece ? line_type : seen->second) + " fs transparent solid 0.25 noborder " +
+                      (first_piece ? "title " + quoted(b.label) : std::string("notitle")));
     data.push_back(std::move(cols));
   }
   for (const auto& s : figure.series) {
@@ -97,7 +118,7 @@ void draw(const harness::Figure& figure, const std::string& terminal, int width_
       std::get<0>(cols) = std::move(drawn.x);
       std::get<1>(cols) = std::move(drawn.y);
     }
-    clauses.push_back(inline_binary(cols) + " using 1:2 with " + style_of(s.style) + " title " +
+    clauses.push_back(inline_binary(cols) + " using 1:2 with " + style_of(s.style, ++line_type) + " title " +
                       quoted(s.label + (dropped ? " (non-drawable points omitted)" : "")));
     data.push_back(std::move(cols));
   }

@@ -5,7 +5,8 @@
 //   reports::plot_figure(figure, out_dir, opts);  // writes <out_dir>/<figure.name>.png and .svg
 //
 // Log axes drop non-positive values from that series (gnuplot would refuse the whole plot), and
-// say so in the key. Bars use the series' x as the bar centres (third-octave bands). A line
+// say so in the key. Bars use the series' x as the bar centres (third-octave bands). Bands of one
+// label share a colour and a key entry; a figure with y_ticks names its y positions (tornado.hpp). A line
 // series of many more points than the figure has pixel columns is drawn through its envelope at
 // that resolution (line_envelope.hpp: every peak kept), which is what keeps long signals' figures
 // from costing more than their simulation.

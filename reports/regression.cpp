@@ -133,15 +133,18 @@ std::vector<RecordedQuantity> recorded_quantities(const harness::CaseResult& res
                    std::isfinite(k.allowed) ? k.allowed : 0.0, harness::to_string(k.status)});
   }
   for (const auto& p : result.reported) {
-    out.push_back({p.quantity, p.unit, false, std::isfinite(p.value) ? p.value : kNaN, 0.0, "reported"});
+    out.push_back({p.quantity, p.unit, false, std::isfinite(p.value) ? p.value : kNaN, 0.0, "reported",
+                   p.comparison == harness::Reported::Comparison::timing,
+                   p.comparison == harness::Reported::Comparison::zero_in_theory ? p.absolute_scale : 0.0});
   }
   return out;
 }
 
-bool moved(double a, double b, double tolerance, double allowed) {
+bool moved(double a, double b, double tolerance, double allowed, double absolute_scale) {
   const bool fa = std::isfinite(a), fb = std::isfinite(b);
   if (!fa || !fb) return fa || fb;
-  return std::abs(b - a) > tolerance * std::max({std::abs(a), std::abs(b), std::abs(allowed)});
+  const double change = std::abs(b - a);
+  return change > absolute_scale && change > tolerance * std::max({std::abs(a), std::abs(b), std::abs(allowed)});
 }
 
 const std::string& QuantityChange::quantity() const {
@@ -181,7 +184,9 @@ std::string RegressionComparison::summary() const {
   std::ostringstream s;
   s << "against " << baseline_file.string() << " (tolerance " << harness::format_number(tolerance) << " relative): "
     << compared_quantities << " quantities of " << compared_cases << (compared_cases == 1 ? " case" : " cases")
-    << " compared, "
+    << " compared"
+    << (timings == 0 ? "" : " (" + std::to_string(timings) + (timings == 1 ? " timing" : " timings") + " shown, not compared)")
+    << ", "
     << count(QuantityChange::Kind::moved) << " moved, " << count(QuantityChange::Kind::removed) << " removed, "
     << count(QuantityChange::Kind::added) << " added; " << removed_cases.size() << " cases removed, "
     << added_cases.size() << " not in the baseline, " << not_run.size() << " not run here (not compared)";
@@ -241,8 +246,12 @@ RegressionComparison compare_with_baseline(const std::vector<harness::CaseResult
         cmp.changes.push_back({QuantityChange::Kind::removed, r.id, a, {"", "", a.checked, kNaN, 0.0, ""}});
         continue;
       }
+      if (b->timing) {
+        ++cmp.timings;
+        continue;
+      }
       ++cmp.compared_quantities;
-      if (moved(a.value, b->value, tolerance, std::max(a.allowed, b->allowed))) {
+      if (moved(a.value, b->value, tolerance, std::max(a.allowed, b->allowed), b->absolute_scale)) {
         cmp.changes.push_back({QuantityChange::Kind::moved, r.id, a, *b});
       }
     }

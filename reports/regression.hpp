@@ -32,6 +32,12 @@
 // relatively: reported round-off residuals move on any change of the arithmetic, and a wider
 // `--regression-tolerance` is the way to accept that. A non-finite value (null in the JSON)
 // moves unless both are non-finite.
+//
+// What the case declares where it reports a value (bench/case.hpp), this run's declaration
+// deciding: a timing (`report_timing`: a wall time, a real-time factor) is never compared, so
+// that an unchanged rerun on a busier machine moves nothing; a quantity zero in theory
+// (`report_zero_in_theory`: round-off such as a free body's near-zero eigenfrequencies) has not
+// moved while |b - a| <= the absolute scale the case argues, whatever the relative change.
 #pragma once
 
 #include <filesystem>
@@ -43,14 +49,15 @@
 #include <vector>
 
 #include "bench/case_result.hpp"
+#include "model/io/input_error.hpp"
 
 namespace railvv::reports {
 
 // A baseline that cannot be read or is not a results.json: the message names the file and the
 // JSON path of the offending value.
-class BaselineError : public std::runtime_error {
+class BaselineError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // One compared quantity of a case, as either run recorded it.
@@ -61,6 +68,9 @@ struct RecordedQuantity {
   double value = 0.0;    // NaN where the run recorded a non-finite value
   double allowed = 0.0;  // the check's tolerance band; 0 for a reported value
   std::string verdict;   // "PASS", "FAIL", "ERROR", or "reported"
+  // As this run's case declared it (not in a baseline file): see the header comment.
+  bool timing = false;
+  double absolute_scale = 0.0;
 };
 
 struct Baseline {
@@ -78,8 +88,8 @@ Baseline read_baseline(const std::filesystem::path& results_json);
 // The quantities of one case result, in the form a baseline holds them.
 std::vector<RecordedQuantity> recorded_quantities(const harness::CaseResult& result);
 
-// The rule of the header comment.
-bool moved(double baseline, double current, double tolerance, double allowed = 0.0);
+// The rule of the header comment; `absolute_scale` > 0 for a quantity zero in theory.
+bool moved(double baseline, double current, double tolerance, double allowed = 0.0, double absolute_scale = 0.0);
 
 struct QuantityChange {
   enum class Kind { moved, removed, added };
@@ -100,6 +110,7 @@ struct RegressionComparison {
   double tolerance = 0.0;
   std::size_t compared_cases = 0;
   std::size_t compared_quantities = 0;
+  std::size_t timings = 0;  // timings of the cases compared: shown in the reports, not compared
   std::vector<QuantityChange> changes;     // in the order of this run's cases, then quantities
   std::vector<std::string> removed_cases;  // in the baseline, no longer cases of the bench
   std::vector<std::string> added_cases;    // ran here, not in the baseline

@@ -178,6 +178,20 @@ std::string status_text(const CheckResult& k) {
   return std::string(harness::to_string(k.status)) + (k.message.empty() ? "" : ": " + k.message);
 }
 
+// A claim's band under uncertainty, as its case recorded it, or "not swept".
+std::string band_under_uncertainty(const CaseResult& r, const CheckResult& claim) {
+  const auto band = find_claim_band(r, claim.quantity);
+  if (!band) return "not swept";
+  return band->band_text() + " (" + std::to_string(band->points) + " of " + std::to_string(band->points_total) +
+         " points; paper " + (band->paper_inside ? "inside" : "outside") + "; dominant " + band->dominant_input + ")";
+}
+
+// A claim's verdict: the check's status and, when swept, what its band says.
+std::string claim_status(const CaseResult& r, const CheckResult& claim) {
+  const auto band = find_claim_band(r, claim.quantity);
+  return status_text(claim) + (band ? ": " + claim_verdict(claim, band) : "");
+}
+
 void write_kind_summary(std::ostringstream& h, const std::vector<CaseResult>& results) {
   h << "<table class=\"summary\"><tr><th rowspan=\"2\">kind</th><th colspan=\"4\">cases</th>"
        "<th colspan=\"4\">checks</th></tr>\n<tr><th>all</th><th>passed</th><th>failed</th><th>errors</th>"
@@ -204,7 +218,8 @@ void write_kind_summary(std::ostringstream& h, const std::vector<CaseResult>& re
 void write_regressions(std::ostringstream& h, const RegressionComparison& cmp) {
   h << "<h2 id=\"regressions\">Regressions against the baseline</h2>\n<p>" << xml_escape(cmp.summary())
     << ". A quantity moved when |current &minus; baseline| &gt; tolerance &middot; max(|baseline|, |current|, "
-       "the check's tolerance band).</p>\n";
+       "the check's tolerance band) and, for a quantity zero in theory, beyond the absolute scale its case declares; "
+       "timings are shown, never compared.</p>\n";
   if (cmp.changes.empty() && cmp.removed_cases.empty() && cmp.added_cases.empty()) {
     h << "<p class=\"pass\">Nothing moved.</p>\n";
     return;
@@ -275,15 +290,8 @@ void write_claims(std::ostringstream& h, const std::vector<CaseResult>& results)
            << xml_escape(k.unit) << "]<br><span class=\"prov\">" << case_link(r) << ": "
            << xml_escape(k.provenance) << "</span></td><td class=\"num\">" << harness::format_number(k.reference) << " "
            << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">"
-           << (k.status != Status::error ? harness::format_number(k.measured) : "-") << "</td><td>";
-      const auto band = find_claim_band(r, k.quantity);
-      if (band) {
-        rows << xml_escape(band->band_text()) << " (" << band->points << " of " << band->points_total << " points; paper "
-             << (band->paper_inside ? "inside" : "outside") << "; dominant " << xml_escape(band->dominant_input) << ")";
-      } else {
-        rows << "not swept";
-      }
-      rows << "</td><td>" << xml_escape(status_text(k)) << (band ? ": " + xml_escape(claim_verdict(k, band)) : "") << "</td><td>"
+           << (k.status != Status::error ? harness::format_number(k.measured) : "-") << "</td><td>"
+           << xml_escape(band_under_uncertainty(r, k)) << "</td><td>" << xml_escape(claim_status(r, k)) << "</td><td>"
            << figure_link(r) << "</td></tr>\n";
     }
   }
@@ -414,6 +422,24 @@ std::size_t check_count(const std::vector<CaseResult>& results, Status s) {
   return n;
 }
 
+// summary.md's check tables: a header, then a row per check or per case that threw.
+constexpr const char* kMarkdownChecksHeader =
+    "| case | quantity | measured | reference | tolerance | margin | references | status |\n"
+    "|---|---|---|---|---|---|---|---|\n";
+
+std::string markdown_error_row(const CaseResult& r) {
+  return "| " + r.id + " | - | - | - | - | - | " + md_escape(references_text(r)) + " | ERROR: " + md_escape(r.error) +
+         " |\n";
+}
+
+std::string markdown_check_row(const CaseResult& r, const CheckResult& k) {
+  return "| " + r.id + " | " + md_escape(k.quantity) + " [" + md_escape(k.unit) + "] | " +
+         harness::format_number(k.measured) + " | " +
+         (k.status != Status::error ? harness::format_number(k.reference) : "-") + " | " +
+         md_escape(k.tolerance_text()) + " | " + margin_text(k) + " | " + md_escape(references_text(r)) + " | " +
+         md_escape(status_text(k)) + " |\n";
+}
+
 }  // namespace
 
 std::string junit_xml(const std::vector<CaseResult>& results, const RunContext& run) {
@@ -519,19 +545,47 @@ std::string markdown_summary(const std::vector<CaseResult>& results, const RunCo
       m << "\n";
     }
   }
-  m << "| case | quantity | measured | reference | tolerance | margin | references | status |\n"
-    << "|---|---|---|---|---|---|---|---|\n";
+  // In the HTML report's order (html_index): what fails and the paper's claims first, the rest after.
+  std::ostringstream failing_rows;
+  std::size_t failing_count = 0;
   for (const auto& r : results) {
     if (!r.error.empty()) {
-      m << "| " << r.id << " | - | - | - | - | - | " << md_escape(references_text(r)) << " | ERROR: " << md_escape(r.error)
-        << " |\n";
+      ++failing_count;
+      failing_rows << markdown_error_row(r);
     }
     for (const auto& k : r.checks) {
-      m << "| " << r.id << " | " << md_escape(k.quantity) << " [" << md_escape(k.unit) << "] | "
-        << harness::format_number(k.measured) << " | " << (k.status != Status::error ? harness::format_number(k.reference) : "-")
-        << " | " << md_escape(k.tolerance_text()) << " | " << margin_text(k) << " | " << md_escape(references_text(r))
-        << " | " << md_escape(status_text(k)) << " |\n";
+      if (!failing(k.status)) continue;
+      ++failing_count;
+      failing_rows << markdown_check_row(r, k);
     }
+  }
+  m << "## Failing checks (" << failing_count << ")\n\n";
+  if (failing_count == 0) {
+    m << "Every check passes.\n\n";
+  } else {
+    m << kMarkdownChecksHeader << failing_rows.str() << "\n";
+  }
+  std::ostringstream claim_rows;
+  for (const auto& r : results) {
+    for (const auto& k : r.checks) {
+      if (!is_claim(r, k)) continue;
+      claim_rows << "| " << md_escape(k.quantity) << " [" << md_escape(k.unit) << "] | " << r.id << " | "
+                 << harness::format_number(k.reference) << " " << md_escape(k.tolerance_text()) << " | "
+                 << (k.status != Status::error ? harness::format_number(k.measured) : "-") << " | "
+                 << md_escape(band_under_uncertainty(r, k)) << " | " << md_escape(claim_status(r, k)) << " |\n";
+    }
+  }
+  m << "## The paper's claims\n\n";
+  if (claim_rows.str().empty()) {
+    m << "No case with the paper's references ran in this selection.\n\n";
+  } else {
+    m << "| claim | case | paper | model (nominal) | band under uncertainty | verdict |\n|---|---|---|---|---|---|\n"
+      << claim_rows.str() << "\n";
+  }
+  m << "## Every check\n\n" << kMarkdownChecksHeader;
+  for (const auto& r : results) {
+    if (!r.error.empty()) m << markdown_error_row(r);
+    for (const auto& k : r.checks) m << markdown_check_row(r, k);
   }
   return m.str();
 }

@@ -1,4 +1,4 @@
-# Adding a case, done as README's "Adding a case" says (ctest: `add_case`), run as
+# Adding a case, done as docs/cases.md#adding-a-case says (ctest: `add_case`), run as
 #   cmake -DSOURCE_DIR=<checkout> -DWORK_DIR=<scratch folder> -P tests/add_case.cmake
 # It copies the source tree into WORK_DIR, adds to verification/signal_cases.cpp one function and
 # one row of its table, writes one references/<id>.csv, and nothing else: no list, no header, no

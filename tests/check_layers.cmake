@@ -12,7 +12,7 @@
 #  - the code cites a section of docs/ (`docs/modelling.md#wheel-flat`) that no heading there has.
 # Scanned for citations: model/ bench/ harness/ reports/ verification/ validation/ calibration/
 # uncertainty/ tests/ fuzz/ cmake/ .ci/, the *.cpp, *.hpp and *.py files of references/, CMakeLists.txt and railvv.
-# Not scanned: docs/ and README.md (which tell the history) and the data of references/ (check
+# Not scanned: docs/ and README.md (the pages cited, not code) and the data of references/ (check
 # tables, profiles), whose provenance may name where a value came from.
 cmake_minimum_required(VERSION 3.25)
 if(NOT SOURCE_DIR)
@@ -122,7 +122,7 @@ foreach(page IN LISTS pages)
     list(APPEND anchors "docs/${page_name}#${anchor}")
   endforeach()
 endforeach()
-set(cite "docs/[a-z_]+\\.md#[a-z0-9_-]+")
+set(cite "docs/[a-z_-]+\\.md#[a-z0-9_-]+")
 foreach(f IN LISTS code_files)
   if(EXISTS "${f}" AND NOT IS_DIRECTORY "${f}")
     file(STRINGS "${f}" lines REGEX "${cite}" ENCODING UTF-8)

@@ -38,12 +38,12 @@ fs::path temp_file(const std::string& name, const std::string& text) {
   return p;
 }
 
-// The message of the DataError that f throws (empty when it throws none).
+// The message of the MeasuredDataError that f throws (empty when it throws none).
 template <class F>
 std::string data_error(F f) {
   try {
     f();
-  } catch (const DataError& e) {
+  } catch (const MeasuredDataError& e) {
     return e.what();
   }
   return "";

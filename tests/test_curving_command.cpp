@@ -108,21 +108,21 @@ BOOST_AUTO_TEST_CASE(leading_outer_wheel_pushes_harder_as_the_curve_tightens) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(malformed_radius_is_bad_input_naming_the_option) {
+BOOST_AUTO_TEST_CASE(malformed_radius_is_a_usage_error_naming_the_option) {
   const std::string out = (test::scratch_dir(kModule) / "malformed").string();
   for (const char* bad : {"3000:1000", "3000:x:3", "3000:1000:0", "-3000:1000:3", "3000:1000:2.5"}) {
     const Run r = run_curving(std::string("--radius='") + bad + "' --out '" + out + "'", "malformed");
     BOOST_TEST_INFO("--radius " << bad << ": " << r.output);
-    BOOST_TEST(r.exit_code == 2);
+    BOOST_TEST(r.exit_code == 3);
     BOOST_TEST(r.output.find("--radius") != std::string::npos);
   }
 }
 
-BOOST_AUTO_TEST_CASE(radius_and_speed_together_are_bad_input) {
+BOOST_AUTO_TEST_CASE(radius_and_speed_together_are_a_usage_error) {
   const std::string out = (test::scratch_dir(kModule) / "both").string();
   const Run r = run_curving("--radius 3000:1000:3 --speed 100:200:3 --out '" + out + "'", "both");
   BOOST_TEST_INFO(r.output);
-  BOOST_TEST(r.exit_code == 2);
+  BOOST_TEST(r.exit_code == 3);
   BOOST_TEST(r.output.find("--radius and --speed") != std::string::npos);
 }
 

@@ -638,9 +638,10 @@ BOOST_AUTO_TEST_CASE(a_static_start_is_taken_in_substeps) {
 }
 
 BOOST_AUTO_TEST_CASE(the_deck_selects_the_integrator) {
-  BOOST_TEST((small_flat_scenario("fast").run.integrator == simulation::Integrator::fast));
+  BOOST_TEST((small_flat_scenario("reference").run.integrator == simulation::Integrator::reference));
+  // A deck that does not say runs the fast path (docs/modelling.md#fast-path).
   BOOST_TEST(
-      (deck::read_scenario(deck::Deck::parse("[run]\nduration_s = 0.1\n", "d.toml")).run.integrator == simulation::Integrator::reference));
+      (deck::read_scenario(deck::Deck::parse("[run]\nduration_s = 0.1\n", "d.toml")).run.integrator == simulation::Integrator::fast));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

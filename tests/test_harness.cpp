@@ -398,8 +398,8 @@ int run_binary(const std::string& args) {
 
 BOOST_AUTO_TEST_CASE(exit_codes) {
   BOOST_TEST(run_binary("list") == 0);
-  BOOST_TEST(run_binary("bench --only 'no-such-case*' --report " + (test::scratch_dir(kModule) / "none").string()) == 1);
-  BOOST_TEST(run_binary("no-such-command") != 0);
+  BOOST_TEST(run_binary("bench --only 'no-such-case*' --report " + (test::scratch_dir(kModule) / "none").string()) == 3);
+  BOOST_TEST(run_binary("no-such-command") == 3);
 }
 
 // What a report measured, as results.json holds it: "<case> <quantity>" -> the JSON number (or
@@ -903,7 +903,7 @@ BOOST_AUTO_TEST_CASE(configuration_fills_open_keys_and_keeps_the_cases_own) {
   root.write("verification/t/none.csv", kHeader + "x,-,1,0.1,,r,p\n");
   const auto run = [](const harness::CaseContext& ctx) {
     const deck::Deck d = ctx.parse_deck("[track]\nsleepers = 20\n", "own.toml");
-    deck::Table track = d.root().table("track");
+    deck::DeckTable track = d.root().table("track");
     harness::Outcome o;
     o.measure("pads", track.number("pad_stiffness_N_per_m", 1e9, deck::Range::positive("N/m")));
     o.measure("sleepers", static_cast<double>(track.integer("sleepers", 70, 2, 1000)));

@@ -30,12 +30,14 @@ BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 fs::path cache_dir() { return test::cache_dir("simulation"); }
 
 // A small, fast track (20 bays, rail modes to 2 kHz) and the rigid wheelset on tangent track:
-// enough to check the coupling without the cost of the paper's full model.
+// enough to check the coupling without the cost of the paper's full model. On the reference path,
+// whose equations these tests check (the fast path has its own, tests/test_fast_path.cpp).
 simulation::Scenario small_tangent_scenario() {
   const std::string text = R"(
 [run]
 speed_kmh = 100.0
 duration_s = 0.12
+integrator = "reference"
 [wheelset]
 model = "rigid"
 [track]

@@ -7,6 +7,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -14,6 +15,7 @@
 #include <sstream>
 #include <thread>
 
+#include "harness/sweep/sweep_figures.hpp"
 #include "uncertainty/design.hpp"
 #include "model/deck/deck.hpp"
 #include "model/deck/scenario_deck.hpp"
@@ -218,6 +220,45 @@ BOOST_AUTO_TEST_CASE(bad_specs_name_the_argument) {
                  .find("twice") != std::string::npos);
 }
 
+// An oat sweep's tornado: a horizontal bar per key (its range over the key's points and the
+// nominal one), named on the y axis with the key and its values, the largest swing on top, the
+// nominal value a vertical line; the bars one colour and one key entry.
+BOOST_AUTO_TEST_CASE(the_oat_tornado_puts_the_largest_swing_on_top) {
+  harness::sweep::SweepOptions o;
+  o.case_id = "verification/t/x";
+  o.factors = {Factor::parse("m.b_m=0,0.1"), Factor::parse("m.a_m=0,1")};
+  const auto point = [](int index, std::vector<std::string> values, double q) {
+    harness::sweep::PointResult r;
+    r.index = index;
+    r.values = std::move(values);
+    r.ok = true;
+    r.quantities = {{"q", "N", q}};
+    return r;
+  };
+  const std::vector<harness::sweep::PointResult> results = {
+      point(0, {"nominal", "nominal"}, 6.0), point(1, {"0", "nominal"}, 6.0), point(2, {"0.1", "nominal"}, 6.1),
+      point(3, {"nominal", "0"}, 1.0), point(4, {"nominal", "1"}, 11.0)};
+  const auto figures = harness::sweep::sweep_figures(o, results);
+  const auto tornado = std::find_if(figures.begin(), figures.end(), [](const auto& f) { return f.name == "tornado-q"; });
+  BOOST_REQUIRE(tornado != figures.end());
+  const harness::Figure& f = *tornado;
+  BOOST_TEST(f.x_label == "q [N]");
+  BOOST_REQUIRE(f.y_ticks.size() == 2u);
+  BOOST_REQUIRE(f.bands.size() == 2u);
+  BOOST_TEST(f.y_ticks[0].first > f.y_ticks[1].first);
+  BOOST_TEST(f.y_ticks[0].second == "m.a_m = " + o.factors[1].spec_text());
+  BOOST_TEST(f.y_ticks[1].second == "m.b_m = " + o.factors[0].spec_text());
+  BOOST_TEST(f.bands[0].x == (std::vector<double>{1.0, 11.0}), boost::test_tools::per_element());
+  BOOST_TEST(f.bands[1].x == (std::vector<double>{6.0, 6.1}), boost::test_tools::per_element());
+  for (const harness::Band& bar : f.bands) {
+    BOOST_TEST(bar.lower[0] == bar.lower[1]);
+    BOOST_TEST(bar.label == f.bands[0].label);
+  }
+  BOOST_REQUIRE(f.series.size() == 1u);
+  BOOST_TEST(f.series[0].label == "nominal");
+  BOOST_TEST(f.series[0].x == (std::vector<double>{6.0, 6.0}), boost::test_tools::per_element());
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(sweep_command)
@@ -309,14 +350,14 @@ BOOST_AUTO_TEST_CASE(each_varied_key_has_its_column_and_the_others_read_nominal)
   BOOST_TEST(fs::exists(out / "figures" / "line-contact.friction.png"));
 }
 
-BOOST_AUTO_TEST_CASE(a_point_that_fails_is_recorded_and_counted_in_the_exit_code) {
+BOOST_AUTO_TEST_CASE(a_point_that_fails_is_recorded_and_the_sweep_exits_1) {
   // The conicity case's configuration is what it checks (a conical wheelset, the built-in
   // profiles): it reads no deck, so an override reaches nothing, the two varied points fail (the
-  // nominal one runs) and the exit code counts them.
+  // nominal one runs) and the sweep exits 1, as a failed check does.
   const fs::path out = test::scratch_dir(kModule) / "failing";
   const auto [rc, err] = run_railvv("sweep --case verification/contact/conicity --vary track.sleepers=20,30 --no-figures --out " +
                                 out.string());
-  BOOST_TEST(rc == 102, err);
+  BOOST_TEST(rc == 1, err);
   const std::string csv = read(out / "points.csv");
   BOOST_TEST(csv.find("\n0,ok,nominal,") != std::string::npos);
   BOOST_TEST(csv.find("\n1,failed,20,") != std::string::npos);

@@ -595,7 +595,7 @@ BOOST_AUTO_TEST_CASE(errors_name_file_line_and_key) {
     }
     return std::string();
   };
-  const auto track = [](deck::Table t) { deck::read_track(t); };
+  const auto track = [](deck::DeckTable t) { deck::read_track(t); };
   BOOST_TEST(message("[track]\npad_stiffness_N_per_m = 0.0\n", track).find("pad_stiffness_N_per_m") != std::string::npos);
   BOOST_TEST(message("[track]\nsleepers = 1\n", track).find("sleepers") != std::string::npos);
   BOOST_TEST(message("[track]\nsleeper_mass_kg = -3\n", track).find("sleeper_mass_kg") != std::string::npos);
@@ -604,7 +604,7 @@ BOOST_AUTO_TEST_CASE(errors_name_file_line_and_key) {
   const std::string unknown = message("[track]\npad_stifness = 1e9\n", track);
   BOOST_TEST(unknown.find("bad.toml:2") != std::string::npos);
   BOOST_TEST(unknown.find("pad_stifness") != std::string::npos);
-  const auto rec = [](deck::Table t) { deck::read_receptance(t); };
+  const auto rec = [](deck::DeckTable t) { deck::read_receptance(t); };
   BOOST_TEST(message("[receptance]\nf_min_Hz = 100\nf_max_Hz = 50\n", rec).find("f_max_Hz") != std::string::npos);
   BOOST_TEST(message("[receptance]\nposition = \"middle\"\n", rec).find("position") != std::string::npos);
 }

@@ -14,6 +14,7 @@
 
 #include "bench/case_result.hpp"
 #include "reports/claim_bands.hpp"
+#include "reports/plot.hpp"
 #include "support.hpp"
 #include "uncertainty/band_study.hpp"
 #include "uncertainty/claim_report.hpp"
@@ -207,6 +208,69 @@ BOOST_AUTO_TEST_CASE(inside_check_table_and_verdicts) {
   BOOST_TEST(contains(reports::claim_verdict(failing, std::nullopt), "not swept"));
 }
 
+// The tornado reads as one: a horizontal bar per input from the quantity's lowest to its highest
+// value over the input's readings, named on the y axis with the input and its readings, the
+// largest swing on top, every bar one colour and one key entry, the nominal and the paper's
+// values vertical lines.
+BOOST_AUTO_TEST_CASE(the_tornado_is_horizontal_bars_largest_swing_on_top) {
+  std::ofstream(test::scratch_dir(kModule) / "tornado.csv")
+      << "# references: paper\nquantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n"
+         "q,N,7,0.5,,r,p\nq_paper_inside_band,-,1,0,,r,p\n";
+  const auto checks = references::read_check_table(test::scratch_dir(kModule) / "tornado.csv");
+  uncertainty::StudyOptions o;
+  // Listed smaller swing first: the figure, not the order of the inputs, puts m.a_m on top.
+  o.factors = {uncertainty::Factor::parse("m.b_m=0,0.1"), uncertainty::Factor::parse("m.a_m=0:1:3")};
+  o.lhs_points = 0;
+  harness::CaseContext ctx;
+  const auto s = uncertainty::run_study(ctx, o, [](const harness::CaseContext& c) {
+    return uncertainty::Quantities{{"q", 1.0 + 10.0 * reading(c, "m.a_m", 0.5) + reading(c, "m.b_m", 0.0)}};
+  });
+  harness::Outcome out;
+  uncertainty::add_claim_bands(out, s, checks, {"q"});
+  const auto tornado = std::find_if(out.figures().begin(), out.figures().end(),
+                                    [](const harness::Figure& f) { return f.name == "tornado-q"; });
+  BOOST_REQUIRE(tornado != out.figures().end());
+  const harness::Figure& f = *tornado;
+  BOOST_TEST(f.x_label == "q [N]");  // the quantity along x: the bars are horizontal
+  BOOST_REQUIRE(f.y_ticks.size() == 2u);
+  BOOST_REQUIRE(f.bands.size() == 2u);
+  // Ticks and bars top down: m.a_m (swing 10) above m.b_m (swing 0.1).
+  BOOST_TEST(f.y_ticks[0].first > f.y_ticks[1].first);
+  BOOST_TEST(f.y_ticks[0].second == "m.a_m = " + o.factors[1].spec_text());
+  BOOST_TEST(f.y_ticks[1].second == "m.b_m = " + o.factors[0].spec_text());
+  const double bar_x[2][2] = {{1.0, 11.0}, {6.0, 6.1}};
+  for (std::size_t i = 0; i < 2; ++i) {
+    const harness::Band& bar = f.bands[i];
+    BOOST_TEST_CONTEXT("bar " << i) {
+      BOOST_REQUIRE(bar.x.size() == 2u);
+      BOOST_TEST(bar.x[0] == bar_x[i][0], boost::test_tools::tolerance(1e-12));
+      BOOST_TEST(bar.x[1] == bar_x[i][1], boost::test_tools::tolerance(1e-12));
+      // Constant ends around its tick: a rectangle, not a band over the inputs' ranks.
+      BOOST_TEST(bar.lower[0] == bar.lower[1]);
+      BOOST_TEST(bar.upper[0] == bar.upper[1]);
+      BOOST_TEST(bar.lower[0] < f.y_ticks[i].first);
+      BOOST_TEST(bar.upper[0] > f.y_ticks[i].first);
+      BOOST_TEST(bar.label == f.bands[0].label);  // one colour, one key entry
+    }
+  }
+  BOOST_REQUIRE(f.series.size() == 2u);
+  BOOST_TEST(f.series[0].label == "model, nominal reading");
+  BOOST_TEST(f.series[1].label == "paper");
+  for (const harness::Series& line : f.series) {
+    BOOST_TEST_CONTEXT(line.label) {
+      BOOST_REQUIRE(line.x.size() == 2u);
+      BOOST_TEST(line.x[0] == line.x[1]);  // vertical
+      BOOST_TEST(line.y[0] < f.bands[1].lower[0]);
+      BOOST_TEST(line.y[1] > f.bands[0].upper[0]);
+    }
+  }
+  BOOST_TEST(f.series[0].x[0] == 6.0, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(f.series[1].x[0] == 7.0);
+  const auto files = reports::plot_figure(f, test::scratch_dir(kModule) / "figures");
+  BOOST_REQUIRE(files.size() == 2u);
+  BOOST_TEST(std::filesystem::file_size(files[0]) > 0u);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(consistent_reading)
@@ -388,7 +452,8 @@ BOOST_AUTO_TEST_CASE(record_round_trip) {
 
 BOOST_AUTO_TEST_SUITE_END()
 
-// The command's bad input, refused before any case runs (exit 2, the option named).
+// The command's bad input, refused before any case runs: a bad command line exits 3 naming the
+// option, a missing file 2 naming it.
 BOOST_AUTO_TEST_SUITE(consistent_reading_command)
 
 namespace {
@@ -407,10 +472,10 @@ std::pair<int, std::string> run_railvv(const std::string& args) {
 BOOST_AUTO_TEST_CASE(bad_input) {
   const std::string out = " --out " + (test::scratch_dir(kModule) / "cr").string();
   auto [rc, err] = run_railvv("consistent-reading" + out + " --cases 'nothing/*'");
-  BOOST_TEST(rc == 2);
+  BOOST_TEST(rc == 3);
   BOOST_TEST(contains(err, "--cases 'nothing/*': no case left"));
   std::tie(rc, err) = run_railvv("consistent-reading" + out + " --initial-step 0");
-  BOOST_TEST(rc == 2);
+  BOOST_TEST(rc == 3);
   BOOST_TEST(contains(err, "initial_step"));
   // bench --consistent-reading on a folder without a record: refused before any case runs.
   std::tie(rc, err) = run_railvv("bench --only 'verification/contact/hertz' --no-figures --report " +

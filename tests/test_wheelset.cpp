@@ -10,6 +10,7 @@
 #include <fstream>
 #include <functional>
 #include <numbers>
+#include <set>
 #include <string>
 
 #include "model/deck/wheelset_deck.hpp"
@@ -420,6 +421,121 @@ BOOST_AUTO_TEST_CASE(a_damaged_entry_is_reported_in_one_line_and_rebuilt) {
     }
   }
   BOOST_TEST(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 1);
+}
+
+// Bit for bit: same size and the same bytes (so -0 differs from +0, as a reported value would).
+template <typename A, typename B>
+bool same_bits(const A& a, const B& b) {
+  return a.rows() == b.rows() && a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+}
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// What a run that reads the cache reports must be what the run that wrote it reported: every
+// value the model gives (the solver's rigid frequencies that rigid-modes reports included).
+BOOST_AUTO_TEST_CASE(a_model_read_from_the_cache_is_the_computed_one_bit_for_bit) {
+  const auto dir = temp_dir() / "bit-for-bit";
+  std::filesystem::remove_all(dir);
+  const WheelsetOptions o = coarse(800.0);
+  const auto computed = WheelsetModel::build(o, dir);
+  const auto read = WheelsetModel::build(o, dir);
+  BOOST_REQUIRE(!computed.loaded_from_cache());
+  BOOST_REQUIRE(read.loaded_from_cache());
+  const ModalBasis &a = computed.basis(), &b = read.basis();
+  BOOST_TEST((a.mesh.nodes == b.mesh.nodes));
+  BOOST_TEST((a.mesh.triangles == b.mesh.triangles));
+  BOOST_TEST(a.mesh.corner_nodes == b.mesh.corner_nodes);
+  BOOST_TEST(same_bits(a.material.youngs_modulus_Pa, b.material.youngs_modulus_Pa));
+  BOOST_TEST(same_bits(a.material.poisson_ratio, b.material.poisson_ratio));
+  BOOST_TEST(same_bits(a.material.density_kg_per_m3, b.material.density_kg_per_m3));
+  BOOST_TEST(a.highest_harmonic == b.highest_harmonic);
+  BOOST_REQUIRE(a.shapes.size() == b.shapes.size());
+  for (std::size_t i = 0; i < a.shapes.size(); ++i) {
+    BOOST_TEST_CONTEXT("shape " << i) {
+      BOOST_TEST(a.shapes[i].n == b.shapes[i].n);
+      BOOST_TEST(a.shapes[i].rigid == b.shapes[i].rigid);
+      BOOST_TEST(a.shapes[i].type == b.shapes[i].type);
+      BOOST_TEST(same_bits(a.shapes[i].frequency_Hz, b.shapes[i].frequency_Hz));
+      BOOST_TEST(same_bits(a.shapes[i].solver_frequency_Hz, b.shapes[i].solver_frequency_Hz));
+      BOOST_TEST(same_bits(a.shapes[i].amplitude, b.shapes[i].amplitude));
+    }
+  }
+  BOOST_REQUIRE(a.modes.size() == b.modes.size());
+  for (std::size_t i = 0; i < a.modes.size(); ++i) {
+    BOOST_TEST_CONTEXT("mode " << i) {
+      BOOST_TEST(a.modes[i].shape == b.modes[i].shape);
+      BOOST_TEST(a.modes[i].n == b.modes[i].n);
+      BOOST_TEST(a.modes[i].s == b.modes[i].s);
+      BOOST_TEST(a.modes[i].type == b.modes[i].type);
+      BOOST_TEST(a.modes[i].rigid == b.modes[i].rigid);
+      BOOST_TEST(same_bits(a.modes[i].frequency_Hz, b.modes[i].frequency_Hz));
+    }
+  }
+  BOOST_TEST(same_bits(a.first_elastic_Hz(), b.first_elastic_Hz()));
+  const EulerianTensors &ta = computed.tensors(), &tb = read.tensors();
+  for (std::size_t k = 0; k < 9; ++k) {
+    BOOST_TEST(same_bits(ta.mass[k], tb.mass[k]), "mass " << k);
+    BOOST_TEST(same_bits(ta.convective[k], tb.convective[k]), "convective " << k);
+    BOOST_TEST(same_bits(ta.position[k], tb.position[k]), "position " << k);
+  }
+  BOOST_TEST(same_bits(ta.convective2, tb.convective2));
+  BOOST_TEST(same_bits(ta.radial, tb.radial));
+  BOOST_TEST(same_bits(ta.translation, tb.translation));
+  BOOST_TEST(same_bits(ta.omega2, tb.omega2));
+  BOOST_TEST(same_bits(computed.modal_damping_coefficients(), read.modal_damping_coefficients()));
+  const auto pa = computed.sampler().axle_box(o.axle_box_y_m), pb = read.sampler().axle_box(o.axle_box_y_m);
+  BOOST_TEST(same_bits(pa.phi, pb.phi));
+}
+
+// Every field of the options changed in turn: the key changes, or the field is one that
+// kOptionsOutsideCacheKey lists as not changing the modes, never both. The structured binding
+// must name every field, so that a field added to the options does not compile here either.
+BOOST_AUTO_TEST_CASE(the_key_changes_with_every_option_the_modes_depend_on) {
+  const WheelsetOptions base = coarse(800.0);
+  const auto section = geometry::read_wheelset_section(base.section);
+  const std::uint64_t key = cache_key(section, base);
+  WheelsetOptions o = base;
+  std::set<std::string> changed;
+  const auto change = [&](const std::string& field, auto& value, auto other) {
+    BOOST_TEST_CONTEXT(field) {
+      const auto kept = value;
+      value = other;
+      const bool outside = std::any_of(kOptionsOutsideCacheKey.begin(), kOptionsOutsideCacheKey.end(),
+                                       [&](const OptionOutsideCacheKey& f) { return f.field == field; });
+      BOOST_TEST((cache_key(section, o) != key) != outside);
+      value = kept;
+      changed.insert(field);
+    }
+  };
+  auto& [rigid, section_file, max_frequency_Hz, modal_damping, nominal_radius_m, axle_load_N, axle_box_y_m,
+         rolling_circle_y_m, contact_shape, material, mesh] = o;
+  auto& [youngs_modulus_Pa, poisson_ratio, density_kg_per_m3] = material;
+  auto& [element_size_m, elements_across_thickness, grading, corner_refinement] = mesh;
+  change("rigid", rigid, true);
+  change("section", section_file, kRoot / deck::kLightWheelsetSection);
+  change("max_frequency_Hz", max_frequency_Hz, 900.0);
+  change("modal_damping", modal_damping, 2e-3);
+  change("nominal_radius_m", nominal_radius_m, 0.43);
+  change("axle_load_N", axle_load_N, 100e3);
+  change("axle_box_y_m", axle_box_y_m, 1.1);
+  change("rolling_circle_y_m", rolling_circle_y_m, 0.76);
+  change("contact_shape", contact_shape, ContactShape::patch);
+  change("material.youngs_modulus_Pa", youngs_modulus_Pa, 1.01 * youngs_modulus_Pa);
+  change("material.poisson_ratio", poisson_ratio, 0.29);
+  change("material.density_kg_per_m3", density_kg_per_m3, 7800.0);
+  change("mesh.element_size_m", element_size_m, 0.04);
+  change("mesh.elements_across_thickness", elements_across_thickness, 2.0);
+  change("mesh.grading", grading, 0.3);
+  change("mesh.corner_refinement", corner_refinement, 0.4);
+  BOOST_TEST(changed.size() == 16u);  // each field once
+  for (const auto& f : kOptionsOutsideCacheKey) BOOST_TEST(changed.count(std::string(f.field)) == 1u, f.field);
+  // What the key hashes in place of the section's path: its vertices.
+  BOOST_TEST(cache_key(geometry::read_wheelset_section(kRoot / deck::kLightWheelsetSection), base) != key);
+  // A rigid model has no cut-off.
+  WheelsetOptions stiff = base, stiff_higher = base;
+  stiff.rigid = stiff_higher.rigid = true;
+  stiff_higher.max_frequency_Hz = 900.0;
+  BOOST_TEST(cache_key(section, stiff) == cache_key(section, stiff_higher));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

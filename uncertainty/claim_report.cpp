@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "reports/claim_bands.hpp"
+#include "reports/tornado.hpp"
 #include "bench/number_format.hpp"
 
 namespace railvv::uncertainty {
@@ -16,26 +17,17 @@ std::string axis(const std::string& name, const std::string& unit) {
 }
 
 harness::Figure tornado(const Study& s, const std::string& q, const std::string& unit, double paper) {
-  harness::Figure f;
-  f.name = "tornado-" + q;
-  f.title = "Tornado: " + q + " over each input of input_ranges.csv, others nominal, largest swing first";
-  f.x_label = "input, by swing";
-  f.y_label = axis(q, unit);
-  const auto swings = s.swings(q);
-  for (std::size_t rank = 0; rank < swings.size(); ++rank) {
-    const Swing& w = swings[rank];
-    const double x = static_cast<double>(rank + 1);
+  std::vector<reports::TornadoBar> bars;
+  for (const Swing& w : s.swings(q)) {
     const Factor& factor = s.factors[w.factor];
-    f.bands.push_back({factor.key + " = " + factor.spec_text() + ": " + harness::format_number(w.low, 4) + " to " +
-                           harness::format_number(w.high, 4),
-                       {x - 0.35, x + 0.35},
-                       {w.low, w.low},
-                       {w.high, w.high}});
+    bars.push_back({factor.key + " = " + factor.spec_text(), w.low, w.high});
   }
-  const double x1 = static_cast<double>(swings.size()) + 0.5;
-  if (const auto v0 = s.nominal(q)) f.series.push_back({"model, nominal reading", {0.5, x1}, {*v0, *v0}, harness::Series::Style::lines});
-  f.series.push_back({"paper", {0.5, x1}, {paper, paper}, harness::Series::Style::lines});
-  return f;
+  std::vector<reports::TornadoLine> lines;
+  if (const auto v0 = s.nominal(q)) lines.push_back({"model, nominal reading", *v0});
+  lines.push_back({"paper", paper});
+  return reports::tornado_figure(
+      {"tornado-" + q, "Tornado: " + q + ", each input of input_ranges.csv alone", axis(q, unit)},
+      std::move(bars), lines);
 }
 
 harness::Figure against_input(const Study& s, const std::string& q, const std::string& unit, double paper, std::size_t k) {
@@ -150,7 +142,7 @@ void add_claim_bands(harness::Outcome& out, const Study& s, const references::Ch
   out.note(summary.str());
   out.report("band_study_points", static_cast<double>(s.points.size()), "-");
   out.report("band_study_failed", static_cast<double>(s.failed()), "-");
-  out.report("band_study_wall_s", s.wall_s, "s");
+  out.report_timing("band_study_wall_s", s.wall_s, "s");
 }
 
 }  // namespace railvv::uncertainty

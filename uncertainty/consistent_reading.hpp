@@ -1,8 +1,8 @@
 // The consistent reading: one point in the ranges of the inputs the paper leaves open
 // (references/validation/input_ranges.csv) at which the model meets as many of the paper's claims
 // at once as the ranges allow, searched by minimising the sum of each claim's miss in units of
-// its tolerance (a claim met adds 0). A diagnostic, never a new default (README, "Bands under
-// uncertainty"); `railvv consistent-reading` runs it over the validation cases.
+// its tolerance (a claim met adds 0). A diagnostic, never a new default
+// (docs/sweeps-and-bands.md#the-consistent-reading); `railvv consistent-reading` runs it over the validation cases.
 //
 //   uncertainty::ConsistentReadingOptions o;  // documented defaults; o.summary() prints them
 //   const uncertainty::ConsistentReading r = uncertainty::search_consistent_reading(

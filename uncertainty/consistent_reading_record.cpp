@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "model/io/atomic_file.hpp"
+#include "model/io/input_error.hpp"
 #include "bench/number_format.hpp"
 
 namespace railvv::uncertainty {
@@ -150,7 +151,7 @@ ConsistentReadingRecord read_consistent_reading(const std::filesystem::path& dir
   ConsistentReadingRecord r;
   r.file = dir / "consistent_reading.json";
   if (!std::filesystem::is_regular_file(r.file)) {
-    throw std::runtime_error(r.file.string() + ": not found (the folder of a `railvv consistent-reading --out DIR` run)");
+    throw InputError(r.file.string() + ": not found (the folder of a `railvv consistent-reading --out DIR` run)");
   }
   try {
     const json j = json::parse(read_text(r.file));
@@ -162,7 +163,7 @@ ConsistentReadingRecord read_consistent_reading(const std::filesystem::path& dir
     r.summary = j.at("summary").get<std::vector<std::string>>();
     r.case_ids = j.at("cases").get<std::vector<std::string>>();
   } catch (const json::exception& e) {
-    throw std::runtime_error(r.file.string() + ": not a consistent reading's record (" + e.what() + ")");
+    throw InputError(r.file.string() + ": not a consistent reading's record (" + e.what() + ")");
   }
   return r;
 }

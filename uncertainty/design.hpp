@@ -32,13 +32,14 @@
 #include <vector>
 
 #include "model/deck/deck.hpp"
+#include "model/io/input_error.hpp"
 
 namespace railvv::uncertainty {
 
 // Bad input to a sweep (a spec, a design, a command that does not match its output folder).
-class SweepError : public std::runtime_error {
+class SweepError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct Range {

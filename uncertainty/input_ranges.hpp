@@ -17,13 +17,14 @@
 #include <string>
 #include <vector>
 
+#include "model/io/input_error.hpp"
 #include "uncertainty/design.hpp"
 
 namespace railvv::uncertainty {
 
-class InputRangeError : public std::runtime_error {
+class InputRangeError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct InputRange {

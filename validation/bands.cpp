@@ -10,7 +10,7 @@ void add_bands(harness::Outcome& out, const harness::CaseContext& ctx, const Ban
                const uncertainty::Evaluate& evaluate) {
   if (ctx.quick || !ctx.overrides.empty()) {
     out.note("No band under uncertainty: " + std::string(ctx.quick ? "--quick" : "the case runs as a point of a sweep") +
-             " (README, \"Bands under uncertainty\").");
+             " (docs/sweeps-and-bands.md#bands-under-uncertainty).");
     return;
   }
   uncertainty::StudyOptions o;

@@ -6,9 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <exception>
-#include <future>
-#include <mutex>
+#include <filesystem>
+#include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -24,13 +24,17 @@ using geometry::Side;
 
 namespace {
 
-// One wheel-flat run of a deck: its steady state, the run from it, and the peaks of each force.
+// What the cases read of one wheel-flat run of a deck (from its steady state): the contact forces'
+// histories, the summaries and the real-time factor. The bench keeps every run it computed for the
+// other cases (bench/run_memo.hpp), so the rest of the run's signals is not kept.
 struct FlatRun {
-  simulation::SteadyState steady;
-  simulation::SimulationResult result;
+  simulation::Signals forces;  // t_s and <wheel>_<component>_N, for outer and inner
+  std::string steady_summary;
+  std::string run_summary;
+  double real_time_factor = 0.0;
 
   const std::vector<double>& channel(const std::string& wheel, const char* component) const {
-    return result.signals[wheel + "_" + component + "_N"];
+    return forces[wheel + "_" + component + "_N"];
   }
   // Largest magnitude of the force's excursion in its steady direction (the longitudinal and
   // lateral forces of the curve are negative on one wheel).
@@ -59,12 +63,35 @@ simulation::Scenario deck_scenario(const harness::CaseContext& ctx, const char* 
   return scenario_of(ctx.load_deck(std::string("validation/cases/") + deck), rigid);
 }
 
-FlatRun run_flat(const harness::CaseContext& ctx, const char* deck, bool rigid) {
-  const simulation::CoupledModel model = simulation::CoupledModel::build(deck_scenario(ctx, deck, rigid), ctx.cache_dir);
+// The wheel-flat run of a deck, with the flexible or the rigid wheelset whatever the deck says.
+template <bool rigid>
+FlatRun flat_run(const deck::Deck& d, const std::filesystem::path& cache_dir) {
+  const simulation::CoupledModel model = simulation::CoupledModel::build(scenario_of(d, rigid), cache_dir);
+  const simulation::SteadyState steady = simulation::solve_steady_state(model);
+  const simulation::SimulationResult result = simulation::simulate(model, steady.state);
   FlatRun r;
-  r.steady = simulation::solve_steady_state(model);
-  r.result = simulation::simulate(model, r.steady.state);
+  r.forces.reserve(result.signals.samples());
+  for (std::size_t i = 0; i < result.signals.samples(); ++i) {
+    r.forces.append_time(result.signals.time_s()[i]);
+    for (const char* wheel : {"outer", "inner"}) {
+      for (const char* component : {"vertical", "lateral", "longitudinal"}) {
+        const std::string channel = std::string(wheel) + "_" + component + "_N";
+        r.forces.append(channel, result.signals[channel][i]);
+      }
+    }
+  }
+  r.steady_summary = steady.summary();
+  r.run_summary = result.summary();
+  r.real_time_factor = result.real_time_factor();
   return r;
+}
+
+// The run of `deck` (validation/cases/) as `ctx` reads it, computed once in the bench: the curve's
+// flat is shared by wheel-flat-curve, curve-against-tangent and rigid-against-flexible, the band
+// points of their common inputs by their bands.
+std::shared_ptr<const FlatRun> run_flat(const harness::CaseContext& ctx, const char* deck, bool rigid) {
+  const deck::Deck d = ctx.load_deck(std::string("validation/cases/") + deck);
+  return ctx.runs->get(rigid ? flat_run<true> : flat_run<false>, d, ctx.cache_dir);
 }
 
 // The flat's impact comes half a turn after the start (flat_angle_rad = pi: 35.7 ms at 150 km/h),
@@ -73,7 +100,7 @@ FlatRun run_flat(const harness::CaseContext& ctx, const char* deck, bool rigid) 
 const deck::Overrides kFlatBandRun = {{"run.duration_s", 0.05, "band study: the first impact"}};
 
 // Hypercube points: 64 for the flats' own peaks; 32 for the ratios, whose points are two runs each,
-// so that the whole bench stays within its 10 minutes on two cores (README, "Bands under uncertainty").
+// so that the whole bench stays within its 10 minutes on two cores (docs/sweeps-and-bands.md#bands-under-uncertainty).
 constexpr int kFlatLhsPoints = 64, kRatioLhsPoints = 32;
 
 uncertainty::Quantities tangent_claims(const FlatRun& r) { return {{"peak_vertical_N", r.peak("outer", "vertical")}}; }
@@ -108,7 +135,7 @@ harness::Figure flat_figure(const std::vector<std::pair<std::string, const FlatR
       harness::Series series{label + std::string(", ") + wheel + " wheel", {}, {}, harness::Series::Style::lines};
       const auto& v = run->channel(wheel, component);
       for (std::size_t i = 0; i < v.size(); ++i) {
-        series.x.push_back(run->result.signals.time_s()[i]);
+        series.x.push_back(run->forces.time_s()[i]);
         series.y.push_back(1e-3 * v[i]);
       }
       f.series.push_back(std::move(series));
@@ -118,81 +145,81 @@ harness::Figure flat_figure(const std::vector<std::pair<std::string, const FlatR
 }
 
 harness::Outcome wheel_flat_tangent(const harness::CaseContext& ctx) {
-  const FlatRun r = run_flat(ctx, "tangent-wheel-flat.toml", false);
+  const auto r = run_flat(ctx, "tangent-wheel-flat.toml", false);
   harness::Outcome out;
-  for (const auto& [q, v] : tangent_claims(r)) out.measure(q, v);
-  out.measure("contact_lost_before_impact", r.lost_contact_before_peak("outer") ? 1.0 : 0.0);
-  out.report("steady_vertical_N", r.steady_vertical("outer"), "N");
-  out.report("peak_over_steady", r.peak("outer", "vertical") / r.steady_vertical("outer"), "-");
-  out.report("real_time_factor", r.result.real_time_factor(), "-");
-  out.add_figure(flat_figure({{"flexible", &r}}, "vertical", "vertical_force",
+  for (const auto& [q, v] : tangent_claims(*r)) out.measure(q, v);
+  out.measure("contact_lost_before_impact", r->lost_contact_before_peak("outer") ? 1.0 : 0.0);
+  out.report("steady_vertical_N", r->steady_vertical("outer"), "N");
+  out.report("peak_over_steady", r->peak("outer", "vertical") / r->steady_vertical("outer"), "-");
+  out.report_timing("real_time_factor", r->real_time_factor, "-");
+  out.add_figure(flat_figure({{"flexible", r.get()}}, "vertical", "vertical_force",
                              "Vertical contact forces, 50 mm wheel flat, tangent track, 150 km/h (cf. Fig. 13)"));
-  out.note(r.steady.summary());
-  out.note(r.result.summary());
+  out.note(r->steady_summary);
+  out.note(r->run_summary);
   validation::add_bands(out, ctx, {"validation/coupled/wheel-flat-tangent", {"peak_vertical_N"}, kFlatLhsPoints, kFlatBandRun},
-                        [](const harness::CaseContext& c) { return tangent_claims(run_flat(c, "tangent-wheel-flat.toml", false)); });
+                        [](const harness::CaseContext& c) { return tangent_claims(*run_flat(c, "tangent-wheel-flat.toml", false)); });
   return out;
 }
 
 harness::Outcome wheel_flat_curve(const harness::CaseContext& ctx) {
-  const FlatRun r = run_flat(ctx, "curve-wheel-flat.toml", false);
+  const auto r = run_flat(ctx, "curve-wheel-flat.toml", false);
   harness::Outcome out;
-  for (const auto& [q, v] : curve_claims(r)) out.measure(q, v);
-  out.measure("lateral_peak_larger_on_outer", r.peak("outer", "lateral") > r.peak("inner", "lateral") ? 1.0 : 0.0);
+  for (const auto& [q, v] : curve_claims(*r)) out.measure(q, v);
+  out.measure("lateral_peak_larger_on_outer", r->peak("outer", "lateral") > r->peak("inner", "lateral") ? 1.0 : 0.0);
   out.measure("contact_lost_both_wheels",
-              r.lost_contact_before_peak("outer") && r.lost_contact_before_peak("inner") ? 1.0 : 0.0);
+              r->lost_contact_before_peak("outer") && r->lost_contact_before_peak("inner") ? 1.0 : 0.0);
   for (const char* wheel : {"outer", "inner"}) {
     const std::string w(wheel);
-    out.report(w + "_steady_vertical_N", r.steady_vertical(w), "N");
-    out.report(w + "_peak_vertical_N", r.peak(w, "vertical"), "N");
-    out.report(w + "_peak_lateral_N", r.peak(w, "lateral"), "N");
-    out.report(w + "_peak_longitudinal_N", r.peak(w, "longitudinal"), "N");
+    out.report(w + "_steady_vertical_N", r->steady_vertical(w), "N");
+    out.report(w + "_peak_vertical_N", r->peak(w, "vertical"), "N");
+    out.report(w + "_peak_lateral_N", r->peak(w, "lateral"), "N");
+    out.report(w + "_peak_longitudinal_N", r->peak(w, "longitudinal"), "N");
   }
-  const std::vector<std::pair<std::string, const FlatRun*>> runs{{"flexible", &r}};
+  const std::vector<std::pair<std::string, const FlatRun*>> runs{{"flexible", r.get()}};
   out.add_figure(flat_figure(runs, "vertical", "vertical_force", "Vertical contact forces, 50 mm wheel flat, R 1000 m, 150 km/h (cf. Fig. 10)"));
   out.add_figure(flat_figure(runs, "lateral", "lateral_force", "Lateral contact forces, 50 mm wheel flat, R 1000 m, 150 km/h (cf. Fig. 11)"));
   out.add_figure(flat_figure(runs, "longitudinal", "longitudinal_force",
                              "Longitudinal contact forces, 50 mm wheel flat, R 1000 m, 150 km/h (cf. Fig. 12)"));
-  out.note(r.steady.summary());
-  out.note(r.result.summary());
+  out.note(r->steady_summary);
+  out.note(r->run_summary);
   validation::add_bands(out, ctx,
                         {"validation/coupled/wheel-flat-curve", {"outer_peak_vertical_N", "outer_peak_over_steady", "inner_peak_over_steady"},
                          kFlatLhsPoints, kFlatBandRun},
-                        [](const harness::CaseContext& c) { return curve_claims(run_flat(c, "curve-wheel-flat.toml", false)); });
+                        [](const harness::CaseContext& c) { return curve_claims(*run_flat(c, "curve-wheel-flat.toml", false)); });
   return out;
 }
 
 harness::Outcome curve_against_tangent(const harness::CaseContext& ctx) {
-  const FlatRun curve = run_flat(ctx, "curve-wheel-flat.toml", false);
-  const FlatRun tangent = run_flat(ctx, "tangent-wheel-flat.toml", false);
+  const auto curve = run_flat(ctx, "curve-wheel-flat.toml", false);
+  const auto tangent = run_flat(ctx, "tangent-wheel-flat.toml", false);
   harness::Outcome out;
-  for (const auto& [q, v] : curve_tangent_claims(curve, tangent)) out.measure(q, v);
-  out.report("curve_outer_peak_vertical_N", curve.peak("outer", "vertical"), "N");
-  out.report("tangent_peak_vertical_N", tangent.peak("outer", "vertical"), "N");
-  harness::Figure f = flat_figure({{"curve", &curve}}, "vertical", "curve_and_tangent",
+  for (const auto& [q, v] : curve_tangent_claims(*curve, *tangent)) out.measure(q, v);
+  out.report("curve_outer_peak_vertical_N", curve->peak("outer", "vertical"), "N");
+  out.report("tangent_peak_vertical_N", tangent->peak("outer", "vertical"), "N");
+  harness::Figure f = flat_figure({{"curve", curve.get()}}, "vertical", "curve_and_tangent",
                                   "Vertical contact forces, 50 mm wheel flat, curve and tangent track (cf. Figs. 10 and 13)");
-  harness::Series t{"tangent track", tangent.result.signals.time_s(), {}, harness::Series::Style::lines};
-  for (double v : tangent.channel("outer", "vertical")) t.y.push_back(1e-3 * v);
+  harness::Series t{"tangent track", tangent->forces.time_s(), {}, harness::Series::Style::lines};
+  for (double v : tangent->channel("outer", "vertical")) t.y.push_back(1e-3 * v);
   f.series.push_back(std::move(t));
   out.add_figure(std::move(f));
   validation::add_bands(out, ctx, {"validation/coupled/curve-against-tangent", {"peak_vertical_curve_over_tangent"}, kRatioLhsPoints, kFlatBandRun},
                         [](const harness::CaseContext& c) {
-                          return curve_tangent_claims(run_flat(c, "curve-wheel-flat.toml", false),
-                                                      run_flat(c, "tangent-wheel-flat.toml", false));
+                          return curve_tangent_claims(*run_flat(c, "curve-wheel-flat.toml", false),
+                                                      *run_flat(c, "tangent-wheel-flat.toml", false));
                         });
   return out;
 }
 
 harness::Outcome rigid_against_flexible(const harness::CaseContext& ctx) {
-  const FlatRun flexible = run_flat(ctx, "curve-wheel-flat.toml", false);
-  const FlatRun rigid = run_flat(ctx, "curve-wheel-flat.toml", true);
+  const auto flexible = run_flat(ctx, "curve-wheel-flat.toml", false);
+  const auto rigid = run_flat(ctx, "curve-wheel-flat.toml", true);
   harness::Outcome out;
-  for (const auto& [q, v] : rigid_flexible_claims(rigid, flexible)) out.measure(q, v);
+  for (const auto& [q, v] : rigid_flexible_claims(*rigid, *flexible)) out.measure(q, v);
   for (const char* component : {"vertical", "longitudinal", "lateral"}) {
-    out.report(std::string("outer_peak_") + component + "_rigid_N", rigid.peak("outer", component), "N");
-    out.report(std::string("outer_peak_") + component + "_flexible_N", flexible.peak("outer", component), "N");
+    out.report(std::string("outer_peak_") + component + "_rigid_N", rigid->peak("outer", component), "N");
+    out.report(std::string("outer_peak_") + component + "_flexible_N", flexible->peak("outer", component), "N");
   }
-  const std::vector<std::pair<std::string, const FlatRun*>> runs{{"flexible", &flexible}, {"rigid", &rigid}};
+  const std::vector<std::pair<std::string, const FlatRun*>> runs{{"flexible", flexible.get()}, {"rigid", rigid.get()}};
   for (const char* component : {"vertical", "lateral", "longitudinal"}) {
     out.add_figure(flat_figure(runs, component, std::string(component) + "_force",
                                std::string(component) + " contact forces, rigid and flexible wheelset, curve wheel flat (cf. Figs. 10-12)"));
@@ -201,7 +228,7 @@ harness::Outcome rigid_against_flexible(const harness::CaseContext& ctx) {
                         {"validation/coupled/rigid-against-flexible",
                          {"outer_peak_longitudinal_rigid_over_flexible", "outer_peak_lateral_rigid_over_flexible"}, kRatioLhsPoints, kFlatBandRun},
                         [](const harness::CaseContext& c) {
-                          return rigid_flexible_claims(run_flat(c, "curve-wheel-flat.toml", true), run_flat(c, "curve-wheel-flat.toml", false));
+                          return rigid_flexible_claims(*run_flat(c, "curve-wheel-flat.toml", true), *run_flat(c, "curve-wheel-flat.toml", false));
                         });
   return out;
 }
@@ -230,47 +257,24 @@ double angle_of_attack_rad(const simulation::Evaluation& e) { return -e.wheels[0
 constexpr const char* kCurveDecks[] = {"paper-curve.toml", "curve-wheel-flat.toml", "curve-corrugation.toml",
                                        "curve-random-roughness.toml"};
 
-// The boundary fitted to Table 2 on the paper's curve as `ctx` reads it.
-calibration::BoundaryCalibration calibrated_boundary(const harness::CaseContext& ctx, const simulation::CoupledModel& model) {
-  return calibration::calibrate_boundary(model, calibration_cases::boundary_targets_from(ctx.reference("validation/coupled/calibration.csv")));
+// The boundary fitted to Table 2 on the paper's curve as `d` reads it (paper-curve.toml), to the
+// targets of the repository the deck was read under.
+calibration::BoundaryCalibration fitted_boundary(const deck::Deck& d, const std::filesystem::path& cache_dir) {
+  return calibration::calibrate_boundary(
+      simulation::CoupledModel::build(scenario_of(d, false), cache_dir),
+      calibration_cases::boundary_targets_from(d.root().data_root() / "references/validation/coupled/calibration.csv"));
 }
 
-// The calibration of paper-curve.toml as a context reads it, once per distinct deck: the case's
-// own fit, its band's nominal point and the one-at-a-time reading equal to the deck's friction
-// are one Ceres solve, not three. A fit depends on the deck alone (the model,
-// its steady state and the targets), so decks with the same settings share it; the band's
-// threads wait for a fit another has begun.
-class CalibrationsByDeck {
- public:
-  calibration::BoundaryCalibration of(const harness::CaseContext& ctx) {
-    const deck::Deck d = ctx.load_deck("validation/cases/paper-curve.toml");
-    std::promise<calibration::BoundaryCalibration> mine;
-    std::shared_future<calibration::BoundaryCalibration> fit;
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      const auto known = std::find_if(fits_.begin(), fits_.end(), [&](const auto& f) { return f.first.same_settings(d); });
-      if (known != fits_.end()) return known->second.get();
-      fit = mine.get_future().share();
-      fits_.emplace_back(d, fit);
-    }
-    try {
-      mine.set_value(calibrated_boundary(ctx, simulation::CoupledModel::build(scenario_of(d, false), ctx.cache_dir)));
-    } catch (...) {
-      mine.set_exception(std::current_exception());
-    }
-    return fit.get();
-  }
-
- private:
-  std::mutex mutex_;
-  std::vector<std::pair<deck::Deck, std::shared_future<calibration::BoundaryCalibration>>> fits_;
-};
+// The calibration of paper-curve.toml as `ctx` reads it, once in the bench.
+std::shared_ptr<const calibration::BoundaryCalibration> calibration_of(const harness::CaseContext& ctx) {
+  return ctx.runs->get(fitted_boundary, ctx.load_deck("validation/cases/paper-curve.toml"), ctx.cache_dir);
+}
 
 harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   const simulation::Scenario s = deck_scenario(ctx, "paper-curve.toml", false);
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
-  CalibrationsByDeck calibrations;
-  const calibration::BoundaryCalibration c = calibrations.of(ctx);
+  const auto fit = calibration_of(ctx);
+  const calibration::BoundaryCalibration& c = *fit;
   const auto& o = c.steady.evaluation.wheels[0].forces;
   const auto& i = c.steady.evaluation.wheels[1].forces;
   harness::Outcome out;
@@ -310,10 +314,10 @@ harness::Outcome boundary_calibration(const harness::CaseContext& ctx) {
   // Each point whose deck differs from those fitted refits the boundary (a Ceres solve), so the band
   // is one at a time only, over the inputs that move a steady state (input_ranges.csv's applies_to).
   validation::add_bands(out, ctx, {"validation/coupled/calibration", {"outer_longitudinal_N", "inner_longitudinal_N"}, 0, {}},
-                        [&calibrations](const harness::CaseContext& c) {
-                          const calibration::BoundaryCalibration b = calibrations.of(c);
-                          return uncertainty::Quantities{{"outer_longitudinal_N", b.steady.evaluation.wheels[0].forces.longitudinal_N},
-                                                         {"inner_longitudinal_N", b.steady.evaluation.wheels[1].forces.longitudinal_N}};
+                        [](const harness::CaseContext& c) {
+                          const auto b = calibration_of(c);
+                          return uncertainty::Quantities{{"outer_longitudinal_N", b->steady.evaluation.wheels[0].forces.longitudinal_N},
+                                                         {"inner_longitudinal_N", b->steady.evaluation.wheels[1].forces.longitudinal_N}};
                         });
   return out;
 }

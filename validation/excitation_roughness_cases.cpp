@@ -351,8 +351,8 @@ harness::Outcome random_roughness(const harness::CaseContext& ctx) {
                                  "Longitudinal contact forces, ISO 3095 random roughness, seed 1 (cf. Fig. 7)", false));
   out.report("seeds", kSeeds, "-");
   out.report("analysed_record_s", s.run.duration_s - kSettle_s, "s");
-  out.report("flexible_real_time_factor", flexible.front().real_time_factor, "-");
-  out.report("rigid_real_time_factor", rigid.front().real_time_factor, "-");
+  out.report_timing("flexible_real_time_factor", flexible.front().real_time_factor, "-");
+  out.report_timing("rigid_real_time_factor", rigid.front().real_time_factor, "-");
   out.note("Each seed is " + harness::format_fixed(s.run.duration_s, 3) + " s of simulated time from the even track's steady state; the first " +
            harness::format_fixed(kSettle_s, 3) + " s (the roughness switching on) are left out. Band spectra: " + harness::format_fixed(kLowestBand_Hz, 1) +
            " Hz to " + harness::format_fixed(kHighestBand_Hz, 0) + " Hz, the mean of the seeds' band mean squares.");

@@ -33,7 +33,7 @@ constexpr double kCurveRadius_m = 1000.0;
 const double kCant_rad = std::asin(0.150 / 1.5);
 constexpr double kRollingRadius_m = 0.46;
 
-// The paper's wheelset: the shipped section with the defaults of the README's [wheelset].
+// The paper's wheelset: the shipped section with the defaults of docs/deck-reference.md#wheelset.
 WheelsetOptions paper_options(const harness::CaseContext& ctx) {
   WheelsetOptions o;
   o.section = ctx.reference("wheelsets/trailer_920_s1002.csv");
@@ -58,7 +58,7 @@ WheelsetOptions coarse_options(const harness::CaseContext& ctx, const std::strin
 }
 
 // A check that holds for any section runs on the configured wheelset (its quantities unprefixed)
-// and again on the shipped light-design section (README [wheelset]; quantities prefixed "light_"),
+// and again on the shipped light-design section (docs/deck-reference.md#wheelset; quantities prefixed "light_"),
 // with everything else the case set kept.
 struct SectionRun {
   std::string prefix;  // "" or "light_"
@@ -141,7 +141,7 @@ harness::Outcome mass_inertia(const harness::CaseContext& ctx) {
 // 1b. The shipped sections stand for the paper's wheelset: their mass is Table 1's (its reference
 // holds for the paper's configuration only, so it reads no deck). Their count of free-free modes
 // below the paper's cut-off, against the paper's 200 of Section 2.1, is shown, not checked: the
-// paper's section is unknown (README [wheelset]).
+// paper's section is unknown (docs/deck-reference.md#wheelset).
 harness::Outcome table1_mass(const harness::CaseContext& ctx) {
   harness::Outcome out;
   for (const SectionRun& run : with_light_section(ctx, paper_options(ctx))) {
@@ -254,7 +254,14 @@ void rigid_modes_checks(harness::Outcome& out, const SectionRun& run, const std:
   const auto ws = WheelsetModel::build(run.options, cache_dir);
   const ModalBasis& b = ws.basis();
   const double f1 = b.first_elastic_Hz();
+  // The solver's rigid frequencies are zero in theory, round-off in practice (below 2e-3 Hz on the
+  // default mesh), moving with any change of the arithmetic. Their check allows 1e-3 f1
+  // (references/verification/wheelset/rigid-modes.csv); a change below a tenth of that, 1e-4 f1
+  // (8e-3 Hz at f1 = 79 Hz: an eigenvalue 1e-8 of the first elastic one's, still round-off), says
+  // nothing about the model.
+  const double rigid_scale_Hz = 1e-4 * f1;
   double worst_f = 0.0, worst_energy = 0.0;
+  std::map<int, int> rigid_of_n;  // the solver's near-zero eigenvalues of each harmonic, in its order
   for (const auto& h : b.shapes) {
     if (!h.rigid) continue;
     worst_f = std::max(worst_f, std::abs(h.solver_frequency_Hz) / f1);
@@ -262,7 +269,9 @@ void rigid_modes_checks(harness::Outcome& out, const SectionRun& run, const std:
     const Eigen::VectorXd abs_a = h.amplitude.cwiseAbs();
     const Eigen::SparseMatrix<double> abs_K = K.cwiseAbs();
     worst_energy = std::max(worst_energy, std::abs(h.amplitude.dot(K * h.amplitude)) / abs_a.dot(abs_K * abs_a));
-    out.report(run.prefix + "solver_rigid_n" + std::to_string(h.n) + "_Hz", h.solver_frequency_Hz, "Hz");
+    out.report_zero_in_theory(run.prefix + "solver_rigid_n" + std::to_string(h.n) + "_" +
+                                  std::to_string(++rigid_of_n[h.n]) + "_Hz",
+                              h.solver_frequency_Hz, "Hz", rigid_scale_Hz);
   }
   out.measure(run.prefix + "max_rigid_to_first_elastic_ratio", worst_f);
   out.measure(run.prefix + "max_rigid_strain_energy_ratio", worst_energy);

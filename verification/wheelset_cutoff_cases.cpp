@@ -217,7 +217,7 @@ harness::Outcome cutoff_convergence(const harness::CaseContext& ctx) {
   out.report("patch_b_outer_tread_m", default_patch.ellipse.b_m, "m");
   double wall = rigid.wall_s + smooth.wall_s + smooth_rigid.wall_s;
   for (const Point& p : points) wall += p.wall_s;
-  out.report("wall_s", wall, "s");
+  out.report_timing("wall_s", wall, "s");
   out.add_table(std::move(table));
 
   auto rigid_line = [&](double value, const std::string& label) {

@@ -7,6 +7,7 @@
 
 #include "harness/all_cases.hpp"
 #include "harness/commands.hpp"
+#include "harness/exit_codes.hpp"
 #include "harness/runner.hpp"
 #include "harness/user_deck.hpp"
 
@@ -54,18 +55,22 @@ void add_bench_command(CLI::App& app) {
       ->default_val(1e-6);
   cmd->callback([opts] {
     const CaseRegistry registry = all_cases();
+    if (registry.select(opts->only, opts->quick).empty()) {
+      throw UsageError("--only '" + opts->only + "'" + (opts->quick ? " with --quick" : "") +
+                       " matches no case (`railvv list` shows the ids)");
+    }
     if (opts->report_dir.is_relative()) opts->report_dir = std::filesystem::absolute(opts->report_dir);
     if (!opts->user_deck.empty()) opts->configuration = read_user_deck(opts->user_deck);  // bad input: exit 2
     const BenchSummary summary = run_cases(registry, *opts);
     std::cout << summary.table() << "\n";
     if (const std::string bands = summary.bands(); !bands.empty()) std::cout << bands << "\n";
     if (summary.regression) std::cout << summary.regression->table() << "\n";
-    if (summary.cases.empty()) std::cout << "no case matches '" << opts->only << "'\n";
-    if (!opts->report_dir.empty() && !summary.cases.empty()) {
+    if (!opts->report_dir.empty()) {
       std::cout << "report: " << (opts->report_dir / "index.html").string() << "\n";
     }
+    std::cout << summary.runs_text() << "\n";
     std::cout << summary.totals() << "\n";
-    if (const int code = summary.exit_code(); code != 0) throw CLI::RuntimeError(code);
+    if (summary.exit_code() != 0) throw CLI::RuntimeError(exit_code::check_failed);
   });
 }
 

@@ -2,7 +2,7 @@
 //   railvv calibrate track DECK.toml --data measured.csv [--data decay.csv] --out fitted.toml
 //                          [--figures DIR]
 // fits the [calibration] choice of [track] parameters to measured receptances and/or track decay
-// rates (README, [calibration]) and writes DECK with the fitted values.
+// rates (docs/deck-reference.md#calibration) and writes DECK with the fitted values.
 //   railvv calibrate boundary DECK.toml --out calibrated.toml [--targets CHECKS.csv]
 // solves for the [boundary] forces of Section 2.2 with Ceres so that the steady state meets five
 // contact-force targets (default: Table 2's rigid multi-body column,
@@ -18,10 +18,12 @@
 #include "calibration/boundary_targets.hpp"
 #include "calibration/track_calibration_figures.hpp"
 #include "harness/commands.hpp"
+#include "harness/exit_codes.hpp"
 #include "model/calibration/track_calibration.hpp"
 #include "model/deck/calibration_deck.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/io/atomic_file.hpp"
+#include "model/io/input_error.hpp"
 #include "reports/plot.hpp"
 
 namespace railvv::harness {
@@ -41,10 +43,10 @@ calibration::MeasuredData read_measured(const std::vector<std::string>& files,
   for (const auto& f : files) {
     const std::string kind = calibration::measured_data_kind(f);
     if (kind == "receptance") {
-      if (data.receptance) throw std::runtime_error(f + ": a second receptance file (give one, with all positions)");
+      if (data.receptance) throw UsageError("--data " + f + ": a second receptance file (give one, with all positions)");
       data.receptance = calibration::read_receptance_csv(f, limits);
     } else {
-      if (data.decay) throw std::runtime_error(f + ": a second decay-rate file (give one, with all directions)");
+      if (data.decay) throw UsageError("--data " + f + ": a second decay-rate file (give one, with all directions)");
       data.decay = calibration::read_decay_csv(f, limits);
     }
   }
@@ -57,7 +59,7 @@ void run_track(const TrackArgs& a) {
     try {
       return deck::read_model_inputs(d.root());
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(a.deck + ": " + e.what());
+      throw InputError(a.deck + ": " + e.what());
     }
   }();
   const calibration::CalibrationOptions options = deck::read_calibration(d.root(), inputs.track);
@@ -71,7 +73,7 @@ void run_track(const TrackArgs& a) {
     try {
       return calibration::calibrate_track(objective, options);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(a.deck + ": " + e.what());
+      throw InputError(a.deck + ": " + e.what());
     }
   }();
   std::cout << r.summary() << "\n";

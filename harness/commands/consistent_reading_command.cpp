@@ -13,6 +13,7 @@
 #include "bench/parallel_for.hpp"
 #include "harness/all_cases.hpp"
 #include "harness/commands.hpp"
+#include "harness/exit_codes.hpp"
 #include "harness/runner.hpp"
 #include "harness/version.hpp"
 #include "model/deck/deck.hpp"
@@ -117,12 +118,6 @@ std::vector<uncertainty::ClaimValue> values_of(const std::vector<uncertainty::Cl
   return values;
 }
 
-std::string command_line(int argc, char** argv) {
-  std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
-  return s;
-}
-
 }  // namespace
 
 void add_consistent_reading_command(CLI::App& app, int argc, char** argv) {
@@ -130,13 +125,13 @@ void add_consistent_reading_command(CLI::App& app, int argc, char** argv) {
       "consistent-reading",
       "Search the input ranges (references/validation/input_ranges.csv) for one reading that meets the paper's claims at "
       "once (a Latin hypercube, then NLopt); write DIR/consistent_reading.json and .csv. A diagnostic: exit 0 whatever it "
-      "finds, 2 on bad input");
+      "finds, 1 when a case fails at the nominal reading, 2 on bad input, 3 on a bad command line");
   auto a = std::make_shared<ConsistentReadingArguments>();
   const uncertainty::ConsistentReadingOptions d;
   cmd->add_option("--out", a->out, "Output folder")->required();
   cmd->add_option("--jobs", a->jobs, "Cases of one evaluation run in parallel")->check(CLI::Range(1, 256))->default_val(2);
   cmd->add_option("--cases", a->cases, "Glob over the case ids whose measured checks are the claims")->default_val("validation/*");
-  cmd->add_option("--exclude", a->exclude, "Case ids left out (the calibration: README, \"Bands under uncertainty\")")
+  cmd->add_option("--exclude", a->exclude, "Case ids left out (the calibration: docs/sweeps-and-bands.md#the-consistent-reading)")
       ->default_str("validation/coupled/calibration");
   cmd->add_option("--lhs-points", a->search.lhs_points, "Points of the first stage's Latin hypercube over every input")
       ->check(CLI::Range(1, 100000))
@@ -157,13 +152,17 @@ void add_consistent_reading_command(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--cache", a->cache, "Precomputation cache folder (default: build/cache of the repository)");
   const std::string line = command_line(argc, argv);
   cmd->callback([a, line] {
-    a->search.validate();  // std::invalid_argument: exit 2 with the option named
+    try {
+      a->search.validate();
+    } catch (const std::invalid_argument& e) {  // names the option's setting
+      throw UsageError(e.what());
+    }
     const CaseRegistry registry = all_cases();
     std::vector<const Case*> cases;
     for (const Case* c : registry.select(a->cases, false)) {
       if (std::find(a->exclude.begin(), a->exclude.end(), c->id) == a->exclude.end()) cases.push_back(c);
     }
-    if (cases.empty()) throw std::runtime_error("--cases '" + a->cases + "': no case left (railvv list shows the ids)");
+    if (cases.empty()) throw UsageError("--cases '" + a->cases + "': no case left (`railvv list` shows the ids)");
     const auto source = deck::source_dir();
     auto inputs = uncertainty::read_input_ranges(source / "references" / "validation" / "input_ranges.csv");
     std::vector<uncertainty::Factor> factors;
@@ -179,7 +178,10 @@ void add_consistent_reading_command(CLI::App& app, int argc, char** argv) {
               << a->search.summary();
     const std::vector<CaseResult> nominal = claim_cases.run({});
     for (const CaseResult& r : nominal) {
-      if (!r.error.empty()) throw std::runtime_error(r.id + " fails at the nominal reading: " + r.error);
+      if (!r.error.empty()) {
+        std::cerr << "railvv: " << r.id << " fails at the nominal reading: " << r.error << "\n";
+        throw CLI::RuntimeError(exit_code::check_failed);
+      }
     }
     const std::vector<uncertainty::Claim> claims = claims_of(nominal);
     claim_cases.order_by(nominal);

@@ -31,11 +31,13 @@
 
 #include "bench/number_format.hpp"
 #include "harness/commands.hpp"
+#include "harness/exit_codes.hpp"
 #include "model/contact/contact_forces.hpp"
 #include "model/contact/contact_table.hpp"
 #include "model/deck/deck.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/io/atomic_file.hpp"
+#include "model/io/input_error.hpp"
 #include "model/parsing/parse_number.hpp"
 #include "model/simulation/vehicle_boundary.hpp"
 #include "model/vehicle/steady_curving.hpp"
@@ -79,14 +81,14 @@ SweepRange parse_range(const RangeOption& option, const std::string& text) {
   std::vector<std::string> parts;
   std::istringstream in(text);
   for (std::string part; std::getline(in, part, ':');) parts.push_back(part);
-  if (parts.size() != 3 || text.back() == ':') throw std::runtime_error(expected);
+  if (parts.size() != 3 || text.back() == ':') throw UsageError(expected);
   const std::optional<double> from = parsing::parse_finite(parts[0]), to = parsing::parse_finite(parts[1]);
   int n = 0;
   const char* end = parts[2].data() + parts[2].size();
   const auto [used, ec] = std::from_chars(parts[2].data(), end, n);
-  if (!from || !to || ec != std::errc() || used != end) throw std::runtime_error(expected);
-  if (!(*from > 0.0) || !(*to > 0.0)) throw std::runtime_error(expected + "; got a non-positive end");
-  if (n < 1) throw std::runtime_error(expected + "; got N = " + parts[2]);
+  if (!from || !to || ec != std::errc() || used != end) throw UsageError(expected);
+  if (!(*from > 0.0) || !(*to > 0.0)) throw UsageError(expected + "; got a non-positive end");
+  if (n < 1) throw UsageError(expected + "; got N = " + parts[2]);
   return {*from, *to, n};
 }
 
@@ -129,7 +131,7 @@ std::unique_ptr<DeckVehicle> build_vehicle(const simulation::Scenario& s) {
   try {
     return std::make_unique<DeckVehicle>(s);
   } catch (const std::exception& e) {  // the table's and the vehicle's own messages, which name no deck
-    throw std::runtime_error(s.deck_name + ": " + e.what());
+    throw InputError(s.deck_name + ": " + e.what());
   }
 }
 
@@ -289,7 +291,7 @@ CurvingPoint solve_point(const DeckVehicle& v, const simulation::Scenario& s) {
 
 void run_curving(const CurvingArgs& a) {
   if (a.radius && a.speed) {
-    throw std::runtime_error("--radius and --speed: give one of them (a sweep varies either the radius or the speed)");
+    throw UsageError("--radius and --speed: give one of them (a sweep varies either the radius or the speed)");
   }
   const Sweep sweep = a.radius ? Sweep::radius : a.speed ? Sweep::speed : Sweep::none;
   const SweepRange range = a.radius ? parse_range(kRadiusOption, *a.radius) : a.speed ? parse_range(kSpeedOption, *a.speed) : SweepRange{};
@@ -302,7 +304,7 @@ void run_curving(const CurvingArgs& a) {
   }
   const std::filesystem::path out(a.out);
   if (std::error_code e; !std::filesystem::create_directories(out, e) && e) {
-    throw std::runtime_error("--out " + out.string() + ": cannot create the output folder (" + e.message() + ")");
+    throw InputError("--out " + out.string() + ": cannot create the output folder (" + e.message() + ")");
   }
   write_csv(points, out / "curving.csv");
   std::size_t failed = 0;

@@ -16,6 +16,7 @@
 #include "model/deck/deck.hpp"
 #include "model/deck/wheelset_deck.hpp"
 #include "model/io/atomic_file.hpp"
+#include "model/io/input_error.hpp"
 #include "model/wheelset/harmonic_field.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 
@@ -77,7 +78,7 @@ void add_modes_command(CLI::App& app) {
       try {
         return wheelset::WheelsetModel::build(options, *cache_dir);
       } catch (const wheelset::WheelsetError& e) {
-        throw std::runtime_error(*deck_file + ": " + e.what());
+        throw InputError(*deck_file + ": " + e.what());
       }
     }();
     io::AtomicFile csv(*out_file);

@@ -17,11 +17,14 @@
 #include <stdexcept>
 
 #include "harness/commands.hpp"
+#include "harness/progress.hpp"
 #include "model/deck/receptance_deck.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/deck/track_deck.hpp"
 #include "model/io/atomic_file.hpp"
+#include "model/io/input_error.hpp"
 #include "model/simulation/contact_patches.hpp"
+#include "model/simulation/work_estimate.hpp"
 #include "model/track/receptance_curve.hpp"
 #include "model/track/track.hpp"
 #include "model/wheelset/wheelset_receptance.hpp"
@@ -36,13 +39,20 @@ void track_receptance(const deck::Deck& d, const std::string& deck_file, const s
   const track::Curve curve = deck::read_curve(d.root());
   const track::ReceptanceOptions rec = deck::read_receptance(d.root());
   track::Track model = [&] {
-    try {
+    try {  // the track's own checks name the [track] key, not the deck
+      announce_work(simulation::estimate_track_receptance(options, curve, rec), deck_file);
       return track::Track::build(options, curve);
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(deck_file + ": " + e.what());
+      throw InputError(deck_file + ": " + e.what());
     }
   }();
-  const auto rows = track::receptance_curve(model, rec);
+  std::vector<track::ReceptanceRow> rows;
+  {
+    Progress progress(1, ProgressOptions::for_stderr());
+    progress.started("receptance");
+    rows = track::receptance_curve(model, rec, [&](double done) { progress.advanced("receptance", done); });
+    progress.finished("receptance", "done");
+  }
   io::AtomicFile out(out_file);
   out.stream() << "f_Hz,position,direction,receptance_m_per_N,phase_deg\n" << std::setprecision(10);
   for (const auto& r : rows)
@@ -90,7 +100,7 @@ void wheelset_receptance(const deck::Deck& d, const std::string& deck_file, cons
                                    : std::string("at rest"))
               << "\nwrote " << rows.size() << " rows to " << out_file << "\n";
   } catch (const wheelset::WheelsetError& e) {
-    throw std::runtime_error(deck_file + ": " + e.what());
+    throw InputError(deck_file + ": " + e.what());
   }
 }
 

@@ -4,6 +4,7 @@
 // (DIR/vertical_force.png|svg, lateral_force, longitudinal_force) and DIR/summary.txt.
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -13,8 +14,10 @@
 #include "model/deck/deck.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/io/atomic_file.hpp"
+#include "model/io/input_error.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
+#include "model/simulation/work_estimate.hpp"
 #include "reports/plot.hpp"
 
 namespace railvv::harness {
@@ -47,6 +50,11 @@ void add_simulate_command(CLI::App& app) {
   cmd->add_option("--out", *out_dir, "Output directory")->required();
   cmd->callback([deck_file, out_dir] {
     const simulation::Scenario scenario = deck::read_scenario(deck::Deck::load(*deck_file));
+    try {  // the rail's own check of its cut-off names the [track] key, not the deck
+      announce_work(simulation::estimate_run(scenario), *deck_file);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(*deck_file + ": " + e.what());
+    }
     const std::filesystem::path out(*out_dir);
     std::filesystem::create_directories(out);
     const auto cache = deck::source_dir() / "build" / "cache";
@@ -54,6 +62,9 @@ void add_simulate_command(CLI::App& app) {
         scenario, cache, [](const std::string& w) { std::cerr << "railvv: warning: " << w << "\n"; });
     const simulation::SteadyState steady = simulation::solve_steady_state(model);
     std::cout << steady.summary() << "\n";
+    const double step_s = simulation::run_time_step_s(model);
+    std::cerr << "railvv: the run: " << static_cast<long>(std::ceil(scenario.run.duration_s / step_s)) << " steps of "
+              << step_s * 1e6 << " us\n";
     simulation::SimulationResult result;
     {
       Progress progress(1, ProgressOptions::for_stderr());

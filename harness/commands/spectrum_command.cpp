@@ -13,6 +13,7 @@
 #include <memory>
 
 #include "harness/commands.hpp"
+#include "harness/exit_codes.hpp"
 #include "model/io/atomic_file.hpp"
 #include "model/signal/spectrum.hpp"
 #include "model/signal/third_octave.hpp"
@@ -48,13 +49,13 @@ void run_spectrum(const SpectrumArgs& a) {
   if (!s.has(a.channel)) {
     std::string names;
     for (const auto& n : s.names()) names += (names.empty() ? "" : ", ") + n;
-    throw std::runtime_error(a.signals + ": no channel '" + a.channel + "'; channels: " + names);
+    throw UsageError("--channel '" + a.channel + "': " + a.signals + " has no such channel; channels: " + names);
   }
   std::vector<double> x;
   for (std::size_t i = 0; i < s.samples(); ++i) {
     if (s.time_s()[i] >= a.from_s) x.push_back(s[a.channel][i]);
   }
-  if (x.size() < 2) throw std::runtime_error("--from-s " + std::to_string(a.from_s) + " leaves fewer than two samples");
+  if (x.size() < 2) throw UsageError("--from-s " + std::to_string(a.from_s) + " leaves fewer than two samples");
   const double fs = s.sample_rate_Hz();
   const std::string unit = unit_of(a.channel);
   const double reference = a.reference.value_or(default_reference(unit));
@@ -67,7 +68,7 @@ void run_spectrum(const SpectrumArgs& a) {
   for (const auto& b : signal::third_octave_bands(a.f_min_Hz, std::min(a.f_max_Hz, 0.5 * fs))) {
     if (b.upper - b.lower >= resolution_Hz) bands.push_back(b);
   }
-  if (bands.empty()) throw std::runtime_error("no third-octave band in [--f-min-Hz, --f-max-Hz] is wider than the record's resolution " + std::to_string(resolution_Hz) + " Hz");
+  if (bands.empty()) throw UsageError("no third-octave band in [--f-min-Hz, --f-max-Hz] is wider than the record's resolution " + std::to_string(resolution_Hz) + " Hz");
   const auto ms = signal::band_mean_square(x, fs, bands);
   io::AtomicFile bands_file(out / (a.channel + "_third_octave.csv"));
   std::ostream& bands_csv = bands_file.stream();

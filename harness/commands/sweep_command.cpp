@@ -7,6 +7,7 @@
 
 #include "harness/all_cases.hpp"
 #include "harness/commands.hpp"
+#include "harness/exit_codes.hpp"
 #include "harness/sweep/mpi_world.hpp"
 #include "harness/sweep/sweep.hpp"
 
@@ -27,17 +28,11 @@ struct SweepArguments {
   std::string cache;  // empty: build/cache of the repository
 };
 
-std::string command_line(int argc, char** argv) {
-  std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
-  return s;
-}
-
 }  // namespace
 
 void add_sweep_command(CLI::App& app, int argc, char** argv) {
   auto* cmd = app.add_subcommand("sweep", "Run one case over ranges of deck keys (oat, grid, lhs, sobol), threaded or "
-                                          "under mpirun; resumable. Exit 0, 2 bad input, 100 + N when N points failed");
+                                          "under mpirun; resumable. Exit 1 when a point fails");
   auto a = std::make_shared<SweepArguments>();
   cmd->add_option("--case", a->case_id, "Case id (railvv list)")->required();
   cmd->add_option("--vary", a->vary, "KEY=SPEC: a dotted deck key and a list v1,v2,... or a range lo:hi[:N]")->required();
@@ -75,7 +70,7 @@ void add_sweep_command(CLI::App& app, int argc, char** argv) {
     if (!root) return;
     std::cout << "sweep: " << s.points << " points (" << s.skipped << " done before), " << s.failed << " failed, "
               << s.wall_s << " s; " << (o.out_dir / "points.csv").string() << "\n";
-    if (const int code = s.exit_code(); code != 0) throw CLI::RuntimeError(code);
+    if (s.failed > 0) throw CLI::RuntimeError(exit_code::check_failed);
   });
 }
 

@@ -74,7 +74,7 @@ std::string modes_note(const simulation::CoupledModel& model) {
 // The floor of a fast step: both rails' modes stepped exactly with their forces held, nothing
 // loaded, sampled or folded (FastRail::free_step), from the run's starting state, best of five
 // batches. What no choice of contact, support or wheelset solve removes while every rail mode is
-// stepped every step; the target (README "Performance") is a whole step within four times it.
+// stepped every step; the target (docs/performance.md#the-fast-paths-targets) is a whole step within four times it.
 double floor_us_per_step(const simulation::CoupledModel& model, const simulation::CoupledState& start, double h) {
   const track::BlochSupports supports(model.track());
   std::array<simulation::FastRail, 2> rails{
@@ -145,7 +145,7 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   const simulation::Signals ref_at_fast = ref.signals.every(kDefaultMultiple);
 
   PerfResult out;
-  // The targets of the fast path (README "Performance"): set for the curve flat, read here on
+  // The targets of the fast path (docs/performance.md#the-fast-paths-targets): set for the curve flat, read here on
   // every deck.
   const std::string target_rtf = rigid ? ">= 1.5" : ">= 1.0";
   const double rtf_target = rigid ? 1.5 : 1.0;

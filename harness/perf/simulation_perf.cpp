@@ -1,5 +1,5 @@
 // `railvv perf --only 'simulation/*'`: the real-time factor of the coupled simulation (target: at
-// least 0.2 for the flexible wheelset on the full track; README "Performance"), on the paper's
+// least 0.2 for the flexible wheelset on the full track; docs/performance.md#the-parts), on the paper's
 // curve deck.
 #include "harness/perf.hpp"
 #include "model/deck/scenario_deck.hpp"

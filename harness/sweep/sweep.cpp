@@ -259,8 +259,6 @@ std::string SweepOptions::summary() const {
   return s.str();
 }
 
-int SweepSummary::exit_code() const { return failed == 0 ? 0 : 100 + std::min(failed, 99); }
-
 SweepSummary run_sweep(const CaseRegistry& registry, const SweepOptions& o, MpiWorld* world) {
   const auto t0 = std::chrono::steady_clock::now();
   if (o.out_dir.empty()) throw SweepError("--out DIR is required");

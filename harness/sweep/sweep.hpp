@@ -13,7 +13,7 @@
 // read, at each end of its range and each value of its list, by the scenario reader of every deck
 // the case lists in Case::decks, so an unknown key or a bad value is the deck's own error.
 //
-// Output folder (docs in README, "Sweeps"):
+// Output folder (docs/sweeps-and-bands.md#sweeps):
 //   sweep.json    the command, the nominal decks' text, the design, the model's version
 //   points.jsonl  the journal: one JSON line per finished point, appended and flushed as each
 //                 point finishes (a killed sweep loses only the points in flight)
@@ -89,10 +89,6 @@ struct SweepSummary {
   double wall_s = 0.0;
   std::vector<PointResult> results;                // every point, by index
   std::vector<std::filesystem::path> figure_files;  // written under out_dir/figures
-
-  // 0 when every point ran; else 100 + the number of failed points, at most 199 (1 and 2 keep
-  // their meaning: a failed check, bad input).
-  int exit_code() const;
 };
 
 // Runs the sweep; `world` is null outside MPI. Throws SweepError or deck::DeckError for bad input,

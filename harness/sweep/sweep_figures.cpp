@@ -4,7 +4,8 @@
 #include <charconv>
 #include <cmath>
 #include <optional>
-#include <sstream>
+
+#include "reports/tornado.hpp"
 
 namespace railvv::harness::sweep {
 
@@ -61,26 +62,16 @@ std::vector<Figure> oat_figures(const SweepOptions& o, const std::vector<PointRe
   std::vector<Figure> figures;
   const PointResult* nom = nominal(results);
   for (const auto& [quantity, unit] : quantities(results)) {
-    Figure f;
-    f.name = "tornado-" + quantity;
-    f.title = "Tornado: " + quantity + " over each key, largest swing first (" + o.case_id + ")";
-    f.x_label = "key, by swing";
-    f.y_label = axis(quantity, unit);
-    const auto swings = oat_swings(o, results, quantity);
-    for (std::size_t rank = 0; rank < swings.size(); ++rank) {
-      const Swing& s = swings[rank];
-      const double x = static_cast<double>(rank + 1);
-      std::ostringstream label;
-      label << o.factors[s.factor].key << " = " << o.factors[s.factor].spec_text() << ": " << s.low << " to " << s.high
-            << " " << unit << " (swing " << s.swing() << ")";
-      f.bands.push_back({label.str(), {x - 0.35, x + 0.35}, {s.low, s.low}, {s.high, s.high}});
+    std::vector<reports::TornadoBar> bars;
+    for (const Swing& s : oat_swings(o, results, quantity)) {
+      bars.push_back({o.factors[s.factor].key + " = " + o.factors[s.factor].spec_text(), s.low, s.high});
     }
-    if (nom) {
-      if (auto v = value_of(*nom, quantity)) {
-        f.series.push_back({"nominal", {0.5, swings.size() + 0.5}, {*v, *v}, Series::Style::lines});
-      }
-    }
-    figures.push_back(std::move(f));
+    std::vector<reports::TornadoLine> lines;
+    if (const auto v = nom ? value_of(*nom, quantity) : std::nullopt) lines.push_back({"nominal", *v});
+    figures.push_back(reports::tornado_figure(
+        {"tornado-" + quantity, "Tornado: " + quantity + ", each key alone (" + o.case_id + ")",
+         axis(quantity, unit)},
+        std::move(bars), lines));
   }
   const auto factor_of = oat_factor_of_point(o);
   for (std::size_t k = 0; k < o.factors.size(); ++k) {

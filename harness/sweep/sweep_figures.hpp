@@ -1,8 +1,9 @@
 // The figures of a sweep, drawn from its finished points:
-//   oat                one tornado per quantity (each key's swing, largest first: the band from
-//                      the smallest to the largest value over the key's points and the nominal
-//                      point, the nominal value a line), and one line plot per key (every
-//                      quantity's change from its nominal value, in %, against the key)
+//   oat                one tornado per quantity (reports/tornado.hpp: a bar per key from the
+//                      smallest to the largest value over the key's points and the nominal
+//                      point, the largest on top, the nominal value a line), and one line plot
+//                      per key (every quantity's change from its nominal value, in %, against
+//                      the key)
 //   grid, lhs, sobol   one scatter plot per quantity and key
 // A string-valued key is drawn at the position of its value in the --vary list.
 #pragma once

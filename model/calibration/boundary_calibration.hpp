@@ -25,7 +25,7 @@
 namespace railvv::calibration {
 
 // The steady-state contact-force quantities to fit, each with its target, in N (forces of the
-// wheel on the rail, README "Deck reference"): any of outer_vertical_N, inner_vertical_N, lateral_sum_N,
+// wheel on the rail, docs/deck-reference.md#run-primary_suspension-boundary): any of outer_vertical_N, inner_vertical_N, lateral_sum_N,
 // outer_longitudinal_N, inner_longitudinal_N.
 struct BoundaryTargets {
   std::vector<std::pair<std::string, double>> targets;

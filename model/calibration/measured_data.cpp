@@ -18,7 +18,7 @@ using Csv3 = io::CSVReader<3, io::trim_chars<' ', '\t'>, io::double_quote_escape
                            io::throw_on_overflow, io::single_and_empty_line_comment<'#'>>;
 
 [[noreturn]] void fail(const std::filesystem::path& file, long line, const std::string& what) {
-  throw DataError(file.string() + ":" + std::to_string(line) + ": " + what);
+  throw MeasuredDataError(file.string() + ":" + std::to_string(line) + ": " + what);
 }
 
 double number(const std::string& text, const char* column, const std::filesystem::path& file,
@@ -31,7 +31,7 @@ double number(const std::string& text, const char* column, const std::filesystem
 }
 
 void require_file(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file)) throw DataError(file.string() + ": file not found");
+  if (!std::filesystem::is_regular_file(file)) throw MeasuredDataError(file.string() + ": file not found");
 }
 
 template <class Csv>
@@ -133,9 +133,9 @@ ReceptanceData read_receptance_csv(const std::filesystem::path& file, const Freq
       data.series[s].points.push_back(p);
     }
   } catch (const io::error::base& e) {
-    throw DataError(file.string() + ": " + e.what());
+    throw MeasuredDataError(file.string() + ": " + e.what());
   }
-  if (data.series.empty()) throw DataError(file.string() + ": no data rows");
+  if (data.series.empty()) throw MeasuredDataError(file.string() + ": no data rows");
   return data;
 }
 
@@ -172,9 +172,9 @@ DecayData read_decay_csv(const std::filesystem::path& file, const FrequencyLimit
       data.series[s].points.push_back(p);
     }
   } catch (const io::error::base& e) {
-    throw DataError(file.string() + ": " + e.what());
+    throw MeasuredDataError(file.string() + ": " + e.what());
   }
-  if (data.series.empty()) throw DataError(file.string() + ": no data rows");
+  if (data.series.empty()) throw MeasuredDataError(file.string() + ": no data rows");
   return data;
 }
 
@@ -191,7 +191,7 @@ std::string measured_data_kind(const std::filesystem::path& file) {
     fail(file, n, "header: neither a receptance (f_Hz,receptance_m_per_N,...) nor a decay-rate "
                   "(f_Hz,decay_dB_per_m,...) file: \"" + line + "\"");
   }
-  throw DataError(file.string() + ": empty file (no header)");
+  throw MeasuredDataError(file.string() + ": empty file (no header)");
 }
 
 }  // namespace railvv::calibration

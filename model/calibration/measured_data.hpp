@@ -14,7 +14,7 @@
 //
 // Lines starting with '#' are comments. Every error (missing column, a value that is not a finite
 // number, a non-positive magnitude, a frequency that does not increase, a frequency outside the
-// model's range (0, max_frequency_Hz]) is a DataError naming the file and the line.
+// model's range (0, max_frequency_Hz]) is a MeasuredDataError naming the file and the line.
 #pragma once
 
 #include <filesystem>
@@ -23,13 +23,14 @@
 #include <string>
 #include <vector>
 
+#include "model/io/input_error.hpp"
 #include "model/track/receptance_curve.hpp"
 
 namespace railvv::calibration {
 
-class DataError : public std::runtime_error {
+class MeasuredDataError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // The frequencies the track model can be compared at: above 0 (a log-magnitude misfit and a
@@ -79,7 +80,7 @@ struct DecayData {
 ReceptanceData read_receptance_csv(const std::filesystem::path& file, const FrequencyLimits& limits);
 DecayData read_decay_csv(const std::filesystem::path& file, const FrequencyLimits& limits);
 
-// Which of the two a CSV holds, from its header: "receptance" or "decay" (DataError otherwise).
+// Which of the two a CSV holds, from its header: "receptance" or "decay" (MeasuredDataError otherwise).
 std::string measured_data_kind(const std::filesystem::path& file);
 
 }  // namespace railvv::calibration

@@ -16,7 +16,7 @@ namespace railvv::contact {
 //   paper            n . ((r_w - r_r)(t) - (r_w - r_r)(t - dt)), each term at its own step's contact
 //                    points: as the paper writes it. When a point moves across the deformed tread or
 //                    rail head, the increment holds n . dr/ds ds, on which the normal force does no
-//                    work (README, "Modelling decisions": verification/simulation/energy).
+//                    work (docs/modelling.md#incremental-penetration: verification/simulation/energy).
 //   material_points  both terms at this step's points on the tread and the rail head: the previous
 //                    step's deformation taken there, so that the increment is the material's
 //                    displacement under the point, the work-conjugate of the force applied there;

@@ -2,7 +2,7 @@
 // Kalker's creep coefficients, the ISO 3095 roughness limit), as paths under a data root: the deck
 // layer puts these paths in the option structs, and the model below it opens only the paths it is
 // given (docs/architecture.md, "Built-in data"). A deck resolves against its own root
-// (deck::Table::data_root()); code that builds option structs without a deck (tests, cases whose
+// (deck::DeckTable::data_root()); code that builds option structs without a deck (tests, cases whose
 // configuration is fixed) passes the root it runs under:
 //
 //   track::TrackOptions t;                                          // rail "UIC60"

@@ -13,7 +13,7 @@ namespace railvv::deck {
 
 namespace {
 
-double parse_number(const std::string& text, const std::string& what, Table& t) {
+double parse_number(const std::string& text, const std::string& what, DeckTable& t) {
   const std::optional<double> v = parsing::parse_finite(text);
   if (!v)
     t.fail("band_weights", "expected a number for " + what + ", got \"" + text +
@@ -29,7 +29,7 @@ std::string trimmed(const std::string& s) {
 
 }  // namespace
 
-std::vector<calibration::BandWeight> parse_band_weights(const std::string& text, Table& t) {
+std::vector<calibration::BandWeight> parse_band_weights(const std::string& text, DeckTable& t) {
   std::vector<calibration::BandWeight> bands;
   std::istringstream in(text);
   std::string item;
@@ -52,10 +52,10 @@ std::vector<calibration::BandWeight> parse_band_weights(const std::string& text,
   return bands;
 }
 
-calibration::CalibrationOptions read_calibration(Table root, const track::TrackOptions& start) {
+calibration::CalibrationOptions read_calibration(DeckTable root, const track::TrackOptions& start) {
   using namespace calibration;
   CalibrationOptions o;
-  Table t = root.table("calibration");
+  DeckTable t = root.table("calibration");
   o.objective.use_phase = t.boolean("phase", o.objective.use_phase);
   o.objective.phase_weight =
       t.number("phase_weight", o.objective.phase_weight, Range::non_negative(""));
@@ -63,10 +63,10 @@ calibration::CalibrationOptions read_calibration(Table root, const track::TrackO
   const double factor = t.number("bound_factor", 10.0, {1.0, 1e6, false, true, ""});
 
   if (t.has("fit")) {
-    Table fit = t.table("fit");
+    DeckTable fit = t.table("fit");
     for (const auto& p : track_parameters()) {
       if (!fit.has(p.name)) continue;
-      Table b = fit.table(p.name);
+      DeckTable b = fit.table(p.name);
       const double v = value(start, p.id);
       if (!(v > 0.0))
         fit.fail(p.name, std::string("cannot be fitted from the deck's value ") + std::to_string(v) +
@@ -90,7 +90,7 @@ calibration::CalibrationOptions read_calibration(Table root, const track::TrackO
     o.parameters = default_parameters(start, factor);
   }
 
-  Table g = t.table("global");
+  DeckTable g = t.table("global");
   const std::string ga = g.choice("algorithm", "GN_DIRECT_L", {"GN_DIRECT_L", "GN_CRS2_LM", "none"});
   o.global = ga == "GN_DIRECT_L"  ? GlobalAlgorithm::direct_l
              : ga == "GN_CRS2_LM" ? GlobalAlgorithm::crs2_lm
@@ -100,7 +100,7 @@ calibration::CalibrationOptions read_calibration(Table root, const track::TrackO
   o.seed = static_cast<unsigned>(g.integer("seed", o.seed, 0, 4294967295L));
   g.finish();
 
-  Table l = t.table("local");
+  DeckTable l = t.table("local");
   o.local = l.choice("algorithm", "LN_BOBYQA", {"LN_BOBYQA", "LN_SBPLX"}) == "LN_BOBYQA"
                 ? LocalAlgorithm::bobyqa
                 : LocalAlgorithm::sbplx;
@@ -113,7 +113,7 @@ calibration::CalibrationOptions read_calibration(Table root, const track::TrackO
   return o;
 }
 
-calibration::ModelInputs read_model_inputs(Table root) {
+calibration::ModelInputs read_model_inputs(DeckTable root) {
   calibration::ModelInputs in;
   in.track = read_track(root);
   in.curve = read_curve(root);

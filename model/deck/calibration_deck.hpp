@@ -7,7 +7,7 @@
 //   ...
 //   std::string text = deck::fitted_deck_text(d.file(), result.fitted, fitted_ids, "# comment\n");
 //
-// [calibration] keys (every one documented in the README, section [calibration]):
+// [calibration] keys (every one documented in docs/deck-reference.md#calibration):
 //   phase, phase_weight, band_weights, bound_factor
 //   [calibration.fit]     one key per fitted parameter (names: calibration::parameter_names()),
 //                         each an inline table { lower = .., upper = .. } (either may be left out:
@@ -28,14 +28,14 @@
 
 namespace railvv::deck {
 
-calibration::CalibrationOptions read_calibration(Table root, const track::TrackOptions& start);
+calibration::CalibrationOptions read_calibration(DeckTable root, const track::TrackOptions& start);
 
 // What the track model of a calibration is: [track] (the starting point), [curve], the rail
 // section it names, and the [receptance] loading of the measurement.
-calibration::ModelInputs read_model_inputs(Table root);
+calibration::ModelInputs read_model_inputs(DeckTable root);
 
 // `band_weights` text: "f_lo-f_hi:weight, ..." in Hz, e.g. "20-100:2, 100-2000:1".
-std::vector<calibration::BandWeight> parse_band_weights(const std::string& text, Table& table);
+std::vector<calibration::BandWeight> parse_band_weights(const std::string& text, DeckTable& table);
 
 // The TOML text of `input` with every fitted parameter (and the sleeper roll inertia, which
 // follows the sleeper mass) set to its value in `fitted`; all other tables and keys kept (the

@@ -6,8 +6,8 @@
 
 namespace railvv::deck {
 
-contact::ContactOptions read_contact_options(Table root) {
-  Table t = root.table("contact");
+contact::ContactOptions read_contact_options(DeckTable root) {
+  DeckTable t = root.table("contact");
   contact::ContactOptions o;
   o.kalker_table_file = kalker_table_file(t.data_root());
   o.wheel_profile = t.file_or_builtin("wheel_profile", o.wheel_profile, {"S1002"});

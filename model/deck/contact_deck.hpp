@@ -1,5 +1,5 @@
-// Reads the deck's [contact] table into contact::ContactOptions (keys and defaults: README,
-// "### [contact]"). Unknown keys, wrong types and values out of range are deck::DeckError naming
+// Reads the deck's [contact] table into contact::ContactOptions (keys and defaults:
+// docs/deck-reference.md#contact). Unknown keys, wrong types and values out of range are deck::DeckError naming
 // the file, line and key.
 //
 //   deck::Deck d = deck::Deck::load("case.toml");
@@ -12,6 +12,6 @@
 namespace railvv::deck {
 
 // Reads root's [contact] (absent: all defaults) and finishes it.
-contact::ContactOptions read_contact_options(Table root);
+contact::ContactOptions read_contact_options(DeckTable root);
 
 }  // namespace railvv::deck

@@ -11,7 +11,7 @@
 
 namespace railvv::deck {
 
-struct Table::Shared {
+struct DeckTable::Shared {
   toml::table document;
   std::filesystem::path file;
   std::filesystem::path data_root;
@@ -65,24 +65,24 @@ std::string Range::describe() const {
   return s;
 }
 
-Table::Table(std::shared_ptr<Shared> shared, const toml::table* table, std::string path)
+DeckTable::DeckTable(std::shared_ptr<Shared> shared, const toml::table* table, std::string path)
     : shared_(std::move(shared)),
       table_(table),
       path_(std::move(path)),
       asked_(std::make_shared<std::set<std::string, std::less<>>>()) {}
 
-std::string Table::dotted(std::string_view key) const {
+std::string DeckTable::dotted(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
-void Table::note(std::string_view key) { asked_->emplace(key); }
+void DeckTable::note(std::string_view key) { asked_->emplace(key); }
 
-bool Table::has(std::string_view key) {
+bool DeckTable::has(std::string_view key) {
   note(key);
   return table_ && table_->contains(key);
 }
 
-std::string Table::where(std::string_view key) const {
+std::string DeckTable::where(std::string_view key) const {
   std::ostringstream s;
   s << shared_->file.string();
   if (auto o = shared_->overridden.find(dotted(key)); o != shared_->overridden.end()) {
@@ -97,11 +97,11 @@ std::string Table::where(std::string_view key) const {
   return s.str();
 }
 
-void Table::fail(std::string_view key, const std::string& what) const {
+void DeckTable::fail(std::string_view key, const std::string& what) const {
   throw DeckError(where(key) + ": key '" + dotted(key) + "': " + what);
 }
 
-std::optional<double> Table::optional_number(std::string_view key, const Range& range) {
+std::optional<double> DeckTable::optional_number(std::string_view key, const Range& range) {
   note(key);
   if (!has(key)) return std::nullopt;
   const toml::node& n = *table_->get(key);
@@ -119,17 +119,17 @@ std::optional<double> Table::optional_number(std::string_view key, const Range& 
   return v;
 }
 
-double Table::number(std::string_view key, double default_value, const Range& range) {
+double DeckTable::number(std::string_view key, double default_value, const Range& range) {
   return optional_number(key, range).value_or(default_value);
 }
 
-double Table::required_number(std::string_view key, const Range& range) {
+double DeckTable::required_number(std::string_view key, const Range& range) {
   auto v = optional_number(key, range);
   if (!v) fail(key, "required, a number " + range.describe());
   return *v;
 }
 
-long Table::integer(std::string_view key, long default_value, long min, long max) {
+long DeckTable::integer(std::string_view key, long default_value, long min, long max) {
   note(key);
   if (!has(key)) return default_value;
   const toml::node& n = *table_->get(key);
@@ -141,7 +141,7 @@ long Table::integer(std::string_view key, long default_value, long min, long max
   return static_cast<long>(*i);
 }
 
-bool Table::boolean(std::string_view key, bool default_value) {
+bool DeckTable::boolean(std::string_view key, bool default_value) {
   note(key);
   if (!has(key)) return default_value;
   const toml::node& n = *table_->get(key);
@@ -150,7 +150,7 @@ bool Table::boolean(std::string_view key, bool default_value) {
   return *b;
 }
 
-std::optional<std::string> Table::optional_string(std::string_view key) {
+std::optional<std::string> DeckTable::optional_string(std::string_view key) {
   note(key);
   if (!has(key)) return std::nullopt;
   const toml::node& n = *table_->get(key);
@@ -159,11 +159,11 @@ std::optional<std::string> Table::optional_string(std::string_view key) {
   return *s;
 }
 
-std::string Table::string(std::string_view key, std::string default_value) {
+std::string DeckTable::string(std::string_view key, std::string default_value) {
   return optional_string(key).value_or(std::move(default_value));
 }
 
-std::string Table::choice(std::string_view key, std::string default_value,
+std::string DeckTable::choice(std::string_view key, std::string default_value,
                           const std::vector<std::string>& choices) {
   std::string v = string(key, std::move(default_value));
   for (const auto& c : choices) {
@@ -174,7 +174,7 @@ std::string Table::choice(std::string_view key, std::string default_value,
   fail(key, "expected one of " + list + ", got \"" + v + "\"");
 }
 
-std::string Table::file_or_builtin(std::string_view key, std::string default_value,
+std::string DeckTable::file_or_builtin(std::string_view key, std::string default_value,
                                    const std::vector<std::string>& builtins) {
   std::string v = string(key, std::move(default_value));
   for (const auto& b : builtins) {
@@ -190,7 +190,7 @@ std::string Table::file_or_builtin(std::string_view key, std::string default_val
   return p.string();
 }
 
-std::filesystem::path Table::required_file(std::string_view key) {
+std::filesystem::path DeckTable::required_file(std::string_view key) {
   auto v = optional_string(key);
   if (!v) fail(key, "required, a file path");
   const std::filesystem::path p = Deck(shared_).resolve(*v);
@@ -198,7 +198,7 @@ std::filesystem::path Table::required_file(std::string_view key) {
   return p;
 }
 
-Table Table::table(std::string_view key) {
+DeckTable DeckTable::table(std::string_view key) {
   note(key);
   const toml::table* sub = nullptr;
   if (has(key)) {
@@ -206,10 +206,10 @@ Table Table::table(std::string_view key) {
     sub = n.as_table();
     if (!sub) fail(key, "expected a table [" + dotted(key) + "], got " + type_name(n));
   }
-  return Table(shared_, sub, dotted(key));
+  return DeckTable(shared_, sub, dotted(key));
 }
 
-void Table::finish() const {
+void DeckTable::finish() const {
   if (!table_) return;
   std::string valid;
   for (const auto& k : *asked_) valid += (valid.empty() ? "" : ", ") + k;
@@ -222,7 +222,7 @@ void Table::finish() const {
   }
 }
 
-Deck::Deck(std::shared_ptr<Table::Shared> shared) : shared_(std::move(shared)) {}
+Deck::Deck(std::shared_ptr<DeckTable::Shared> shared) : shared_(std::move(shared)) {}
 
 std::string Override::value_text() const {
   return std::visit(
@@ -287,7 +287,7 @@ void apply(toml::table& document, const Override& o, const std::string& file) {
 
 Deck Deck::parse(std::string_view text, const std::string& source_name, const Overrides& overrides,
                  const std::filesystem::path& data_root) {
-  auto shared = std::make_shared<Table::Shared>();
+  auto shared = std::make_shared<DeckTable::Shared>();
   shared->file = source_name;
   shared->data_root = data_root;
   try {
@@ -314,9 +314,9 @@ Deck Deck::load(const std::filesystem::path& file, const Overrides& overrides,
   return parse(text.str(), file.string(), overrides, data_root);
 }
 
-const std::filesystem::path& Table::data_root() const { return shared_->data_root; }
+const std::filesystem::path& DeckTable::data_root() const { return shared_->data_root; }
 
-Table Deck::root() const { return Table(shared_, &shared_->document, ""); }
+DeckTable Deck::root() const { return DeckTable(shared_, &shared_->document, ""); }
 
 const std::filesystem::path& Deck::file() const { return shared_->file; }
 

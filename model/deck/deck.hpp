@@ -1,11 +1,11 @@
 // The typed configuration layer: a TOML deck (toml++) read into the model's option structs.
 //
-// Every part reads its own section through a `deck::Table`, which knows the file, checks types
+// Every part reads its own section through a `deck::DeckTable`, which knows the file, checks types
 // and ranges, and remembers which keys it was asked for, so that `finish()` can reject any other
 // key with its file:line and the list of valid keys:
 //
 //   deck::Deck deck = deck::Deck::load("case.toml");          // DeckError if missing or bad TOML
-//   deck::Table track = deck.root().table("track");
+//   deck::DeckTable track = deck.root().table("track");
 //   opts.pad_stiffness_N_per_m =
 //       track.number("pad_stiffness_N_per_m", 1e9, deck::Range::positive("N/m"));
 //   opts.rail = track.choice("rail", "UIC60", {"UIC60"});
@@ -23,6 +23,7 @@
 //   deck::Deck d = deck::Deck::load("case.toml", o);
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <limits>
 #include <memory>
@@ -31,8 +32,11 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
+
+#include "model/io/input_error.hpp"
 
 namespace toml {
 inline namespace v3 {
@@ -44,9 +48,9 @@ namespace railvv::deck {
 
 // Any error of a deck: the message names the file, the line where known, the key and what was
 // expected.
-class DeckError : public std::runtime_error {
+class DeckError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // The admissible interval of a number, with the unit to show in messages.
@@ -91,7 +95,7 @@ struct Override {
 using Overrides = std::vector<Override>;
 
 // A view on one table of a deck. Cheap to copy; all copies share the record of asked-for keys.
-class Table {
+class DeckTable {
  public:
   // Numbers: integers in the file are accepted where a float is asked for.
   double number(std::string_view key, double default_value, const Range& range);
@@ -104,6 +108,23 @@ class Table {
   // A string that must be one of `choices`.
   std::string choice(std::string_view key, std::string default_value,
                      const std::vector<std::string>& choices);
+  // An enum through its one table of names: the default is the options struct's value, so that the
+  // reader repeats neither the default nor the names.
+  //   o.integrator = t.choice("integrator", o.integrator, simulation::kIntegratorNames);
+  template <class Enum, std::size_t N>
+  Enum choice(std::string_view key, Enum default_value, const std::array<std::pair<Enum, const char*>, N>& names) {
+    std::vector<std::string> choices;
+    const char* default_name = nullptr;
+    for (const auto& [value, name] : names) {
+      choices.emplace_back(name);
+      if (value == default_value) default_name = name;
+    }
+    if (default_name == nullptr) throw std::logic_error("DeckTable::choice: the default has no name in the table");
+    const std::string chosen = choice(key, default_name, choices);
+    for (const auto& [value, name] : names)
+      if (chosen == name) return value;
+    throw std::logic_error("DeckTable::choice: unreachable");
+  }
   // A file path (resolved, must exist). Also accepts a built-in name listed in `builtins`.
   std::string file_or_builtin(std::string_view key, std::string default_value,
                               const std::vector<std::string>& builtins);
@@ -112,7 +133,7 @@ class Table {
   // Whether the key is present; asking makes it a known key of this table.
   bool has(std::string_view key);
   // A sub-table; an absent one reads as empty (all defaults). Not a table: DeckError.
-  Table table(std::string_view key);
+  DeckTable table(std::string_view key);
   // Rejects every key that was not asked for, naming file:line and the valid keys.
   void finish() const;
 
@@ -127,7 +148,7 @@ class Table {
  private:
   friend class Deck;
   struct Shared;
-  Table(std::shared_ptr<Shared> shared, const toml::table* table, std::string path);
+  DeckTable(std::shared_ptr<Shared> shared, const toml::table* table, std::string path);
   std::string dotted(std::string_view key) const;
   void note(std::string_view key);
 
@@ -154,7 +175,7 @@ class Deck {
   static Deck parse(std::string_view text, const std::string& source_name, const Overrides& overrides = {},
                     const std::filesystem::path& data_root = source_dir());
 
-  Table root() const;
+  DeckTable root() const;
   const std::filesystem::path& file() const;
   // Resolves a relative path against the deck's folder, then the data root.
   std::filesystem::path resolve(const std::string& value) const;
@@ -166,9 +187,9 @@ class Deck {
   std::vector<std::string> overridden_keys() const;
 
  private:
-  friend class Table;
-  explicit Deck(std::shared_ptr<Table::Shared> shared);
-  std::shared_ptr<Table::Shared> shared_;
+  friend class DeckTable;
+  explicit Deck(std::shared_ptr<DeckTable::Shared> shared);
+  std::shared_ptr<DeckTable::Shared> shared_;
 };
 
 }  // namespace railvv::deck

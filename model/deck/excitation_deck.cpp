@@ -6,14 +6,14 @@ namespace railvv::deck {
 
 namespace {
 // A spectrum key's value as a file: the built-in name's file under the deck's data root.
-std::filesystem::path spectrum_path(const Table& t, const std::string& value) {
+std::filesystem::path spectrum_path(const DeckTable& t, const std::string& value) {
   return value == kIso3095 ? iso3095_spectrum_file(t.data_root()) : std::filesystem::path(value);
 }
 }  // namespace
 
-excitation::ExcitationOptions read_excitation(Table root) {
+excitation::ExcitationOptions read_excitation(DeckTable root) {
   using excitation::ExcitationKind;
-  Table t = root.table("excitation");
+  DeckTable t = root.table("excitation");
   excitation::ExcitationOptions o;
   const std::string kind = t.choice("kind", "none", {"none", "corrugation", "random", "wheel_flat"});
   o.kind = kind == "corrugation" ? ExcitationKind::corrugation

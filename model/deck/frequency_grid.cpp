@@ -4,7 +4,7 @@
 
 namespace railvv::deck {
 
-FrequencyGrid read_frequency_grid(Table& t, const FrequencyGrid& defaults, LowestFrequency lowest) {
+FrequencyGrid read_frequency_grid(DeckTable& t, const FrequencyGrid& defaults, LowestFrequency lowest) {
   FrequencyGrid g;
   g.f_min_Hz = t.number("f_min_Hz", defaults.f_min_Hz,
                         lowest == LowestFrequency::positive ? Range::positive("Hz") : Range::non_negative("Hz"));

@@ -20,6 +20,6 @@ struct FrequencyGrid {
 enum class LowestFrequency { zero_allowed, positive };
 
 // The three keys of `t` over `defaults`; DeckError naming the key otherwise.
-FrequencyGrid read_frequency_grid(Table& t, const FrequencyGrid& defaults, LowestFrequency lowest);
+FrequencyGrid read_frequency_grid(DeckTable& t, const FrequencyGrid& defaults, LowestFrequency lowest);
 
 }  // namespace railvv::deck

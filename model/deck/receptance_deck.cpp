@@ -5,17 +5,17 @@
 
 namespace railvv::deck {
 
-ReceptanceStructure read_receptance_structure(Table root) {
-  Table t = root.table("receptance");
+ReceptanceStructure read_receptance_structure(DeckTable root) {
+  DeckTable t = root.table("receptance");
   return t.choice("structure", "track", {"track", "wheelset"}) == "wheelset" ? ReceptanceStructure::wheelset
                                                                               : ReceptanceStructure::track;
 }
 
-WheelsetReceptanceRequest read_wheelset_receptance(Table root) {
+WheelsetReceptanceRequest read_wheelset_receptance(DeckTable root) {
   using namespace wheelset;
   WheelsetReceptanceRequest r;
   WheelsetReceptanceOptions& o = r.options;
-  Table t = root.table("receptance");
+  DeckTable t = root.table("receptance");
   t.choice("structure", "track", {"wheelset"});
   o.side = t.choice("position", "outer_tread", {"outer_tread", "inner_tread"}) == "outer_tread" ? +1 : -1;
   o.contact_y_m = t.number("contact_y_m", o.contact_y_m, Range::any("m"));
@@ -33,7 +33,7 @@ WheelsetReceptanceRequest read_wheelset_receptance(Table root) {
   return r;
 }
 
-void check_receptance(Table root) {
+void check_receptance(DeckTable root) {
   if (read_receptance_structure(root) == ReceptanceStructure::wheelset) {
     read_wheelset_receptance(root);
   } else {

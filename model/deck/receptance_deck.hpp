@@ -1,5 +1,5 @@
-// Reads the [receptance] table of a deck for either structure (keys in the README's deck reference,
-// section [receptance]): `structure = "track"` (default) is read by read_receptance
+// Reads the [receptance] table of a deck for either structure (keys in
+// docs/deck-reference.md#receptance): `structure = "track"` (default) is read by read_receptance
 // (model/deck/track_deck.hpp); `structure = "wheelset"` by read_wheelset_receptance below.
 //
 //   deck::Deck d = deck::Deck::load("wheelset_receptance.toml");
@@ -19,16 +19,16 @@ namespace railvv::deck {
 
 enum class ReceptanceStructure { track, wheelset };
 
-ReceptanceStructure read_receptance_structure(Table root);
+ReceptanceStructure read_receptance_structure(DeckTable root);
 
 struct WheelsetReceptanceRequest {
   wheelset::WheelsetReceptanceOptions options;
   bool at_speed = false;  // speed = "run": the deck's [run] speed in its [curve]; "rest" (default): standing
 };
 
-WheelsetReceptanceRequest read_wheelset_receptance(Table root);
+WheelsetReceptanceRequest read_wheelset_receptance(DeckTable root);
 
 // Reads whichever structure the deck names (a run deck's [receptance] is checked this way).
-void check_receptance(Table root);
+void check_receptance(DeckTable root);
 
 }  // namespace railvv::deck

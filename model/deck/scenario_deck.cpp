@@ -16,8 +16,8 @@
 
 namespace railvv::deck {
 
-simulation::RunOptions read_run(Table root) {
-  Table t = root.table("run");
+simulation::RunOptions read_run(DeckTable root) {
+  DeckTable t = root.table("run");
   simulation::RunOptions o;
   if (t.has("speed_kmh") && t.has("speed_m_s")) t.fail("speed_m_s", "give either speed_kmh or speed_m_s, not both");
   if (t.has("speed_kmh")) {
@@ -29,14 +29,13 @@ simulation::RunOptions read_run(Table root) {
   o.time_step_s = t.optional_number("time_step_s", Range::positive("s"));
   o.output_step_s = t.number("output_step_s", o.output_step_s, Range::positive("s"));
   o.start_position_m = t.number("start_position_m", o.start_position_m, Range::any("m"));
-  o.integrator = t.choice("integrator", "reference", {"reference", "fast"}) == "fast" ? simulation::Integrator::fast
-                                                                                      : simulation::Integrator::reference;
+  o.integrator = t.choice("integrator", o.integrator, simulation::kIntegratorNames);
   t.finish();
   return o;
 }
 
-simulation::PrimarySuspension read_primary_suspension(Table root) {
-  Table t = root.table("primary_suspension");
+simulation::PrimarySuspension read_primary_suspension(DeckTable root) {
+  DeckTable t = root.table("primary_suspension");
   simulation::PrimarySuspension o;
   o.longitudinal_stiffness_N_per_m = t.number("longitudinal_stiffness_N_per_m", o.longitudinal_stiffness_N_per_m, Range::positive("N/m"));
   o.lateral_stiffness_N_per_m = t.number("lateral_stiffness_N_per_m", o.lateral_stiffness_N_per_m, Range::positive("N/m"));
@@ -48,8 +47,8 @@ simulation::PrimarySuspension read_primary_suspension(Table root) {
   return o;
 }
 
-simulation::BoundaryConditions read_boundary(Table root) {
-  Table t = root.table("boundary");
+simulation::BoundaryConditions read_boundary(DeckTable root) {
+  DeckTable t = root.table("boundary");
   simulation::BoundaryConditions o;
   static const std::vector<std::string> kNumbers = {"outer_vertical_N", "inner_vertical_N", "lateral_N",
                                                     "outer_longitudinal_offset_m", "inner_longitudinal_offset_m"};
@@ -97,14 +96,14 @@ std::string boundary_input_overridden(const Deck& deck) {
 
 // Table 2's boundary belongs to the paper's running condition only: elsewhere the deck must say
 // where its forces come from.
-void check_table2_condition(Table root, const simulation::Scenario& s) {
+void check_table2_condition(DeckTable root, const simulation::Scenario& s) {
   if (s.boundary.source != simulation::BoundarySource::table2 || s.paper_running_condition()) return;
   root.table("boundary").fail("source", "\"table2\" holds for the paper's running condition only (R = 1000 m, cant 0.150 m, "
                                          "150 km/h); this deck runs another: set source = \"vehicle\"");
 }
 
-std::vector<std::pair<std::string, double>> read_boundary_targets(Table root) {
-  Table t = root.table("boundary").table("targets");
+std::vector<std::pair<std::string, double>> read_boundary_targets(DeckTable root) {
+  DeckTable t = root.table("boundary").table("targets");
   std::vector<std::pair<std::string, double>> targets;
   for (const char* q : {"outer_vertical_N", "inner_vertical_N", "lateral_sum_N", "outer_longitudinal_N", "inner_longitudinal_N"}) {
     const Range range = std::string_view(q).find("vertical") != std::string_view::npos ? Range::positive("N") : Range::any("N");
@@ -115,7 +114,7 @@ std::vector<std::pair<std::string, double>> read_boundary_targets(Table root) {
 }
 
 simulation::Scenario read_scenario(const Deck& deck) {
-  Table root = deck.root();
+  DeckTable root = deck.root();
   simulation::Scenario s;
   s.run = read_run(root);
   s.curve = read_curve(root);
@@ -125,7 +124,7 @@ simulation::Scenario read_scenario(const Deck& deck) {
   s.vehicle = read_vehicle(root, s.wheelset, s.suspension);
   s.track = read_track(root);
   check_receptance(root);  // a receptance deck's [receptance] may sit beside a run
-  Table contact = root.table("contact");
+  DeckTable contact = root.table("contact");
   const bool contact_radius = contact.has("nominal_radius_m");
   s.contact = read_contact_options(root);
   if (!contact_radius) {

@@ -5,7 +5,7 @@
 //   simulation::Scenario s = deck::read_scenario(deck::Deck::load("case.toml"));
 //
 // [run]: speed_kmh or speed_m_s (not both; default 150 km/h), duration_s, time_step_s,
-// output_step_s, start_position_m. [primary_suspension] and [boundary]: README "Deck reference"
+// output_step_s, start_position_m. [primary_suspension] and [boundary]: docs/deck-reference.md#run-primary_suspension-boundary
 // and docs/modelling.md#boundary-conditions-at-the-suspension-seats.
 // [boundary] source = "table2" under overrides of an input of the boundary (contact.*, curve.*,
 // run.speed_*, vehicle.*, primary_suspension.*, the wheelset's radius, axle load or journals: a
@@ -23,14 +23,14 @@
 
 namespace railvv::deck {
 
-simulation::RunOptions read_run(Table root);
-simulation::PrimarySuspension read_primary_suspension(Table root);
-simulation::BoundaryConditions read_boundary(Table root);
+simulation::RunOptions read_run(DeckTable root);
+simulation::PrimarySuspension read_primary_suspension(DeckTable root);
+simulation::BoundaryConditions read_boundary(DeckTable root);
 // [boundary.targets]: the steady-state contact-force quantities that `railvv calibrate boundary`
 // fits, by name (outer_vertical_N, inner_vertical_N, lateral_sum_N, outer_longitudinal_N,
 // inner_longitudinal_N; N, the wheel on the rail), each with its target. Empty when the deck has
 // no such table (the calibration then fits the five of Table 2's rigid column).
-std::vector<std::pair<std::string, double>> read_boundary_targets(Table root);
+std::vector<std::pair<std::string, double>> read_boundary_targets(DeckTable root);
 simulation::Scenario read_scenario(const Deck& deck);
 
 // The text of `input` (a deck file) with its [boundary] table replaced by `boundary`, every other

@@ -5,9 +5,9 @@
 
 namespace railvv::deck {
 
-track::TrackOptions read_track(Table root) {
+track::TrackOptions read_track(DeckTable root) {
   track::TrackOptions o;
-  Table t = root.table("track");
+  DeckTable t = root.table("track");
   o.rail = t.file_or_builtin("rail", o.rail, {kBuiltinRail});
   o.rail_file = o.rail == kBuiltinRail ? builtin_rail_file(t.data_root(), o.rail) : std::filesystem::path(o.rail);
   o.sleeper_spacing_m = t.number("sleeper_spacing_m", o.sleeper_spacing_m, Range::positive("m"));
@@ -32,7 +32,7 @@ track::TrackOptions read_track(Table root) {
   o.residual_flexibility = t.boolean("residual_flexibility", o.residual_flexibility);
   o.rail_half_distance_m =
       t.number("rail_half_distance_m", o.rail_half_distance_m, Range::positive("m"));
-  Table l = t.table("lateral");
+  DeckTable l = t.table("lateral");
   auto& lat = o.lateral;
   lat.pad_stiffness_N_per_m =
       l.number("pad_stiffness_N_per_m", lat.pad_stiffness_N_per_m, Range::positive("N/m"));
@@ -51,19 +51,19 @@ track::TrackOptions read_track(Table root) {
   return o;
 }
 
-track::Curve read_curve(Table root) {
+track::Curve read_curve(DeckTable root) {
   track::Curve c;
-  Table t = root.table("curve");
+  DeckTable t = root.table("curve");
   c.radius_m = t.optional_number("radius_m", Range::positive("m"));
   c.cant_m = t.number("cant_m", c.cant_m, Range::between(0.0, 0.3, "m"));
   t.finish();
   return c;
 }
 
-track::ReceptanceOptions read_receptance(Table root) {
+track::ReceptanceOptions read_receptance(DeckTable root) {
   using namespace track;
   ReceptanceOptions o;
-  Table t = root.table("receptance");
+  DeckTable t = root.table("receptance");
   t.choice("structure", "track", {"track"});
   const std::string pos = t.choice("position", "mid_span", {"mid_span", "over_sleeper", "both"});
   o.position = pos == "mid_span"       ? ReceptancePosition::mid_span

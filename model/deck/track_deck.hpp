@@ -1,6 +1,6 @@
 // Reads the track's sections of a deck: [track], [track.lateral], [receptance] and [curve] into the
 // option structs of model/track/ (defaults: Table 1 of the paper and
-// references/track/lateral_support_literature.csv; every key is documented in the README).
+// references/track/lateral_support_literature.csv; every key is documented in docs/deck-reference.md#track).
 //
 //   deck::Deck d = deck::Deck::load("track.toml");
 //   track::TrackOptions t = deck::read_track(d.root());          // [track] + [track.lateral]
@@ -17,8 +17,8 @@
 
 namespace railvv::deck {
 
-track::TrackOptions read_track(Table root);
-track::Curve read_curve(Table root);
-track::ReceptanceOptions read_receptance(Table root);
+track::TrackOptions read_track(DeckTable root);
+track::Curve read_curve(DeckTable root);
+track::ReceptanceOptions read_receptance(DeckTable root);
 
 }  // namespace railvv::deck

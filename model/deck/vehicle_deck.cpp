@@ -2,9 +2,9 @@
 
 namespace railvv::deck {
 
-vehicle::VehicleOptions read_vehicle(Table root, const wheelset::WheelsetOptions& wheelset,
+vehicle::VehicleOptions read_vehicle(DeckTable root, const wheelset::WheelsetOptions& wheelset,
                                      const simulation::PrimarySuspension& primary) {
-  Table t = root.table("vehicle");
+  DeckTable t = root.table("vehicle");
   vehicle::VehicleOptions o;
   o.axle_load_N = wheelset.axle_load_N;
   o.axle_box_y_m = wheelset.axle_box_y_m;

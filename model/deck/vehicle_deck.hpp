@@ -1,5 +1,5 @@
 // Reads the [vehicle] table of a deck into vehicle::VehicleOptions (keys, units, defaults and
-// sources in the README's deck reference, section [vehicle]); unknown keys are errors with
+// sources in docs/deck-reference.md#vehicle); unknown keys are errors with
 // file:line. The vehicle's primary suspension, axle load, journal spacing and wheel radius are not
 // keys of [vehicle]: they are [primary_suspension]'s and [wheelset]'s, passed in.
 //
@@ -13,7 +13,7 @@
 
 namespace railvv::deck {
 
-vehicle::VehicleOptions read_vehicle(Table root, const wheelset::WheelsetOptions& wheelset,
+vehicle::VehicleOptions read_vehicle(DeckTable root, const wheelset::WheelsetOptions& wheelset,
                                      const simulation::PrimarySuspension& primary);
 
 }  // namespace railvv::deck

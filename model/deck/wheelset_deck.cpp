@@ -2,8 +2,8 @@
 
 namespace railvv::deck {
 
-wheelset::WheelsetOptions read_wheelset_options(Table root) {
-  Table t = root.table("wheelset");
+wheelset::WheelsetOptions read_wheelset_options(DeckTable root) {
+  DeckTable t = root.table("wheelset");
   wheelset::WheelsetOptions o;
   o.rigid = t.choice("model", "flexible", {"flexible", "rigid"}) == "rigid";
   // The shipped sections by name, under the deck's data root like every built-in (model/deck/builtin_data.hpp);

@@ -17,11 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "model/io/input_error.hpp"
+
 namespace railvv::excitation {
 
-class DataError : public std::runtime_error {
+class DataError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct BandSpectrum {

@@ -29,12 +29,13 @@
 #include <vector>
 
 #include "model/geometry/profile.hpp"
+#include "model/io/input_error.hpp"
 
 namespace railvv::geometry {
 
-class ProfileError : public std::runtime_error {
+class ProfileError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct RawPoint {

@@ -7,6 +7,8 @@
 
 #include <boost/math/tools/minima.hpp>
 
+#include "model/io/input_error.hpp"
+
 namespace railvv::geometry {
 
 namespace {
@@ -130,7 +132,7 @@ GapMinimum WheelRailPair::global_minimum(double eta_shift, double roll) const {
   const auto g = sample(eta_shift, roll);
   const int k = static_cast<int>(std::min_element(g.begin(), g.end()) - g.begin());
   if (!std::isfinite(g[k])) {
-    throw std::runtime_error("wheel " + wheel_.name() + " is nowhere above rail " + rail_.name() +
+    throw InputError("wheel " + wheel_.name() + " is nowhere above rail " + rail_.name() +
                              " (lateral shift " + std::to_string(eta_shift * 1e3) + " mm)");
   }
   const double lo = wheel_.s_min() + std::max(0, k - 1) * step_;

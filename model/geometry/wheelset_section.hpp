@@ -17,11 +17,13 @@
 #include <string>
 #include <vector>
 
+#include "model/io/input_error.hpp"
+
 namespace railvv::geometry {
 
-class SectionError : public std::runtime_error {
+class SectionError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 // Exact integrals over the solid of revolution of the polygon, for a uniform density.

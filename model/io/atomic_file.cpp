@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "model/io/input_error.hpp"
+
 namespace railvv::io {
 namespace {
 
@@ -93,7 +95,7 @@ AtomicFile::AtomicFile(std::filesystem::path target, std::ios::openmode mode)
   out_.open(temporary_, mode | std::ios::out | std::ios::trunc);
   if (!out_) {
     pending.remove(signal_slot_);
-    throw std::runtime_error("cannot write " + target_.string() + " (temporary file " + temporary_.string() +
+    throw InputError("cannot write " + target_.string() + " (temporary file " + temporary_.string() +
                              " could not be created)");
   }
 }
@@ -111,11 +113,11 @@ void AtomicFile::commit() {
   const bool written = static_cast<bool>(out_);
   out_.close();
   if (!written || out_.fail()) {
-    throw std::runtime_error("could not write " + target_.string() + " (disk full or not writable)");
+    throw InputError("could not write " + target_.string() + " (disk full or not writable)");
   }
   std::error_code ec;
   std::filesystem::rename(temporary_, target_, ec);
-  if (ec) throw std::runtime_error("could not write " + target_.string() + ": " + ec.message());
+  if (ec) throw InputError("could not write " + target_.string() + ": " + ec.message());
   committed_ = true;
   pending.remove(signal_slot_);
 }

@@ -15,8 +15,8 @@
 // signals ends the process without running destructors), and ends the process as the signal would
 // have. Without it an interrupted run leaves at most hidden ".*.tmp" files, never a torn target.
 //
-// Every failure (folder not writable, disk full, rename refused) throws std::runtime_error naming
-// the target file.
+// Every failure (folder not writable, disk full, rename refused) throws an InputError naming the
+// target file (model/io/input_error.hpp): the output path is the user's to change.
 #pragma once
 
 #include <filesystem>

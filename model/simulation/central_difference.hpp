@@ -18,14 +18,15 @@
 #include <optional>
 #include <stdexcept>
 
+#include "model/io/computation_error.hpp"
 #include "model/simulation/coupled_model.hpp"
 #include "model/simulation/integrator.hpp"
 
 namespace railvv::simulation {
 
-class DivergenceError : public std::runtime_error {
+class DivergenceError : public ComputationError {
  public:
-  using std::runtime_error::runtime_error;
+  using ComputationError::ComputationError;
 };
 
 // Throws DivergenceError naming the step, time and what is not finite in the state or the

@@ -14,7 +14,7 @@
 // and BlochSupports mode by mode (tests/test_fast_path.cpp checks it against them).
 //
 // The pass is in single precision (Real): it is the largest part of a fast step (`railvv perf
-// --only 'fast-path/*'`, "the rails' passes"; figures in the README's Performance section) and
+// --only 'fast-path/*'`, "the rails' passes"; figures in docs/performance.md#the-fast-path) and
 // bound by its arithmetic, so twice the lanes per vector make it about a third cheaper. Its
 // round-off, ~1e-7 of each sum and of each step's correction, is four orders below what the fast
 // step itself differs from the converged reference (1e-3 of the forces, the fast path's agreement

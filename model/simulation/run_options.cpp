@@ -4,7 +4,11 @@
 
 namespace railvv::simulation {
 
-const char* to_string(Integrator i) { return i == Integrator::fast ? "fast" : "reference"; }
+const char* to_string(Integrator i) {
+  for (const auto& [value, name] : kIntegratorNames)
+    if (value == i) return name;
+  return "?";
+}
 
 std::string RunOptions::summary() const {
   std::ostringstream s;

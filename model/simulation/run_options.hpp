@@ -12,15 +12,21 @@
 // Table 1 connect (Section 2.2: this sets the steady yaw and the longitudinal creep forces).
 #pragma once
 
+#include <array>
 #include <optional>
+#include <utility>
 #include <string>
 
 namespace railvv::simulation {
 
-// How a run is integrated: "reference", the paper-faithful substructured equations with explicit
-// central differences (CentralDifference), or "fast", the same equations integrated from their
-// structure (FastIntegrator: exact modal steps, Bloch supports).
+// How a run is integrated: "fast" (the default), the equations integrated from their structure
+// (FastIntegrator: exact modal steps, Bloch supports, implicit contact), or "reference", the same
+// substructured equations with explicit central differences (CentralDifference), paper-faithful
+// and about 40 times slower; `verification/simulation/fast-path-agreement` holds the two together
+// (docs/modelling.md#fast-path).
 enum class Integrator { reference, fast };
+inline constexpr std::array<std::pair<Integrator, const char*>, 2> kIntegratorNames{
+    {{Integrator::reference, "reference"}, {Integrator::fast, "fast"}}};
 const char* to_string(Integrator i);
 
 struct RunOptions {
@@ -29,7 +35,7 @@ struct RunOptions {
   std::optional<double> time_step_s;  // empty: a safe fraction of the stability limit
   double output_step_s = 1e-4;        // 10 kHz output
   double start_position_m = 0.0;      // centre-line position of the wheelset at t = 0
-  Integrator integrator = Integrator::reference;
+  Integrator integrator = Integrator::fast;
   std::string summary() const;
 };
 

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "model/io/input_error.hpp"
+
 namespace railvv::simulation {
 
 class NonFiniteSample : public std::runtime_error {
@@ -23,9 +25,9 @@ class NonFiniteSample : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-class SignalsFileError : public std::runtime_error {
+class SignalsFileError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 class Signals {

@@ -18,13 +18,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/io/computation_error.hpp"
 #include "model/simulation/coupled_model.hpp"
 
 namespace railvv::simulation {
 
-class SteadyStateError : public std::runtime_error {
+class SteadyStateError : public ComputationError {
  public:
-  using std::runtime_error::runtime_error;
+  using ComputationError::ComputationError;
 };
 
 struct SteadyState;

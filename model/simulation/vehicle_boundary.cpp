@@ -1,7 +1,8 @@
 #include "model/simulation/vehicle_boundary.hpp"
 
 #include <sstream>
-#include <stdexcept>
+
+#include "model/io/computation_error.hpp"
 
 namespace railvv::simulation {
 
@@ -32,7 +33,8 @@ VehicleBoundary vehicle_boundary(const Scenario& s, const contact::ContactTable&
     const char* advice = e.kind() == vehicle::CurvingError::Kind::wheel_lift
                              ? "a cant excess or deficiency this large unloads a wheel: change [run] speed or [curve] cant_m"
                              : "the vehicle cannot negotiate this curve: a larger [curve] radius_m, less cant deficiency, or other profiles";
-    throw std::runtime_error(running_condition(s) + ": [boundary] source = \"vehicle\": " + e.what() + "; " + advice);
+    throw vehicle::CurvingError(e.kind(),
+                                running_condition(s) + ": [boundary] source = \"vehicle\": " + e.what() + "; " + advice);
   }
   for (int w = 0; w < vehicle::kWheelsets; ++w) {
     for (Side side : geometry::kSides) {
@@ -42,7 +44,7 @@ VehicleBoundary vehicle_boundary(const Scenario& s, const contact::ContactTable&
         m << running_condition(s) << ": [boundary] source = \"vehicle\": the " << geometry::name(side) << " wheel of wheelset "
           << w + 1 << " climbs its flange (Y/Q " << wheel.y_over_q << " above Nadal's limit " << wheel.nadal_limit
           << " at the flange's steepest angle): the vehicle cannot negotiate this curve";
-        throw std::runtime_error(m.str());
+        throw ComputationError(m.str());
       }
     }
   }

@@ -5,15 +5,23 @@
 #include <cmath>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 
+#include "model/io/input_error.hpp"
 #include "model/parsing/parse_number.hpp"
 
 namespace railvv::track {
 
+namespace {
+
+// A user's rail CSV is input like a deck: "FILE[:LINE]: what was expected" (model/io/input_error.hpp).
+[[noreturn]] void fail(const std::filesystem::path& file, long line, const std::string& what) {
+  throw InputError(file.string() + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + what);
+}
+
+}  // namespace
+
 RailSection RailSection::load(const std::filesystem::path& file) {
-  if (!std::filesystem::is_regular_file(file))
-    throw std::runtime_error("rail section file not found: " + file.string());
+  if (!std::filesystem::is_regular_file(file)) fail(file, 0, "rail section file not found");
   std::map<std::string, std::pair<double, int>> values;
   try {
     io::CSVReader<4, io::trim_chars<' ', '\t'>, io::double_quote_escape<',', '"'>,
@@ -25,25 +33,21 @@ RailSection RailSection::load(const std::filesystem::path& file) {
     std::string key, value, unit, source;
     while (in.read_row(key, value, unit, source)) {
       const std::optional<double> v = parsing::parse_finite(value);
-      if (!v)
-        throw std::runtime_error(file.string() + ":" + std::to_string(in.get_file_line()) +
-                                 ": value of '" + key + "': expected a finite number, got \"" + value + "\"");
+      if (!v) fail(file, in.get_file_line(), "value of '" + key + "': expected a finite number, got \"" + value + "\"");
       values[key] = {*v, static_cast<int>(in.get_file_line())};
     }
   } catch (const io::error::base& e) {
-    throw std::runtime_error("rail section " + file.string() + ": " + e.what());
+    fail(file, 0, std::string("rail section: ") + e.what() + " (expected the columns key,value,unit,source)");
   }
   RailSection s;
   s.name = file.stem().string();
   auto get = [&](const char* key, bool positive) {
     auto it = values.find(key);
-    if (it == values.end())
-      throw std::runtime_error(file.string() + ": missing row '" + key + "'");
+    if (it == values.end()) fail(file, 0, std::string("missing row '") + key + "'");
     const double v = it->second.first;
     if (positive ? !(v > 0.0) : !(v >= 0.0))
-      throw std::runtime_error(file.string() + ":" + std::to_string(it->second.second) + ": '" +
-                               key + "' must be " + (positive ? "> 0" : ">= 0") + ", got " +
-                               std::to_string(v));
+      fail(file, it->second.second,
+           std::string("'") + key + "' must be " + (positive ? "> 0" : ">= 0") + ", got " + std::to_string(v));
     return v;
   };
   s.area_m2 = get("area_m2", true);
@@ -59,10 +63,9 @@ RailSection RailSection::load(const std::filesystem::path& file) {
   s.height_m = get("height_m", true);
   s.centroid_above_foot_m = get("centroid_above_foot_m", true);
   s.gauge_point_below_top_m = get("gauge_point_below_top_m", false);
-  if (s.poisson_ratio >= 0.5)
-    throw std::runtime_error(file.string() + ": 'poisson_ratio' must be < 0.5");
+  if (s.poisson_ratio >= 0.5) fail(file, values.at("poisson_ratio").second, "'poisson_ratio' must be < 0.5");
   if (s.centroid_above_foot_m >= s.height_m)
-    throw std::runtime_error(file.string() + ": 'centroid_above_foot_m' must be below 'height_m'");
+    fail(file, values.at("centroid_above_foot_m").second, "'centroid_above_foot_m' must be below 'height_m'");
   return s;
 }
 

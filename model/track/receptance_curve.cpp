@@ -63,7 +63,8 @@ ReceptanceSetup receptance_setup(const Track& track, const ReceptanceOptions& o,
   return setup;
 }
 
-std::vector<ReceptanceRow> receptance_curve(const Track& track, const ReceptanceOptions& o) {
+std::vector<ReceptanceRow> receptance_curve(const Track& track, const ReceptanceOptions& o,
+                                            const std::function<void(double)>& progress) {
   o.validate();
   std::vector<ReceptancePosition> positions;
   if (o.position != ReceptancePosition::over_sleeper) positions.push_back(ReceptancePosition::mid_span);
@@ -72,12 +73,16 @@ std::vector<ReceptanceRow> receptance_curve(const Track& track, const Receptance
   if (o.direction != ReceptanceDirection::lateral) directions.push_back(ReceptanceDirection::vertical);
   if (o.direction != ReceptanceDirection::vertical) directions.push_back(ReceptanceDirection::lateral);
   const std::vector<double> freqs = log_frequencies(o.f_min_Hz, o.f_max_Hz, o.points);
+  const double solves = static_cast<double>(positions.size() * directions.size() * freqs.size());
   std::vector<ReceptanceRow> rows;
   for (auto pos : positions) {
     for (auto dir : directions) {
       ReceptanceSetup s = receptance_setup(track, o, pos, dir);
       CoupledReceptance rec(track, s.loads, {s.probe});
-      for (double f : freqs) rows.push_back({f, to_string(pos), to_string(dir), rec.solve(f)[0]});
+      for (double f : freqs) {
+        rows.push_back({f, to_string(pos), to_string(dir), rec.solve(f)[0]});
+        if (progress) progress(static_cast<double>(rows.size()) / solves);
+      }
     }
   }
   return rows;

@@ -4,6 +4,7 @@
 //   track::ReceptanceOptions o;                 // mid-span, vertical, both rails, point
 //   o.position = track::ReceptancePosition::both;
 //   for (const auto& row : track::receptance_curve(track, o)) ...   // f_Hz, position, ...
+//   track::receptance_curve(track, o, [&](double done) { progress.advanced("receptance", done); });
 //
 // Load points: vertical force Z_T at the top of the rail head on the rail axis; lateral force Y_T
 // at the gauge point height (14 mm below the top), so the lateral receptance includes rail roll.
@@ -14,6 +15,7 @@
 #pragma once
 
 #include <complex>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,7 +51,10 @@ struct ReceptanceRow {
 };
 
 std::vector<double> log_frequencies(double f_min_Hz, double f_max_Hz, int points);
-std::vector<ReceptanceRow> receptance_curve(const Track& track, const ReceptanceOptions& options);
+// `progress` is called after each frequency solved with the fraction of all the curve's solves
+// (every position and direction) done, for a command's progress line.
+std::vector<ReceptanceRow> receptance_curve(const Track& track, const ReceptanceOptions& options,
+                                            const std::function<void(double)>& progress = {});
 
 // The loads and probe of one (position, direction) of `options`, for building CoupledReceptance.
 struct ReceptanceSetup {

@@ -28,15 +28,16 @@
 #include <string>
 #include <vector>
 
+#include "model/io/computation_error.hpp"
 #include "model/vehicle/vehicle_model.hpp"
 
 namespace railvv::vehicle {
 
 // What went wrong, for the deck layer to name the key a user would change.
-class CurvingError : public std::runtime_error {
+class CurvingError : public ComputationError {
  public:
   enum class Kind { no_equilibrium, wheel_lift, outside_table };
-  CurvingError(Kind kind, const std::string& what) : std::runtime_error(what), kind_(kind) {}
+  CurvingError(Kind kind, const std::string& what) : ComputationError(what), kind_(kind) {}
   Kind kind() const { return kind_; }
 
  private:

@@ -5,7 +5,7 @@
 // [wheelset] values, copied in by the reader, so that each fact has one key.
 //
 //   VehicleOptions v;                    // the paper's car: Table 1 where it gives a value
-//   v.secondary.lateral_N_per_m = 2e5;   // the rest: documented assumptions (README [vehicle])
+//   v.secondary.lateral_N_per_m = 2e5;   // the rest: documented assumptions (docs/deck-reference.md#vehicle)
 //   std::cout << v.summary();
 //
 // Defaults not in Table 1 are assumptions of the order of published high-speed passenger cars

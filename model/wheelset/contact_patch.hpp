@@ -11,7 +11,7 @@
 // weights give the generalised force Phi^T F and the wheel's displacement at the contact) keeps
 // each mode's share of the load as the distributed pressure delivers it. The average only differs
 // from the point value for modes whose wavelength on the surface is comparable with the ellipse,
-// so its effect grows with the cut-off (README, deck reference [wheelset], contact_shape).
+// so its effect grows with the cut-off (docs/deck-reference.md#wheelset, contact_shape).
 //
 // Coordinates of the ellipse: x along the rolling direction (an arc of the wheel's circle at
 // theta, offset x / r), s along the wheel's outline in the meridian plane (y offset s cos(slope)).

@@ -25,7 +25,7 @@
 namespace railvv::wheelset {
 
 // Motion of the trajectory frame and spin, all in trajectory-frame components: X_T forward, Y_T along
-// the axle towards the OUTSIDE of the curve (the project's convention, README [track]: the outer rail
+// the axle towards the OUTSIDE of the curve (the project's convention, docs/deck-reference.md#track: the outer rail
 // and outer wheel at +Y_T), Z_T = X_T x Y_T up, the frame rolled by the cant.
 struct FrameMotion {
   double spin_rad_s = 0.0;                                           // Omega about Y_T

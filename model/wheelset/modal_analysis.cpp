@@ -10,6 +10,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "model/io/computation_error.hpp"
+
 namespace railvv::wheelset {
 namespace {
 
@@ -26,7 +28,10 @@ class ShiftInvert {
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
     ldlt_.compute(K_ - sigma * M_);
-    if (ldlt_.info() != Eigen::Success) throw std::runtime_error("wheelset: shift factorisation failed");
+    if (ldlt_.info() != Eigen::Success) {
+      throw ComputationError("wheelset: the shift factorisation failed (a degenerate mesh: check the section file and "
+                             "wheelset.element_size_m)");
+    }
   }
   void perform_op(const double* x, double* y) const {
     Eigen::Map<Eigen::VectorXd>(y, rows()) = ldlt_.solve(Eigen::Map<const Eigen::VectorXd>(x, rows()));
@@ -41,7 +46,11 @@ class ShiftInvert {
 // Number of eigenvalues of (K, M) below lambda (Sylvester's law of inertia on K - lambda M).
 int sturm_count(const SpMat& K, const SpMat& M, double lambda) {
   Eigen::SimplicialLDLT<SpMat> ldlt(K - lambda * M);
-  if (ldlt.info() != Eigen::Success) throw std::runtime_error("wheelset: Sturm factorisation failed");
+  if (ldlt.info() != Eigen::Success) {
+    throw ComputationError("wheelset: the Sturm count at " + std::to_string(std::sqrt(lambda) / kTwoPi) +
+                           " Hz failed (a zero pivot: a mode at that frequency or a degenerate mesh); try another "
+                           "wheelset.max_frequency_Hz or wheelset.element_size_m");
+  }
   return static_cast<int>((ldlt.vectorD().array() < 0.0).count());
 }
 
@@ -91,7 +100,8 @@ Eigenpairs lowest_eigenpairs(const SpMat& K, const SpMat& M, int count, double l
   solver.init();
   solver.compute(Spectra::SortRule::LargestMagn, 2000, 1e-11);
   if (solver.info() != Spectra::CompInfo::Successful)
-    throw std::runtime_error("wheelset: the eigensolver did not converge (" + std::to_string(count) + " modes)");
+    throw ComputationError("wheelset: the eigensolver did not converge (" + std::to_string(count) +
+                           " modes); try another wheelset.element_size_m or a lower wheelset.max_frequency_Hz");
   Eigenpairs out;
   const Eigen::VectorXd lam = solver.eigenvalues();
   const Eigen::MatrixXd vec = solver.eigenvectors();

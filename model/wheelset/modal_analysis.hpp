@@ -18,15 +18,16 @@
 #include <vector>
 
 #include "model/geometry/wheelset_section.hpp"
+#include "model/io/input_error.hpp"
 #include "model/wheelset/fe_assembly.hpp"
 #include "model/wheelset/section_mesh.hpp"
 
 namespace railvv::wheelset {
 
 // A wheelset input that cannot give a modal model (names the deck key).
-class WheelsetError : public std::runtime_error {
+class WheelsetError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 struct ModalAnalysisOptions {

@@ -188,11 +188,17 @@ std::string WheelsetOptions::summary() const {
 }
 
 std::uint64_t cache_key(const geometry::WheelsetSection& section, const WheelsetOptions& o) {
+  // Every field by name: a structured binding must name them all, so that a new field does not
+  // compile until it is hashed below or listed in kOptionsOutsideCacheKey (the header).
+  const auto& [rigid, section_file, max_frequency_Hz, modal_damping, nominal_radius_m, axle_load_N, axle_box_y_m,
+               rolling_circle_y_m, contact_shape, material, mesh] = o;
+  const auto& [youngs_modulus_Pa, poisson_ratio, density_kg_per_m3] = material;
+  const auto& [element_size_m, elements_across_thickness, grading, corner_refinement] = mesh;
   std::uint64_t h = fnv1a(&kAlgorithmVersion, sizeof kAlgorithmVersion);
   for (const auto& v : section.vertices) h = fnv1a(v.data(), 2 * sizeof(double), h);
-  const double numbers[] = {o.rigid ? 1.0 : 0.0, o.rigid ? 0.0 : o.max_frequency_Hz, o.material.youngs_modulus_Pa,
-                            o.material.poisson_ratio, o.material.density_kg_per_m3, o.mesh.element_size_m,
-                            o.mesh.elements_across_thickness, o.mesh.grading, o.mesh.corner_refinement};
+  // A rigid model has no cut-off: its six modes are the same for any.
+  const double numbers[] = {rigid ? 1.0 : 0.0, rigid ? 0.0 : max_frequency_Hz, youngs_modulus_Pa, poisson_ratio,
+                            density_kg_per_m3, element_size_m, elements_across_thickness, grading, corner_refinement};
   return fnv1a(numbers, sizeof numbers, h);
 }
 

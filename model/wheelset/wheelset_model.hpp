@@ -8,14 +8,18 @@
 //   PointModes box = ws.sampler().axle_box(+opts.axle_box_y_m);
 //
 // The cache file is <cache_dir>/wheelset-<hash>.bin, keyed by a hash of the section vertices, the
-// mesh options, the material, the cut-off and the model kind; a file that does not read back (bad
-// magic, key, size or checksum) is recomputed with a warning through `warn`.
+// mesh options, the material, the cut-off and the model kind: every option the modes depend on
+// (kOptionsOutsideCacheKey lists the others, with why). A file that does not read back (bad magic,
+// key, size or checksum) is recomputed with a warning through `warn`; one that does gives the
+// model it was written from, bit for bit.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "model/geometry/wheelset_section.hpp"
@@ -36,7 +40,7 @@ struct WheelsetOptions {
   double axle_box_y_m = 1.0;          // wheelset.axle_box_y_m: journal centres at +-y
   double rolling_circle_y_m = 0.75;   // wheelset.rolling_circle_y_m: taping lines at +-y
   // wheelset.contact_shape: the shapes at a contact at its point or over its Hertz ellipse
-  // (contact_patch.hpp); not in the cache key (the modes do not depend on it).
+  // (contact_patch.hpp).
   ContactShape contact_shape = ContactShape::point;
   Material material;                  // wheelset.youngs_modulus_Pa, poisson_ratio, density_kg_per_m3
   MeshOptions mesh;                   // wheelset.element_size_m, elements_across_thickness, ...
@@ -85,7 +89,25 @@ class WheelsetModel {
   std::filesystem::path cache_file_;
 };
 
-// The cache key (exposed for tests).
+// The cache key (exposed for tests): a hash of the section's vertices and of every option field
+// not in kOptionsOutsideCacheKey. cache_key names every field of WheelsetOptions, Material and
+// MeshOptions, so that a field added to one of them does not compile until it is hashed there or
+// listed here; tests/test_wheelset.cpp changes each field in turn and holds the key to this list.
 std::uint64_t cache_key(const geometry::WheelsetSection& section, const WheelsetOptions& options);
+
+// The option fields that the modal model (modes, eq. (26) tensors, sampler) does not depend on.
+struct OptionOutsideCacheKey {
+  std::string_view field;  // as spelt in WheelsetOptions
+  std::string_view why;
+};
+inline constexpr std::array<OptionOutsideCacheKey, 7> kOptionsOutsideCacheKey = {{
+    {"section", "the key hashes the section's vertices, not the path they were read from"},
+    {"modal_damping", "damps the modal coordinates (modal_damping_coefficients), not the modes"},
+    {"nominal_radius_m", "where the running surface is looked for (running_surface_m), not the modes"},
+    {"axle_load_N", "a load of the coupled model (its contact patches), not of the free-free modes"},
+    {"axle_box_y_m", "where the coupled model reads the modes (the journals), not the modes"},
+    {"rolling_circle_y_m", "where the running surface is centred (surface_table), not the modes"},
+    {"contact_shape", "how the shapes are read at a contact (surface_table), not the modes"},
+}};
 
 }  // namespace railvv::wheelset

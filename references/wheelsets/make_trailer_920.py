@@ -64,7 +64,7 @@ DESIGNS = {
 #    along the axle {t_hub_mm:.0f} mm at the hub to {t_rim_mm:.0f} mm at the rim ({t_mid_mm:.1f} mm normal to the web at
 #    mid-height), 12-8 mm thinner than the reference section's conical web (an assumption: the paper
 #    gives no thickness); {segments} straight pieces per face. Its free-free modes below 4.3 kHz and
-#    their sensitivity to the web's thickness: README, [wheelset] deck reference."""),
+#    their sensitivity to the web's thickness: docs/deck-reference.md#wheelset."""),
 }
 
 

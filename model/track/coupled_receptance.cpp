@@ -1,5 +1,7 @@
 #include "model/track/coupled_receptance.hpp"
 
+#include <unsupported/Eigen/FFT>
+
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -83,6 +85,10 @@ void CoupledReceptance::add_residual_flexibility(int order, Residual& r) {
   r.probe.assign(probes_.size(), Eigen::MatrixXcd::Zero(6, N));
   r.direct.assign(probes_.size(), Eigen::Matrix<double, 6, 1>::Zero());
   if (!track_.options().residual_flexibility) return;
+  if (order == 1) {
+    add_static_residual(r);
+    return;
+  }
   const double half_N = 0.5 * N;
   for (Side side : kSides) {
     const CyclicRail& rail = track_.rail(side);
@@ -114,6 +120,41 @@ void CoupledReceptance::add_residual_flexibility(int order, Residual& r) {
               r.direct[pr](jf) +=
                   res[n] * std::cos(k * (probes_[pr].x_m - l.x_m)) * l.components(index_of(f));
         }
+      }
+    }
+  }
+}
+
+void CoupledReceptance::add_static_residual(Residual& r) {
+  // The alias sums of the dropped modes' A^2 / omega^2 are the station DFTs of their kernel g
+  // (CyclicRail::residual_compliance, exact in closed form, no tail truncated;
+  // docs/modelling.md#the-rails-residual-flexibility): the sum over n = +-p (mod N) of
+  // (N / 2) res[n] e^{-i k_n x} is the sum over stations m of g(m d - x) e^{-i 2 pi p m / N}.
+  const int N = track_.sleepers();
+  Eigen::FFT<double> fft;
+  Eigen::VectorXd samples(N);
+  Eigen::VectorXcd spectrum(N);
+  for (Side side : kSides) {
+    const CyclicRail& rail = track_.rail(side);
+    const int j = geometry::index(side);
+    const double d = track_.bay_length_m(side);
+    for (Family f : kFamilies) {
+      const int jf = 3 * j + index_of(f);
+      auto dft_of = [&](double x_m) -> const Eigen::VectorXcd& {  // sum over m of g(m d - x) e^{-i 2 pi p m / N}
+        for (int m = 0; m < N; ++m) samples(m) = rail.residual_compliance(f, m * d - x_m);
+        fft.fwd(spectrum, samples);
+        return spectrum;
+      };
+      r.Ht.row(jf) = dft_of(0.0).real().transpose();
+      for (const auto& l : loads_) {
+        const double c = l.components(index_of(f));
+        if (l.side == side && c != 0.0) r.Ft.row(jf) += c * dft_of(l.x_m).transpose();
+      }
+      for (std::size_t pr = 0; pr < probes_.size(); ++pr) {
+        if (probes_[pr].side != side) continue;
+        r.probe[pr].row(jf) = dft_of(probes_[pr].x_m).conjugate().transpose() / N;  // g even: g(x - m d)
+        for (const auto& l : loads_)
+          if (l.side == side) r.direct[pr](jf) += rail.residual_compliance(f, probes_[pr].x_m - l.x_m) * l.components(index_of(f));
       }
     }
   }

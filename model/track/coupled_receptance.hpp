@@ -10,7 +10,8 @@
 // wavenumbers n = +-p (mod N), so one frequency costs O(modes + 6^3 N). The rigid modes (omega = 0)
 // are kept apart as bordered unknowns of the p = 0 system, so that omega = 0 (static) is exact.
 // With options().residual_flexibility the quasi-static terms A^2/omega_r^2 of the dropped modes
-// and their omega^2 terms A^2 omega^2/omega_r^4 (CyclicRail::residual_coefficients) join the modal
+// (their exact kernel, CyclicRail::residual_compliance) and their
+// omega^2 terms A^2 omega^2/omega_r^4 (CyclicRail::residual_coefficients) join the modal
 // coefficients; their alias sums are formed once, in the constructor.
 //
 // Loads and probes act on the three rail-axis coordinates the supports see, (w_y, w_z, psi_x):
@@ -95,6 +96,7 @@ class CoupledReceptance {
   };
   Residual residual_[2];
   void add_residual_flexibility(int order, Residual& r);
+  void add_static_residual(Residual& r);  // order 1, from the exact kernel
 };
 
 }  // namespace railvv::track

@@ -124,12 +124,43 @@ std::vector<double> CyclicRail::residual_coefficients(Family f, int order) const
   return res;
 }
 
+namespace {
+// The cosine series sum over n >= 1 of cos(n t) / n^2 and cos(n t) / n^4, for t in [0, 2 pi]
+// (Bernoulli polynomials: Abramowitz & Stegun 23.1.18).
+double cosine_series_2(double t) {
+  constexpr double pi = std::numbers::pi;
+  return pi * pi / 6.0 - pi * t / 2.0 + t * t / 4.0;
+}
+double cosine_series_4(double t) {
+  constexpr double pi = std::numbers::pi;
+  const double t2 = t * t;
+  return std::pow(pi, 4) / 90.0 - pi * pi * t2 / 12.0 + pi * t2 * t / 12.0 - t2 * t2 / 48.0;
+}
+}  // namespace
+
+double CyclicRail::static_flexibility(Family f, double dx) const {
+  // Wavenumber n >= 1 holds (2 / L) [K(k)^-1]_ww cos(k dx) of the Timoshenko (or torsion)
+  // operator, 1 / (kGA k^2) + 1 / (EI k^4) (torsion: 1 / (GJ k^2)); their sums over n are the
+  // cosine series above.
+  const double two_pi = 2.0 * std::numbers::pi;
+  double t = std::fmod(two_pi * dx / length_m_, two_pi);
+  if (t < 0.0) t += two_pi;
+  const FamilyConstants& c = constants(f);
+  const double a2 = std::pow(length_m_ / two_pi, 2);
+  const double series = f == Family::torsion ? a2 * cosine_series_2(t) / c.stiffness_bending
+                                             : a2 * cosine_series_2(t) / c.stiffness_shear +
+                                                   a2 * a2 * cosine_series_4(t) / c.stiffness_bending;
+  return 2.0 / length_m_ * series;
+}
+
 double CyclicRail::residual_compliance(Family f, double dx) const {
-  const std::vector<double> res = residual_coefficients(f);
-  const double two_pi_over_L = 2.0 * std::numbers::pi / length_m_;
-  double sum = 0.0;
-  for (std::size_t n = res.size(); n-- > 1;) sum += res[n] * std::cos(two_pi_over_L * n * dx);
-  return sum;
+  double kept = 0.0;
+  for (const RailMode& m : modes_) {
+    if (m.family != f || m.n == 0 || m.parity != Parity::cosine) continue;
+    const double a = m.displacement_amplitude;
+    kept += a * a / (m.omega_rad_s * m.omega_rad_s) * std::cos(m.wavenumber_per_m * dx);
+  }
+  return static_flexibility(f, dx) - kept;
 }
 
 void CyclicRail::add_torsion(double omega_max) {

@@ -100,9 +100,14 @@ class CyclicRail {
   // order 1: A^2/omega^2 (static); order 2: A^2/omega^4, the omega^2 term of the expansion
   // 1/(omega_r^2 - omega^2) = 1/omega_r^2 + omega^2/omega_r^4 + ...
   std::vector<double> residual_coefficients(Family f, int order = 1) const;
-  // The quasi-static compliance of the dropped modes between two points dx apart, e.g. the
-  // point compliance (dx = 0) to put in series with a contact or a pad (m/N, or rad/Nm).
+  // The quasi-static compliance of the dropped modes between two points dx apart on the rail's
+  // coordinate of family f (w_y, w_z or psi_x), e.g. the point compliance (dx = 0) in series with
+  // a contact or a pad (m/N, or rad/Nm): the free ring's static flexibility without its rigid modes,
+  // in closed form, less the kept modes' static part; exact (no truncated tail).
   double residual_compliance(Family f, double dx) const;
+  // The free ring's static flexibility without its rigid modes (every n >= 1, closed form), between
+  // two points dx apart: residual_compliance() is this less the kept modes' static part.
+  double static_flexibility(Family f, double dx) const;
   double max_frequency_rad_s() const { return omega_max_; }
 
   // omega^2 of (branch) at wavenumber k: the closed-form eigenvalues the modes are built from.

@@ -143,7 +143,7 @@ BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& o) {
     for (const std::string& line : sweep::attach_sweep_figures(summary.cases, o.sweeps, o.report_dir)) {
       std::cerr << "bench: " << line << "\n";
     }
-    reports::write_report(summary.cases, {summary.duration_s, o.quick, summary.regression, o.user_deck}, o.report_dir);
+    reports::write_report(summary.cases, {summary.duration_s, o.quick, summary.regression, o.user_deck, summary.runs.computed, summary.runs.shared}, o.report_dir);
   }
   return summary;
 }

@@ -636,6 +636,7 @@ void write_report(const std::vector<CaseResult>& results, const RunContext& run,
   all["passed"] = count(results, Status::pass);
   all["failed"] = count(results, Status::fail);
   all["errors"] = count(results, Status::error);
+  all["runs"] = {{"computed", run.runs_computed}, {"shared", run.runs_shared}};
   all["cases"] = nlohmann::json::array();
   for (const auto& r : results) {
     const nlohmann::json j = to_json(r);

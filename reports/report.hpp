@@ -5,7 +5,7 @@
 //   junit.xml           one <testcase> per check, as GitLab and Jenkins read it; a FAIL is a
 //                       <failure> with measured/reference/tolerance, an ERROR an <error>; with a
 //                       baseline, one failing `regression/<case id>/<quantity>` per regression
-//   summary.md          the bench table in Markdown
+//   summary.md          failing checks, the paper's claims, then every check, in Markdown
 //   index.html          first the summary per kind, the regressions, the failing checks and the
 //                       paper's claims (one table, linked to the cases' sections and figures);
 //                       then the table of every check and each case's section (figures inline
@@ -34,6 +34,7 @@ struct RunContext {
   bool quick = false;                              // the cases ran in their quick mode
   std::optional<RegressionComparison> regression;  // the comparison with a baseline, when given
   std::filesystem::path user_deck;                 // bench --deck USER.toml, when given
+  std::size_t runs_computed = 0, runs_shared = 0;  // the bench's memo of runs (bench/run_memo.hpp)
 };
 
 nlohmann::json to_json(const harness::CaseResult& result);

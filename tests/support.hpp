@@ -38,6 +38,7 @@
 
 #include "model/deck/builtin_data.hpp"
 #include "model/deck/wheelset_deck.hpp"
+#include "model/track/track_options.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 
 namespace railvv::test {
@@ -71,6 +72,15 @@ inline std::filesystem::path source_dir() { return environment_path("RAILVV_SOUR
 // option structs a test builds without a deck.
 inline std::filesystem::path builtin_rail_file() { return deck::builtin_rail_file(source_dir(), deck::kBuiltinRail); }
 inline std::filesystem::path kalker_table_file() { return deck::kalker_table_file(source_dir()); }
+// The built-in UIC60 section, read once per test executable.
+inline const track::RailSection& uic60_section() {
+  static const track::RailSection s = [] {
+    track::TrackOptions o;
+    o.rail_file = builtin_rail_file();
+    return o.load_rail_section();
+  }();
+  return s;
+}
 
 // The default wheelset section on a coarse mesh, modes to max_frequency_Hz: for the tests of
 // properties that hold on any mesh (the modal analysis in seconds, not minutes).

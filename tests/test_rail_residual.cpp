@@ -15,14 +15,7 @@ using namespace railvv::track;
 
 namespace {
 
-const RailSection& uic60() {
-  static const RailSection s = [] {
-    TrackOptions o;
-    o.rail_file = test::builtin_rail_file();
-    return o.load_rail_section();
-  }();
-  return s;
-}
+const RailSection& uic60() { return test::uic60_section(); }
 
 }  // namespace
 

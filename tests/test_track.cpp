@@ -25,14 +25,7 @@ constexpr char kModule[] = "track";
 using RemoveScratch = test::RemoveScratchAtEnd<kModule>;
 BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 
-const RailSection& uic60() {
-  static const RailSection s = [] {
-    TrackOptions o;
-    o.rail_file = test::builtin_rail_file();
-    return o.load_rail_section();
-  }();
-  return s;
-}
+const RailSection& uic60() { return test::uic60_section(); }
 
 // A small track so that dense reference solves stay cheap.
 TrackOptions small_options(int sleepers = 8, double f_max = 3000.0) {

@@ -164,7 +164,7 @@ harness::Outcome energy_conservation(const harness::CaseContext& ctx) {
   out.report("start_suspension_J", b0.suspension_J, "J");
   out.report("steady_total_J", steady.total_J(), "J");
   out.report("steady_magnitude_J", steady.magnitude_J(), "J");
-  out.report("wall_fine_s", fine.wall_s, "s");
+  out.report_timing("wall_fine_s", fine.wall_s, "s");
   out.note("steady state: " + ss.summary());
   out.note("steady energy budget (absolute): " + steady.summary());
   out.note("perturbation energy at t = 0 (minus steady): " + b0.summary());

@@ -89,7 +89,7 @@ harness::Outcome fast_path_agreement(const harness::CaseContext& ctx) {
     }
     out.report(decks[d] + "_reference_time_step_s", r.reference.time_step_s, "s");
     out.report(decks[d] + "_fast_time_step_s", r.fast.time_step_s, "s");
-    out.report(decks[d] + "_fast_real_time_factor", r.fast.real_time_factor(), "x");
+    out.report_timing(decks[d] + "_fast_real_time_factor", r.fast.real_time_factor(), "x");
     out.note(decks[d] + " reference: " + r.reference.summary());
     out.note(decks[d] + " fast: " + r.fast.summary() + "; " + r.fast.timing->summary(r.fast.steps));
     out.add_figure(d == 0 ? impact_figure("flat_impact_fast_vs_reference", "Wheel-flat impact on tangent track: fast and reference integration", r, 0.030, 0.045)

@@ -1,7 +1,7 @@
 // The cross-section of a rail as the Timoshenko rail model needs it (SI units), read from a
 // `key,value,unit,source` CSV such as references/rails/uic60_60E1.csv:
 //
-//   track::RailSection rail = track::RailSection::load(path);   // std::runtime_error: file + row
+//   track::RailSection rail = track::RailSection::load(path);   // railvv::InputError: file:line and what was expected
 //
 // The built-in UIC60 is a file like any other here: the deck layer finds it (TrackOptions::rail_file).
 //

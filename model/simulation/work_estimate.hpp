@@ -14,18 +14,9 @@
 // the modes below the cut-off of each branch are the wavenumbers 2 pi n / L below its cut-off, so
 // their number grows as L but for one mode per branch.
 //
-// Per-unit costs (memory and time), from the model's data structures and the timings of
-// `railvv perf` on the project's 2-core VM (one thread; the README's Performance section):
-//   track receptance: per frequency and load case, 8 ns per rail mode and 0.55 us per sleeper
-//     (the block-circulant solve: O(modes + 6^3 N), track/coupled_receptance.hpp), 55 ns per
-//     residual-flexibility term; set so that the 100 000-sleeper ring (2.37 million modes per
-//     rail, 500 frequencies) reads its 87 s on an idle machine; per rail mode its record and its
-//     branch (about 80 B; 76 MB estimated against 93 MB peak resident on 7000 sleepers);
-//   run: per step 2.5 ns per rail mode, 0.16 us per sleeper and 3 us for the contact and wheelset
-//     (fast path: 15 us per step on the paper's 3320 rail modes and 70 sleepers); the reference
-//     integrator 13 times that (196 us per step); per rail mode 256 B (state, exact-step
-//     coefficients, shapes at the contact points), per sleeper 1 kB, per output row 8 B per channel.
-// These are orders of magnitude, not a benchmark: a loaded machine takes longer.
+// The per-unit costs (memory and time) come from the model's data structures and `railvv perf`;
+// their values and where each comes from are in docs/performance.md#the-work-estimates-costs. They
+// are orders of magnitude, not a benchmark.
 #pragma once
 
 #include <optional>

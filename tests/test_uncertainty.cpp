@@ -51,6 +51,28 @@ double reading(const harness::CaseContext& c, const std::string& key, double nom
   return nominal;
 }
 
+// A check table for the claims' tests, written to the scratch folder: the header and `rows`.
+references::CheckTable synthetic_checks(const std::string& file, const std::string& rows) {
+  std::ofstream(test::scratch_dir(kModule) / file)
+      << "# references: paper\nquantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n" << rows;
+  return references::read_check_table(test::scratch_dir(kModule) / file);
+}
+
+// The one-at-a-time study of the claims' tests: each quantity is 1 + 10 m.a_m + m.b_m (nominal
+// readings 0.5 and 0) over the factors `specs`.
+uncertainty::Study synthetic_study(const std::vector<std::string>& specs, const std::vector<std::string>& quantities) {
+  uncertainty::StudyOptions o;
+  for (const auto& spec : specs) o.factors.push_back(uncertainty::Factor::parse(spec));
+  o.lhs_points = 0;
+  harness::CaseContext ctx;
+  return uncertainty::run_study(ctx, o, [quantities](const harness::CaseContext& c) {
+    const double value = 1.0 + 10.0 * reading(c, "m.a_m", 0.5) + reading(c, "m.b_m", 0.0);
+    uncertainty::Quantities q;
+    for (const auto& name : quantities) q[name] = value;
+    return q;
+  });
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_SUITE(input_ranges)
@@ -166,18 +188,9 @@ BOOST_AUTO_TEST_SUITE(claims)
 
 BOOST_AUTO_TEST_CASE(inside_check_table_and_verdicts) {
   // The synthetic study: q from 1 to 11 over m.a_m; the paper's values 7 (inside) and 20 (outside).
-  std::ofstream(test::scratch_dir(kModule) / "checks.csv")
-      << "# references: paper\nquantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n"
-         "q,N,7,0.5,,r,p\nq_paper_inside_band,-,1,0,,r,p\nr,N,20,0.5,,r,p\nr_paper_inside_band,-,1,0,,r,p\n";
-  const auto checks = references::read_check_table(test::scratch_dir(kModule) / "checks.csv");
-  uncertainty::StudyOptions o;
-  o.factors = {uncertainty::Factor::parse("m.a_m=0:1:3"), uncertainty::Factor::parse("m.b_m=0,0.1")};
-  o.lhs_points = 0;
-  harness::CaseContext ctx;
-  const auto s = uncertainty::run_study(ctx, o, [](const harness::CaseContext& c) {
-    const double a = reading(c, "m.a_m", 0.5), b = reading(c, "m.b_m", 0.0);
-    return uncertainty::Quantities{{"q", 1.0 + 10.0 * a + b}, {"r", 1.0 + 10.0 * a + b}};
-  });
+  const auto checks = synthetic_checks("checks.csv", "q,N,7,0.5,,r,p\nq_paper_inside_band,-,1,0,,r,p\n"
+                                                     "r,N,20,0.5,,r,p\nr_paper_inside_band,-,1,0,,r,p\n");
+  const auto s = synthetic_study({"m.a_m=0:1:3", "m.b_m=0,0.1"}, {"q", "r"});
   harness::Outcome out;
   uncertainty::add_claim_bands(out, s, checks, {"q", "r"});
   double q_inside = -1, r_inside = -1;
@@ -213,18 +226,10 @@ BOOST_AUTO_TEST_CASE(inside_check_table_and_verdicts) {
 // largest swing on top, every bar one colour and one key entry, the nominal and the paper's
 // values vertical lines.
 BOOST_AUTO_TEST_CASE(the_tornado_is_horizontal_bars_largest_swing_on_top) {
-  std::ofstream(test::scratch_dir(kModule) / "tornado.csv")
-      << "# references: paper\nquantity,unit,reference,abs_tol,rel_tol,rationale,provenance\n"
-         "q,N,7,0.5,,r,p\nq_paper_inside_band,-,1,0,,r,p\n";
-  const auto checks = references::read_check_table(test::scratch_dir(kModule) / "tornado.csv");
-  uncertainty::StudyOptions o;
+  const auto checks = synthetic_checks("tornado.csv", "q,N,7,0.5,,r,p\nq_paper_inside_band,-,1,0,,r,p\n");
   // Listed smaller swing first: the figure, not the order of the inputs, puts m.a_m on top.
-  o.factors = {uncertainty::Factor::parse("m.b_m=0,0.1"), uncertainty::Factor::parse("m.a_m=0:1:3")};
-  o.lhs_points = 0;
-  harness::CaseContext ctx;
-  const auto s = uncertainty::run_study(ctx, o, [](const harness::CaseContext& c) {
-    return uncertainty::Quantities{{"q", 1.0 + 10.0 * reading(c, "m.a_m", 0.5) + reading(c, "m.b_m", 0.0)}};
-  });
+  const std::vector<std::string> specs{"m.b_m=0,0.1", "m.a_m=0:1:3"};
+  const auto s = synthetic_study(specs, {"q"});
   harness::Outcome out;
   uncertainty::add_claim_bands(out, s, checks, {"q"});
   const auto tornado = std::find_if(out.figures().begin(), out.figures().end(),
@@ -236,8 +241,8 @@ BOOST_AUTO_TEST_CASE(the_tornado_is_horizontal_bars_largest_swing_on_top) {
   BOOST_REQUIRE(f.bands.size() == 2u);
   // Ticks and bars top down: m.a_m (swing 10) above m.b_m (swing 0.1).
   BOOST_TEST(f.y_ticks[0].first > f.y_ticks[1].first);
-  BOOST_TEST(f.y_ticks[0].second == "m.a_m = " + o.factors[1].spec_text());
-  BOOST_TEST(f.y_ticks[1].second == "m.b_m = " + o.factors[0].spec_text());
+  BOOST_TEST(f.y_ticks[0].second == "m.a_m = " + uncertainty::Factor::parse(specs[1]).spec_text());
+  BOOST_TEST(f.y_ticks[1].second == "m.b_m = " + uncertainty::Factor::parse(specs[0]).spec_text());
   const double bar_x[2][2] = {{1.0, 11.0}, {6.0, 6.1}};
   for (std::size_t i = 0; i < 2; ++i) {
     const harness::Band& bar = f.bands[i];

@@ -147,7 +147,7 @@ target_link_libraries(railvv_harness PUBLIC railvv_cases CLI11::CLI11 Threads::T
   PRIVATE railvv_warnings)
 
 if(RAILVV_SANITIZE)
-  railvv_fuzz_instrument(railvv_model railvv_references)
+  railvv_fuzz_instrument(railvv_model railvv_references railvv_bench_core)
   add_subdirectory(fuzz)
 endif()
 

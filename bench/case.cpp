@@ -91,6 +91,13 @@ deck::Deck CaseContext::parse_deck(std::string_view text, const std::string& nam
   return deck::Deck::parse(text, name, all, source_dir);
 }
 
+ResultTables CaseContext::results(const std::function<ResultTables()>& model) const {
+  if (results_route.supplied) return *results_route.supplied;
+  ResultTables tables = model();
+  if (results_route.kept) *results_route.kept = tables;
+  return tables;
+}
+
 void Outcome::measure(std::string quantity, double value) {
   measurements_.push_back({std::move(quantity), value, std::nullopt});
 }

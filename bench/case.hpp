@@ -37,6 +37,11 @@
 // (`ctx.parse_deck("", c.id)` and the part's reader, e.g. deck::read_track), so that the defaults
 // are the paper's and `railvv bench --deck USER.toml` reaches it.
 //
+// A case that can judge another code's results (`railvv bench --results DIR`,
+// docs/external-results.md) declares what it needs in `external_request` and reads the quantities
+// it checks through `ctx.results(model)` (bench/results_request.hpp): its model's tables in an
+// ordinary run, the external code's under --results, judged by the same checks and rows.
+//
 // A quantity whose reference row says `closed-form` must be measured with the reference value that
 // an independent closed form gives (the row's provenance names the formula); a quantity whose row
 // carries a number must be measured without one. Any mismatch, a row not measured or a measured
@@ -54,6 +59,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/results_request.hpp"
 #include "bench/run_memo.hpp"
 #include "model/deck/deck.hpp"
 
@@ -184,6 +190,9 @@ struct CaseContext {
   // The runs shared with the other cases of the bench process (bench/run_memo.hpp); a context of
   // its own, outside a bench, shares with its copies only.
   std::shared_ptr<RunMemo> runs = std::make_shared<RunMemo>();
+  // bench --results: the tables the external code supplied, read against the case's request
+  // before any case ran; export --railvv-results: where the model's tables are kept. See results().
+  ResultsRoute results_route;
 
   std::filesystem::path reference(const std::string& relative) const {
     return source_dir / "references" / relative;
@@ -193,6 +202,11 @@ struct CaseContext {
   deck::Deck load_deck(const std::string& relative) const;
   // A deck written in code, with the overrides.
   deck::Deck parse_deck(std::string_view text, const std::string& name) const;
+  // The tables of the case's request: the external code's under `bench --results`, else
+  // `model()`'s (kept for the export when it asks). `model` is not called on external results.
+  ResultTables results(const std::function<ResultTables()>& model) const;
+  // Whether the results are an external code's (the case then reports no model-only quantity).
+  bool external() const { return results_route.supplied != nullptr; }
 };
 
 // The kind an id names by its first part ("validation/coupled/x": validation); std::logic_error
@@ -205,6 +219,9 @@ struct Case {
   bool quick = false;  // run by `railvv bench --quick` (CI); keep quick cases to seconds
   std::function<Outcome(const CaseContext&)> run;
   std::vector<std::string> decks = {};  // deck files the run reads, relative to the repository root
+  // What the case needs from another code to judge its results (docs/external-results.md); empty:
+  // the case is not applicable to external results.
+  std::function<ResultsRequest(const CaseContext&)> external_request = {};
 
   // Read from the id, so that the two cannot disagree.
   CaseKind kind() const { return kind_of(id); }

@@ -16,7 +16,7 @@ namespace railvv::calibration_cases {
 
 struct SyntheticSpec {
   std::vector<track::ReceptancePosition> positions{track::ReceptancePosition::mid_span};
-  track::ReceptanceDirection direction = track::ReceptanceDirection::vertical;
+  geometry::Direction direction = geometry::Direction::vertical;
   std::vector<double> frequencies_Hz;
   double noise = 0.05;  // sigma
   std::uint64_t seed = 1;

@@ -52,7 +52,7 @@ SyntheticProblem synthetic_problem(const harness::CaseContext& ctx) {
   truth_inputs.track = p.truth;
   SyntheticSpec spec;
   spec.positions = {track::ReceptancePosition::mid_span, track::ReceptancePosition::over_sleeper};
-  spec.direction = track::ReceptanceDirection::vertical;
+  spec.direction = geometry::Direction::vertical;
   const auto& m = p.start.measurement;
   spec.frequencies_Hz = track::log_frequencies(m.f_min_Hz, m.f_max_Hz, ctx.quick ? kQuickPoints : m.points);
   spec.noise = kNoise;

@@ -53,7 +53,7 @@ void add_receptance_figures(const ReceptanceData& data, const Prediction& start,
   for (std::size_t s = 0; s < data.series.size(); ++s) {
     const auto& series = data.series[s];
     const std::string label = std::string(track::to_string(series.position)) + " " +
-                              track::to_string(series.direction);
+                              geometry::name(series.direction);
     Series d{"data, " + label, {}, {}, Series::Style::points};
     Series f0{"start, " + label, {}, {}, Series::Style::lines};
     Series f1{"fitted, " + label, {}, {}, Series::Style::lines};
@@ -79,7 +79,7 @@ void add_decay_figure(const DecayData& data, const Prediction& start, const Pred
   harness::Figure fig = frequency_figure("fit_decay_rate", "Track decay rate: data, start and fitted model",
                                          "decay rate (dB/m)", harness::Figure::Axes::log_log);
   for (std::size_t s = 0; s < data.series.size(); ++s) {
-    const std::string label = track::to_string(data.series[s].direction);
+    const std::string label = geometry::name(data.series[s].direction);
     Series d{"data, " + label, {}, {}, Series::Style::points};
     Series f0{"start, " + label, {}, {}, Series::Style::lines};
     Series f1{"fitted, " + label, {}, {}, Series::Style::lines};

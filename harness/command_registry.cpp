@@ -16,6 +16,7 @@ using AddCommand = void (*)(CLI::App& app, int argc, char** argv);
 constexpr AddCommand kCommands[] = {
     [](CLI::App& app, int, char**) { add_list_command(app); },
     [](CLI::App& app, int, char**) { add_bench_command(app); },
+    [](CLI::App& app, int, char**) { add_export_command(app); },
     [](CLI::App& app, int, char**) { add_perf_command(app); },
     [](CLI::App& app, int, char**) { add_contact_table_command(app); },
     [](CLI::App& app, int, char**) { add_receptance_command(app); },

@@ -21,6 +21,7 @@ namespace railvv::harness {
 
 void add_list_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_export_command(CLI::App& app);
 void add_perf_command(CLI::App& app);
 void add_contact_table_command(CLI::App& app);
 void add_receptance_command(CLI::App& app);

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "bench/checks.hpp"
+#include "bench/external_results.hpp"
 #include "harness/sweep/sweep_report.hpp"
 #include "model/deck/deck.hpp"
 #include "references/check_table.hpp"
@@ -55,8 +56,19 @@ void draw_figures(CaseResult& r, const std::vector<Figure>& figures, const Bench
 
 }  // namespace
 
+CaseContext context_for(const Case& c, const BenchOptions& o, bool paper_only) {
+  CaseContext ctx;
+  ctx.source_dir = source_dir_of(o);
+  ctx.cache_dir = cache_dir_of(o);
+  ctx.quick = o.quick;
+  ctx.overrides = o.overrides;
+  if (!paper_only) ctx.configuration = o.configuration;
+  ctx.declared_decks = c.decks;
+  return ctx;
+}
+
 CaseResult run_case(const Case& c, const BenchOptions& o, const std::function<void(double)>& progress,
-                    const std::shared_ptr<RunMemo>& runs) {
+                    const std::shared_ptr<RunMemo>& runs, const ResultsRoute& route) {
   CaseResult r;
   r.id = c.id;
   r.title = c.title;
@@ -70,15 +82,10 @@ CaseResult run_case(const Case& c, const BenchOptions& o, const std::function<vo
     r.reference_kind = references::to_string(table.kind);
     // Published or measured numbers hold for the configuration they came from only.
     const bool paper_only = table.kind != references::ReferenceKind::analytic;
-    CaseContext ctx;
-    ctx.source_dir = source;
-    ctx.cache_dir = cache_dir_of(o);
-    ctx.quick = o.quick;
-    ctx.overrides = o.overrides;
-    if (!paper_only) ctx.configuration = o.configuration;
-    ctx.declared_decks = c.decks;
+    CaseContext ctx = context_for(c, o, paper_only);
     ctx.progress = progress;
     ctx.runs = runs;
+    ctx.results_route = route;
     std::filesystem::create_directories(ctx.cache_dir);
     const Outcome outcome = c.run(ctx);
     r.decks_read = *ctx.decks_read;
@@ -115,15 +122,33 @@ BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& o) {
   }
   std::optional<uncertainty::ConsistentReadingRecord> consistent;
   if (!o.consistent_reading.empty()) consistent = uncertainty::read_consistent_reading(o.consistent_reading);
-  const std::vector<const Case*> selected = registry.select(o.only, o.quick);
+  std::vector<const Case*> selected = registry.select(o.only, o.quick);
   BenchSummary summary;
+  std::vector<ResultsRoute> routes(selected.size());
+  if (!o.results_dir.empty()) {
+    // Every results file is read before any case runs: a bad one stops the bench (exit 2), so
+    // that nothing is judged on half of what the external code supplied.
+    summary.system_under_test = read_manifest(o.results_dir);
+    std::vector<const Case*> applicable;
+    routes.clear();
+    for (const Case* c : selected) {
+      if (!c->external_request) {
+        summary.not_applicable.push_back(c->id);
+        continue;
+      }
+      const ResultsRequest request = c->external_request(context_for(*c, o, false));
+      routes.push_back({std::make_shared<const ResultTables>(read_results(o.results_dir / c->id, request)), nullptr});
+      applicable.push_back(c);
+    }
+    selected = std::move(applicable);
+  }
   summary.cases.resize(selected.size());
   Progress progress(selected.size(), o.progress);
   const auto runs = std::make_shared<RunMemo>();
   parallel_for(selected.size(), o.jobs, [&](std::size_t i) {
     const Case& c = *selected[i];
     progress.started(c.id);
-    summary.cases[i] = run_case(c, o, [&](double f) { progress.advanced(c.id, f); }, runs);
+    summary.cases[i] = run_case(c, o, [&](double f) { progress.advanced(c.id, f); }, runs, routes[i]);
     progress.finished(c.id, to_string(summary.cases[i].status));
   });
   summary.duration_s = seconds_since(t0);
@@ -143,7 +168,10 @@ BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& o) {
     for (const std::string& line : sweep::attach_sweep_figures(summary.cases, o.sweeps, o.report_dir)) {
       std::cerr << "bench: " << line << "\n";
     }
-    reports::write_report(summary.cases, {summary.duration_s, o.quick, summary.regression, o.user_deck, summary.runs.computed, summary.runs.shared}, o.report_dir);
+    reports::write_report(summary.cases,
+                          {summary.duration_s, o.quick, summary.regression, o.user_deck, summary.runs.computed,
+                           summary.runs.shared, summary.system_under_test, summary.not_applicable},
+                          o.report_dir);
   }
   return summary;
 }
@@ -160,6 +188,15 @@ std::size_t BenchSummary::check_count(Status s) const {
     for (const auto& k : c.checks) n += k.status == s;
   }
   return n;
+}
+
+std::string BenchSummary::external_text() const {
+  if (!system_under_test) return "";
+  std::string s = "system under test: " + system_under_test->summary() + "\n";
+  if (!system_under_test->notes.empty()) s += "  " + system_under_test->notes + "\n";
+  s += "not applicable to external results (not run, not failed):";
+  for (const std::string& id : not_applicable) s += "\n  " + id;
+  return s + (not_applicable.empty() ? " none\n" : "\n");
 }
 
 int BenchSummary::exit_code() const {
@@ -246,6 +283,7 @@ std::string BenchSummary::totals() const {
   s << "bench: " << count(Status::pass) << " passed, "
     << count(Status::fail) + count(Status::error) << " failed";
   if (regression) s << "; " << regression->regressions() << " regressions against the baseline";
+  if (system_under_test) s << "; on " << system_under_test->code << "'s results, " << not_applicable.size() << " not applicable";
   if (!user_deck.empty()) {
     std::size_t n[4] = {};
     for (const auto& c : cases) ++n[static_cast<int>(c.configuration)];

@@ -14,6 +14,10 @@
 // cases that ran in both is compared with it (reports/regression.hpp); a regression makes the
 // exit code 1. A baseline that cannot be read, or that ran in the other quick mode, throws
 // reports::BaselineError before any case runs.
+//
+// With `results_dir` (bench --results) the cases that take external results judge those
+// (docs/external-results.md): the manifest and every case's files are read before any case runs,
+// an InputError (exit 2) on the first bad one; the others are listed as not applicable.
 #pragma once
 
 #include <filesystem>
@@ -22,6 +26,7 @@
 #include <vector>
 
 #include "bench/case_registry.hpp"
+#include "bench/external_results.hpp"
 #include "bench/case_result.hpp"
 #include "harness/progress.hpp"
 #include "reports/regression.hpp"
@@ -43,6 +48,9 @@ struct BenchOptions {
   deck::Overrides configuration;     // that file's values (harness/user_deck.hpp)
   std::vector<std::filesystem::path> sweeps;  // finished sweeps whose figures join their case's section
   std::filesystem::path consistent_reading;   // a `railvv consistent-reading --out` folder: its table joins its cases' sections
+  // bench --results: another code's results (docs/external-results.md) judged in place of the
+  // model's; the cases that take none are listed as not applicable. Empty: the model's.
+  std::filesystem::path results_dir;
   std::filesystem::path baseline;    // results.json of an earlier run to compare with; empty: none
   double regression_tolerance = 1e-6;  // relative (reports/regression.hpp)
   ProgressOptions progress = ProgressOptions::for_stderr();
@@ -54,6 +62,8 @@ struct BenchSummary {
   std::optional<reports::RegressionComparison> regression;  // when run with a baseline
   std::filesystem::path user_deck;                          // bench --deck, when given
   RunMemo::Counts runs;                                     // of the runs the cases shared (bench/run_memo.hpp)
+  std::optional<SystemUnderTest> system_under_test;         // bench --results: its manifest
+  std::vector<std::string> not_applicable;                  // bench --results: selected cases that take none
 
   std::size_t count(Status s) const;          // cases with that status
   std::size_t check_count(Status s) const;    // checks with that status
@@ -64,15 +74,23 @@ struct BenchSummary {
   std::string bands() const;
   // "N passed, N failed[; N regressions][; on USER.toml: ...]" closing line
   std::string totals() const;
+  // bench --results: the system under test and the cases not applicable to external results
+  // (empty otherwise)
+  std::string external_text() const;
   // "runs: N computed, N shared": what the cases asked of the memo
   std::string runs_text() const;
 };
 
+// The context a case runs in under `options` (paper_only: its references hold for the paper's
+// configuration only, so the user's does not reach it).
+CaseContext context_for(const Case& c, const BenchOptions& options, bool paper_only);
+
 // Runs one case and judges it (no figures drawn, nothing written); it shares runs with the other
-// cases that get the same memo.
+// cases that get the same memo, and takes its results from `route` where set (CaseContext::results).
 CaseResult run_case(const Case& c, const BenchOptions& options,
                     const std::function<void(double)>& progress = [](double) {},
-                    const std::shared_ptr<RunMemo>& runs = std::make_shared<RunMemo>());
+                    const std::shared_ptr<RunMemo>& runs = std::make_shared<RunMemo>(),
+                    const ResultsRoute& route = {});
 
 BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& options);
 

@@ -399,6 +399,19 @@ void write_case_section(std::ostringstream& h, const CaseResult& r) {
   h << "</section>\n";
 }
 
+// With `bench --results`: whose results the checks judge, and the cases that take none.
+std::string system_under_test_html(const RunContext& run) {
+  if (!run.system_under_test) return "";
+  const harness::SystemUnderTest& s = *run.system_under_test;
+  std::string h = "<p class=\"sut\"><b>System under test:</b> " + xml_escape(s.code) + " " + xml_escape(s.version) +
+                  ", run by " + xml_escape(s.run_by) + " (results " + xml_escape(s.folder.string()) + ")" +
+                  (s.notes.empty() ? "" : ". " + xml_escape(s.notes)) +
+                  ". The checks judge its results; railvv's model did not run.</p>\n<p>Not applicable to external "
+                  "results (not run, not failed): ";
+  for (std::size_t i = 0; i < run.not_applicable.size(); ++i) h += (i ? ", " : "") + xml_escape(run.not_applicable[i]);
+  return h + (run.not_applicable.empty() ? "none" : "") + ".</p>\n";
+}
+
 // With `bench --deck`: which cases ran on the user's configuration and which did not.
 std::string user_deck_line(const std::vector<CaseResult>& results, const RunContext& run) {
   if (run.user_deck.empty()) return "";
@@ -528,6 +541,14 @@ std::string markdown_summary(const std::vector<CaseResult>& results, const RunCo
   m << "# railvv bench\n\n" << count(results, Status::pass) << " passed, "
     << count(results, Status::fail) << " failed, " << count(results, Status::error)
     << " errors, of " << results.size() << " cases.\n\n";
+  if (run.system_under_test) {
+    const harness::SystemUnderTest& s = *run.system_under_test;
+    m << "System under test: " << md_escape(s.code) << " " << md_escape(s.version) << ", run by " << md_escape(s.run_by)
+      << " (results " << md_escape(s.folder.string()) << ")" << (s.notes.empty() ? "" : ". " + md_escape(s.notes))
+      << ". Not applicable to external results (not run, not failed): ";
+    for (std::size_t i = 0; i < run.not_applicable.size(); ++i) m << (i ? ", " : "") << md_escape(run.not_applicable[i]);
+    m << (run.not_applicable.empty() ? "none" : "") << ".\n\n";
+  }
   if (!run.user_deck.empty()) {
     m << "Configuration: " << md_escape(run.user_deck.string()) << "; cases marked \"paper configuration only\" ran on "
       << "the paper's decks.\n\n";
@@ -608,7 +629,7 @@ std::string html_index(const std::vector<CaseResult>& results, const RunContext&
     << count(results, Status::error) << " errors; " << check_count(results, Status::pass) << " of "
     << check_count(results, Status::pass) + check_count(results, Status::fail) + check_count(results, Status::error)
     << " checks pass. Run in " << harness::format_number(run.duration_s, 3) << " s.</p>\n"
-    << user_deck_line(results, run) << "<nav><a href=\"#failing\">failing checks</a>"
+    << system_under_test_html(run) << user_deck_line(results, run) << "<nav><a href=\"#failing\">failing checks</a>"
     << (run.regression ? "<a href=\"#regressions\">regressions</a>" : "")
     << "<a href=\"#claims\">the paper's claims</a><a href=\"#checks\">every check</a><a href=\"#cases\">cases</a></nav>\n";
   write_kind_summary(h, results);
@@ -637,6 +658,12 @@ void write_report(const std::vector<CaseResult>& results, const RunContext& run,
   all["failed"] = count(results, Status::fail);
   all["errors"] = count(results, Status::error);
   all["runs"] = {{"computed", run.runs_computed}, {"shared", run.runs_shared}};
+  if (run.system_under_test) {
+    const harness::SystemUnderTest& s = *run.system_under_test;
+    all["system_under_test"] = {{"code", s.code}, {"version", s.version}, {"run_by", s.run_by}, {"notes", s.notes},
+                                {"results", s.folder.string()}};
+    all["not_applicable_to_external_results"] = run.not_applicable;
+  }
   all["cases"] = nlohmann::json::array();
   for (const auto& r : results) {
     const nlohmann::json j = to_json(r);

@@ -24,6 +24,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/case_result.hpp"
+#include "bench/external_results.hpp"
 #include "reports/regression.hpp"
 
 namespace railvv::reports {
@@ -35,6 +36,10 @@ struct RunContext {
   std::optional<RegressionComparison> regression;  // the comparison with a baseline, when given
   std::filesystem::path user_deck;                 // bench --deck USER.toml, when given
   std::size_t runs_computed = 0, runs_shared = 0;  // the bench's memo of runs (bench/run_memo.hpp)
+  // bench --results: the external code judged (its manifest) and the selected cases that take no
+  // external results (docs/external-results.md#not-applicable)
+  std::optional<harness::SystemUnderTest> system_under_test;
+  std::vector<std::string> not_applicable;
 };
 
 nlohmann::json to_json(const harness::CaseResult& result);

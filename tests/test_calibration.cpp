@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(reads_receptance_with_positions_and_defaults) {
   BOOST_TEST(d.series.size() == 2u);
   BOOST_TEST(d.size() == 3u);
   BOOST_TEST((d.series[0].position == track::ReceptancePosition::mid_span));
-  BOOST_TEST((d.series[0].direction == track::ReceptanceDirection::vertical));  // default
+  BOOST_TEST((d.series[0].direction == geometry::Direction::vertical));  // default
   BOOST_TEST(d.series[0].points.size() == 2u);
   BOOST_TEST(d.series[0].has_phase());
   BOOST_TEST(d.series[1].points[0].magnitude_m_per_N == 2e-9);
@@ -225,7 +225,7 @@ BOOST_AUTO_TEST_CASE(smeared_track_matches_continuous_beam) {
   o.rail_file = test::builtin_rail_file();
   const track::RailSection s = o.load_rail_section();
   const track::Track tr(o, track::Curve{}, s);
-  const DecayRate tdr(tr, track::ReceptanceDirection::vertical, 1);
+  const DecayRate tdr(tr, geometry::Direction::vertical, 1);
   const double G = s.youngs_modulus_Pa / (2.0 * (1.0 + s.poisson_ratio));
   const verification::track_cf::Beam beam{s.youngs_modulus_Pa * s.second_moment_vertical_m4,
                                           s.shear_coefficient_vertical * G * s.area_m2,
@@ -291,6 +291,11 @@ BOOST_AUTO_TEST_CASE(defaults_and_choices) {
   BOOST_TEST(c.global_max_evaluations == 50);
   BOOST_TEST((c.local == LocalAlgorithm::sbplx));
   BOOST_TEST(c.x_tolerance == 1e-3);
+  // Every name of the one table of local algorithms reads, the consistent reading's too.
+  for (const auto& [algorithm, name] : kLocalAlgorithmNames) {
+    const auto d = deck::Deck::parse(std::string("[calibration.local]\nalgorithm = \"") + name + "\"\n", "local.toml");
+    BOOST_TEST((deck::read_calibration(d.root(), track::TrackOptions{}).local == algorithm), name);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(errors_name_file_line_and_key) {
@@ -384,7 +389,7 @@ BOOST_AUTO_TEST_CASE(fits_decay_rates) {
   // Decay-rate data alone (vertical, 200-2000 Hz, where the pad stiffness sets the decay).
   ModelInputs truth = table1_inputs();
   const track::Track model(truth.track, truth.curve, truth.section);
-  const DecayRate tdr(model, track::ReceptanceDirection::vertical);
+  const DecayRate tdr(model, geometry::Direction::vertical);
   std::string csv = "f_Hz,decay_dB_per_m,direction\n";
   for (double f : track::log_frequencies(200.0, 2000.0, 8))
     csv += std::to_string(f) + "," + std::to_string(tdr.at(f)) + ",vertical\n";
@@ -411,6 +416,27 @@ BOOST_AUTO_TEST_CASE(bad_options_are_rejected) {
   BOOST_CHECK_THROW(calibrate_track(obj, o), std::invalid_argument);
   o.parameters = {{TrackParameter::pad_stiffness, 0.0, 3e9}};
   BOOST_CHECK_THROW(calibrate_track(obj, o), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(no_stage_leaves_the_start_analysed) {
+  ModelInputs truth = table1_inputs();
+  calibration_cases::SyntheticSpec spec;
+  spec.frequencies_Hz = {100.0, 200.0, 400.0};
+  ModelInputs start = truth;
+  start.track.pad_stiffness_N_per_m *= 1.5;
+  const TrackObjective obj({calibration_cases::synthetic_receptance(truth, spec), std::nullopt}, start, {});
+  CalibrationOptions o;
+  o.global = GlobalAlgorithm::none;
+  o.local = LocalAlgorithm::none;
+  o.parameters = {{TrackParameter::pad_stiffness, 1e8, 1e11}};
+  const CalibrationResult r = calibrate_track(obj, o);
+  BOOST_TEST(r.history.empty());
+  BOOST_TEST(r.global_evaluations + r.local_evaluations == 0);
+  // The start, through ln p and back.
+  BOOST_TEST(r.fitted.pad_stiffness_N_per_m == start.track.pad_stiffness_N_per_m, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(r.misfit == r.start_misfit);
+  BOOST_TEST(r.misfit > 0.0);  // the start is off the truth: nothing moved it
+  BOOST_TEST(contains(r.summary(), "no global stage, no local stage"), r.summary());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

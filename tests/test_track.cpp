@@ -247,7 +247,7 @@ BOOST_AUTO_TEST_CASE(residual_flexibility_converges_the_point_receptance) {
     o.residual_flexibility = residual;
     const Track t(o, Curve{}, uic60());
     ReceptanceOptions r;
-    const auto s = receptance_setup(t, r, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
+    const auto s = receptance_setup(t, r, ReceptancePosition::mid_span, geometry::Direction::vertical);
     return CoupledReceptance(t, s.loads, {s.probe}).solve(f)[0];
   };
   for (double f : {0.0, 300.0, 1000.0}) {
@@ -261,10 +261,10 @@ BOOST_AUTO_TEST_CASE(residual_flexibility_converges_the_point_receptance) {
 BOOST_AUTO_TEST_CASE(both_rails_in_phase_on_tangent_track_are_symmetric) {
   const Track t(small_options(10, 3000.0), Curve{}, uic60());
   ReceptanceOptions r;
-  r.response = ReceptanceResponse::cross_rail;
-  const auto cross = receptance_setup(t, r, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
-  r.response = ReceptanceResponse::point;
-  const auto point = receptance_setup(t, r, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
+  r.response = RailReceptanceResponse::cross_rail;
+  const auto cross = receptance_setup(t, r, ReceptancePosition::mid_span, geometry::Direction::vertical);
+  r.response = RailReceptanceResponse::point;
+  const auto point = receptance_setup(t, r, ReceptancePosition::mid_span, geometry::Direction::vertical);
   const CoupledReceptance a(t, cross.loads, {cross.probe}), b(t, point.loads, {point.probe});
   for (double f : {10.0, 250.0, 900.0}) {
     BOOST_TEST(std::abs(a.solve(f)[0] - b.solve(f)[0]) < 1e-12 * std::abs(b.solve(f)[0]));
@@ -376,7 +376,7 @@ BOOST_AUTO_TEST_CASE(per_sleeper_softens_the_track_as_the_periodic_beam_on_halve
   const double w = 2.0 * std::numbers::pi * 1.0;
   auto alpha = [&](const TrackOptions& o) {
     const Track t(o, Curve{}, uic60());
-    const auto s = receptance_setup(t, ReceptanceOptions{}, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
+    const auto s = receptance_setup(t, ReceptanceOptions{}, ReceptancePosition::mid_span, geometry::Direction::vertical);
     return std::abs(CoupledReceptance(t, s.loads, {s.probe}).solve(1.0)[0]);
   };
   TrackOptions seat = small_options(20, 3000.0), sleeper = seat, halved = seat;
@@ -463,7 +463,7 @@ BOOST_AUTO_TEST_CASE(ring_of_supports_equals_the_modal_ring_model) {
   const cf::Beam b = uic60_vertical();
   for (auto position : {ReceptancePosition::over_sleeper, ReceptancePosition::mid_span}) {
     ReceptanceOptions r;
-    const auto s = receptance_setup(t, r, position, ReceptanceDirection::vertical);
+    const auto s = receptance_setup(t, r, position, geometry::Direction::vertical);
     const CoupledReceptance model(t, s.loads, {s.probe});
     for (double f : {100.0, 500.0, 1170.0, 1500.0}) {
       const double w = 2.0 * std::numbers::pi * f;

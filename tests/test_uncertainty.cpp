@@ -331,11 +331,11 @@ BOOST_AUTO_TEST_CASE(miss_in_tolerances) {
   BOOST_TEST(yes_no.miss(0.0) == 1.0);
 }
 
-BOOST_DATA_TEST_CASE(finds_the_reading_that_meets_every_claim, boost::unit_test::data::make({"LN_BOBYQA", "LN_COBYLA"}), algorithm) {
+BOOST_DATA_TEST_CASE(finds_the_reading_that_meets_every_claim, boost::unit_test::data::make({"LN_BOBYQA", "LN_COBYLA", "LN_SBPLX"}), algorithm) {
   uncertainty::ConsistentReadingOptions o;
   o.lhs_points = 8;
   o.local_evaluations = 60;
-  o.local_algorithm = algorithm;
+  o.local_algorithm = parsing::value_named(calibration::kLocalAlgorithmNames, algorithm).value();
   Model model;
   const auto r = uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal);
   // The nominal values are recorded, not recomputed: a = 3 misses by 2 / 0.05 - 1 = 39, b = 0.5 by 5.
@@ -379,7 +379,7 @@ BOOST_DATA_TEST_CASE(finds_the_reading_that_meets_every_claim, boost::unit_test:
 BOOST_AUTO_TEST_CASE(unmeasured_claims_and_the_hypercube_alone) {
   uncertainty::ConsistentReadingOptions o;
   o.lhs_points = 40;
-  o.local_algorithm = "none";
+  o.local_algorithm = calibration::LocalAlgorithm::none;
   Model model;
   const auto r = uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal);
   BOOST_TEST(r.evaluations.size() == 41u);
@@ -403,10 +403,6 @@ BOOST_AUTO_TEST_CASE(unmeasured_claims_and_the_hypercube_alone) {
 BOOST_AUTO_TEST_CASE(bad_options_and_a_failing_evaluator) {
   Model model;
   uncertainty::ConsistentReadingOptions o;
-  o.local_algorithm = "GN_DIRECT";
-  BOOST_CHECK_EXCEPTION(uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal),
-                        std::invalid_argument, [](const std::exception& e) { return contains(e.what(), "local_algorithm 'GN_DIRECT'"); });
-  o = {};
   o.initial_step = 0.0;
   BOOST_CHECK_EXCEPTION(uncertainty::search_consistent_reading(kFactors, kClaims, o, std::ref(model), kNominal),
                         std::invalid_argument, [](const std::exception& e) { return contains(e.what(), "initial_step"); });
@@ -482,6 +478,10 @@ BOOST_AUTO_TEST_CASE(bad_input) {
   std::tie(rc, err) = run_railvv("consistent-reading" + out + " --initial-step 0");
   BOOST_TEST(rc == 3);
   BOOST_TEST(contains(err, "initial_step"));
+  std::tie(rc, err) = run_railvv("consistent-reading" + out + " --local-algorithm GN_DIRECT");
+  BOOST_TEST(rc == 3);
+  BOOST_TEST(contains(err, "--local-algorithm"));
+  BOOST_TEST(contains(err, "LN_COBYLA"));  // the valid names, from the one table
   // bench --consistent-reading on a folder without a record: refused before any case runs.
   std::tie(rc, err) = run_railvv("bench --only 'verification/contact/hertz' --no-figures --report " +
                                  (test::scratch_dir(kModule) / "report").string() + " --consistent-reading " +

@@ -341,7 +341,7 @@ BOOST_AUTO_TEST_CASE(steady_curve_frame_motion) {
 
 BOOST_AUTO_TEST_CASE(surface_table_interpolates_the_sampler) {
   const auto& ws = coarse_model();
-  const auto table = ws.surface_table(+1);
+  const auto table = ws.surface_table(geometry::Side::outer);
   Eigen::Matrix3Xd phi(3, ws.mode_count()), L_phi(3, ws.mode_count());
   table.evaluate(0.75, phi, L_phi);
   const auto p = ws.sampler().at_meridian(0.75, ws.section().outer_radius_at(0.75), std::numbers::pi);
@@ -350,7 +350,7 @@ BOOST_AUTO_TEST_CASE(surface_table_interpolates_the_sampler) {
   BOOST_CHECK_THROW(table.evaluate(0.9, phi, L_phi), std::out_of_range);
   BOOST_TEST(table.y_from() == 0.680, boost::test_tools::tolerance(2e-4));  // flange back
   BOOST_TEST(table.y_to() == 0.815, boost::test_tools::tolerance(2e-4));    // field-side rim face
-  const auto inner = ws.surface_table(-1);
+  const auto inner = ws.surface_table(geometry::Side::inner);
   BOOST_TEST(inner.y_from() == -0.815, boost::test_tools::tolerance(2e-4));
 }
 

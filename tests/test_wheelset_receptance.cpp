@@ -106,7 +106,7 @@ BOOST_AUTO_TEST_SUITE(receptance_curve)
 BOOST_AUTO_TEST_CASE(rows_labels_and_reciprocity_at_rest) {
   const WheelsetModel& ws = coarse_model();
   WheelsetReceptanceOptions o;
-  o.direction = ReceptanceAxis::both;
+  o.direction = geometry::Direction::both;
   o.cross_direction = true;
   o.f_min_Hz = 50.0;
   o.f_max_Hz = 1500.0;
@@ -135,7 +135,7 @@ BOOST_AUTO_TEST_CASE(cross_wheel_and_off_tread_errors) {
   const WheelsetModel& ws = coarse_model();
   WheelsetReceptanceOptions o;
   o.response = WheelReceptanceResponse::cross_wheel;
-  o.side = -1;
+  o.side = geometry::Side::inner;
   o.points = 3;
   const auto rows = wheelset_receptance_curve(ws, ModalDynamics::of(ws, FrameMotion{}), o);
   BOOST_TEST(rows.front().position == "inner_tread");
@@ -162,7 +162,7 @@ BOOST_AUTO_TEST_CASE(low_frequency_limit_is_the_rigid_body_plus_the_static_flexi
   const WheelsetModel& ws = coarse_model();
   const ModalBasis& b = ws.basis();
   verification::DirectHarmonicSolve direct(b.mesh, b.material, b.highest_harmonic, 0.0);
-  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const TreadPoint p = tread_point(ws, geometry::Side::outer, 0.0);
   const auto e = ws.section().integrals(b.material.density_kg_per_m3);
   const Eigen::Vector3d u = spatial_point(p.y_m, p.r_m, std::numbers::pi), c(0.0, e.centre_y_m, 0.0);
   const Eigen::Vector3d J(e.diametral_inertia_kg_m2, e.axial_inertia_kg_m2, e.diametral_inertia_kg_m2);
@@ -194,7 +194,7 @@ BOOST_AUTO_TEST_CASE(split_damping_and_the_complex_factorisation_give_one_soluti
   using Route = verification::DirectHarmonicSolve::Route;
   verification::DirectHarmonicSolve split(b.mesh, b.material, b.highest_harmonic, beta);
   verification::DirectHarmonicSolve complex(b.mesh, b.material, b.highest_harmonic, beta, Route::complex_factorisation);
-  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const TreadPoint p = tread_point(ws, geometry::Side::outer, 0.0);
   const std::vector<verification::MeridianForce> forces = {{p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitZ()},
                                                            {p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitY()}};
   auto agree = [](const Eigen::MatrixXcd& a, const Eigen::MatrixXcd& c) {
@@ -216,7 +216,7 @@ BOOST_AUTO_TEST_CASE(static_flexibility_holds_more_than_the_kept_modes) {
   const WheelsetModel& ws = coarse_model();
   const ModalBasis& b = ws.basis();
   const verification::DirectHarmonicSolve direct(b.mesh, b.material, b.highest_harmonic, 0.0);
-  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const TreadPoint p = tread_point(ws, geometry::Side::outer, 0.0);
   const std::vector<verification::MeridianForce> forces = {{p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitZ()},
                                                            {p.y_m, p.r_m, std::numbers::pi, Eigen::Vector3d::UnitY()}};
   const Eigen::MatrixXd G = direct.elastic_static_flexibility(forces, forces);
@@ -264,7 +264,7 @@ BOOST_AUTO_TEST_CASE(hertz_mean_of_polynomials_against_the_closed_forms) {
 
 BOOST_AUTO_TEST_CASE(contact_modes_over_the_ellipse_of_a_real_wheel) {
   const WheelsetModel& ws = coarse_model();
-  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const TreadPoint p = tread_point(ws, geometry::Side::outer, 0.0);
   const PointModes point = contact_modes(ws.sampler(), ws.section(), p.y_m, std::numbers::pi, nullptr);
   BOOST_TEST((point.phi - ws.sampler().at_meridian(p.y_m, p.r_m, std::numbers::pi).phi).norm() == 0.0);
   const ContactPatch none{0.0, 0.0}, e{0.0065, 0.0045};
@@ -364,9 +364,9 @@ points = 50
 )", "r.toml");
   BOOST_TEST((deck::read_receptance_structure(d.root()) == deck::ReceptanceStructure::wheelset));
   const deck::WheelsetReceptanceRequest r = deck::read_wheelset_receptance(d.root());
-  BOOST_TEST(r.options.side == -1);
+  BOOST_TEST((r.options.side == geometry::Side::inner));
   BOOST_TEST(r.options.contact_y_m == -0.005);
-  BOOST_TEST((r.options.direction == ReceptanceAxis::both));
+  BOOST_TEST((r.options.direction == geometry::Direction::both));
   BOOST_TEST((r.options.response == WheelReceptanceResponse::cross_wheel));
   BOOST_TEST(r.options.cross_direction);
   BOOST_TEST(r.at_speed);
@@ -376,8 +376,8 @@ points = 50
   // Defaults: outer tread, vertical, point, at rest.
   const deck::Deck e = deck::Deck::parse("[receptance]\nstructure = \"wheelset\"\n", "e.toml");
   const deck::WheelsetReceptanceRequest q = deck::read_wheelset_receptance(e.root());
-  BOOST_TEST(q.options.side == 1);
-  BOOST_TEST((q.options.direction == ReceptanceAxis::vertical));
+  BOOST_TEST((q.options.side == geometry::Side::outer));
+  BOOST_TEST((q.options.direction == geometry::Direction::vertical));
   BOOST_TEST(!q.at_speed);
   BOOST_TEST((deck::read_receptance_structure(deck::Deck::parse("", "t.toml").root()) == deck::ReceptanceStructure::track));
 }

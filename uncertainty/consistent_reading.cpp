@@ -37,9 +37,6 @@ const char* to_string(ReadingEvaluation::Stage stage) {
 void ConsistentReadingOptions::validate() const {
   const auto fail = [](const std::string& what) { throw std::invalid_argument("consistent reading: " + what); };
   if (lhs_points < 1) fail("lhs_points " + std::to_string(lhs_points) + ": expected at least 1");
-  if (local_algorithm != "LN_BOBYQA" && local_algorithm != "LN_COBYLA" && local_algorithm != "none") {
-    fail("local_algorithm '" + local_algorithm + "': expected LN_BOBYQA, LN_COBYLA or none");
-  }
   if (local_evaluations < 0) fail("local_evaluations " + std::to_string(local_evaluations) + ": expected 0 or more");
   if (!(initial_step > 0.0 && initial_step <= 1.0)) fail("initial_step " + std::to_string(initial_step) + ": expected (0, 1] of each range");
   if (!(x_tolerance > 0.0 && x_tolerance < 1.0)) fail("x_tolerance " + std::to_string(x_tolerance) + ": expected (0, 1) of each range");
@@ -50,7 +47,7 @@ std::string ConsistentReadingOptions::summary() const {
   std::ostringstream s;
   s << "  lhs_points        " << lhs_points << "  (the first stage's Latin hypercube over every input)\n"
     << "  seed              " << seed << "  (of the hypercube)\n"
-    << "  local_algorithm   " << local_algorithm << "  (NLopt, derivative-free, bound-constrained, over the ranges)\n"
+    << "  local_algorithm   " << calibration::nlopt_name(local_algorithm) << "  (NLopt, derivative-free, bound-constrained, over the ranges)\n"
     << "  local_evaluations " << local_evaluations << "  (at most, in the local stage)\n"
     << "  initial_step      " << initial_step << "  (of each range)\n"
     << "  x_tolerance       " << x_tolerance << "  (of each range)\n"
@@ -127,8 +124,8 @@ ConsistentReading search_consistent_reading(const std::vector<Factor>& factors, 
     if (factors[k].range) free.push_back(k);
   }
   const deck::Overrides fixed_point = r.evaluations[best_lhs].point;
-  if (o.local_algorithm == "none" || o.local_evaluations == 0) {
-    r.local_result = "not run (local_algorithm " + o.local_algorithm + ", local_evaluations " + std::to_string(o.local_evaluations) + ")";
+  if (o.local_algorithm == calibration::LocalAlgorithm::none || o.local_evaluations == 0) {
+    r.local_result = "not run (local_algorithm " + std::string(calibration::nlopt_name(o.local_algorithm)) + ", local_evaluations " + std::to_string(o.local_evaluations) + ")";
   } else if (free.empty()) {
     r.local_result = "not run (no input with a range)";
   } else if (r.evaluations[best_lhs].objective == 0.0) {
@@ -152,7 +149,7 @@ ConsistentReading search_consistent_reading(const std::vector<Factor>& factors, 
       const double v = std::get<double>(override_of(fixed_point, factors[k].key).value);
       x0.push_back(std::clamp((v - range.lo) / (range.hi - range.lo), 0.0, 1.0));
     }
-    nlopt::opt opt(o.local_algorithm == "LN_BOBYQA" ? nlopt::LN_BOBYQA : nlopt::LN_COBYLA, static_cast<unsigned>(free.size()));
+    nlopt::opt opt(calibration::nlopt_algorithm(o.local_algorithm), static_cast<unsigned>(free.size()));
     opt.set_lower_bounds(std::vector<double>(free.size(), 0.0));
     opt.set_upper_bounds(std::vector<double>(free.size(), 1.0));
     opt.set_maxeval(o.local_evaluations);

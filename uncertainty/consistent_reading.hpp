@@ -16,7 +16,8 @@
 //          max_frequency_Hz, amplitude) are too many to enumerate (2 x 2 x 2 x 2 x 3 x 4 x 2 = 384
 //          combinations, each an evaluation of every claim), so they are fixed at the best point
 //          of the hypercube, which visits each reading of each in equal shares;
-//   local  NLopt's derivative-free bound-constrained local search (LN_BOBYQA or LN_COBYLA) over
+//   local  NLopt's derivative-free bound-constrained local search (LN_BOBYQA by default;
+//          model/calibration/nlopt_algorithm.hpp names the others) over
 //          the ranges (flat depth, bay position, friction), each scaled onto [0, 1], from the
 //          hypercube's best point, at most `local_evaluations` evaluations.
 // The answer is the best point of both stages. A claim the evaluator could not measure at a
@@ -31,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "model/calibration/nlopt_algorithm.hpp"
 #include "model/deck/deck.hpp"
 #include "uncertainty/design.hpp"
 
@@ -66,7 +68,7 @@ using ClaimEvaluator = std::function<std::vector<ClaimValue>(const deck::Overrid
 struct ConsistentReadingOptions {
   int lhs_points = 16;                       // the first stage's Latin hypercube
   std::uint64_t seed = 1;                    // of the hypercube
-  std::string local_algorithm = "LN_BOBYQA";  // or "LN_COBYLA"; "none": the hypercube alone
+  calibration::LocalAlgorithm local_algorithm = calibration::LocalAlgorithm::bobyqa;  // none: the hypercube alone
   int local_evaluations = 24;                // the most the local stage may spend
   double initial_step = 0.25;                // of each range: the local stage's first step
   double x_tolerance = 0.01;                 // of each range: the local stage stops below it

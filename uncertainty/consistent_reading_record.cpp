@@ -93,7 +93,7 @@ std::vector<std::string> consistent_reading_summary(const ConsistentReading& r) 
               std::to_string(met_of(r, b, false)) + " of the " + std::to_string(total - failing) + " that pass there); " +
               std::to_string(n.met()) + " of " + std::to_string(total) + " at the nominal reading.");
   s.push_back("Search: " + std::to_string(r.evaluations.size() - 1) + " evaluations (" + std::to_string(lhs) + " Latin hypercube, seed " +
-              std::to_string(r.options.seed) + "; " + std::to_string(local) + " " + r.options.local_algorithm + ", " + r.local_result +
+              std::to_string(r.options.seed) + "; " + std::to_string(local) + " " + calibration::nlopt_name(r.options.local_algorithm) + ", " + r.local_result +
               "), " + harness::format_number(r.wall_s, 4) + " s wall.");
   return s;
 }
@@ -101,7 +101,7 @@ std::vector<std::string> consistent_reading_summary(const ConsistentReading& r) 
 void write_consistent_reading(const ConsistentReading& r, const std::filesystem::path& dir, const json& extra) {
   json j = extra;
   const ConsistentReadingOptions& o = r.options;
-  j["options"] = {{"lhs_points", o.lhs_points}, {"seed", o.seed}, {"local_algorithm", o.local_algorithm},
+  j["options"] = {{"lhs_points", o.lhs_points}, {"seed", o.seed}, {"local_algorithm", calibration::nlopt_name(o.local_algorithm)},
                   {"local_evaluations", o.local_evaluations}, {"initial_step", o.initial_step}, {"x_tolerance", o.x_tolerance},
                   {"unmeasured_miss", o.unmeasured_miss}};
   json factors = json::array();

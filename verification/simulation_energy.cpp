@@ -152,11 +152,11 @@ double table_geometry_energy_J(const simulation::Evaluation& before, const simul
 }
 
 ContactPointMotion::ContactPointMotion(const simulation::CoupledModel& model)
-    : model_(model), surface_{model.wheelset().surface_table(+1), model.wheelset().surface_table(-1)} {}
+    : model_(model), surface_{model.wheelset().surface_table(geometry::Side::outer), model.wheelset().surface_table(geometry::Side::inner)} {}
 
-Eigen::Vector3d ContactPointMotion::relative_m(int j, const contact::ContactPoint& p, const Eigen::VectorXd& q,
+Eigen::Vector3d ContactPointMotion::relative_m(geometry::Side w, const contact::ContactPoint& p, const Eigen::VectorXd& q,
                                                const track::TrackState& track, double t_s) const {
-  const geometry::Side w = static_cast<geometry::Side>(j);
+  const int j = geometry::index(w);
   const double sigma = geometry::side_sign(w);
   const int n = model_.wheelset_modes();
   Eigen::Matrix3Xd phi(3, n), L_phi(3, n);
@@ -175,14 +175,14 @@ double ContactPointMotion::energy_J(const simulation::CoupledState& before, cons
   for (int k = 0; k < 2; ++k) mid.q[k] = 0.5 * (before.track.q[k] + after.track.q[k]);
   const double t = 0.5 * (before.t_s + after.t_s);
   double source = 0.0;
-  for (int j = 0; j < 2; ++j) {
-    const geometry::Side w = static_cast<geometry::Side>(j);
+  for (geometry::Side w : geometry::kSides) {
+    const int j = geometry::index(w);
     for (int i = 0; i < contact::kMaxContactPoints; ++i) {
       if (!eb.wheels[j].forces.points[i].in_contact || !ea.wheels[j].forces.points[i].in_contact) continue;
       const contact::ContactPoint& pb = eb.wheels[j].geometry.points[i];
       const contact::ContactPoint& pa = ea.wheels[j].geometry.points[i];
       const Eigen::Vector3d n = contact::normal_into_rail(w, 0.5 * (pa.gamma_rad + pb.gamma_rad));
-      const double slide = n.dot(relative_m(j, pa, q, mid, t) - relative_m(j, pb, q, mid, t));
+      const double slide = n.dot(relative_m(w, pa, q, mid, t) - relative_m(w, pb, q, mid, t));
       source += 0.5 * (eb.wheels[j].forces.points[i].normal_N + ea.wheels[j].forces.points[i].normal_N) * slide;
     }
   }

@@ -86,7 +86,7 @@ class ContactPointMotion {
                   const simulation::CoupledState& after, const simulation::Evaluation& eval_after) const;
 
  private:
-  Eigen::Vector3d relative_m(int wheel, const contact::ContactPoint& p, const Eigen::VectorXd& q,
+  Eigen::Vector3d relative_m(geometry::Side wheel, const contact::ContactPoint& p, const Eigen::VectorXd& q,
                              const track::TrackState& track, double t_s) const;
   const simulation::CoupledModel& model_;
   std::array<wheelset::SurfaceModeTable, 2> surface_;

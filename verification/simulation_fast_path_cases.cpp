@@ -42,6 +42,7 @@ PairOfRuns run_both(const harness::CaseContext& ctx, const std::string& deck_nam
   fast_options.integrator = simulation::Integrator::fast;
   ref_options.time_step_s = 0.25 * simulation::default_time_step_s(model);
   fast_options.time_step_s = h_fast;
+  fast_options.phase_timing = true;  // the split in the case's notes
   ref_options.output_step_s = fast_options.output_step_s = output_step;
   PairOfRuns r;
   r.reference = simulation::simulate(model, ss.state, ref_options,

@@ -54,7 +54,7 @@ LinearContactCoupling::LinearContactCoupling(const simulation::CoupledModel& mod
     const wheelset::PointModes seat = model.wheelset().sampler().axle_box(sigma * s.wheelset.axle_box_y_m);
     K.noalias() += seat.phi.transpose() * k.asDiagonal() * seat.phi;
     C.noalias() += seat.phi.transpose() * c.asDiagonal() * seat.phi;
-    const wheelset::SurfaceModeTable surface = model.wheelset().surface_table(static_cast<int>(sigma));
+    const wheelset::SurfaceModeTable surface = model.wheelset().surface_table(w);
     const simulation::WheelRail& wr = steady.wheels[j];
     const double x = model.rail_position_m(w, t_s);
     for (int a = 0; a < P; ++a) {

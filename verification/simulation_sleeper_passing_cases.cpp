@@ -154,7 +154,8 @@ std::function<cd(double, double)> model_track_receptance(const track::TrackOptio
 // under 1 % at V / d (k + i w c against M w^2 / 2: 0.6 % and 10 % in quadrature).
 std::function<cd(double)> wheel_dynamic_stiffness(const wheelset::WheelsetModel& ws, const simulation::Scenario& s, double contact_y_m) {
   const simulation::PrimarySuspension ps = s.suspension;
-  const wheelset::TreadPoint outer = wheelset::tread_point(ws, +1, contact_y_m), inner = wheelset::tread_point(ws, -1, contact_y_m);
+  const wheelset::TreadPoint outer = wheelset::tread_point(ws, geometry::Side::outer, contact_y_m),
+                            inner = wheelset::tread_point(ws, geometry::Side::inner, contact_y_m);
   const Eigen::Vector3d up(0.0, 0.0, 1.0);
   const Eigen::RowVectorXd probe = wheelset::tread_projection(ws, outer, up);
   const Eigen::MatrixXd load = (probe + wheelset::tread_projection(ws, inner, up)).transpose();
@@ -174,7 +175,8 @@ std::function<cd(double)> wheel_dynamic_stiffness(const wheelset::WheelsetModel&
 std::function<Eigen::Matrix2cd(double)> wheel_dynamic_stiffness_2x2(const wheelset::WheelsetModel& ws, const simulation::Scenario& s,
                                                                     double contact_y_m) {
   const simulation::PrimarySuspension ps = s.suspension;
-  const wheelset::TreadPoint outer = wheelset::tread_point(ws, +1, contact_y_m), inner = wheelset::tread_point(ws, -1, contact_y_m);
+  const wheelset::TreadPoint outer = wheelset::tread_point(ws, geometry::Side::outer, contact_y_m),
+                            inner = wheelset::tread_point(ws, geometry::Side::inner, contact_y_m);
   const Eigen::Vector3d up(0.0, 0.0, 1.0), side(0.0, 1.0, 0.0);
   Eigen::MatrixXd probe(2, ws.mode_count()), load(ws.mode_count(), 2);
   probe.row(0) = wheelset::tread_projection(ws, outer, up);

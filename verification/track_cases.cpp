@@ -1,7 +1,9 @@
 // The verification cases of the cyclic track (ids verification/track/...): dispersion and
 // orthonormality of the free rail, pinned-pinned frequency, continuous-support limit, static
 // deflection, P2 resonance, modal truncation, sleeper-passing frequency. References and tolerances:
-// references/verification/track/<name>.csv.
+// references/verification/track/<name>.csv. The frequency-domain ones (pinned-pinned to modal
+// truncation) also judge another code's receptances or the frequencies it locates on them
+// (docs/external-results.md): each declares its request and reads them through ctx.results.
 #include "bench/case.hpp"
 
 #include <algorithm>
@@ -9,10 +11,12 @@
 #include <complex>
 #include <functional>
 #include <numbers>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "model/deck/track_deck.hpp"
+#include "model/deck/track_deck_writer.hpp"
 #include "model/track/coupled_receptance.hpp"
 #include "model/track/receptance_curve.hpp"
 #include "model/track/track.hpp"
@@ -61,7 +65,7 @@ std::function<cd(double)> continuous_vertical_receptance(const ConfiguredTrack& 
 
 // The model's receptance at one position and direction, as a function of f.
 struct ModelReceptance {
-  ModelReceptance(const Track& track, ReceptancePosition pos, ReceptanceDirection dir,
+  ModelReceptance(const Track& track, ReceptancePosition pos, geometry::Direction dir,
                   ReceptanceLoading loading = ReceptanceLoading::both_rails) {
     ReceptanceOptions o;
     o.loading = loading;
@@ -87,6 +91,82 @@ harness::Figure receptance_figure(std::string name, std::string title) {
   fig.y_label = "|receptance| (m/N)";
   fig.axes = harness::Figure::Axes::log_log;
   return fig;
+}
+
+// What the frequency-domain track cases ask of another code (docs/external-results.md) and how
+// they read it: decks of the scenarios, receptances as real and imaginary parts on a grid, or the
+// frequencies the case locates on them. railvv's own tables come from the same functions.
+
+// One receptance a results file carries: both rails loaded in phase, point response.
+struct Probe {
+  ReceptancePosition position;
+  geometry::Direction direction;
+  std::string name() const { return std::string(to_string(position)) + "_" + geometry::name(direction); }
+};
+
+const std::string kBothRails =
+    "point receptance, both rails loaded in phase by equal unit forces (vertical: along +Z_T at the top of the "
+    "rail head on the rail axis; lateral: along +Y_T at the gauge point, 14 mm below the top), the displacement "
+    "of the loaded point of the outer rail along the force, time factor e^{i omega t} (docs/conventions.md#receptances)";
+
+std::string position_text(ReceptancePosition p) {
+  return p == ReceptancePosition::mid_span ? "at mid-span (x = d/2 from a sleeper)" : "over a sleeper (x = 0)";
+}
+
+// A scenario deck: `options` with every key written out, the rail section beside it.
+harness::ExportedScenario track_scenario(const std::string& deck_name, const TrackOptions& options, const std::string& what) {
+  const std::string rail = options.rail_file.filename().string();
+  return {deck_name, "# " + what + "\n" + deck::track_deck_text(options, rail), what, {{options.rail_file, rail}}};
+}
+
+harness::ResultsFile receptance_file(const std::string& name, const std::string& scenario, const harness::ResultsGrid& grid,
+                                     const std::vector<Probe>& probes) {
+  harness::ResultsFile file{name, scenario, "a row per frequency of the grid", {{"f", "Hz", "Hz", "frequency"}}, grid};
+  for (const Probe& p : probes) {
+    const std::string what = std::string(geometry::name(p.direction)) + " " + kBothRails + ", " + position_text(p.position);
+    file.columns.push_back({p.name() + "_real", "m_per_N", "m/N", "real part of the " + what});
+    file.columns.push_back({p.name() + "_imag", "m_per_N", "m/N", "imaginary part of the " + what});
+  }
+  return file;
+}
+
+// railvv's receptances on the file's requested grid.
+harness::ResultsTable model_receptance_table(const Track& track, const harness::ResultsFile& file,
+                                             const std::vector<Probe>& probes) {
+  harness::ResultsTable table;
+  const std::vector<double> f = file.grid->values();
+  table.add_column("f_Hz", f);
+  for (const Probe& p : probes) {
+    const ModelReceptance model(track, p.position, p.direction);
+    std::vector<double> re, im;
+    for (double x : f) {
+      const cd a = model(x);
+      re.push_back(a.real());
+      im.push_back(a.imag());
+    }
+    table.add_column(p.name() + "_real_m_per_N", std::move(re));
+    table.add_column(p.name() + "_imag_m_per_N", std::move(im));
+  }
+  return table;
+}
+
+std::vector<cd> receptance_of(const harness::ResultsTable& table, const Probe& p) {
+  const std::vector<double>& re = table.column(p.name() + "_real_m_per_N");
+  const std::vector<double>& im = table.column(p.name() + "_imag_m_per_N");
+  std::vector<cd> a(re.size());
+  for (std::size_t i = 0; i < a.size(); ++i) a[i] = {re[i], im[i]};
+  return a;
+}
+
+harness::ResultsTable one_row(std::initializer_list<std::pair<std::string, double>> values) {
+  harness::ResultsTable table;
+  for (const auto& [header, v] : values) table.add_column(header, {v});
+  return table;
+}
+
+// The label of the curve the case judges in its figures.
+std::string judged_label(const harness::CaseContext& ctx, const std::string& model_label) {
+  return ctx.external() ? "supplied results" : model_label;
 }
 
 // 1. Free cyclic rail.
@@ -153,6 +233,52 @@ harness::Outcome free_rail(const harness::CaseContext& ctx) {
 // peak and of the Table 1 mid-span peak (the pinned-pinned mode has nodes at the supports, so the
 // supports do not shift it); the over-sleeper anti-resonance is not that mode and is checked
 // against the infinite Timoshenko beam on periodic discrete supports (track_cf) instead.
+TrackOptions rigid_supports(TrackOptions o) {
+  o.pad_stiffness_N_per_m = 1e13;
+  o.ballast_stiffness_N_per_m = 1e13;
+  return o;
+}
+
+// The window the peaks are searched in: [0.7, 1.3] times the simply supported span's frequency.
+std::pair<double, double> pinned_pinned_window(const ConfiguredTrack& t) {
+  const double f_pp = track_cf::simply_supported_first_Hz(track_cf::vertical_beam(t.rail), t.options.sleeper_spacing_m);
+  return {0.7 * f_pp, 1.3 * f_pp};
+}
+
+harness::ResultsRequest pinned_pinned_request(const harness::CaseContext& ctx) {
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/pinned-pinned");
+  const auto [lo, hi] = pinned_pinned_window(configured);
+  const std::string window = " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "] Hz (0.7 to 1.3 times the "
+                             "simply supported span's first frequency), to 1e-6 relative or better";
+  const std::string vertical = "vertical " + kBothRails;
+  harness::ResultsRequest r;
+  r.summary = "The pinned-pinned peak of the vertical point receptance at mid-span on rigid and on the configured "
+              "supports, and the anti-resonance over a sleeper, against the simply supported Timoshenko span and the "
+              "infinite Timoshenko beam on periodic supports.";
+  r.scenarios = {track_scenario("track.toml", configured.options, "the configured track (default Table 1)"),
+                 track_scenario("track_rigid.toml", rigid_supports(configured.options),
+                                "the configured track with pads and ballast 1e13 N/m (rigid supports)")};
+  r.files = {{"track_rigid_peaks.csv", "track_rigid.toml", "one row",
+              {{"mid_span_peak", "Hz", "Hz", "frequency of the largest |receptance| of the " + vertical + ", at mid-span," + window}}},
+             {"track_peaks.csv", "track.toml", "one row",
+              {{"mid_span_peak", "Hz", "Hz", "frequency of the largest |receptance| of the " + vertical + ", at mid-span," + window},
+               {"over_sleeper_antiresonance", "Hz", "Hz",
+                "frequency of the smallest |receptance| of the " + vertical + ", over a sleeper," + window}}}};
+  return r;
+}
+
+// railvv's receptances of the pinned-pinned case (kept for its figure).
+struct PinnedPinnedModel {
+  PinnedPinnedModel(const ConfiguredTrack& t)
+      : rigid_track(rigid_supports(t.options), Curve{}, t.rail),
+        track(t.options, Curve{}, t.rail),
+        rigid_mid(rigid_track, ReceptancePosition::mid_span, geometry::Direction::vertical),
+        mid(track, ReceptancePosition::mid_span, geometry::Direction::vertical),
+        over(track, ReceptancePosition::over_sleeper, geometry::Direction::vertical) {}
+  Track rigid_track, track;
+  ModelReceptance rigid_mid, mid, over;
+};
+
 harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
   harness::Outcome out;
   const ConfiguredTrack configured = configured_track(ctx, "verification/track/pinned-pinned");
@@ -161,14 +287,6 @@ harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
   const double d = table1.sleeper_spacing_m;
   const track_cf::Beam beam = track_cf::vertical_beam(rail);
   const double f_pp = track_cf::simply_supported_first_Hz(beam, d);
-  TrackOptions rigid = table1;
-  rigid.pad_stiffness_N_per_m = 1e13;
-  rigid.ballast_stiffness_N_per_m = 1e13;
-  const Track rigid_track(rigid, Curve{}, rail);
-  const Track track(table1, Curve{}, rail);
-  const ModelReceptance rigid_mid(rigid_track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
-  const ModelReceptance mid(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
-  const ModelReceptance over(track, ReceptancePosition::over_sleeper, ReceptanceDirection::vertical);
   // The independent reference: the rail's loss factor is the model's modal damping at resonance.
   const double eta = 2.0 * table1.rail_modal_damping;
   const track_cf::Foundation support = track_cf::support_per_rail(table1);
@@ -182,15 +300,24 @@ harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
   };
   const auto periodic_mid = periodic(0.5 * d), periodic_over = periodic(0.0);
   const auto ring_over = periodic(0.0, table1.sleepers);
-  const double lo = 0.7 * f_pp, hi = 1.3 * f_pp;
+  const auto [lo, hi] = pinned_pinned_window(configured);
   auto peak = [&](const std::function<cd(double)>& a) {
     return track_cf::argmax([&](double f) { return std::abs(a(f)); }, lo, hi, 600);
   };
   auto trough = [&](const std::function<cd(double)>& a) {
     return track_cf::argmax([&](double f) { return -std::abs(a(f)); }, lo, hi, 600);
   };
-  const double f_rigid = peak(std::cref(rigid_mid));
-  const double f_mid = peak(std::cref(mid)), f_over = trough(std::cref(over));
+  std::optional<PinnedPinnedModel> model;
+  const harness::ResultTables results = ctx.results([&] {
+    model.emplace(configured);
+    return harness::ResultTables{
+        {"track_rigid_peaks.csv", one_row({{"mid_span_peak_Hz", peak(std::cref(model->rigid_mid))}})},
+        {"track_peaks.csv", one_row({{"mid_span_peak_Hz", peak(std::cref(model->mid))},
+                                     {"over_sleeper_antiresonance_Hz", trough(std::cref(model->over))}})}};
+  });
+  const double f_rigid = results.at("track_rigid_peaks.csv").value("mid_span_peak_Hz");
+  const double f_mid = results.at("track_peaks.csv").value("mid_span_peak_Hz");
+  const double f_over = results.at("track_peaks.csv").value("over_sleeper_antiresonance_Hz");
   const double f_mid_ref = peak(periodic_mid), f_over_ref = trough(periodic_over);
   out.measure("rigid_support_pinned_pinned_Hz", f_rigid, f_pp);
   out.measure("table1_mid_span_peak_Hz", f_mid, f_mid_ref);
@@ -210,45 +337,97 @@ harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
            "48 EI/d^3 = 1.4 GN/m) raises it above the span frequency. The infinite Timoshenko beam on "
            "periodic supports (Floquet receptance method, verification/track_closed_forms.hpp) puts it "
            "at the same frequency as the ring model.");
+  if (!model) return out;  // the supplied results are frequencies: no curve to draw
   auto fig = receptance_figure("pinned_pinned_receptance",
                                "Vertical point receptance, both rails loaded, Table 1 and rigid supports");
   const auto f = log_frequencies(100.0, 3000.0, 300);
-  fig.series.push_back(magnitude_series("mid-span, Table 1", f, std::cref(mid)));
-  fig.series.push_back(magnitude_series("over sleeper, Table 1", f, std::cref(over)));
+  fig.series.push_back(magnitude_series("mid-span, Table 1", f, std::cref(model->mid)));
+  fig.series.push_back(magnitude_series("over sleeper, Table 1", f, std::cref(model->over)));
   fig.series.push_back(magnitude_series("mid-span, infinite beam on periodic supports", f, periodic_mid));
   fig.series.push_back(magnitude_series("over sleeper, infinite beam on periodic supports", f, periodic_over));
-  fig.series.push_back(magnitude_series("mid-span, rigid supports", f, std::cref(rigid_mid)));
+  fig.series.push_back(magnitude_series("mid-span, rigid supports", f, std::cref(model->rigid_mid)));
   out.add_figure(std::move(fig));
   return out;
 }
 
 // 3. Continuous-support limit.
+const Probe kMidSpanVertical{ReceptancePosition::mid_span, geometry::Direction::vertical};
+
+TrackOptions continuous_limit_track(const ConfiguredTrack& t) {
+  TrackOptions o = track_cf::smeared_supports(8, t.options);
+  o.rail_modal_damping = 0.0;  // the closed form has no rail damping
+  return o;
+}
+
+harness::ResultsRequest continuous_limit_request(const harness::CaseContext& ctx) {
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/continuous-limit");
+  harness::ResultsRequest r;
+  r.summary = "The vertical point receptance at mid-span of the track with its supports smeared (8 times as many, each "
+              "with 1/8 of the values) and no rail damping, against the Timoshenko beam on the continuous two-layer "
+              "foundation, 50-1500 Hz.";
+  r.scenarios = {track_scenario("track_smeared_undamped.toml", continuous_limit_track(configured),
+                                "the configured track with 8 times the sleepers at 1/8 of the spacing, each with 1/8 of "
+                                "the pad, sleeper and ballast values, rail modal damping 0")};
+  r.files = {receptance_file("receptance.csv", "track_smeared_undamped.toml",
+                             {harness::ResultsGrid::Spacing::logarithmic, 50.0, 1500.0, 300}, {kMidSpanVertical})};
+  return r;
+}
+
 harness::Outcome continuous_limit(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  constexpr int factor = 8;
   const ConfiguredTrack configured = configured_track(ctx, "verification/track/continuous-limit");
-  TrackOptions o = track_cf::smeared_supports(factor, configured.options);
-  o.rail_modal_damping = 0.0;  // the closed form has no rail damping
-  const Track track(o, Curve{}, configured.rail);
-  const ModelReceptance model(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
+  const TrackOptions o = continuous_limit_track(configured);
+  const harness::ResultsRequest request = continuous_limit_request(ctx);
+  const harness::ResultsFile& file = request.file("receptance.csv");
+  const harness::ResultTables results = ctx.results([&] {
+    const Track track(o, Curve{}, configured.rail);
+    return harness::ResultTables{{file.name, model_receptance_table(track, file, {kMidSpanVertical})}};
+  });
+  const harness::ResultsTable& table = results.at(file.name);
+  const std::vector<double>& f = table.column("f_Hz");
+  const std::vector<cd> alpha = receptance_of(table, kMidSpanVertical);
   const auto closed = continuous_vertical_receptance(configured);
-  const auto f = log_frequencies(50.0, 1500.0, 300);
   double worst = 0.0, worst_f = 0.0;
-  for (double x : f) {
-    const double e = std::abs(model(x) - closed(x)) / std::abs(closed(x));
-    if (e > worst) worst = e, worst_f = x;
+  harness::Series judged{judged_label(ctx, "model, supports every " + std::to_string(o.sleeper_spacing_m) + " m"), {}, {}};
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (!file.grid->covers(f[i])) continue;
+    const double e = std::abs(alpha[i] - closed(f[i])) / std::abs(closed(f[i]));
+    if (e > worst) worst = e, worst_f = f[i];
+    judged.x.push_back(f[i]);
+    judged.y.push_back(std::abs(alpha[i]));
   }
   out.measure("max_rel_deviation_50_1500Hz", worst);
   out.report("frequency_of_max_deviation_Hz", worst_f, "Hz");
   out.report("smeared_support_spacing_m", o.sleeper_spacing_m, "m");
   auto fig = receptance_figure("continuous_limit", "Smeared supports vs Timoshenko beam on continuous foundation");
-  fig.series.push_back(magnitude_series("model, supports every " + std::to_string(o.sleeper_spacing_m) + " m", f, std::cref(model)));
-  fig.series.push_back(magnitude_series("closed form, continuous foundation", f, closed));
+  const std::vector<double> closed_f = judged.x;
+  fig.series.push_back(std::move(judged));
+  fig.series.push_back(magnitude_series("closed form, continuous foundation", closed_f, closed));
   out.add_figure(std::move(fig));
   return out;
 }
 
 // 4. Static deflection.
+const Probe kOverSleeperVertical{ReceptancePosition::over_sleeper, geometry::Direction::vertical};
+
+harness::ResultsRequest static_deflection_request(const harness::CaseContext& ctx) {
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/static-deflection");
+  const std::string statics = "the static (0 Hz) vertical " + kBothRails + ": real, positive";
+  harness::ResultsRequest r;
+  r.summary = "The static vertical point receptance at mid-span of the track with its supports smeared, against the "
+              "Timoshenko beam on a Winkler foundation; the configured track's, reported.";
+  r.scenarios = {track_scenario("track_smeared.toml", track_cf::smeared_supports(8, configured.options),
+                                "the configured track with 8 times the sleepers at 1/8 of the spacing, each with 1/8 of "
+                                "the pad, sleeper and ballast values"),
+                 track_scenario("track.toml", configured.options, "the configured track (default Table 1)")};
+  r.files = {{"smeared_static.csv", "track_smeared.toml", "one row",
+              {{"mid_span_static_receptance", "m_per_N", "m/N", statics + ", at mid-span"}}},
+             {"track_static.csv", "track.toml", "one row",
+              {{"mid_span_static_receptance", "m_per_N", "m/N", statics + ", at mid-span"},
+               {"over_sleeper_static_receptance", "m_per_N", "m/N", statics + ", over a sleeper"}}}};
+  return r;
+}
+
 harness::Outcome static_deflection(const harness::CaseContext& ctx) {
   harness::Outcome out;
   const ConfiguredTrack configured = configured_track(ctx, "verification/track/static-deflection");
@@ -256,40 +435,74 @@ harness::Outcome static_deflection(const harness::CaseContext& ctx) {
   const track_cf::Foundation fnd = foundation_per_metre(configured.options);
   const double s = 1.0 / (1.0 / fnd.pad_stiffness + 1.0 / fnd.ballast_stiffness);
   const double closed = track_cf::timoshenko_foundation_receptance(beam, s, 0.0, 0.0).real();
-  const Track dense(track_cf::smeared_supports(8, configured.options), Curve{}, configured.rail);
-  const double model = ModelReceptance(dense, ReceptancePosition::mid_span, ReceptanceDirection::vertical)(0.0).real();
-  out.measure("smeared_static_receptance_m_per_N", model, closed);
-  const Track track(configured.options, Curve{}, configured.rail);
-  out.report("table1_mid_span_static_m_per_N",
-             ModelReceptance(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical)(0.0).real(), "m/N");
-  out.report("table1_over_sleeper_static_m_per_N",
-             ModelReceptance(track, ReceptancePosition::over_sleeper, ReceptanceDirection::vertical)(0.0).real(), "m/N");
+  const harness::ResultTables results = ctx.results([&] {
+    auto statics = [](const Track& t, const Probe& p) { return ModelReceptance(t, p.position, p.direction)(0.0).real(); };
+    const Track dense(track_cf::smeared_supports(8, configured.options), Curve{}, configured.rail);
+    const Track track(configured.options, Curve{}, configured.rail);
+    return harness::ResultTables{
+        {"smeared_static.csv", one_row({{"mid_span_static_receptance_m_per_N", statics(dense, kMidSpanVertical)}})},
+        {"track_static.csv", one_row({{"mid_span_static_receptance_m_per_N", statics(track, kMidSpanVertical)},
+                                      {"over_sleeper_static_receptance_m_per_N", statics(track, kOverSleeperVertical)}})}};
+  });
+  const harness::ResultsTable& table1 = results.at("track_static.csv");
+  out.measure("smeared_static_receptance_m_per_N", results.at("smeared_static.csv").value("mid_span_static_receptance_m_per_N"),
+              closed);
+  out.report("table1_mid_span_static_m_per_N", table1.value("mid_span_static_receptance_m_per_N"), "m/N");
+  out.report("table1_over_sleeper_static_m_per_N", table1.value("over_sleeper_static_receptance_m_per_N"), "m/N");
   out.report("timoshenko_winkler_static_m_per_N", closed, "m/N");
   out.report("euler_bernoulli_boef_static_m_per_N",
              track_cf::euler_bernoulli_static_receptance(beam.EI, s), "m/N");
-  out.report("table1_mid_span_deflection_60kN_mm",
-             60e3 * 1e3 * ModelReceptance(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical)(0.0).real(), "mm");
+  out.report("table1_mid_span_deflection_60kN_mm", 60e3 * 1e3 * table1.value("mid_span_static_receptance_m_per_N"), "mm");
   return out;
 }
 
 // 5. P2 resonance.
+// Table 1's wheelset mass per wheel: the P2 check is of the track, the mass a parameter of it.
+constexpr double kP2WheelMass_kg = 1375.0 / 2.0;
+// The P2 peak is a local maximum below the track anti-resonance (~450 Hz), where the force
+// response rises again: search 20-150 Hz.
+constexpr double kP2From_Hz = 20.0, kP2To_Hz = 150.0;
+
+harness::ResultsRequest p2_request(const harness::CaseContext& ctx) {
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/p2-resonance");
+  const std::string p2 = "frequency in [20, 150] Hz of the largest 1/|alpha(f) - 1/(m omega^2)|, m = 687.5 kg (a rigid "
+                         "wheel on the rail, rigid contact), to 1e-6 relative or better; alpha the vertical " + kBothRails;
+  harness::ResultsRequest r;
+  r.summary = "The P2 resonance of a 687.5 kg wheel on the configured track at mid-span, against the same peak on the "
+              "Timoshenko beam on the continuous two-layer foundation; over a sleeper, reported.";
+  r.scenarios = {track_scenario("track.toml", configured.options, "the configured track (default Table 1)")};
+  r.files = {{"p2.csv", "track.toml", "one row",
+              {{"p2_mid_span", "Hz", "Hz", p2 + ", at mid-span"}, {"p2_over_sleeper", "Hz", "Hz", p2 + ", over a sleeper"}}}};
+  return r;
+}
+
+// railvv's receptances of the P2 case (kept for its figure).
+struct P2Model {
+  explicit P2Model(const ConfiguredTrack& t)
+      : track(t.options, Curve{}, t.rail),
+        mid(track, ReceptancePosition::mid_span, geometry::Direction::vertical),
+        over(track, ReceptancePosition::over_sleeper, geometry::Direction::vertical) {}
+  Track track;
+  ModelReceptance mid, over;
+};
+
 harness::Outcome p2(const harness::CaseContext& ctx) {
   harness::Outcome out;
-  // Table 1's wheelset mass per wheel: the P2 check is of the track, the mass a parameter of it.
-  constexpr double wheel_mass_kg = 1375.0 / 2.0;
   const ConfiguredTrack configured = configured_track(ctx, "verification/track/p2-resonance");
-  const Track track(configured.options, Curve{}, configured.rail);
-  const ModelReceptance mid(track, ReceptancePosition::mid_span, ReceptanceDirection::vertical);
-  const ModelReceptance over(track, ReceptancePosition::over_sleeper, ReceptanceDirection::vertical);
   const auto closed = continuous_vertical_receptance(configured);
-  // The P2 peak is a local maximum below the track anti-resonance (~450 Hz), where the force
-  // response rises again: search 20-150 Hz.
-  const double f_closed = track_cf::p2_resonance_Hz(closed, wheel_mass_kg, 20.0, 150.0);
-  const double f_mid = track_cf::p2_resonance_Hz(std::cref(mid), wheel_mass_kg, 20.0, 150.0);
-  const double f_over = track_cf::p2_resonance_Hz(std::cref(over), wheel_mass_kg, 20.0, 150.0);
-  out.measure("p2_mid_span_Hz", f_mid, f_closed);
-  out.report("p2_over_sleeper_Hz", f_over, "Hz");
+  const double f_closed = track_cf::p2_resonance_Hz(closed, kP2WheelMass_kg, kP2From_Hz, kP2To_Hz);
+  std::optional<P2Model> model;
+  const harness::ResultTables results = ctx.results([&] {
+    model.emplace(configured);
+    return harness::ResultTables{
+        {"p2.csv", one_row({{"p2_mid_span_Hz", track_cf::p2_resonance_Hz(std::cref(model->mid), kP2WheelMass_kg, kP2From_Hz, kP2To_Hz)},
+                            {"p2_over_sleeper_Hz",
+                             track_cf::p2_resonance_Hz(std::cref(model->over), kP2WheelMass_kg, kP2From_Hz, kP2To_Hz)}})}};
+  });
+  out.measure("p2_mid_span_Hz", results.at("p2.csv").value("p2_mid_span_Hz"), f_closed);
+  out.report("p2_over_sleeper_Hz", results.at("p2.csv").value("p2_over_sleeper_Hz"), "Hz");
   out.report("p2_continuous_Hz", f_closed, "Hz");
+  if (!model) return out;  // the supplied results are frequencies: no curve to draw
   harness::Figure fig;
   fig.name = "p2_force_response";
   fig.title = "Wheel (687.5 kg) on track: 1/|alpha_track - 1/(m w^2)|";
@@ -300,37 +513,78 @@ harness::Outcome p2(const harness::CaseContext& ctx) {
   auto response = [&](const std::function<cd(double)>& a) {
     return [a](double x) {
       const double w = kTwoPi * x;
-      return cd(1.0 / std::abs(a(x) - 1.0 / (wheel_mass_kg * w * w)));
+      return cd(1.0 / std::abs(a(x) - 1.0 / (kP2WheelMass_kg * w * w)));
     };
   };
-  fig.series.push_back(magnitude_series("discrete, mid-span", f, response(std::cref(mid))));
-  fig.series.push_back(magnitude_series("discrete, over sleeper", f, response(std::cref(over))));
+  fig.series.push_back(magnitude_series("discrete, mid-span", f, response(std::cref(model->mid))));
+  fig.series.push_back(magnitude_series("discrete, over sleeper", f, response(std::cref(model->over))));
   fig.series.push_back(magnitude_series("continuous closed form", f, response(closed)));
   out.add_figure(std::move(fig));
   return out;
 }
 
-// 6. Modal truncation.
+// 6. Modal truncation: the configured cut-off (default 8 kHz) against 1.5 times it (12 kHz).
+const std::vector<Probe> kTruncationProbes{{ReceptancePosition::mid_span, geometry::Direction::vertical},
+                                           {ReceptancePosition::mid_span, geometry::Direction::lateral},
+                                           {ReceptancePosition::over_sleeper, geometry::Direction::vertical},
+                                           {ReceptancePosition::over_sleeper, geometry::Direction::lateral}};
+
+// The nominal and the refined track, residual flexibility as given.
+std::pair<TrackOptions, TrackOptions> truncation_tracks(const ConfiguredTrack& t, bool residual) {
+  TrackOptions lo = t.options, hi = t.options;
+  lo.residual_flexibility = hi.residual_flexibility = residual;
+  hi.max_frequency_Hz = 1.5 * lo.max_frequency_Hz;
+  return {lo, hi};
+}
+
+harness::ResultsRequest truncation_request(const harness::CaseContext& ctx) {
+  const ConfiguredTrack configured = configured_track(ctx, "verification/track/modal-truncation");
+  const auto [lo, hi] = truncation_tracks(configured, true);
+  const harness::ResultsGrid grid{harness::ResultsGrid::Spacing::logarithmic, 10.0, 1500.0, 250};
+  harness::ResultsRequest r;
+  r.summary = "The convergence of the code's own discretisation: point receptances at mid-span and over a sleeper, "
+              "vertical and lateral, 10-1500 Hz, at its nominal and at a refined discretisation (railvv: rail modes to "
+              "1.5 times the cut-off); the largest relative change. Say in the manifest's notes how the code refined.";
+  r.scenarios = {track_scenario("track.toml", lo, "the configured track (default Table 1), residual flexibility on"),
+                 track_scenario("track_refined.toml", hi, "the same with the rail modes kept to 1.5 times the cut-off")};
+  r.files = {receptance_file("receptance.csv", "track.toml", grid, kTruncationProbes),
+             receptance_file("receptance_refined.csv", "track_refined.toml", grid, kTruncationProbes)};
+  r.files[1].grid_of = "receptance.csv";
+  return r;
+}
+
+harness::ResultTables truncation_tables(const ConfiguredTrack& configured, const harness::ResultsRequest& request,
+                                        bool residual) {
+  const auto [lo, hi] = truncation_tracks(configured, residual);
+  const Track a(lo, Curve{}, configured.rail), b(hi, Curve{}, configured.rail);
+  return {{"receptance.csv", model_receptance_table(a, request.file("receptance.csv"), kTruncationProbes)},
+          {"receptance_refined.csv", model_receptance_table(b, request.file("receptance_refined.csv"), kTruncationProbes)}};
+}
+
+// The largest |alpha - alpha_refined| / |alpha_refined| over the probes and the grid's range.
+double max_rel_change(const harness::ResultTables& t, const harness::ResultsGrid& grid) {
+  const harness::ResultsTable &a = t.at("receptance.csv"), &b = t.at("receptance_refined.csv");
+  const std::vector<double>& f = a.column("f_Hz");
+  double worst = 0.0;
+  for (const Probe& p : kTruncationProbes) {
+    const std::vector<cd> ra = receptance_of(a, p), rb = receptance_of(b, p);
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      if (grid.covers(f[i])) worst = std::max(worst, std::abs(ra[i] - rb[i]) / std::abs(rb[i]));
+    }
+  }
+  return worst;
+}
+
 harness::Outcome truncation(const harness::CaseContext& ctx) {
   harness::Outcome out;
   const ConfiguredTrack configured = configured_track(ctx, "verification/track/modal-truncation");
-  // The configured cut-off (default 8 kHz) against 1.5 times it (12 kHz).
-  auto worst_change = [&](bool residual) {
-    TrackOptions lo = configured.options, hi = configured.options;
-    lo.residual_flexibility = hi.residual_flexibility = residual;
-    hi.max_frequency_Hz = 1.5 * lo.max_frequency_Hz;
-    const Track a(lo, Curve{}, configured.rail), b(hi, Curve{}, configured.rail);
-    const auto f = log_frequencies(10.0, 1500.0, 250);
-    double worst = 0.0;
-    for (auto pos : {ReceptancePosition::mid_span, ReceptancePosition::over_sleeper})
-      for (auto dir : {ReceptanceDirection::vertical, ReceptanceDirection::lateral}) {
-        const ModelReceptance ra(a, pos, dir), rb(b, pos, dir);
-        for (double x : f) worst = std::max(worst, std::abs(ra(x) - rb(x)) / std::abs(rb(x)));
-      }
-    return worst;
-  };
-  out.measure("max_rel_change_8_to_12kHz", worst_change(true));
-  out.report("max_rel_change_without_residual_flexibility", worst_change(false), "-");
+  const harness::ResultsRequest request = truncation_request(ctx);
+  const harness::ResultsGrid& grid = *request.file("receptance.csv").grid;
+  const harness::ResultTables results = ctx.results([&] { return truncation_tables(configured, request, true); });
+  out.measure("max_rel_change_8_to_12kHz", max_rel_change(results, grid));
+  if (ctx.external()) return out;  // the other quantities are railvv's model's
+  out.report("max_rel_change_without_residual_flexibility",
+             max_rel_change(truncation_tables(configured, request, false), grid), "-");
   out.note("The default model adds the quasi-static (and omega^2) flexibility of the modes above the "
            "cut-off; without it the point receptance of the Timoshenko rail converges only as 1/k_max.");
   return out;
@@ -400,11 +654,11 @@ harness::Outcome sleeper_passing(const harness::CaseContext& ctx) {
 harness::CaseTable track_cases() {
   return {
       {"verification/track/free-rail-modes", "Free cyclic rail: Timoshenko dispersion and mass orthonormality", true, free_rail},
-      {"verification/track/pinned-pinned", "Pinned-pinned frequency against the simply supported Timoshenko span", true, pinned_pinned},
-      {"verification/track/continuous-limit", "Smeared supports against the Timoshenko beam on a continuous foundation", true, continuous_limit},
-      {"verification/track/static-deflection", "Static deflection against the Timoshenko beam on elastic foundation", true, static_deflection},
-      {"verification/track/p2-resonance", "P2 resonance: discrete track against the continuous two-layer model", true, p2},
-      {"verification/track/modal-truncation", "Modal truncation: cut-off 8 to 12 kHz", true, truncation},
+      {"verification/track/pinned-pinned", "Pinned-pinned frequency against the simply supported Timoshenko span", true, pinned_pinned, {}, pinned_pinned_request},
+      {"verification/track/continuous-limit", "Smeared supports against the Timoshenko beam on a continuous foundation", true, continuous_limit, {}, continuous_limit_request},
+      {"verification/track/static-deflection", "Static deflection against the Timoshenko beam on elastic foundation", true, static_deflection, {}, static_deflection_request},
+      {"verification/track/p2-resonance", "P2 resonance: discrete track against the continuous two-layer model", true, p2, {}, p2_request},
+      {"verification/track/modal-truncation", "Modal truncation: cut-off 8 to 12 kHz", true, truncation, {}, truncation_request},
       {"verification/track/sleeper-passing", "Sleeper-passing frequency under a moving constant load", true, sleeper_passing},
   };
 }

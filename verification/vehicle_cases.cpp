@@ -176,8 +176,6 @@ struct MirrorDeviation {
   double longitudinal_N = 0.0;
 };
 
-Side other_side(Side s) { return s == Side::outer ? Side::inner : Side::outer; }
-
 MirrorDeviation mirror_deviation(const SteadyCurving& s, const SteadyCurving& mirrored) {
   MirrorDeviation d;
   const auto largest = [](double& m, double v) { m = std::max(m, std::abs(v)); };
@@ -186,7 +184,7 @@ MirrorDeviation mirror_deviation(const SteadyCurving& s, const SteadyCurving& mi
     largest(d.lateral_m, a.lateral_m + b.lateral_m);
     largest(d.angle_of_attack_rad, a.angle_of_attack_rad + b.angle_of_attack_rad);
     for (Side side : geometry::kSides) {
-      const contact::WheelForces &fa = a.wheels[geometry::index(side)].forces, &fb = b.wheels[geometry::index(other_side(side))].forces;
+      const contact::WheelForces &fa = a.wheels[geometry::index(side)].forces, &fb = b.wheels[geometry::index(geometry::opposite(side))].forces;
       largest(d.vertical_N, fa.vertical_N - fb.vertical_N);
       largest(d.lateral_N, fa.lateral_N + fb.lateral_N);
       largest(d.longitudinal_N, fa.longitudinal_N - fb.longitudinal_N);

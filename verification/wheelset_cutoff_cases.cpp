@@ -97,7 +97,7 @@ Point run_point(const harness::CaseContext& ctx, simulation::Scenario s, double 
   // The receptance at rest with the deck's modal damping (the sum verification/wheelset/
   // receptance-direct checks), through the code path of `railvv receptance`.
   const wheelset::WheelsetModel& ws = model.wheelset();
-  wheelset::TreadPoint tread = wheelset::tread_point(ws, +1, 0.0);
+  wheelset::TreadPoint tread = wheelset::tread_point(ws, Side::outer, 0.0);
   if (patch) {
     p.ellipse = simulation::NominalContactPatches(model.contact_table(), Side::outer, 0.5 * s.wheelset.axle_load_N).at(0.0);
     tread.patch = p.ellipse;

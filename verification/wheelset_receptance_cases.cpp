@@ -44,8 +44,7 @@ WheelsetOptions default_options(const harness::CaseContext& ctx) {
 }
 
 // The force directions at the outer tread that the cases load and probe: vertical, lateral.
-const std::array<ReceptanceAxis, 2> kAxes = {ReceptanceAxis::vertical, ReceptanceAxis::lateral};
-const char* axis_name(ReceptanceAxis a) { return a == ReceptanceAxis::vertical ? "vertical" : "lateral"; }
+const std::array<geometry::Direction, 2> kAxes = {geometry::Direction::vertical, geometry::Direction::lateral};
 
 // Probe rows / load columns of the modal model for the two axes at one tread point.
 struct TreadProjections {
@@ -55,7 +54,7 @@ struct TreadProjections {
 TreadProjections projections(const WheelsetModel& ws, const TreadPoint& p) {
   TreadProjections t;
   t.probe.resize(2, ws.mode_count());
-  for (int k = 0; k < 2; ++k) t.probe.row(k) = tread_projection(ws, p, axis_vector(kAxes[k]));
+  for (int k = 0; k < 2; ++k) t.probe.row(k) = tread_projection(ws, p, geometry::unit_vector(kAxes[k]));
   t.load = t.probe.transpose();
   return t;
 }
@@ -90,7 +89,7 @@ std::vector<double> test_frequencies(const ModalBasis& b, double f_max_Hz, int c
 }
 
 // The tread point of the outer wheel on the nominal rolling circle, as the direct solve's force.
-MeridianForce meridian_force(const TreadPoint& p, ReceptanceAxis a) { return {p.y_m, p.r_m, std::numbers::pi, axis_vector(a)}; }
+MeridianForce meridian_force(const TreadPoint& p, geometry::Direction a) { return {p.y_m, p.r_m, std::numbers::pi, geometry::unit_vector(a)}; }
 
 // 1. The modal sum at rest against a direct harmonic FE solve of the same mesh.
 harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
@@ -112,7 +111,7 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
   const double beta = 2.0 * o.modal_damping / (kTwoPi * o.max_frequency_Hz);
   const int harmonics = models.back().basis().highest_harmonic;  // the highest cut-off's: the same load for all
   DirectHarmonicSolve direct(b.mesh, b.material, harmonics, beta);
-  const TreadPoint p = tread_point(ws, +1, 0.0);
+  const TreadPoint p = tread_point(ws, geometry::Side::outer, 0.0);
   const std::vector<MeridianForce> forces = {meridian_force(p, kAxes[0]), meridian_force(p, kAxes[1])};
   const Eigen::MatrixXd G_el = direct.elastic_static_flexibility(forces, forces);
   ctx.progress(0.4);
@@ -134,10 +133,10 @@ harness::Outcome receptance_direct(const harness::CaseContext& ctx) {
   std::array<double, 3> worst{0.0, 0.0, 0.0};
   std::array<harness::Series, 2> direct_curve, modal_curve, difference, residual;
   for (int k = 0; k < 2; ++k) {
-    direct_curve[k] = {std::string(axis_name(kAxes[k])) + " point, direct FE", {}, {}, harness::Series::Style::points};
-    modal_curve[k] = {std::string(axis_name(kAxes[k])) + " point, modal sum", {}, {}, harness::Series::Style::lines};
-    difference[k] = {std::string(axis_name(kAxes[k])) + ": direct - modal", {}, {}, harness::Series::Style::linespoints};
-    residual[k] = {std::string(axis_name(kAxes[k])) + ": static residual of the dropped modes", {}, {}, harness::Series::Style::lines};
+    direct_curve[k] = {std::string(geometry::name(kAxes[k])) + " point, direct FE", {}, {}, harness::Series::Style::points};
+    modal_curve[k] = {std::string(geometry::name(kAxes[k])) + " point, modal sum", {}, {}, harness::Series::Style::lines};
+    difference[k] = {std::string(geometry::name(kAxes[k])) + ": direct - modal", {}, {}, harness::Series::Style::linespoints};
+    residual[k] = {std::string(geometry::name(kAxes[k])) + ": static residual of the dropped modes", {}, {}, harness::Series::Style::lines};
   }
   Eigen::MatrixXcd Hd20;  // the direct solve at the first test frequency, 20 Hz
   for (std::size_t j = 0; j < freqs.size(); ++j) {
@@ -263,14 +262,14 @@ harness::Outcome receptance_rigid(const harness::CaseContext& ctx) {
   o.rigid = true;
   const WheelsetModel ws = WheelsetModel::build(o, ctx.cache_dir);
   const auto exact = ws.section().integrals(o.material.density_kg_per_m3);
-  const TreadPoint outer = tread_point(ws, +1, 0.0), inner = tread_point(ws, -1, 0.0);
+  const TreadPoint outer = tread_point(ws, geometry::Side::outer, 0.0), inner = tread_point(ws, geometry::Side::inner, 0.0);
   const TreadProjections to = projections(ws, outer), ti = projections(ws, inner);
   Eigen::MatrixXd probe(4, ws.mode_count());
   probe << to.probe, ti.probe;
   const ModalDynamics rest = ModalDynamics::of(ws, FrameMotion{});
   const ModalReceptance modal(rest.stiffness, rest.damping);
   const std::array<const TreadPoint*, 4> probe_at = {&outer, &outer, &inner, &inner};
-  const std::array<ReceptanceAxis, 4> probe_axis = {kAxes[0], kAxes[1], kAxes[0], kAxes[1]};
+  const std::array<geometry::Direction, 4> probe_axis = {kAxes[0], kAxes[1], kAxes[0], kAxes[1]};
   const std::array<std::string, 4> probe_name = {"point_vertical", "point_lateral", "cross_wheel_vertical", "cross_wheel_lateral"};
   harness::Table table{"rigid", "Rigid wheelset: modal receptance against the rigid-body closed form (force at the outer tread)",
                        {"f (Hz)", "force", "response", "modal (m/N)", "closed form (m/N)", "relative error"}, {}};
@@ -279,13 +278,13 @@ harness::Outcome receptance_rigid(const harness::CaseContext& ctx) {
     const Eigen::MatrixXcd H = modal.at(f, probe, to.load);
     for (int k = 0; k < 2; ++k)
       for (int i = 0; i < 4; ++i) {
-        const cd cf = rigid_body_receptance(exact, spatial(outer), axis_vector(kAxes[k]), spatial(*probe_at[i]),
-                                            axis_vector(probe_axis[i]), f);
+        const cd cf = rigid_body_receptance(exact, spatial(outer), geometry::unit_vector(kAxes[k]), spatial(*probe_at[i]),
+                                            geometry::unit_vector(probe_axis[i]), f);
         const double err = std::abs(H(i, k) - cf) / std::abs(cf);
         worst = std::max(worst, err);
-        const std::string name = std::string(axis_name(kAxes[k])) + "_force_" + probe_name[i];
+        const std::string name = std::string(geometry::name(kAxes[k])) + "_force_" + probe_name[i];
         if (f == kCorrugation_Hz) out.measure(name + "_694Hz_m_per_N", H(i, k).real(), cf.real());
-        table.rows.push_back({harness::format_number(f, 5), axis_name(kAxes[k]), probe_name[i], harness::format_number(H(i, k).real(), 10), harness::format_number(cf.real(), 10), harness::format_number(err, 3)});
+        table.rows.push_back({harness::format_number(f, 5), geometry::name(kAxes[k]), probe_name[i], harness::format_number(H(i, k).real(), 10), harness::format_number(cf.real(), 10), harness::format_number(err, 3)});
       }
   }
   out.measure("worst_relative_error", worst);
@@ -321,8 +320,8 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
   o_rigid.rigid = true;
   const WheelsetModel ws = WheelsetModel::build(o, ctx.cache_dir), rigid = WheelsetModel::build(o_rigid, ctx.cache_dir);
   const ModalBasis& b = ws.basis();
-  const TreadPoint p = tread_point(ws, +1, 0.0);
-  const TreadProjections t = projections(ws, p), tr = projections(rigid, tread_point(rigid, +1, 0.0));
+  const TreadPoint p = tread_point(ws, geometry::Side::outer, 0.0);
+  const TreadProjections t = projections(ws, p), tr = projections(rigid, tread_point(rigid, geometry::Side::outer, 0.0));
   const ModalDynamics moving = ModalDynamics::of(ws, paper_curve_150kmh(o)), rest = ModalDynamics::of(ws, FrameMotion{});
   const ModalDynamics rigid_rest = ModalDynamics::of(rigid, FrameMotion{});
   const ModalReceptance at_speed(moving.stiffness, moving.damping), at_rest(rest.stiffness, rest.damping),
@@ -422,7 +421,7 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
     }
     harness::Series mark{"694 Hz (corrugation, 150 km/h over 60 mm)", {kCorrugation_Hz, kCorrugation_Hz}, {lo, hi},
                          harness::Series::Style::lines};
-    const std::string name = axis_name(kAxes[a]);
+    const std::string name = geometry::name(kAxes[a]);
     out.add_figure({name + "_point_receptance", "Default wheelset: " + name + " point receptance at the outer tread",
                     "f (Hz)", "|H| (m/N)", harness::Figure::Axes::log_log, {s_rest, s_speed, s_rigid, mark}, {}});
   }
@@ -440,7 +439,7 @@ harness::Outcome receptance_splitting(const harness::CaseContext& ctx) {
       share.push_back({(c * std::conj(total)).real() / std::norm(total), i});
     }
     std::sort(share.begin(), share.end(), [](const auto& l, const auto& r) { return std::abs(l.first) > std::abs(r.first); });
-    const std::string name = axis_name(kAxes[a]);
+    const std::string name = geometry::name(kAxes[a]);
     harness::Table table{name + "_contributions_694Hz",
                          "Modes that make the " + name + " point receptance at 694 Hz, at rest (total " + harness::format_number(total.real(), 4) +
                              " m/N real; rigid " + harness::format_number(rigid_total.real(), 4) + " m/N)",

@@ -1,6 +1,7 @@
 // `railvv list` and `railvv bench`.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -49,6 +50,10 @@ void add_bench_command(CLI::App& app) {
                   "Your configuration (a run deck: [track], [wheelset], [contact], [curve], [run], ...): the cases "
                   "with analytic references run on it, those with the paper's on the paper's decks")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--results", opts->results_dir,
+                  "Another code's results (a folder laid out as `railvv export` requests, with manifest.toml): the "
+                  "cases that take them judge them in place of the model's, the others are listed as not applicable")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--regression-tolerance", opts->regression_tolerance,
                   "Relative change beyond which a quantity moved (with --baseline)")
       ->check(CLI::PositiveNumber)
@@ -59,9 +64,21 @@ void add_bench_command(CLI::App& app) {
       throw UsageError("--only '" + opts->only + "'" + (opts->quick ? " with --quick" : "") +
                        " matches no case (`railvv list` shows the ids)");
     }
+    if (!opts->results_dir.empty()) {
+      if (!opts->user_deck.empty()) {
+        throw UsageError("--deck with --results: the results were computed on the exported scenarios; export them "
+                         "from the configuration wanted instead");
+      }
+      const auto selected = registry.select(opts->only, opts->quick);
+      if (std::none_of(selected.begin(), selected.end(), [](const Case* c) { return bool(c->external_request); })) {
+        throw UsageError("--only '" + opts->only + "' matches no case that takes external results (`railvv export` "
+                         "lists those it exports)");
+      }
+    }
     if (opts->report_dir.is_relative()) opts->report_dir = std::filesystem::absolute(opts->report_dir);
     if (!opts->user_deck.empty()) opts->configuration = read_user_deck(opts->user_deck);  // bad input: exit 2
     const BenchSummary summary = run_cases(registry, *opts);
+    if (const std::string external = summary.external_text(); !external.empty()) std::cout << external << "\n";
     std::cout << summary.table() << "\n";
     if (const std::string bands = summary.bands(); !bands.empty()) std::cout << bands << "\n";
     if (summary.regression) std::cout << summary.regression->table() << "\n";

@@ -16,7 +16,9 @@
 #include "harness/exit_codes.hpp"
 #include "harness/runner.hpp"
 #include "harness/version.hpp"
+#include "model/calibration/nlopt_algorithm.hpp"
 #include "model/deck/deck.hpp"
+#include "model/parsing/name_table.hpp"
 #include "uncertainty/consistent_reading_record.hpp"
 #include "uncertainty/input_ranges.hpp"
 
@@ -26,6 +28,7 @@ namespace {
 
 struct ConsistentReadingArguments {
   uncertainty::ConsistentReadingOptions search;
+  std::string local_algorithm;  // a name of calibration::kLocalAlgorithmNames, into search
   std::string cases = "validation/*";
   std::vector<std::string> exclude = {"validation/coupled/calibration"};
   std::string out;
@@ -137,9 +140,9 @@ void add_consistent_reading_command(CLI::App& app, int argc, char** argv) {
       ->check(CLI::Range(1, 100000))
       ->default_val(d.lhs_points);
   cmd->add_option("--seed", a->search.seed, "Seed of the hypercube")->default_val(d.seed);
-  cmd->add_option("--local-algorithm", a->search.local_algorithm, "NLopt local stage over the ranges")
-      ->check(CLI::IsMember({"LN_BOBYQA", "LN_COBYLA", "none"}))
-      ->default_val(d.local_algorithm);
+  cmd->add_option("--local-algorithm", a->local_algorithm, "NLopt local stage over the ranges")
+      ->check(CLI::IsMember(parsing::names_of(calibration::kLocalAlgorithmNames)))
+      ->default_val(calibration::nlopt_name(d.local_algorithm));
   cmd->add_option("--local-evaluations", a->search.local_evaluations, "At most this many evaluations in the local stage")
       ->check(CLI::Range(0, 100000))
       ->default_val(d.local_evaluations);
@@ -152,6 +155,7 @@ void add_consistent_reading_command(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--cache", a->cache, "Precomputation cache folder (default: build/cache of the repository)");
   const std::string line = command_line(argc, argv);
   cmd->callback([a, line] {
+    a->search.local_algorithm = *parsing::value_named(calibration::kLocalAlgorithmNames, a->local_algorithm);
     try {
       a->search.validate();
     } catch (const std::invalid_argument& e) {  // names the option's setting

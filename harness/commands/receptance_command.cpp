@@ -80,8 +80,7 @@ void wheelset_receptance(const deck::Deck& d, const std::string& deck_file, cons
       // The coupled model's ellipses: the deck's contact table at the nominal wheel load.
       const auto table = std::make_shared<const contact::ContactTable>(contact::ContactTable::build(s.contact));
       const double load_N = 0.5 * s.wheelset.axle_load_N, y_wheel = options.contact_y_m;
-      options.patch = [table, load_N, y_wheel](int side) {
-        const geometry::Side w = side > 0 ? geometry::Side::outer : geometry::Side::inner;
+      options.patch = [table, load_N, y_wheel](geometry::Side w) {
         return simulation::NominalContactPatches(*table, w, load_N).at(y_wheel);
       };
     }

@@ -5,7 +5,8 @@
 // (validation/cases/tangent-wheel-flat.toml, curve-wheel-flat.toml, shortened to the impact).
 //
 // Real-time factors and times per step are of the stepping (SimulationResult::wall_s); the
-// integrator's set-up is reported with the precomputation.
+// integrator's set-up is reported with the precomputation. The fast path's split is of a second
+// run that times its phases, which costs it the clock reads (also a figure).
 //
 // The reference path's split is by subtraction at the run's final state: the track is
 // TrackDynamics::rates, the wheelset the products with eq. (26)'s matrices, the contact the rest of
@@ -133,15 +134,19 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   // default step; each fast run is compared with its samples at the fast run's own output step.
   const double h_ref = 0.25 * h_default, h_fast = simulation::fast_time_step_s(model);
   if (std::abs(h_fast - kDefaultMultiple * h_default) > 1e-12 * h_fast) throw std::logic_error("fast-path perf: the fast step moved");
-  auto run = [&](simulation::Integrator integrator, double h, double output_step) {
+  auto run = [&](simulation::Integrator integrator, double h, double output_step, bool phase_timing = false) {
     simulation::SimulationOptions o;
     o.time_step_s = h;
     o.integrator = integrator;
     o.output_step_s = output_step;
+    o.phase_timing = phase_timing;
     return simulation::simulate(model, steady.state, o);
   };
   const simulation::SimulationResult ref = run(simulation::Integrator::reference, h_ref, h_default);
+  // The fast step's cost from a run that reads no clock; its split from a second run that times
+  // its phases (FastIntegratorOptions::phase_timing), whose step costs the timers more.
   const simulation::SimulationResult fast = run(simulation::Integrator::fast, h_fast, h_fast);
+  const simulation::SimulationResult timed = run(simulation::Integrator::fast, h_fast, h_fast, true);
   const simulation::Signals ref_at_fast = ref.signals.every(kDefaultMultiple);
 
   PerfResult out;
@@ -167,11 +172,13 @@ PerfResult side_by_side(const PerfContext& ctx, const std::string& deck_name, bo
   const double floor_us = floor_us_per_step(model, steady.state, h_fast), over_floor = fast_step_us / floor_us;
   out.figures.push_back({"floor: bare exact step of both rails' modes", floor_us, "us", "", std::nullopt});
   out.figures.push_back({"fast: time per step over the floor", over_floor, "x", "<= 4", over_floor <= kFloorMultipleTarget});
-  const double per = 1e6 / fast.steps, contact_us = fast.timing->contact_s * per;
+  const double per = 1e6 / timed.steps, contact_us = timed.timing->contact_s * per;
   out.figures.push_back({"fast: contact per step", contact_us, "us", "<= 2.5 us", contact_us <= kContactTarget_us});
-  out.figures.push_back({"fast: wheelset per step", fast.timing->wheelset_s * per, "us", "", std::nullopt});
-  out.figures.push_back({"fast: track per step", fast.timing->track_s * per, "us", "", std::nullopt});
-  out.figures.push_back({"fast: of the track, the rails' passes over their modes", fast.timing->rails_s * per, "us", "", std::nullopt});
+  out.figures.push_back({"fast: wheelset per step", timed.timing->wheelset_s * per, "us", "", std::nullopt});
+  out.figures.push_back({"fast: track per step", timed.timing->track_s * per, "us", "", std::nullopt});
+  out.figures.push_back({"fast: of the track, the rails' passes over their modes", timed.timing->rails_s * per, "us", "", std::nullopt});
+  out.figures.push_back({"fast: the phase timers per step (the timed run's step less the untimed one's)",
+                         1e6 * timed.wall_s / timed.steps - fast_step_us, "us", "", std::nullopt});
   // What a step may cost for the target (the time step over the target real-time factor), against
   // which the parts above read directly.
   out.figures.push_back({"fast: step budget of the target real-time factor", 1e6 * h_fast / rtf_target, "us", "", std::nullopt});

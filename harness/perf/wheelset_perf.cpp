@@ -49,7 +49,7 @@ void add_wheelset_perf(PerfRegistry& registry) {
                   const auto ws = wheelset::WheelsetModel::build(reference_options(ctx), ctx.cache_dir);
                   const auto motion = wheelset::FrameMotion::steady_curve(150 / 3.6, 1000.0, 0.1, 0.46);
                   const double t_eq = time_best_of(5, [&] { ws.equations(motion); });
-                  const auto table = ws.surface_table(+1);
+                  const auto table = ws.surface_table(geometry::Side::outer);
                   Eigen::Matrix3Xd phi(3, ws.mode_count()), L_phi(3, ws.mode_count());
                   const int calls = 100000;
                   const double t_eval = time_best_of(3, [&] {

@@ -5,9 +5,9 @@
 
 namespace railvv::calibration {
 
-DecayRate::DecayRate(const track::Track& track, track::ReceptanceDirection direction,
+DecayRate::DecayRate(const track::Track& track, geometry::Direction direction,
                      int points_per_bay) {
-  if (direction == track::ReceptanceDirection::both)
+  if (direction == geometry::Direction::both)
     throw std::invalid_argument("DecayRate: one direction at a time (vertical or lateral)");
   if (points_per_bay < 1) throw std::invalid_argument("DecayRate: points_per_bay must be >= 1");
   track::ReceptanceOptions hammer;

@@ -1,7 +1,7 @@
 // The track decay rate (EN 15461) computed from the track model: how fast rail vibration dies
 // away along the rail, in dB/m, per frequency.
 //
-//   calibration::DecayRate tdr(track, track::ReceptanceDirection::vertical);
+//   calibration::DecayRate tdr(track, geometry::Direction::vertical);
 //   double dr = tdr.at(1000.0);                          // dB/m
 //
 // Definition (EN 15461:2008+A1:2010; Jones, Thompson & Diehl, J. Sound Vib. 293 (2006) 485):
@@ -25,6 +25,7 @@
 
 #include <memory>
 
+#include "model/geometry/direction.hpp"
 #include "model/track/coupled_receptance.hpp"
 #include "model/track/receptance_curve.hpp"
 
@@ -34,7 +35,7 @@ class DecayRate {
  public:
   static constexpr int kDefaultPointsPerBay = 4;
 
-  DecayRate(const track::Track& track, track::ReceptanceDirection direction,
+  DecayRate(const track::Track& track, geometry::Direction direction,
             int points_per_bay = kDefaultPointsPerBay);
   double at(double f_Hz) const;  // dB/m
   // The same rails on other support stations (CoupledReceptance::solve(f, station)).

@@ -42,10 +42,10 @@ void require_column(const Csv& csv, const char* column, const std::filesystem::p
          std::string("header: missing column '") + column + "' (expected " + format + ")");
 }
 
-track::ReceptanceDirection parse_direction(const std::string& text, const std::filesystem::path& file,
+geometry::Direction parse_direction(const std::string& text, const std::filesystem::path& file,
                                            long line) {
-  if (text.empty() || text == "vertical") return track::ReceptanceDirection::vertical;
-  if (text == "lateral") return track::ReceptanceDirection::lateral;
+  if (text.empty() || text == "vertical") return geometry::Direction::vertical;
+  if (text == "lateral") return geometry::Direction::lateral;
   fail(file, line, "column 'direction': expected vertical or lateral, got \"" + text + "\"");
 }
 
@@ -127,7 +127,7 @@ ReceptanceData read_receptance_csv(const std::filesystem::path& file, const Freq
         seen.emplace_back();
       }
       check_frequency(p.f_Hz, seen[s],
-                      std::string(track::to_string(pos)) + " " + track::to_string(dir), limits,
+                      std::string(track::to_string(pos)) + " " + geometry::name(dir), limits,
                       file, line);
       seen[s].push_back(p.f_Hz);
       data.series[s].points.push_back(p);
@@ -167,7 +167,7 @@ DecayData read_decay_csv(const std::filesystem::path& file, const FrequencyLimit
         data.series.push_back({dir, {}});
         seen.emplace_back();
       }
-      check_frequency(p.f_Hz, seen[s], track::to_string(dir), limits, file, line);
+      check_frequency(p.f_Hz, seen[s], geometry::name(dir), limits, file, line);
       seen[s].push_back(p.f_Hz);
       data.series[s].points.push_back(p);
     }

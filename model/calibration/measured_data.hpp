@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "model/geometry/direction.hpp"
 #include "model/io/input_error.hpp"
 #include "model/track/receptance_curve.hpp"
 
@@ -49,7 +50,7 @@ struct ReceptancePoint {
 // The rows of one (position, direction), in increasing frequency.
 struct ReceptanceSeries {
   track::ReceptancePosition position = track::ReceptancePosition::mid_span;
-  track::ReceptanceDirection direction = track::ReceptanceDirection::vertical;
+  geometry::Direction direction = geometry::Direction::vertical;
   std::vector<ReceptancePoint> points;
   bool has_phase() const;
 };
@@ -67,7 +68,7 @@ struct DecayPoint {
 };
 
 struct DecaySeries {
-  track::ReceptanceDirection direction = track::ReceptanceDirection::vertical;
+  geometry::Direction direction = geometry::Direction::vertical;
   std::vector<DecayPoint> points;
 };
 

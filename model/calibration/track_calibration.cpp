@@ -21,23 +21,10 @@ std::vector<FittedParameter> default_parameters(const track::TrackOptions& start
   return out;
 }
 
-const char* nlopt_name(GlobalAlgorithm a) {
-  switch (a) {
-    case GlobalAlgorithm::none: return "none";
-    case GlobalAlgorithm::direct_l: return "GN_DIRECT_L";
-    case GlobalAlgorithm::crs2_lm: return "GN_CRS2_LM";
-  }
-  return "?";
-}
-
-const char* nlopt_name(LocalAlgorithm a) {
-  return a == LocalAlgorithm::bobyqa ? "LN_BOBYQA" : "LN_SBPLX";
-}
-
 void CalibrationOptions::validate() const {
   if (global_max_evaluations < 1 && global != GlobalAlgorithm::none)
     throw std::invalid_argument("calibration.global.max_evaluations must be >= 1");
-  if (local_max_evaluations < 1)
+  if (local_max_evaluations < 1 && local != LocalAlgorithm::none)
     throw std::invalid_argument("calibration.local.max_evaluations must be >= 1");
   if (!(x_tolerance > 0.0)) throw std::invalid_argument("calibration.local.x_tolerance must be > 0");
   if (!(f_tolerance >= 0.0)) throw std::invalid_argument("calibration.local.f_tolerance must be >= 0");
@@ -187,20 +174,19 @@ CalibrationResult calibrate_track(const TrackObjective& objective, const Calibra
   double J_best = res.start_misfit * res.start_misfit;
   if (options.global != GlobalAlgorithm::none) {
     if (options.global == GlobalAlgorithm::crs2_lm) nlopt::srand(options.seed);
-    const auto g = run_stage(options.global == GlobalAlgorithm::direct_l ? nlopt::GN_DIRECT_L
-                                                                         : nlopt::GN_CRS2_LM,
-                             problem, Evaluation::Stage::global, x0, lo, hi,
+    const auto g = run_stage(nlopt_algorithm(options.global), problem, Evaluation::Stage::global, x0, lo, hi,
                              options.global_max_evaluations, 0.0, 0.0);
     res.global_evaluations = g.evaluations;
     res.global_stop = g.stop;
     if (g.J < J_best) x_best = g.x, J_best = g.J;
   }
-  const auto l = run_stage(options.local == LocalAlgorithm::bobyqa ? nlopt::LN_BOBYQA : nlopt::LN_SBPLX,
-                           problem, Evaluation::Stage::local, x_best, lo, hi,
-                           options.local_max_evaluations, options.x_tolerance, options.f_tolerance);
-  res.local_evaluations = l.evaluations;
-  res.local_stop = l.stop;
-  if (l.J <= J_best) x_best = l.x, J_best = l.J;
+  if (options.local != LocalAlgorithm::none) {
+    const auto l = run_stage(nlopt_algorithm(options.local), problem, Evaluation::Stage::local, x_best, lo, hi,
+                             options.local_max_evaluations, options.x_tolerance, options.f_tolerance);
+    res.local_evaluations = l.evaluations;
+    res.local_stop = l.stop;
+    if (l.J <= J_best) x_best = l.x, J_best = l.J;
+  }
   res.fitted = problem.options_at(x_best);
   res.misfit = rms(problem.residuals(x_best));
   res.history = std::move(problem.history());
@@ -305,7 +291,8 @@ std::string CalibrationResult::summary() const {
   o << std::setprecision(4);
   o << "misfit (rms log) " << start_misfit << " at the start -> " << misfit << " fitted; "
     << global_evaluations << " global + " << local_evaluations << " local evaluations ("
-    << (global_stop.empty() ? "no global stage" : global_stop) << ", " << local_stop << "), "
+    << (global_stop.empty() ? "no global stage" : global_stop) << ", "
+    << (local_stop.empty() ? "no local stage" : local_stop) << "), "
     << seconds << " s\n"
     << identifiability.summary();
   return o.str();

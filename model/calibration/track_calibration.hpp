@@ -10,6 +10,8 @@
 //
 // Variables. The optimiser works on x_i = ln(p_i): the parameters span decades, a box [p/10, 10 p]
 // becomes a cube of side ln 100, and a step in x is a relative change of p.
+// Algorithms: model/calibration/nlopt_algorithm.hpp; either stage may be "none" (skipped: no
+// stage at all leaves the start, analysed).
 // Stopping rules. Global stage: max_evaluations (DIRECT-L and CRS2 have no convergence test
 // worth trusting). Local stage: max_evaluations, x_tolerance (absolute, on ln p: 1e-4 stops when
 // no parameter moves by more than 0.01 %), f_tolerance (relative, on J).
@@ -27,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "model/calibration/nlopt_algorithm.hpp"
 #include "model/calibration/track_objective.hpp"
 #include "model/calibration/track_parameter.hpp"
 
@@ -38,14 +41,14 @@ struct FittedParameter {
   double upper = 0.0;
 };
 
+// The bounds [p / factor, p * factor] around a start p where none are given ([calibration]
+// bound_factor): a decade either way.
+inline constexpr double kDefaultBoundFactor = 10.0;
+
 // The default choice: vertical pad, sleeper and ballast parameters within a factor `factor` of
 // the deck's values. Parameters whose deck value is 0 cannot be fitted on a log scale: error.
-std::vector<FittedParameter> default_parameters(const track::TrackOptions& start, double factor = 10.0);
-
-enum class GlobalAlgorithm { none, direct_l, crs2_lm };
-enum class LocalAlgorithm { bobyqa, sbplx };
-const char* nlopt_name(GlobalAlgorithm a);  // "GN_DIRECT_L", "GN_CRS2_LM", "none"
-const char* nlopt_name(LocalAlgorithm a);   // "LN_BOBYQA", "LN_SBPLX"
+std::vector<FittedParameter> default_parameters(const track::TrackOptions& start,
+                                                double factor = kDefaultBoundFactor);
 
 struct CalibrationOptions {
   std::vector<FittedParameter> parameters;  // empty: default_parameters(start)
@@ -99,7 +102,7 @@ struct CalibrationResult {
   double misfit = 0.0;        // sqrt(J) at the optimum
   std::vector<Evaluation> history;
   int global_evaluations = 0, local_evaluations = 0;
-  std::string global_stop, local_stop;  // NLopt's result codes
+  std::string global_stop, local_stop;  // NLopt's result codes; empty: no such stage
   Identifiability identifiability;      // at the optimum; its parameters carry the start values
   double seconds = 0.0;
 

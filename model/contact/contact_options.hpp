@@ -9,6 +9,7 @@
 
 #include "model/contact/creep_force.hpp"
 #include "model/geometry/track_layout.hpp"
+#include "model/parsing/name_table.hpp"
 
 namespace railvv::contact {
 
@@ -29,6 +30,8 @@ namespace railvv::contact {
 //                    steady rolling contact drift by V dt dw/dx per step and keep every
 //                    irregularity out of the penetration).
 enum class PenetrationIncrement { paper, material_points };
+inline constexpr parsing::NameTable<PenetrationIncrement, 2> kPenetrationIncrementNames{
+    {{PenetrationIncrement::paper, "paper"}, {PenetrationIncrement::material_points, "material_points"}}};
 
 struct ContactOptions {
   std::string wheel_profile = "S1002";  // built-in name or a profile file (profile_io.hpp)

@@ -14,10 +14,13 @@
 #pragma once
 
 #include "model/contact/kalker.hpp"
+#include "model/parsing/name_table.hpp"
 
 namespace railvv::contact {
 
 enum class CreepLaw { shen_hedrick_elkins, fastsim };
+inline constexpr parsing::NameTable<CreepLaw, 2> kCreepLawNames{
+    {{CreepLaw::shen_hedrick_elkins, "shen-hedrick-elkins"}, {CreepLaw::fastsim, "fastsim"}}};
 
 struct Creepage {
   double longitudinal = 0.0;  // xi_x

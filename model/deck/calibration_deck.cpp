@@ -60,7 +60,7 @@ calibration::CalibrationOptions read_calibration(DeckTable root, const track::Tr
   o.objective.phase_weight =
       t.number("phase_weight", o.objective.phase_weight, Range::non_negative(""));
   if (auto bands = t.optional_string("band_weights")) o.objective.bands = parse_band_weights(*bands, t);
-  const double factor = t.number("bound_factor", 10.0, {1.0, 1e6, false, true, ""});
+  const double factor = t.number("bound_factor", kDefaultBoundFactor, Range::left_open(1.0, 1e6, ""));
 
   if (t.has("fit")) {
     DeckTable fit = t.table("fit");
@@ -91,19 +91,14 @@ calibration::CalibrationOptions read_calibration(DeckTable root, const track::Tr
   }
 
   DeckTable g = t.table("global");
-  const std::string ga = g.choice("algorithm", "GN_DIRECT_L", {"GN_DIRECT_L", "GN_CRS2_LM", "none"});
-  o.global = ga == "GN_DIRECT_L"  ? GlobalAlgorithm::direct_l
-             : ga == "GN_CRS2_LM" ? GlobalAlgorithm::crs2_lm
-                                  : GlobalAlgorithm::none;
+  o.global = g.choice("algorithm", o.global, kGlobalAlgorithmNames);
   o.global_max_evaluations =
       static_cast<int>(g.integer("max_evaluations", o.global_max_evaluations, 1, 1000000));
   o.seed = static_cast<unsigned>(g.integer("seed", o.seed, 0, 4294967295L));
   g.finish();
 
   DeckTable l = t.table("local");
-  o.local = l.choice("algorithm", "LN_BOBYQA", {"LN_BOBYQA", "LN_SBPLX"}) == "LN_BOBYQA"
-                ? LocalAlgorithm::bobyqa
-                : LocalAlgorithm::sbplx;
+  o.local = l.choice("algorithm", o.local, kLocalAlgorithmNames);
   o.local_max_evaluations =
       static_cast<int>(l.integer("max_evaluations", o.local_max_evaluations, 1, 1000000));
   o.x_tolerance = l.number("x_tolerance", o.x_tolerance, Range::positive(""));

@@ -14,8 +14,9 @@
 //                         deck value / or * bound_factor); no [calibration.fit] table: the default
 //                         set (vertical pad, sleeper, ballast) within bound_factor
 //   [calibration.global]  algorithm = "GN_DIRECT_L" | "GN_CRS2_LM" | "none", max_evaluations, seed
-//   [calibration.local]   algorithm = "LN_BOBYQA" | "LN_SBPLX", max_evaluations, x_tolerance,
-//                         f_tolerance
+//   [calibration.local]   algorithm = "LN_BOBYQA" | "LN_SBPLX" | "LN_COBYLA" | "none",
+//                         max_evaluations, x_tolerance, f_tolerance
+//   (the names: model/calibration/nlopt_algorithm.hpp)
 // Each table is finish()ed: an unknown key is a DeckError with file:line and the valid keys.
 #pragma once
 

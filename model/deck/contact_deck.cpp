@@ -20,17 +20,12 @@ contact::ContactOptions read_contact_options(DeckTable root) {
       t.number("flange_back_m", o.layout.flange_back_m, Range::between(0.9, 1.7, "m"));
   o.layout.taping_radius_m =
       t.number("nominal_radius_m", o.layout.taping_radius_m, Range::between(0.2, 0.7, "m"));
-  o.friction = t.number("friction", o.friction, {0.0, 1.0, false, true, ""});
-  o.creep_law = t.choice("creep_law", "shen-hedrick-elkins", {"shen-hedrick-elkins", "fastsim"}) ==
-                        "fastsim"
-                    ? contact::CreepLaw::fastsim
-                    : contact::CreepLaw::shen_hedrick_elkins;
+  o.friction = t.number("friction", o.friction, Range::left_open(0.0, 1.0, ""));
+  o.creep_law = t.choice("creep_law", o.creep_law, contact::kCreepLawNames);
   o.fastsim_cells = static_cast<int>(t.integer("fastsim_cells", o.fastsim_cells, 4, 400));
-  o.penetration = t.choice("penetration", "paper", {"paper", "material_points"}) == "material_points"
-                      ? contact::PenetrationIncrement::material_points
-                      : contact::PenetrationIncrement::paper;
+  o.penetration = t.choice("penetration", o.penetration, contact::kPenetrationIncrementNames);
   o.youngs_modulus_Pa = t.number("youngs_modulus_Pa", o.youngs_modulus_Pa, Range::positive("Pa"));
-  o.poisson_ratio = t.number("poisson_ratio", o.poisson_ratio, {0.0, 0.5, true, false, ""});
+  o.poisson_ratio = t.number("poisson_ratio", o.poisson_ratio, Range::right_open(0.0, 0.5, ""));
   o.reference_load_N = t.number("reference_load_N", o.reference_load_N, Range::positive("N"));
   o.lateral_min_m = t.number("lateral_min_m", o.lateral_min_m, Range::between(-0.03, 0.0, "m"));
   o.lateral_max_m = t.number("lateral_max_m", o.lateral_max_m, Range::between(0.0, 0.03, "m"));

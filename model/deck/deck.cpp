@@ -17,6 +17,7 @@ struct DeckTable::Shared {
   std::filesystem::path data_root;
   // Dotted key -> where its override came from, for messages (an override has no line).
   std::map<std::string, std::string, std::less<>> overridden;
+  std::unique_ptr<KeyRecord> keys;  // what its tables were asked for, after Deck::record_keys
 };
 
 namespace {
@@ -26,6 +27,24 @@ std::string format_number(double v) {
   s << v;
   return s.str();
 }
+
+// A default as a deck would write it, exactly: the shortest text that reads back as the same double,
+// fixed from 0.001 to below 1e6 (0.6, 120000, 0.00315), else scientific without padding (1e9,
+// 2.42e-6), so that the reference can print it and a test compare it as text.
+std::string default_text(double v) {
+  char buffer[40];
+  const auto scientific_end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::scientific).ptr;
+  const std::string scientific(buffer, scientific_end);
+  const auto e = scientific.find('e');
+  const int exponent = std::stoi(scientific.substr(e + 1));
+  if (v == 0.0 || (exponent >= -3 && exponent < 6)) {
+    const auto fixed_end = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed).ptr;
+    return std::string(buffer, fixed_end);
+  }
+  return scientific.substr(0, e) + "e" + std::to_string(exponent);
+}
+
+std::string string_text(const std::string& s) { return "\"" + s + "\""; }
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
@@ -75,7 +94,15 @@ std::string DeckTable::dotted(std::string_view key) const {
   return path_.empty() ? std::string(key) : path_ + "." + std::string(key);
 }
 
-void DeckTable::note(std::string_view key) { asked_->emplace(key); }
+void DeckTable::note(std::string_view key, std::optional<std::string> default_text) {
+  asked_->emplace(key);
+  if (!shared_->keys) return;
+  if (default_text) {
+    shared_->keys->insert_or_assign(dotted(key), std::move(*default_text));
+  } else {
+    shared_->keys->emplace(dotted(key), "absent");
+  }
+}
 
 bool DeckTable::has(std::string_view key) {
   note(key);
@@ -120,6 +147,7 @@ std::optional<double> DeckTable::optional_number(std::string_view key, const Ran
 }
 
 double DeckTable::number(std::string_view key, double default_value, const Range& range) {
+  if (shared_->keys) note(key, default_text(default_value));
   return optional_number(key, range).value_or(default_value);
 }
 
@@ -130,7 +158,7 @@ double DeckTable::required_number(std::string_view key, const Range& range) {
 }
 
 long DeckTable::integer(std::string_view key, long default_value, long min, long max) {
-  note(key);
+  note(key, shared_->keys ? std::optional(std::to_string(default_value)) : std::nullopt);
   if (!has(key)) return default_value;
   const toml::node& n = *table_->get(key);
   auto i = n.value_exact<int64_t>();
@@ -142,7 +170,7 @@ long DeckTable::integer(std::string_view key, long default_value, long min, long
 }
 
 bool DeckTable::boolean(std::string_view key, bool default_value) {
-  note(key);
+  note(key, default_value ? "true" : "false");
   if (!has(key)) return default_value;
   const toml::node& n = *table_->get(key);
   auto b = n.value_exact<bool>();
@@ -160,6 +188,7 @@ std::optional<std::string> DeckTable::optional_string(std::string_view key) {
 }
 
 std::string DeckTable::string(std::string_view key, std::string default_value) {
+  if (shared_->keys) note(key, string_text(default_value));
   return optional_string(key).value_or(std::move(default_value));
 }
 
@@ -199,7 +228,7 @@ std::filesystem::path DeckTable::required_file(std::string_view key) {
 }
 
 DeckTable DeckTable::table(std::string_view key) {
-  note(key);
+  note(key, "table");
   const toml::table* sub = nullptr;
   if (has(key)) {
     const toml::node& n = *table_->get(key);
@@ -324,6 +353,15 @@ std::vector<std::string> Deck::overridden_keys() const {
   std::vector<std::string> keys;
   for (const auto& [key, origin] : shared_->overridden) keys.push_back(key);
   return keys;
+}
+
+void Deck::record_keys() {
+  if (!shared_->keys) shared_->keys = std::make_unique<KeyRecord>();
+}
+
+const KeyRecord& Deck::keys_read() const {
+  if (!shared_->keys) throw std::logic_error("Deck::keys_read: the deck records no keys (Deck::record_keys)");
+  return *shared_->keys;
 }
 
 bool Deck::same_settings(const Deck& other) const { return shared_->document == other.shared_->document; }

@@ -6,12 +6,16 @@
 //
 //   deck::Deck deck = deck::Deck::load("case.toml");          // DeckError if missing or bad TOML
 //   deck::DeckTable track = deck.root().table("track");
+//   track::TrackOptions opts;                                  // the defaults
 //   opts.pad_stiffness_N_per_m =
-//       track.number("pad_stiffness_N_per_m", 1e9, deck::Range::positive("N/m"));
-//   opts.rail = track.choice("rail", "UIC60", {"UIC60"});
+//       track.number("pad_stiffness_N_per_m", opts.pad_stiffness_N_per_m, deck::Range::positive("N/m"));
+//   opts.table1_values = track.choice("table1_values", opts.table1_values, track::kTable1ValuesNames);
 //   track.finish();                                            // unknown keys -> DeckError
 //
-// Defaults are those of the paper's Table 1 where it gives one; each part documents its own.
+// A key's default lives in its options struct only: the reader passes the default-constructed
+// value (never a copy of the literal), and an enum's words are its one name table beside the enum
+// (model/parsing/name_table.hpp). The Deck records each key asked for with that default
+// (KeyRecord), which docs/deck-reference.md is checked against.
 // Relative file paths resolve against the deck's folder first, then the deck's data root (the
 // repository root it was loaded under), where its built-in names are found too (builtin_data.hpp).
 //
@@ -26,6 +30,7 @@
 #include <array>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -37,6 +42,7 @@
 #include <vector>
 
 #include "model/io/input_error.hpp"
+#include "model/parsing/name_table.hpp"
 
 namespace toml {
 inline namespace v3 {
@@ -53,7 +59,8 @@ class DeckError : public InputError {
   using InputError::InputError;
 };
 
-// The admissible interval of a number, with the unit to show in messages.
+// The admissible interval of a number, with the unit to show in messages. Named by its kind, so
+// that a reader says which ends are open: Range::left_open(0.0, 1.0, "") is (0, 1].
 struct Range {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
@@ -63,8 +70,17 @@ struct Range {
 
   static Range positive(std::string unit) { return {0.0, kInf, false, true, std::move(unit)}; }
   static Range non_negative(std::string unit) { return {0.0, kInf, true, true, std::move(unit)}; }
+  // [lo, hi]
   static Range between(double lo, double hi, std::string unit) {
     return {lo, hi, true, true, std::move(unit)};
+  }
+  // (lo, hi]
+  static Range left_open(double lo, double hi, std::string unit) {
+    return {lo, hi, false, true, std::move(unit)};
+  }
+  // [lo, hi)
+  static Range right_open(double lo, double hi, std::string unit) {
+    return {lo, hi, true, false, std::move(unit)};
   }
   static Range any(std::string unit) { return {-kInf, kInf, true, true, std::move(unit)}; }
 
@@ -76,6 +92,14 @@ struct Range {
 };
 
 class Deck;
+
+// The keys a deck's readers asked for, by dotted key ("track.lateral.pad_stiffness_N_per_m"), each
+// with the default the reader takes where the deck leaves the key out, written as a deck would:
+// 0.6, 1e9, 70, true, "UIC60" (an enum by its table name); "absent" for a key without one (an
+// optional value, or a key read only where another is given), "table" for a table. Kept by a
+// Deck asked to (Deck::record_keys), so that what the readers accept is known from the readers
+// themselves: tests/test_deck_reference.cpp holds docs/deck-reference.md to it.
+using KeyRecord = std::map<std::string, std::string, std::less<>>;
 
 // A value set on a dotted key over a deck's own: `key` is "table.sub.key" (tables are created
 // where absent), `origin` says where it came from for messages ("--vary").
@@ -109,21 +133,16 @@ class DeckTable {
   std::string choice(std::string_view key, std::string default_value,
                      const std::vector<std::string>& choices);
   // An enum through its one table of names: the default is the options struct's value, so that the
-  // reader repeats neither the default nor the names.
+  // reader repeats neither the default nor the names; a wrong value's message lists the table.
   //   o.integrator = t.choice("integrator", o.integrator, simulation::kIntegratorNames);
   template <class Enum, std::size_t N>
-  Enum choice(std::string_view key, Enum default_value, const std::array<std::pair<Enum, const char*>, N>& names) {
+  Enum choice(std::string_view key, Enum default_value, const parsing::NameTable<Enum, N>& names) {
     std::vector<std::string> choices;
-    const char* default_name = nullptr;
-    for (const auto& [value, name] : names) {
-      choices.emplace_back(name);
-      if (value == default_value) default_name = name;
-    }
-    if (default_name == nullptr) throw std::logic_error("DeckTable::choice: the default has no name in the table");
-    const std::string chosen = choice(key, default_name, choices);
-    for (const auto& [value, name] : names)
-      if (chosen == name) return value;
-    throw std::logic_error("DeckTable::choice: unreachable");
+    for (const auto& [value, name] : names) choices.emplace_back(name);
+    const char* default_name = parsing::name_of(names, default_value);
+    if (!parsing::value_named(names, default_name))
+      throw std::logic_error("DeckTable::choice: the default of '" + dotted(key) + "' has no name in its table");
+    return *parsing::value_named(names, choice(key, default_name, choices));
   }
   // A file path (resolved, must exist). Also accepts a built-in name listed in `builtins`.
   std::string file_or_builtin(std::string_view key, std::string default_value,
@@ -150,7 +169,9 @@ class DeckTable {
   struct Shared;
   DeckTable(std::shared_ptr<Shared> shared, const toml::table* table, std::string path);
   std::string dotted(std::string_view key) const;
-  void note(std::string_view key);
+  // Makes `key` a known key of this table and, where the deck records keys, records it with the
+  // text of its default, or "absent" unless a default is recorded already.
+  void note(std::string_view key, std::optional<std::string> default_text = std::nullopt);
 
   std::shared_ptr<Shared> shared_;
   const toml::table* table_ = nullptr;  // null for an absent table
@@ -185,6 +206,12 @@ class Deck {
   bool same_settings(const Deck& other) const;
   // The dotted keys that overrides set, in order of the key.
   std::vector<std::string> overridden_keys() const;
+  // From now on, records every key its tables (and its copies' tables) are asked for, with its
+  // default: keys_read(). Off unless asked, so that a deck read by several threads at once stays
+  // read-only.
+  void record_keys();
+  // The keys asked for since record_keys() (std::logic_error without it).
+  const KeyRecord& keys_read() const;
 
  private:
   friend class DeckTable;

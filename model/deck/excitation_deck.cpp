@@ -12,14 +12,9 @@ std::filesystem::path spectrum_path(const DeckTable& t, const std::string& value
 }  // namespace
 
 excitation::ExcitationOptions read_excitation(DeckTable root) {
-  using excitation::ExcitationKind;
   DeckTable t = root.table("excitation");
   excitation::ExcitationOptions o;
-  const std::string kind = t.choice("kind", "none", {"none", "corrugation", "random", "wheel_flat"});
-  o.kind = kind == "corrugation" ? ExcitationKind::corrugation
-           : kind == "random"    ? ExcitationKind::random
-           : kind == "wheel_flat" ? ExcitationKind::wheel_flat
-                                  : ExcitationKind::none;
+  o.kind = t.choice("kind", o.kind, excitation::kExcitationKindNames);
   o.wavelength_m = t.number("wavelength_m", o.wavelength_m, Range::positive("m"));
   o.amplitude_m = t.number("amplitude_m", o.amplitude_m, Range::non_negative("m"));
   o.outer_phase_rad = t.number("outer_phase_rad", o.outer_phase_rad, Range::any("rad"));
@@ -36,17 +31,17 @@ excitation::ExcitationOptions read_excitation(DeckTable root) {
   if (o.longest_wavelength_m <= o.shortest_wavelength_m) {
     t.fail("longest_wavelength_m", "must exceed shortest_wavelength_m");
   }
-  o.random.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0, std::numeric_limits<long>::max()));
-  o.random.components_per_band = static_cast<int>(t.integer("components_per_band", 1, 1, 64));
+  o.random.seed = static_cast<std::uint64_t>(
+      t.integer("seed", static_cast<long>(o.random.seed), 0, std::numeric_limits<long>::max()));
+  o.random.components_per_band =
+      static_cast<int>(t.integer("components_per_band", o.random.components_per_band, 1, 64));
   if (t.has("wheel_spectrum")) {
     o.wheel_spectrum_file = spectrum_path(t, t.file_or_builtin("wheel_spectrum", kIso3095, {kIso3095}));
   }
   o.flat_length_m = t.number("flat_length_m", o.flat_length_m, Range::positive("m"));
   o.flat_angle_rad = t.number("flat_angle_rad", o.flat_angle_rad, Range::any("rad"));
   o.flat_depth_m = t.optional_number("flat_depth_m", Range::positive("m"));
-  o.flat_form = t.choice("flat_form", "radial_deviation", {"radial_deviation", "rolling_drop"}) == "rolling_drop"
-                    ? excitation::FlatForm::rolling_drop
-                    : excitation::FlatForm::radial_deviation;
+  o.flat_form = t.choice("flat_form", o.flat_form, excitation::kFlatFormNames);
   t.finish();
   return o;
 }

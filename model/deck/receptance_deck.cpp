@@ -6,9 +6,15 @@
 namespace railvv::deck {
 
 ReceptanceStructure read_receptance_structure(DeckTable root) {
-  DeckTable t = root.table("receptance");
-  return t.choice("structure", "track", {"track", "wheelset"}) == "wheelset" ? ReceptanceStructure::wheelset
-                                                                              : ReceptanceStructure::track;
+  return root.table("receptance").choice("structure", kDefaultReceptanceStructure, kReceptanceStructureNames);
+}
+
+void require_receptance_structure(DeckTable& receptance, ReceptanceStructure structure) {
+  const ReceptanceStructure given = receptance.choice("structure", kDefaultReceptanceStructure, kReceptanceStructureNames);
+  if (given == structure) return;
+  receptance.fail("structure", std::string("this command reads the keys of structure = \"") +
+                                   parsing::name_of(kReceptanceStructureNames, structure) + "\" only, got \"" +
+                                   parsing::name_of(kReceptanceStructureNames, given) + "\"");
 }
 
 WheelsetReceptanceRequest read_wheelset_receptance(DeckTable root) {
@@ -16,15 +22,13 @@ WheelsetReceptanceRequest read_wheelset_receptance(DeckTable root) {
   WheelsetReceptanceRequest r;
   WheelsetReceptanceOptions& o = r.options;
   DeckTable t = root.table("receptance");
-  t.choice("structure", "track", {"wheelset"});
-  o.side = t.choice("position", "outer_tread", {"outer_tread", "inner_tread"}) == "outer_tread" ? +1 : -1;
+  require_receptance_structure(t, ReceptanceStructure::wheelset);
+  o.side = t.choice("position", o.side, kTreadPositionNames);
   o.contact_y_m = t.number("contact_y_m", o.contact_y_m, Range::any("m"));
-  const std::string dir = t.choice("direction", "vertical", {"vertical", "lateral", "both"});
-  o.direction = dir == "vertical" ? ReceptanceAxis::vertical : dir == "lateral" ? ReceptanceAxis::lateral : ReceptanceAxis::both;
-  o.response = t.choice("response", "point", {"point", "cross_wheel"}) == "point" ? WheelReceptanceResponse::point
-                                                                                  : WheelReceptanceResponse::cross_wheel;
+  o.direction = t.choice("direction", o.direction, geometry::kDirectionNames);
+  o.response = t.choice("response", o.response, kWheelReceptanceResponseNames);
   o.cross_direction = t.boolean("cross_direction", o.cross_direction);
-  r.at_speed = t.choice("speed", "rest", {"rest", "run"}) == "run";
+  r.at_speed = t.choice("speed", r.at_speed, kReceptanceSpeedNames);
   const FrequencyGrid g = read_frequency_grid(t, {o.f_min_Hz, o.f_max_Hz, o.points}, LowestFrequency::positive);
   o.f_min_Hz = g.f_min_Hz;
   o.f_max_Hz = g.f_max_Hz;

@@ -18,13 +18,20 @@
 namespace railvv::deck {
 
 enum class ReceptanceStructure { track, wheelset };
+inline constexpr parsing::NameTable<ReceptanceStructure, 2> kReceptanceStructureNames{
+    {{ReceptanceStructure::track, "track"}, {ReceptanceStructure::wheelset, "wheelset"}}};
+inline constexpr ReceptanceStructure kDefaultReceptanceStructure = ReceptanceStructure::track;
 
 ReceptanceStructure read_receptance_structure(DeckTable root);
+// Reads `structure` of the [receptance] table `receptance`: a reader of one structure's keys
+// refuses a deck of the other, DeckError naming the key.
+void require_receptance_structure(DeckTable& receptance, ReceptanceStructure structure);
 
 struct WheelsetReceptanceRequest {
   wheelset::WheelsetReceptanceOptions options;
   bool at_speed = false;  // speed = "run": the deck's [run] speed in its [curve]; "rest" (default): standing
 };
+inline constexpr parsing::NameTable<bool, 2> kReceptanceSpeedNames{{{false, "rest"}, {true, "run"}}};
 
 WheelsetReceptanceRequest read_wheelset_receptance(DeckTable root);
 

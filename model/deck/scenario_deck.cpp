@@ -56,11 +56,10 @@ simulation::BoundaryConditions read_boundary(DeckTable root) {
   for (const std::string& key : kNumbers) {
     if (given.empty() && t.has(key)) given = key;
   }
-  // Numbers without a source are the user's own; no numbers, the vehicle's steady curving.
-  const std::string source = t.choice("source", given.empty() ? "vehicle" : "explicit", {"vehicle", "table2", "explicit"});
-  o.source = source == "vehicle" ? simulation::BoundarySource::vehicle
-             : source == "table2" ? simulation::BoundarySource::table2
-                                  : simulation::BoundarySource::given;
+  // Numbers without a source are the user's own (the struct's default); no numbers, the vehicle's
+  // steady curving.
+  o.source = t.choice("source", given.empty() ? simulation::BoundarySource::vehicle : o.source,
+                      simulation::kBoundarySourceNames);
   if (o.source == simulation::BoundarySource::vehicle && !given.empty()) {
     t.fail(given, "source = \"vehicle\" computes the seat forces from the vehicle's steady curving: remove the numbers, "
                   "or set source = \"explicit\" to run on them");
@@ -68,8 +67,10 @@ simulation::BoundaryConditions read_boundary(DeckTable root) {
   o.outer_vertical_N = t.optional_number("outer_vertical_N", Range::non_negative("N"));
   o.inner_vertical_N = t.optional_number("inner_vertical_N", Range::non_negative("N"));
   o.lateral_N = t.number("lateral_N", o.lateral_N, Range::any("N"));
-  o.outer_longitudinal_offset_m = t.number("outer_longitudinal_offset_m", 0.0, Range::between(-0.05, 0.05, "m"));
-  o.inner_longitudinal_offset_m = t.number("inner_longitudinal_offset_m", 0.0, Range::between(-0.05, 0.05, "m"));
+  o.outer_longitudinal_offset_m =
+      t.number("outer_longitudinal_offset_m", o.outer_longitudinal_offset_m, Range::between(-0.05, 0.05, "m"));
+  o.inner_longitudinal_offset_m =
+      t.number("inner_longitudinal_offset_m", o.inner_longitudinal_offset_m, Range::between(-0.05, 0.05, "m"));
   if (o.source == simulation::BoundarySource::table2) {
     for (const std::string& key : kNumbers) {
       if (!t.has(key)) t.fail("source", "source = \"table2\" runs on the forces `railvv calibrate boundary` fitted to Table 2: " + key + " is missing");

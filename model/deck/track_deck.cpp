@@ -2,6 +2,7 @@
 
 #include "model/deck/builtin_data.hpp"
 #include "model/deck/frequency_grid.hpp"
+#include "model/deck/receptance_deck.hpp"
 
 namespace railvv::deck {
 
@@ -23,12 +24,9 @@ track::TrackOptions read_track(DeckTable root) {
       t.number("ballast_stiffness_N_per_m", o.ballast_stiffness_N_per_m, Range::positive("N/m"));
   o.ballast_damping_Ns_per_m =
       t.number("ballast_damping_Ns_per_m", o.ballast_damping_Ns_per_m, Range::non_negative("Ns/m"));
-  o.table1_values = t.choice("table1_values", "per_rail_seat", {"per_rail_seat", "per_sleeper"}) == "per_sleeper"
-                        ? track::Table1Values::per_sleeper
-                        : track::Table1Values::per_rail_seat;
+  o.table1_values = t.choice("table1_values", o.table1_values, track::kTable1ValuesNames);
   o.max_frequency_Hz = t.number("max_frequency_Hz", o.max_frequency_Hz, Range::positive("Hz"));
-  o.rail_modal_damping = t.number("rail_modal_damping", o.rail_modal_damping,
-                                  {0.0, 1.0, true, false, ""});
+  o.rail_modal_damping = t.number("rail_modal_damping", o.rail_modal_damping, Range::right_open(0.0, 1.0, ""));
   o.residual_flexibility = t.boolean("residual_flexibility", o.residual_flexibility);
   o.rail_half_distance_m =
       t.number("rail_half_distance_m", o.rail_half_distance_m, Range::positive("m"));
@@ -64,22 +62,11 @@ track::ReceptanceOptions read_receptance(DeckTable root) {
   using namespace track;
   ReceptanceOptions o;
   DeckTable t = root.table("receptance");
-  t.choice("structure", "track", {"track"});
-  const std::string pos = t.choice("position", "mid_span", {"mid_span", "over_sleeper", "both"});
-  o.position = pos == "mid_span"       ? ReceptancePosition::mid_span
-               : pos == "over_sleeper" ? ReceptancePosition::over_sleeper
-                                       : ReceptancePosition::both;
-  const std::string dir = t.choice("direction", "vertical", {"vertical", "lateral", "both"});
-  o.direction = dir == "vertical"  ? ReceptanceDirection::vertical
-                : dir == "lateral" ? ReceptanceDirection::lateral
-                                   : ReceptanceDirection::both;
-  o.loading = t.choice("loading", "both_rails", {"both_rails", "one_rail"}) == "one_rail"
-                  ? ReceptanceLoading::one_rail
-                  : ReceptanceLoading::both_rails;
-  const std::string resp = t.choice("response", "point", {"point", "transfer", "cross_rail"});
-  o.response = resp == "point"      ? ReceptanceResponse::point
-               : resp == "transfer" ? ReceptanceResponse::transfer
-                                    : ReceptanceResponse::cross_rail;
+  require_receptance_structure(t, ReceptanceStructure::track);
+  o.position = t.choice("position", o.position, kReceptancePositionNames);
+  o.direction = t.choice("direction", o.direction, geometry::kDirectionNames);
+  o.loading = t.choice("loading", o.loading, kReceptanceLoadingNames);
+  o.response = t.choice("response", o.response, kRailReceptanceResponseNames);
   o.rail = t.choice("rail", "outer", {"outer", "inner"}) == "outer" ? Side::outer : Side::inner;
   o.transfer_distance_m =
       t.number("transfer_distance_m", o.transfer_distance_m, Range::non_negative("m"));

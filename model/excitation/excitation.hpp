@@ -20,13 +20,20 @@
 #include "model/excitation/rolling_drop.hpp"
 #include "model/excitation/wheel_flat.hpp"
 #include "model/geometry/frame.hpp"
+#include "model/parsing/name_table.hpp"
 
 namespace railvv::excitation {
 
 enum class ExcitationKind { none, corrugation, random, wheel_flat };
+inline constexpr parsing::NameTable<ExcitationKind, 4> kExcitationKindNames{{{ExcitationKind::none, "none"},
+                                                                           {ExcitationKind::corrugation, "corrugation"},
+                                                                           {ExcitationKind::random, "random"},
+                                                                           {ExcitationKind::wheel_flat, "wheel_flat"}}};
 // What of a wheel flat reaches the contact: its radial deviation z at the nominal contact point
 // (the paper's reading) or the rolling drop of its outline over a rigid rail (RollingDrop).
 enum class FlatForm { radial_deviation, rolling_drop };
+inline constexpr parsing::NameTable<FlatForm, 2> kFlatFormNames{
+    {{FlatForm::radial_deviation, "radial_deviation"}, {FlatForm::rolling_drop, "rolling_drop"}}};
 
 struct ExcitationOptions {
   ExcitationKind kind = ExcitationKind::none;

@@ -42,4 +42,7 @@ constexpr int index(Side s) { return static_cast<int>(s); }
 
 constexpr const char* name(Side s) { return s == Side::outer ? "outer" : "inner"; }
 
+// The other side: the rail across the track, the wheel at the axle's other end.
+constexpr Side opposite(Side s) { return s == Side::outer ? Side::inner : Side::outer; }
+
 }  // namespace railvv::geometry

@@ -63,7 +63,7 @@ CoupledModel CoupledModel::build(const Scenario& scenario, const std::filesystem
     if (s.wheelset.contact_shape == wheelset::ContactShape::patch)
       patch_at = NominalContactPatches(*m.table_, w, 0.5 * s.wheelset.axle_load_N).by_surface_y(w, s_w);
     m.surface_[j] = std::make_shared<const wheelset::SurfaceModeTable>(
-        m.wheelset_->surface_table(static_cast<int>(sigma), 0.5e-3, patch_at));
+        m.wheelset_->surface_table(w, 0.5e-3, patch_at));
     m.seat_phi_[j] = m.wheelset_->sampler().axle_box(sigma * m.seat_y_m_).phi;
     m.taping_phi_[j] = m.wheelset_->sampler().at(Eigen::Vector3d(0.0, sigma * s_w, -s.wheelset.nominal_radius_m)).phi;
   }

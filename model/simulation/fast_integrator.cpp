@@ -18,6 +18,10 @@ using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
+// The clock where the phases are timed (FastIntegratorOptions::phase_timing); else no read, and
+// every phase's interval is zero.
+Clock::time_point now(bool timed) { return timed ? Clock::now() : Clock::time_point{}; }
+
 // Eq. (26)'s [stiffness damping] less its diagonals, applied to [q; qd] (n x 2n), kept as its
 // blocks between the modes' (harmonic, set) groups (BlockSparseMatrix), the stiffness and the
 // damping columns apart.
@@ -72,6 +76,7 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
     : model_(model),
       h_(positive_step(h)),
       state_(std::move(initial)),
+      phase_timing_(options.phase_timing),
       start_steps_(checked(options).start_steps),
       start_substeps_(options.start_substeps),
       wheelset_(model.stiffness().diagonal(), model.damping().diagonal(), h),
@@ -90,7 +95,7 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
   station_v_.resize(9, model.track().sleepers());
   start_from_state();
   if (start_steps_ > 0 && start_substeps_ > 1) {
-    start_ = std::make_unique<FastIntegrator>(model, h / start_substeps_, state_, FastIntegratorOptions{.start_steps = 0});
+    start_ = std::make_unique<FastIntegrator>(model, h / start_substeps_, state_, FastIntegratorOptions{.start_steps = 0, .phase_timing = phase_timing_});
   }
   timing_ = {};  // the steps' cost only
 }
@@ -128,25 +133,25 @@ FastIntegrator::Evaluated FastIntegrator::evaluate(Forces forces) {
   const bool advance = forces == Forces::step;
   CoupledState& s = state_;
   Evaluation& e = evaluation_;
-  const auto t0 = Clock::now();
+  const auto t0 = now(phase_timing_);
   std::array<track::RailMotion, 2> rail;
   for (Side w : geometry::kSides) {
     const int j = geometry::index(w);
     rail[j] = rails_[j].sample(model_.rail_position_m(w, s.t_s), advance, station_u_, station_v_);
   }
-  const auto t1 = Clock::now();
+  const auto t1 = now(phase_timing_);
   e.qdd = model_.inertial_force();
   for (Side w : geometry::kSides) {
     const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
     rail_load_[k] = model_.evaluate_contact(w, s, rail[k], e.wheels[k], e.qdd, e.workspace, &contact_inputs_[k]);
   }
   s.penetration_started = true;
-  const auto t2 = Clock::now();
+  const auto t2 = now(phase_timing_);
   model_.add_seat_forces(s, e, e.qdd);
   wheelset_coordinates_.resize(2 * s.q.size());
   wheelset_coordinates_ << s.q, s.qd;
   coupling_off_.subtract_product(wheelset_coordinates_, e.qdd);
-  const auto t3 = Clock::now();
+  const auto t3 = now(phase_timing_);
   timing_.track_s += seconds(t0, t1);
   timing_.rails_s += seconds(t0, t1);
   timing_.contact_s += seconds(t1, t2);
@@ -157,7 +162,7 @@ FastIntegrator::Evaluated FastIntegrator::evaluate(Forces forces) {
 FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, SupportsSolved) {
   const bool implicit = forces == Forces::step;
   Evaluation& e = evaluation_;
-  const auto t0 = Clock::now();
+  const auto t0 = now(phase_timing_);
   if (implicit) {
     ImplicitContactSystem sys;
     std::array<double, 2> primary_y{};
@@ -202,13 +207,13 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
     const int k = geometry::index(w);
     for (int i = 0; i < kPoints; ++i) contact_force_old_[k][i] = e.wheels[k].forces.points[i].on_wheel_N;
   }
-  timing_.contact_s += seconds(t0, Clock::now());
+  timing_.contact_s += seconds(t0, now(phase_timing_));
   return {};
 }
 
 FastIntegrator::SupportsSolved FastIntegrator::solve_supports(Forces forces, Evaluated) {
   const bool implicit = forces == Forces::step;
-  const auto t0 = Clock::now();
+  const auto t0 = now(phase_timing_);
   station_u_.bottomRows(3) = sleeper_;
   station_v_.bottomRows(3) = sleeper_rate_;
   if (implicit) {
@@ -217,19 +222,19 @@ FastIntegrator::SupportsSolved FastIntegrator::solve_supports(Forces forces, Eva
     supports_->harmonic_forces(station_u_, station_v_, support_force_);
   }
   for (FastRail& rail : rails_) rail.support_forces(support_force_);
-  timing_.track_s += seconds(t0, Clock::now());
+  timing_.track_s += seconds(t0, now(phase_timing_));
   return {};
 }
 
 void FastIntegrator::finish_supports(Forces forces, ContactSolved) {
   const bool correct = forces == Forces::step;
-  const auto t0 = Clock::now();
+  const auto t0 = now(phase_timing_);
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
   for (Side w : geometry::kSides) {
     const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
     rails_[k].load(rail_load_[k], correct);
   }
-  timing_.track_s += seconds(t0, Clock::now());
+  timing_.track_s += seconds(t0, now(phase_timing_));
 }
 
 void FastIntegrator::step() {
@@ -240,10 +245,10 @@ void FastIntegrator::step() {
     evaluation_ = start_->evaluation();
     if (steps_ == start_steps_) {
       // The substeps' cost is the steps' (start_from_state() times itself).
-      timing_.contact_s += start_->timing().contact_s;
-      timing_.wheelset_s += start_->timing().wheelset_s;
-      timing_.track_s += start_->timing().track_s;
-      timing_.rails_s += start_->timing().rails_s;
+      timing_.contact_s += start_->timing_.contact_s;
+      timing_.wheelset_s += start_->timing_.wheelset_s;
+      timing_.track_s += start_->timing_.track_s;
+      timing_.rails_s += start_->timing_.rails_s;
       start_.reset();
       start_from_state();
     }
@@ -253,25 +258,25 @@ void FastIntegrator::step() {
   Evaluation& e = evaluation_;
   // f_n moves to the *_old_ buffers (swaps: no copies); evaluate() rebuilds f_{n+1}. The rails
   // predict in evaluate()'s pass over their modes.
-  const auto t0 = Clock::now();
+  const auto t0 = now(phase_timing_);
   wheelset_force_old_.swap(e.qdd);
   wheelset_.predict(s.q, s.qd, wheelset_force_old_);
-  const auto t1 = Clock::now();
+  const auto t1 = now(phase_timing_);
   sleeper_force_old_.swap(sleeper_force_);
   support_force_old_.swap(support_force_);
   sleepers_.predict(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_old_));
   track_current_ = false;
-  const auto t2 = Clock::now();
+  const auto t2 = now(phase_timing_);
   s.t_s += h_;
   ++steps_;
 
   solve_forces(Forces::step);
 
-  const auto t3 = Clock::now();
+  const auto t3 = now(phase_timing_);
   wheelset_.correct(s.q, s.qd, wheelset_force_old_, e.qdd);
-  const auto t4 = Clock::now();
+  const auto t4 = now(phase_timing_);
   sleepers_.correct(flat(sleeper_), flat(sleeper_rate_), flat(sleeper_force_old_), flat(sleeper_force_));
-  const auto t5 = Clock::now();
+  const auto t5 = now(phase_timing_);
   timing_.wheelset_s += seconds(t0, t1) + seconds(t3, t4);
   timing_.track_s += seconds(t1, t2) + seconds(t4, t5);
   // The whole state now and then (a diverging run leaves the contact table's range first).
@@ -284,11 +289,11 @@ void FastIntegrator::step() {
 
 const CoupledState& FastIntegrator::state_for_outputs() const { return state_; }
 
-const CoupledState& FastIntegrator::state() const {
+const CoupledState& FastIntegrator::state() {
   if (!track_current_) {
     for (int j = 0; j < 2; ++j) rails_[j].state(state_.track.q[j], state_.track.qdot[j]);
-    state_.track.sleeper = supports_->to_stations(sleeper_);
-    state_.track.sleeper_rate = supports_->to_stations(sleeper_rate_);
+    supports_->to_stations(sleeper_, state_.track.sleeper);
+    supports_->to_stations(sleeper_rate_, state_.track.sleeper_rate);
     track_current_ = true;
   }
   return state_;

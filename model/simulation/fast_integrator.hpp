@@ -35,9 +35,10 @@
 // within 14 us), and the first-order hold of a full step misses that start by 18 %, where the
 // substeps follow the converged reference.
 //
-//   FastIntegrator integ(model, h, steady.state);
-//   while (integ.state().t_s < T) integ.step();     // DivergenceError as CentralDifference
+//   FastIntegrator integ(model, h, steady.state, {.phase_timing = true});
+//   while (integ.state_for_outputs().t_s < T) integ.step();   // DivergenceError as CentralDifference
 //   integ.timing();                                  // wall seconds in contact / wheelset / track
+//   integ.state();                                   // the whole state, the track's brought up to date
 //
 // It models CoupledIntegrator (integrator.hpp), as CentralDifference does. A step's forces are
 // one call (solve_forces) whose phases pass tokens, so that their order is the type's.
@@ -53,6 +54,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "model/simulation/block_sparse_matrix.hpp"
@@ -74,6 +76,11 @@ struct FastIntegratorOptions {
   // start's transient (~40 us); 0 or 1 turns it off.
   int start_steps = 3;
   int start_substeps = 3;
+  // Whether the steps time their phases (timing(): contact / wheelset / track, the rails' passes),
+  // at two clock reads a phase, 16 a step. Off by default: a step then reads no clock and
+  // timing() is empty. `railvv perf`'s fast-path figures and the scaling sweep turn it on
+  // (SimulationOptions::phase_timing).
+  bool phase_timing = false;
 };
 
 class FastIntegrator {
@@ -83,16 +90,19 @@ class FastIntegrator {
   ~FastIntegrator();
 
   void step();
-  // The rails' modal coordinates (FastRail's layout) and the sleepers' station coordinates (their
-  // harmonics) are brought up to date on demand.
-  const CoupledState& state() const;
+  // The whole state. The steps leave the rails' modal coordinates in FastRail's layout (a load
+  // pending) and the sleepers' in their harmonics; this brings the state's up to date first, when a
+  // step came since: a pass over both rails' modes (FastRail::state) and the sleepers' transform,
+  // which the steps defer on purpose (one pass over the modes a step, not two). Hence not const.
+  const CoupledState& state();
   // The state without bringing the track's coordinates up to date: what simulate()'s outputs
   // read, which use none of them.
   const CoupledState& state_for_outputs() const;
   const Evaluation& evaluation() const { return evaluation_; }
   double time_step_s() const { return h_; }
   long steps() const { return steps_; }
-  const StepTiming& timing() const { return timing_; }
+  // Empty unless FastIntegratorOptions::phase_timing.
+  std::optional<StepTiming> timing() const { return phase_timing_ ? std::optional<StepTiming>(timing_) : std::nullopt; }
 
  private:
   // Which forces a pass solves: a step's (implicit contact and supports, the rails' prediction
@@ -125,10 +135,11 @@ class FastIntegrator {
   static constexpr long kFullCheckEvery = 64;
   const CoupledModel& model_;
   double h_;
-  mutable CoupledState state_;
-  mutable bool track_current_ = true;
+  CoupledState state_;
+  bool track_current_ = true;
   Evaluation evaluation_;
   long steps_ = 0;
+  bool phase_timing_;
   StepTiming timing_;
 
   // While the start's substeps run (FastIntegratorOptions), the integrator that takes them.
@@ -136,8 +147,7 @@ class FastIntegrator {
   int start_steps_ = 0, start_substeps_ = 1;
   ExactOscillators wheelset_;
   std::unique_ptr<track::BlochSupports> supports_;
-  // Mutable: state() applies their pending loads (FastRail::state) on demand.
-  mutable std::array<FastRail, 2> rails_;
+  std::array<FastRail, 2> rails_;
   ExactOscillators sleepers_;
   // Off-diagonal parts of eq. (26)'s [stiffness damping] (explicit), applied to [q; qd].
   BlockSparseMatrix coupling_off_;

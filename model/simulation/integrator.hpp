@@ -10,9 +10,9 @@
 //     std::optional<StepTiming> split = integ.timing();   // empty where the path keeps none
 //   }
 //
-// state() is the whole state (the fast path brings its rails' and sleepers' coordinates up to
-// date on demand); state_for_outputs() is what simulate()'s outputs read, which may leave those
-// out.
+// state() is the whole state; it need not be const: the fast path brings its rails' and
+// sleepers' coordinates up to date there, work its steps defer. state_for_outputs() is what
+// simulate()'s outputs read, which may leave those out, and is const.
 #pragma once
 
 #include <concepts>
@@ -23,7 +23,8 @@
 
 namespace railvv::simulation {
 
-// Wall seconds spent per part since the integrator was built.
+// Wall seconds spent per part since the integrator was built (the fast path's, where its options
+// ask for it: FastIntegratorOptions::phase_timing).
 struct StepTiming {
   double contact_s = 0.0;   // the contact forces and their implicit step
   double wheelset_s = 0.0;  // seats, off-diagonal eq. (26), the wheelset's exact step
@@ -37,7 +38,7 @@ struct StepTiming {
 template <class I>
 concept CoupledIntegrator = std::constructible_from<I, const CoupledModel&, double, CoupledState> && requires(I integ, const I& c) {
   integ.step();
-  { c.state() } -> std::same_as<const CoupledState&>;
+  { integ.state() } -> std::same_as<const CoupledState&>;
   { c.state_for_outputs() } -> std::same_as<const CoupledState&>;
   { c.evaluation() } -> std::same_as<const Evaluation&>;
   { c.time_step_s() } -> std::convertible_to<double>;

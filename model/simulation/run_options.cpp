@@ -4,11 +4,7 @@
 
 namespace railvv::simulation {
 
-const char* to_string(Integrator i) {
-  for (const auto& [value, name] : kIntegratorNames)
-    if (value == i) return name;
-  return "?";
-}
+const char* to_string(Integrator i) { return parsing::name_of(kIntegratorNames, i); }
 
 std::string RunOptions::summary() const {
   std::ostringstream s;
@@ -27,11 +23,8 @@ std::string PrimarySuspension::summary() const {
 }
 
 const char* to_string(BoundarySource s) {
-  switch (s) {
-    case BoundarySource::vehicle: return "vehicle";
-    case BoundarySource::table2: return "table2";
-    case BoundarySource::given: return "explicit";
-  }
+  for (const auto& [value, name] : kBoundarySourceNames)
+    if (value == s) return name;
   return "?";
 }
 

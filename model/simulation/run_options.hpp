@@ -17,6 +17,8 @@
 #include <utility>
 #include <string>
 
+#include "model/parsing/name_table.hpp"
+
 namespace railvv::simulation {
 
 // How a run is integrated: "fast" (the default), the equations integrated from their structure
@@ -25,7 +27,7 @@ namespace railvv::simulation {
 // and about 40 times slower; `verification/simulation/fast-path-agreement` holds the two together
 // (docs/modelling.md#fast-path).
 enum class Integrator { reference, fast };
-inline constexpr std::array<std::pair<Integrator, const char*>, 2> kIntegratorNames{
+inline constexpr parsing::NameTable<Integrator, 2> kIntegratorNames{
     {{Integrator::reference, "reference"}, {Integrator::fast, "fast"}}};
 const char* to_string(Integrator i);
 
@@ -61,11 +63,14 @@ struct PrimarySuspension {
 //            each seat carries half of the axle load less the wheelset's weight (a balanced
 //            start; see Scenario::resolved_boundary).
 enum class BoundarySource { vehicle, table2, given };
-const char* to_string(BoundarySource s);  // the deck's words: "vehicle", "table2", "explicit"
+inline constexpr std::array<std::pair<BoundarySource, const char*>, 3> kBoundarySourceNames{
+    {{BoundarySource::vehicle, "vehicle"}, {BoundarySource::table2, "table2"}, {BoundarySource::given, "explicit"}}};
+const char* to_string(BoundarySource s);  // the deck's words, kBoundarySourceNames
 
 // Section 2.2.
 struct BoundaryConditions {
-  BoundarySource source = BoundarySource::given;  // the deck reader's default is vehicle
+  // The deck reader's default is vehicle where [boundary] gives no numbers (this, where it does).
+  BoundarySource source = BoundarySource::given;
   std::optional<double> outer_vertical_N;
   std::optional<double> inner_vertical_N;
   double lateral_N = 0.0;

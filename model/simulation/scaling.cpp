@@ -26,6 +26,7 @@ ScalingPoint measure(const std::string& parameter, double value, const Scenario&
   SimulationOptions o;
   o.integrator = Integrator::fast;
   o.time_step_s = fast_time_step_s(model);
+  o.phase_timing = true;
   // Best of three runs: on a shared machine a run's wall time is its own cost plus whatever
   // preempted it, and a short run's split can take a whole preemption into one part.
   SimulationResult r = simulate(model, steady.state, o);

@@ -8,7 +8,8 @@
 //
 // Each point builds its model (the wheelset's modes are cached on disk), starts from its steady
 // state and runs `duration_s` at fast_time_step_s() three times, keeping the fastest run's
-// timings (wall-clock, one thread).
+// timings (wall-clock, one thread; with the phases timed, FastIntegratorOptions::phase_timing,
+// so that each time per step includes those clock reads).
 #pragma once
 
 #include <filesystem>

@@ -94,12 +94,13 @@ class Recorder {
   Signals::Channel wheelset_lateral_, wheelset_yaw_;
 };
 
-template <CoupledIntegrator Integrator>
+// `options`: the integrator's own, after the model, the step and the state.
+template <CoupledIntegrator Integrator, class... IntegratorOptions>
 SimulationResult run_with(const CoupledModel& model, double h, double output_step_s, CoupledState initial,
-                          const std::function<void(double)>& progress) {
+                          const std::function<void(double)>& progress, const IntegratorOptions&... options) {
   const RunOptions& run = model.scenario().run;
   const auto t_setup = std::chrono::steady_clock::now();
-  Integrator integ(model, h, std::move(initial));
+  Integrator integ(model, h, std::move(initial), options...);
   const auto t0 = std::chrono::steady_clock::now();
   SimulationResult result;
   result.setup_s = std::chrono::duration<double>(t0 - t_setup).count();
@@ -137,8 +138,9 @@ SimulationResult simulate(const CoupledModel& model, CoupledState initial, const
   const Integrator integrator = options.integrator.value_or(model.scenario().run.integrator);
   const double output = options.output_step_s.value_or(model.scenario().run.output_step_s);
   const double h = run_time_step_s(model, options);
-  return integrator == Integrator::fast ? run_with<FastIntegrator>(model, h, output, std::move(initial), progress)
-                                        : run_with<CentralDifference>(model, h, output, std::move(initial), progress);
+  return integrator == Integrator::fast
+             ? run_with<FastIntegrator>(model, h, output, std::move(initial), progress, FastIntegratorOptions{.phase_timing = options.phase_timing})
+             : run_with<CentralDifference>(model, h, output, std::move(initial), progress);
 }
 
 }  // namespace railvv::simulation

@@ -27,6 +27,7 @@ struct SimulationOptions {
   std::optional<double> time_step_s;  // empty: the run's, else default_time_step_s() / fast_time_step_s(), shortened to divide the output step
   std::optional<Integrator> integrator;  // empty: the run's
   std::optional<double> output_step_s;   // empty: the run's
+  bool phase_timing = false;  // the fast path's split of its steps (SimulationResult::timing), at 16 clock reads a step
   std::string summary() const;
 };
 
@@ -36,7 +37,7 @@ struct SimulationResult {
   long steps = 0;
   double setup_s = 0.0;  // wall seconds building the integrator (the fast path's exact steps)
   double wall_s = 0.0;   // wall seconds stepping (and recording the outputs), after the set-up
-  std::optional<StepTiming> timing;  // the fast path's split of the stepping wall time
+  std::optional<StepTiming> timing;  // the fast path's split of the stepping wall time, with phase_timing
   double real_time_factor() const;  // simulated seconds per stepping wall second
   std::string summary() const;
 };

@@ -139,7 +139,7 @@ WorkEstimate estimate_track_receptance(const track::TrackOptions& options, const
   WorkEstimate e;
   const RailCount rail = start_track(e, options, curve);
   const long positions = r.position == track::ReceptancePosition::both ? 2 : 1;
-  const long directions = r.direction == track::ReceptanceDirection::both ? 2 : 1;
+  const long directions = r.direction == geometry::Direction::both ? 2 : 1;
   e.frequencies = static_cast<long>(r.points) * positions * directions;
   e.output_rows = e.frequencies;
   const double modes = 2.0 * rail.modes;  // both rails

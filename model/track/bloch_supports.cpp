@@ -83,7 +83,13 @@ Eigen::MatrixXd BlochSupports::to_harmonics(const Eigen::MatrixXd& station_rows)
 }
 
 Eigen::MatrixXd BlochSupports::to_stations(const Eigen::MatrixXd& harmonic_rows) const {
-  return harmonic_rows * W_.transpose();
+  Eigen::MatrixXd station_rows;
+  to_stations(harmonic_rows, station_rows);
+  return station_rows;
+}
+
+void BlochSupports::to_stations(const Eigen::MatrixXd& harmonic_rows, Eigen::MatrixXd& station_rows) const {
+  station_rows.noalias() = harmonic_rows * W_.transpose();
 }
 
 void BlochSupports::harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const {

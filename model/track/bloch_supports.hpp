@@ -42,6 +42,9 @@ class BlochSupports {
   // Rows of 3 x N station values to their station harmonics (s^ = s W D^-1) and back (s = s^ W^T).
   Eigen::MatrixXd to_harmonics(const Eigen::MatrixXd& station_rows) const;
   Eigen::MatrixXd to_stations(const Eigen::MatrixXd& harmonic_rows) const;
+  // The same into `station_rows`, whose storage is kept when it has the size: a step's whole-state
+  // check (FastIntegrator::state) allocates nothing.
+  void to_stations(const Eigen::MatrixXd& harmonic_rows, Eigen::MatrixXd& station_rows) const;
   // The support forces in harmonics F (9 x N) from the station harmonics' motion U, V (9 x N:
   // rows 0..2 outer rail w_y, w_z, psi_x, 3..5 inner, 6..8 sleeper y, z, phi).
   void harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const;

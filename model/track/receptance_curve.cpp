@@ -12,11 +12,6 @@ const char* to_string(ReceptancePosition p) {
          : p == ReceptancePosition::over_sleeper ? "over_sleeper"
                                                  : "both";
 }
-const char* to_string(ReceptanceDirection d) {
-  return d == ReceptanceDirection::vertical ? "vertical"
-         : d == ReceptanceDirection::lateral ? "lateral"
-                                             : "both";
-}
 
 void ReceptanceOptions::validate() const {
   if (!(f_min_Hz >= 0.0) || !std::isfinite(f_min_Hz))
@@ -39,11 +34,11 @@ std::vector<double> log_frequencies(double f_min, double f_max, int points) {
 }
 
 ReceptanceSetup receptance_setup(const Track& track, const ReceptanceOptions& o,
-                                 ReceptancePosition position, ReceptanceDirection direction) {
+                                 ReceptancePosition position, geometry::Direction direction) {
   const RailSection& sec = track.section();
-  const bool vertical = direction == ReceptanceDirection::vertical;
+  const bool vertical = direction == geometry::Direction::vertical;
   const Eigen::Vector2d offset{0.0, vertical ? sec.head_top_offset_m() : sec.gauge_point_offset_m()};
-  const Eigen::Vector3d dir = vertical ? Eigen::Vector3d(0, 0, 1) : Eigen::Vector3d(0, 1, 0);
+  const Eigen::Vector3d dir = geometry::unit_vector(direction);
   auto load_x = [&](Side s) {
     return position == ReceptancePosition::mid_span ? 0.5 * track.bay_length_m(s) : 0.0;
   };
@@ -54,9 +49,9 @@ ReceptanceSetup receptance_setup(const Track& track, const ReceptanceOptions& o,
   }
   Side probe_side = o.rail;
   double probe_x = load_x(o.rail);
-  if (o.response == ReceptanceResponse::transfer) probe_x += o.transfer_distance_m;
-  if (o.response == ReceptanceResponse::cross_rail) {
-    probe_side = o.rail == Side::outer ? Side::inner : Side::outer;
+  if (o.response == RailReceptanceResponse::transfer) probe_x += o.transfer_distance_m;
+  if (o.response == RailReceptanceResponse::cross_rail) {
+    probe_side = geometry::opposite(o.rail);
     probe_x = load_x(probe_side);
   }
   setup.probe = AxisProbe::displacement(probe_side, probe_x, offset, dir);
@@ -69,9 +64,7 @@ std::vector<ReceptanceRow> receptance_curve(const Track& track, const Receptance
   std::vector<ReceptancePosition> positions;
   if (o.position != ReceptancePosition::over_sleeper) positions.push_back(ReceptancePosition::mid_span);
   if (o.position != ReceptancePosition::mid_span) positions.push_back(ReceptancePosition::over_sleeper);
-  std::vector<ReceptanceDirection> directions;
-  if (o.direction != ReceptanceDirection::lateral) directions.push_back(ReceptanceDirection::vertical);
-  if (o.direction != ReceptanceDirection::vertical) directions.push_back(ReceptanceDirection::lateral);
+  const std::vector<geometry::Direction> directions = geometry::directions_of(o.direction);
   const std::vector<double> freqs = log_frequencies(o.f_min_Hz, o.f_max_Hz, o.points);
   const double solves = static_cast<double>(positions.size() * directions.size() * freqs.size());
   std::vector<ReceptanceRow> rows;
@@ -80,7 +73,7 @@ std::vector<ReceptanceRow> receptance_curve(const Track& track, const Receptance
       ReceptanceSetup s = receptance_setup(track, o, pos, dir);
       CoupledReceptance rec(track, s.loads, {s.probe});
       for (double f : freqs) {
-        rows.push_back({f, to_string(pos), to_string(dir), rec.solve(f)[0]});
+        rows.push_back({f, to_string(pos), geometry::name(dir), rec.solve(f)[0]});
         if (progress) progress(static_cast<double>(rows.size()) / solves);
       }
     }

@@ -12,6 +12,7 @@
 // loaded rail for one-rail loading and the rail whose response is reported. Responses: point (at the
 // load), transfer (same rail, transfer_distance_m further along) or cross_rail (the other rail at
 // the same sleeper phase). Both rails loaded: equal unit loads in phase (same direction).
+// Directions: geometry::Direction (model/geometry/direction.hpp), the wheelset's receptance's too.
 #pragma once
 
 #include <complex>
@@ -19,21 +20,36 @@
 #include <string>
 #include <vector>
 
+#include "model/geometry/direction.hpp"
+#include "model/parsing/name_table.hpp"
 #include "model/track/curve.hpp"
 #include "model/track/coupled_receptance.hpp"
 
 namespace railvv::track {
 
 enum class ReceptancePosition { mid_span, over_sleeper, both };
-enum class ReceptanceDirection { vertical, lateral, both };
+inline constexpr parsing::NameTable<ReceptancePosition, 3> kReceptancePositionNames{
+    {{ReceptancePosition::mid_span, "mid_span"},
+     {ReceptancePosition::over_sleeper, "over_sleeper"},
+     {ReceptancePosition::both, "both"}}};
 enum class ReceptanceLoading { one_rail, both_rails };
-enum class ReceptanceResponse { point, transfer, cross_rail };
+inline constexpr parsing::NameTable<ReceptanceLoading, 2> kReceptanceLoadingNames{
+    {{ReceptanceLoading::both_rails, "both_rails"}, {ReceptanceLoading::one_rail, "one_rail"}}};
+// Where the rail's response is taken. Not the wheelset's WheelReceptanceResponse
+// (model/wheelset/wheelset_receptance.hpp): a rail has a transfer receptance along itself and a
+// cross_rail one across the sleepers; a wheel has no "along", and its cross_wheel one is across the
+// axle. Same words for the point receptance, different sets, hence two enums named for their part.
+enum class RailReceptanceResponse { point, transfer, cross_rail };
+inline constexpr parsing::NameTable<RailReceptanceResponse, 3> kRailReceptanceResponseNames{
+    {{RailReceptanceResponse::point, "point"},
+     {RailReceptanceResponse::transfer, "transfer"},
+     {RailReceptanceResponse::cross_rail, "cross_rail"}}};
 
 struct ReceptanceOptions {
   ReceptancePosition position = ReceptancePosition::mid_span;
-  ReceptanceDirection direction = ReceptanceDirection::vertical;
+  geometry::Direction direction = geometry::Direction::vertical;
   ReceptanceLoading loading = ReceptanceLoading::both_rails;
-  ReceptanceResponse response = ReceptanceResponse::point;
+  RailReceptanceResponse response = RailReceptanceResponse::point;
   Side rail = Side::outer;
   double transfer_distance_m = 0.6;
   double f_min_Hz = 10.0;
@@ -62,9 +78,8 @@ struct ReceptanceSetup {
   AxisProbe probe;
 };
 ReceptanceSetup receptance_setup(const Track& track, const ReceptanceOptions& options,
-                                 ReceptancePosition position, ReceptanceDirection direction);
+                                 ReceptancePosition position, geometry::Direction direction);
 
 const char* to_string(ReceptancePosition p);
-const char* to_string(ReceptanceDirection d);
 
 }  // namespace railvv::track

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <string>
 
+#include "model/parsing/name_table.hpp"
 #include "model/track/rail_section.hpp"
 
 namespace railvv::track {
@@ -34,6 +35,8 @@ struct LateralSupportOptions {
 // sleeper's mass and roll inertia (whole sleeper) and [track.lateral] (literature values per rail
 // seat) read the same either way.
 enum class Table1Values { per_rail_seat, per_sleeper };
+inline constexpr parsing::NameTable<Table1Values, 2> kTable1ValuesNames{
+    {{Table1Values::per_rail_seat, "per_rail_seat"}, {Table1Values::per_sleeper, "per_sleeper"}}};
 
 struct TrackOptions {
   std::string rail = "UIC60";          // built-in name or a rail section CSV, as the deck names it

@@ -24,6 +24,7 @@
 #include <type_traits>
 
 #include "model/geometry/wheelset_section.hpp"
+#include "model/parsing/name_table.hpp"
 
 namespace railvv::wheelset {
 
@@ -32,6 +33,8 @@ struct PointModes;
 
 // wheelset.contact_shape: "point" (the paper's) or "patch" (Hertz-weighted ellipse mean).
 enum class ContactShape { point, patch };
+inline constexpr parsing::NameTable<ContactShape, 2> kContactShapeNames{
+    {{ContactShape::point, "point"}, {ContactShape::patch, "patch"}}};
 
 struct ContactPatch {
   double a_m = 0.0;  // semi-axis along the rolling direction

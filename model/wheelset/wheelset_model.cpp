@@ -280,13 +280,13 @@ WheelsetModel WheelsetModel::build(const geometry::WheelsetSection& section, con
   return model;
 }
 
-SurfaceModeTable WheelsetModel::surface_table(int side, double step_m, const PatchAt& patch_at) const {
+SurfaceModeTable WheelsetModel::surface_table(geometry::Side side, double step_m, const PatchAt& patch_at) const {
   const auto [lo, hi] = running_surface_m(side);
   return SurfaceModeTable(*basis_, *section_, lo, hi, step_m, std::numbers::pi, patch_at);
 }
 
-std::pair<double, double> WheelsetModel::running_surface_m(int side) const {
-  const double y = side * options_->rolling_circle_y_m, r0 = options_->nominal_radius_m;
+std::pair<double, double> WheelsetModel::running_surface_m(geometry::Side side) const {
+  const double y = geometry::side_sign(side) * options_->rolling_circle_y_m, r0 = options_->nominal_radius_m;
   const auto on_wheel = [&](double yy) { return section_->outer_radius_at(yy) >= 0.9 * r0; };
   if (std::abs(section_->outer_radius_at(y) - r0) > 0.1 * r0) {
     std::ostringstream msg;

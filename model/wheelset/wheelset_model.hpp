@@ -4,7 +4,7 @@
 //   WheelsetOptions opts = ...;                       // model/deck/wheelset_deck.hpp reads [wheelset]
 //   WheelsetModel ws = WheelsetModel::build(opts, cache_dir);   // once, then from the cache
 //   Eq26 e = ws.equations(FrameMotion::steady_curve(V, R, cant, opts.nominal_radius_m));
-//   SurfaceModeTable outer = ws.surface_table(+1);    // Phi, L Phi on the outer wheel (+Y_T, theta = pi)
+//   SurfaceModeTable outer = ws.surface_table(geometry::Side::outer);   // Phi, L Phi there (+Y_T, theta = pi)
 //   PointModes box = ws.sampler().axle_box(+opts.axle_box_y_m);
 //
 // The cache file is <cache_dir>/wheelset-<hash>.bin, keyed by a hash of the section vertices, the
@@ -22,6 +22,7 @@
 #include <string_view>
 #include <utility>
 
+#include "model/geometry/frame.hpp"
 #include "model/geometry/wheelset_section.hpp"
 #include "model/wheelset/eulerian_matrices.hpp"
 #include "model/wheelset/modal_analysis.hpp"
@@ -68,13 +69,14 @@ class WheelsetModel {
   const std::filesystem::path& cache_file() const { return cache_file_; }
 
   Eq26 equations(const FrameMotion& motion) const { return assemble_eq26(*tensors_, motion); }
-  // Phi, L Phi on the running surface (tread and flange) of the outer (+1, at +Y_T) or inner (-1) wheel,
-  // at the contact (theta = pi, the bottom): the lateral range is where the outline stays above 0.9 R0
-  // around the taping line at side * rolling_circle_y_m (an error when the outline there is not near R0).
-  // patch_at: the contact ellipse by y, for contact_shape = patch (empty: the point's shapes).
-  SurfaceModeTable surface_table(int side, double step_m = 0.5e-3, const PatchAt& patch_at = {}) const;
+  // Phi, L Phi on the running surface (tread and flange) of the outer (at +Y_T) or inner wheel, at
+  // the contact (theta = pi, the bottom): the lateral range is where the outline stays above 0.9 R0
+  // around the taping line at side_sign(side) * rolling_circle_y_m (an error when the outline there
+  // is not near R0). patch_at: the contact ellipse by y, for contact_shape = patch (empty: the
+  // point's shapes).
+  SurfaceModeTable surface_table(geometry::Side side, double step_m = 0.5e-3, const PatchAt& patch_at = {}) const;
   // The lateral range [from, to] of that running surface (same rule, same error).
-  std::pair<double, double> running_surface_m(int side) const;
+  std::pair<double, double> running_surface_m(geometry::Side side) const;
   // 2 zeta omega_i per mode (0 for the rigid modes): modal damping of eq. (26)'s left side.
   Eigen::VectorXd modal_damping_coefficients() const;
   std::string summary() const;

@@ -2,16 +2,17 @@
 // `[receptance] structure = "wheelset"` (model/deck/receptance_deck.hpp reads the options):
 //
 //   WheelsetReceptanceOptions o;                    // outer tread, vertical, point, at rest
-//   o.direction = ReceptanceAxis::both;
+//   o.direction = geometry::Direction::both;
 //   o.cross_direction = true;                       // the vertical-lateral terms too
 //   ModalDynamics d = ModalDynamics::of(ws, motion);   // FrameMotion{} at rest
 //   for (const WheelsetReceptanceRow& r : wheelset_receptance_curve(ws, d, o)) ...
 //
 // Contact point: on the running surface r(y) of the section at the bottom of the wheel (theta = pi,
-// where the rail touches), at y = +-(rolling_circle_y_m + contact_y_m) for the outer (+Y_T) or inner
-// wheel; contact_y_m is measured from the taping line towards the field side (the contact table's
-// y_wheel). Directions: vertical = +Z_T (up, the way the rail pushes the wheel), lateral = +Y_T
-// (towards the outside of the curve) on both wheels. A receptance is the displacement along the
+// where the rail touches), at y = side_sign(side) * (rolling_circle_y_m + contact_y_m) on the outer
+// (+Y_T) or inner wheel; contact_y_m is measured from the taping line towards the field side (the
+// contact table's y_wheel). Directions (geometry::Direction, the track's receptance's too):
+// vertical = +Z_T (up, the way the rail pushes the wheel), lateral = +Y_T (towards the outside of
+// the curve) on both wheels. A receptance is the displacement along the
 // response direction per unit force along the force direction: a positive real part is motion along
 // the force. The mode shapes are sampled exactly at the point (the coupled model's SurfaceModeTable
 // interpolates them linearly over 0.5 mm of tread), or averaged over the contact's Hertz ellipse
@@ -24,26 +25,37 @@
 #include <string>
 #include <vector>
 
+#include "model/geometry/direction.hpp"
+#include "model/geometry/frame.hpp"
+#include "model/parsing/name_table.hpp"
 #include "model/wheelset/modal_receptance.hpp"
 #include "model/wheelset/wheelset_model.hpp"
 
 namespace railvv::wheelset {
 
-enum class ReceptanceAxis { vertical, lateral, both };
+// The loaded wheel's names ([receptance] position, the rows' `position`).
+inline constexpr parsing::NameTable<geometry::Side, 2> kTreadPositionNames{
+    {{geometry::Side::outer, "outer_tread"}, {geometry::Side::inner, "inner_tread"}}};
+
+// Where the wheel's response is taken: at the load, or on the other wheel across the axle. Not the
+// track's RailReceptanceResponse (model/track/receptance_curve.hpp), whose transfer (along the
+// rail) a wheel has no counterpart of, and whose cross_rail is across the sleepers.
 enum class WheelReceptanceResponse { point, cross_wheel };
+inline constexpr parsing::NameTable<WheelReceptanceResponse, 2> kWheelReceptanceResponseNames{
+    {{WheelReceptanceResponse::point, "point"}, {WheelReceptanceResponse::cross_wheel, "cross_wheel"}}};
 
 struct WheelsetReceptanceOptions {
-  int side = +1;                 // position: +1 "outer_tread", -1 "inner_tread"
+  geometry::Side side = geometry::Side::outer;  // the loaded wheel (position: kTreadPositionNames)
   double contact_y_m = 0.0;      // from the taping line towards the field side
-  ReceptanceAxis direction = ReceptanceAxis::vertical;
+  geometry::Direction direction = geometry::Direction::vertical;
   WheelReceptanceResponse response = WheelReceptanceResponse::point;
   bool cross_direction = false;  // also the response along the other axis (vertical force, lateral response, ...)
   double f_min_Hz = 10.0;        // > 0: the free wheelset has rigid modes
   double f_max_Hz = 3000.0;
   int points = 500;              // logarithmically spaced, both ends included
-  // wheelset.contact_shape = "patch": the Hertz ellipse at the contact on the wheel of side +1 / -1
-  // (empty: the shapes at the point).
-  std::function<ContactPatch(int side)> patch;
+  // wheelset.contact_shape = "patch": the Hertz ellipse at the contact on that side's wheel (empty:
+  // the shapes at the point).
+  std::function<ContactPatch(geometry::Side side)> patch;
 };
 
 struct WheelsetReceptanceRow {
@@ -62,14 +74,11 @@ struct TreadPoint {
 };
 // Throws WheelsetError naming receptance.contact_y_m where the point is off the wheel's running
 // surface (outside the outline's part above 0.9 R0 around the taping line).
-TreadPoint tread_point(const WheelsetModel& wheelset, int side, double contact_y_m);
+TreadPoint tread_point(const WheelsetModel& wheelset, geometry::Side side, double contact_y_m);
 
 // e^T Phi at a tread point (theta = pi) for the unit vector e: 1 x modes (contact_modes: at the
 // point, or over its patch).
 Eigen::RowVectorXd tread_projection(const WheelsetModel& wheelset, const TreadPoint& p, const Eigen::Vector3d& e);
-
-// The unit vector of an axis (vertical or lateral, not both).
-Eigen::Vector3d axis_vector(ReceptanceAxis axis);
 
 std::vector<WheelsetReceptanceRow> wheelset_receptance_curve(const WheelsetModel& wheelset, const ModalDynamics& dynamics,
                                                              const WheelsetReceptanceOptions& options);

@@ -300,7 +300,9 @@ harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
   };
   const auto periodic_mid = periodic(0.5 * d), periodic_over = periodic(0.0);
   const auto ring_over = periodic(0.0, table1.sleepers);
-  const auto [lo, hi] = pinned_pinned_window(configured);
+  // Named, not a structured binding: a lambda may not capture a binding before C++20 (clang).
+  const auto window = pinned_pinned_window(configured);
+  const double lo = window.first, hi = window.second;
   auto peak = [&](const std::function<cd(double)>& a) {
     return track_cf::argmax([&](double f) { return std::abs(a(f)); }, lo, hi, 600);
   };

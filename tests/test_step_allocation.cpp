@@ -184,7 +184,9 @@ BOOST_AUTO_TEST_CASE(the_counter_sees_every_allocation) {
   struct alignas(64) Wide {
     double x[8];
   };
-  Wide* wide = nullptr;
+  // Kept through a volatile pointer: a new-expression whose result is only deleted may be elided
+  // (clang does it at -O1, the sanitized build's level).
+  Wide* volatile wide = nullptr;
   BOOST_TEST(allocations_during([&] { wide = new Wide(); }) == 1);
   delete wide;
   Eigen::VectorXd v;

@@ -18,6 +18,7 @@
 #include "model/simulation/steady_state.hpp"
 #include "model/simulation/wheel_compliance.hpp"
 #include "model/track/bloch_supports.hpp"
+#include "model/track/rail_residual.hpp"
 #include "model/track/rail_point_sampler.hpp"
 
 using namespace railvv;
@@ -154,10 +155,13 @@ BOOST_AUTO_TEST_CASE(support_displacements_equal_the_dense_products) {
 }
 
 BOOST_AUTO_TEST_CASE(support_forces_equal_the_dense_products) {
+  // With the rails' residual flexibility (the track's default): the supports' forces include the
+  // residual under their own forces, solved per harmonic in both.
   for (int N : {20, 70}) {
     const track::Track t = curved_track(N, N == 20 ? 2000.0 : 8000.0);
     const track::TrackDynamics dense(t);
-    track::BlochSupports bloch(t);
+    BOOST_REQUIRE(dense.residual() != nullptr);
+    track::BlochSupports bloch(t, dense.residual()->harmonic_compliance());
     const track::TrackState s = random_state(t, 11);
     const StationHarmonics h = station_harmonics(t, bloch, s);
     Eigen::MatrixXd F, sleeper_acceleration;
@@ -184,8 +188,11 @@ BOOST_AUTO_TEST_CASE(support_forces_equal_the_dense_products) {
 BOOST_AUTO_TEST_CASE(implicit_support_forces_are_the_forces_at_the_end_of_the_step) {
   // The supports are linear: F_{n+1} from implicit_forces must be the support forces at the state
   // the ramp from F_n to F_{n+1} reaches, exactly (to round-off).
+  // With the rails' residual flexibility, which follows the forces at once.
   const track::Track t = curved_track(20, 2000.0);
-  track::BlochSupports bloch(t);
+  const track::TrackDynamics dynamics(t);
+  BOOST_REQUIRE(dynamics.residual() != nullptr);
+  track::BlochSupports bloch(t, dynamics.residual()->harmonic_compliance());
   const double h = 4e-5;  // well beyond the explicit limit of the pads on the rails' high modes
   std::array<simulation::FastRail, 2> rails{simulation::FastRail(t.rail(track::Side::outer), track::Side::outer, bloch, h),
                                             simulation::FastRail(t.rail(track::Side::inner), track::Side::inner, bloch, h)};
@@ -594,31 +601,34 @@ BOOST_AUTO_TEST_CASE(fast_path_follows_the_reference_path_through_a_wheel_flat_i
   }
 }
 
-// A static start is taken in substeps (FastIntegratorOptions): the first steps are those of the
-// fast path at the substep, to round-off, and the run then goes on at its own step. On this
-// model the lateral force leaves the steady state's value for a new one within the first step;
-// with the substeps the force at its end follows the reference path (central differences at a
-// quarter of their default step, converged: the fast path at the substep differs from it by the
-// substep's second-order error), without them it overshoots.
-BOOST_AUTO_TEST_CASE(a_static_start_is_taken_in_substeps) {
+// A start is taken in substeps (FastIntegratorOptions): the first steps are those of the fast path
+// at the substep, to round-off, and the run then goes on at its own step. From a start off
+// equilibrium (the steady state with the wheelset 2 um lower, as a user's own state or a restart
+// under another boundary would be; the steady state itself starts in equilibrium) the contact
+// forces jump and leave their start within the first step; with the substeps the force at its
+// end follows the reference path (central differences at a quarter of their default step,
+// converged: the fast path at the substep differs from it by the substep's error), without them
+// it overshoots.
+BOOST_AUTO_TEST_CASE(a_start_is_taken_in_substeps) {
   const auto model = simulation::CoupledModel::build(small_flat_scenario("fast"), cache_dir());
-  const simulation::CoupledState start = simulation::solve_steady_state(model).state;
+  simulation::CoupledState start = simulation::solve_steady_state(model).state;
+  start.q -= 2e-6 * model.wheelset().tensors().translation.col(2);
   const double h = simulation::fast_time_step_s(model);
   simulation::FastIntegrator with_start(model, h, start, {.start_steps = 2, .start_substeps = 3});
   simulation::FastIntegrator at_substep(model, h / 3, start, {.start_steps = 0});
-  auto lateral_N = [](const simulation::Evaluation& e) { return e.wheels[0].forces.lateral_N; };
-  const double static_N = lateral_N(with_start.evaluation());
+  auto vertical_N = [](const simulation::Evaluation& e) { return e.wheels[0].forces.vertical_N; };
+  const double start_N = vertical_N(with_start.evaluation());
   double first_N = 0.0;
   for (int k = 1; k <= 2; ++k) {
     with_start.step();
     for (int i = 0; i < 3; ++i) at_substep.step();
-    if (k == 1) first_N = lateral_N(with_start.evaluation());
+    if (k == 1) first_N = vertical_N(with_start.evaluation());
     BOOST_TEST(with_start.state().t_s == k * h, tt::tolerance(1e-12));
     BOOST_TEST(relative_difference(with_start.state().q, at_substep.state().q) < 1e-12);
     BOOST_TEST(relative_difference(with_start.state().qd, at_substep.state().qd) < 1e-12);
     // At the hand-over the contact is evaluated afresh at the state, not moved there along the
     // step's linearisation: they differ by the linearisation's remainder.
-    BOOST_TEST(lateral_N(with_start.evaluation()) == lateral_N(at_substep.evaluation()), tt::tolerance(k == 1 ? 1e-12 : 1e-5));
+    BOOST_TEST(vertical_N(with_start.evaluation()) == vertical_N(at_substep.evaluation()), tt::tolerance(k == 1 ? 1e-12 : 1e-5));
   }
   with_start.step();  // at h from here
   BOOST_TEST(with_start.state().t_s == 3 * h, tt::tolerance(1e-12));
@@ -629,12 +639,12 @@ BOOST_AUTO_TEST_CASE(a_static_start_is_taken_in_substeps) {
   simulation::CentralDifference reference(model, 0.25 * simulation::default_time_step_s(model), start);
   while (reference.state().t_s < h - 1e-12) reference.step();
   BOOST_TEST_REQUIRE(reference.state().t_s == h, tt::tolerance(1e-9));
-  const double change_N = lateral_N(reference.evaluation()) - static_N;
-  BOOST_TEST_MESSAGE("lateral force over the first step: static " << static_N << " N; at its end reference " << static_N + change_N
+  const double change_N = vertical_N(reference.evaluation()) - start_N;
+  BOOST_TEST_MESSAGE("vertical force over the first step: start " << start_N << " N; at its end reference " << start_N + change_N
                                                                   << " N, with the substeps " << first_N << " N, without "
-                                                                  << lateral_N(without_start.evaluation()) << " N");
+                                                                  << vertical_N(without_start.evaluation()) << " N");
   // 2 % of the change: the substep's own error is 0.6 % of it here; a full step's is 7 %.
-  BOOST_TEST(std::abs(first_N - (static_N + change_N)) < 0.02 * std::abs(change_N));
+  BOOST_TEST(std::abs(first_N - (start_N + change_N)) < 0.02 * std::abs(change_N));
 }
 
 BOOST_AUTO_TEST_CASE(the_deck_selects_the_integrator) {

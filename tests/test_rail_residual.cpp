@@ -7,7 +7,10 @@
 
 #include <cmath>
 #include <numbers>
+#include <random>
 
+#include "model/track/bloch_supports.hpp"
+#include "model/track/rail_residual.hpp"
 #include "model/track/track.hpp"
 
 using namespace railvv;
@@ -16,6 +19,14 @@ using namespace railvv::track;
 namespace {
 
 const RailSection& uic60() { return test::uic60_section(); }
+
+TrackOptions options(int sleepers, double f_max) {
+  TrackOptions o;
+  o.rail_file = test::builtin_rail_file();
+  o.sleepers = sleepers;
+  o.max_frequency_Hz = f_max;
+  return o;
+}
 
 }  // namespace
 
@@ -60,6 +71,62 @@ BOOST_AUTO_TEST_CASE(a_higher_cut_off_carries_the_difference_in_its_modes) {
   }
   // And it converges: the point compliance at 30 kHz is below a third of that at 8 kHz.
   BOOST_TEST(high.residual_compliance(Family::vertical, 0.0) < low.residual_compliance(Family::vertical, 0.0) / 3.0);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(harmonics)
+
+BOOST_AUTO_TEST_CASE(the_harmonic_sums_equal_the_sums_over_the_stations) {
+  // Random station forces and a contact load on a 12-bay curved track: at_contact and
+  // add_at_stations against the direct sums over the stations of the tabulated kernel.
+  Curve curve;
+  curve.radius_m = 800.0;
+  const Track track(options(12, 4000.0), curve, uic60());
+  const BlochSupports supports(track);
+  const RailResidual residual(track, supports);
+  std::mt19937 rng(7);
+  std::normal_distribution<double> force(0.0, 1e4);
+  const int N = track.sleepers();
+  for (Side side : kSides) {
+    Eigen::MatrixXd F(3, N);
+    for (int i = 0; i < F.size(); ++i) F.data()[i] = force(rng);
+    RailLoads loads = residual.no_loads();
+    residual.to_harmonics(F, loads.station);
+    loads.contact_x_m = 2.345;
+    loads.contact << force(rng), force(rng), 0.01 * force(rng);
+    const double d = track.bay_length_m(side);
+    // At the contact, whose load acts where it is.
+    const double x = 2.5;
+    const Eigen::Vector3d u = residual.at_contact(side, x, loads);
+    for (int a = 0; a < 3; ++a) {
+      double direct = residual.compliance(side, kFamilies[a], 0.0) * loads.contact(a);
+      for (int m = 0; m < N; ++m) direct += residual.compliance(side, kFamilies[a], x - m * d) * F(a, m);
+      BOOST_TEST(u(a) == direct, boost::test_tools::tolerance(1e-6));
+    }
+    // At the stations.
+    // The supports' part through the harmonic compliance (diagonal per harmonic), the contact's
+    // through its weights.
+    Eigen::MatrixXd rows = residual.harmonic_compliance().middleRows(3 * geometry::index(side), 3).cwiseProduct(loads.station);
+    Eigen::MatrixXd at_stations(3, N);
+    residual.add_contact_at_stations(side, loads, rows);
+    residual.to_stations(rows, at_stations);
+    for (int a = 0; a < 3; ++a)
+      for (int i = 0; i < N; ++i) {
+        double direct = residual.compliance(side, kFamilies[a], i * d - loads.contact_x_m) * loads.contact(a);
+        for (int m = 0; m < N; ++m) direct += residual.compliance(side, kFamilies[a], (i - m) * d) * F(a, m);
+        BOOST_TEST(at_stations(a, i) == direct, boost::test_tools::tolerance(1e-6));
+      }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_table_is_the_kernel) {
+  const Track track(options(70, 8000.0), Curve{}, uic60());
+  const RailResidual residual(track, BlochSupports(track));
+  for (Family f : kFamilies)
+    for (double dx : {0.0, 0.0004, 0.05, 0.61, 20.9})
+      BOOST_TEST(residual.compliance(Side::outer, f, dx) == track.rail(Side::outer).residual_compliance(f, dx),
+                 boost::test_tools::tolerance(2e-3));
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -192,15 +192,21 @@ BOOST_AUTO_TEST_CASE(steady_state_carries_the_axle_load_and_starts_without_trans
   const auto& outer = ss.evaluation.wheels[0].forces, &inner = ss.evaluation.wheels[1].forces;
   BOOST_TEST(outer.vertical_N + inner.vertical_N == scenario.wheelset.axle_load_N, tt::tolerance(1e-6));
   BOOST_TEST(outer.vertical_N == inner.vertical_N, tt::tolerance(1e-4));
-  // Started from it, the run stays there: no drop onto the rails, only the sleeper-passing
-  // modulation of the stiff Table 1 pads (about +-1.5 % here), whose mean over a bay is the load.
+  // Started from it, the run stays there: no drop onto the rails over the first bay, only the
+  // sleeper-passing modulation of the stiff Table 1 pads (about +-3 % here with the rails' residual
+  // flexibility), whose mean is the load. The mean over n bays is off it by the wheelset's momentum
+  // at the end, m (z'(T) - z'(0)) / T, which the start's phase of the modulation leaves: 0.21 %,
+  // 0.10 %, 0.06 % over 1, 2, 3 bays; three bays take it well within 0.2 %.
   auto run = scenario;
-  run.run.duration_s = 0.6 / scenario.run.speed_m_s;
+  const double bay_s = 0.6 / scenario.run.speed_m_s;
+  run.run.duration_s = 3.0 * bay_s;
   const auto bay_model = simulation::CoupledModel::build(run, cache_dir());
   const auto r = simulation::simulate(bay_model, simulation::solve_steady_state(bay_model).state);
   const auto& f = r.signals["outer_vertical_N"];
   double worst = 0.0;
-  for (double v : f) worst = std::max(worst, std::abs(v - outer.vertical_N));
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (r.signals.time_s()[i] <= bay_s) worst = std::max(worst, std::abs(f[i] - outer.vertical_N));
+  }
   BOOST_TEST(worst < 0.03 * outer.vertical_N);
   BOOST_TEST(mean_after(r.signals, "outer_vertical_N", 0.0) == outer.vertical_N, tt::tolerance(2e-3));
 }

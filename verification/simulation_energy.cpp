@@ -19,6 +19,9 @@ vertical_damping_Ns_per_m = 0.0
 pad_damping_Ns_per_m = 0.0
 ballast_damping_Ns_per_m = 0.0
 rail_modal_damping = 0.0
+# The budget's potential is the kept modes' and the supports' (simulation_energy.hpp): the rails'
+# residual flexibility, a lagged quasi-static correction, has no energy of its own there.
+residual_flexibility = false
 )" << "sleepers = " << sleepers << "\n";
   if (max_frequency_Hz) deck << "max_frequency_Hz = " << *max_frequency_Hz << "\n";
   deck << R"(

@@ -37,10 +37,11 @@
 // terms), which the contact's creep resists: its estimate adds the lateral degree of freedom,
 // Kalker's linear lateral creep (f22 at the static point loads) and the rail's lateral receptance. Two receptances: the infinite Timoshenko rail on periodic point supports (pad, half sleeper,
 // ballast; Floquet sum, track_closed_forms.hpp: the exact periodic Green's function, independent of
-// model/track/), and the model's own track receptance (CoupledReceptance) without the residual
-// flexibility of the modes above the cut-off, which is what the time integration carries
-// (track_dynamics.hpp): the first tells whether the model's force is the physical one, the second
-// whether the time integration reproduces its own track's parametric excitation.
+// model/track/), and the model's own track receptance (CoupledReceptance) with the residual
+// flexibility of the modes above the cut-off, as the time integration carries it
+// (model/track/rail_residual.hpp): the first tells whether the model's force is the physical one,
+// the second whether the time integration reproduces its own track's parametric excitation. The
+// estimate on the rail without the residual is reported beside them: what the residual adds.
 //
 // Why the quasi-stationary receptance: the load moves 41.7 m/s against bending waves on the
 // supported rail whose phase speed is above 300 m/s at these frequencies (V / c below 0.15, the
@@ -273,7 +274,7 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   const SleeperPassingEstimate rigid_exact = estimate(rigid_wheel, exact_track);
   const SleeperPassingEstimate flexible_exact = estimate(flexible_wheel, exact_track);
   const SleeperPassingEstimate rigid_exact_coarse = estimate(rigid_wheel, exact_track, 6, 32);
-  const auto truncated_track = model_track_receptance(to, rail, false, 64, d);
+  const auto model_track = model_track_receptance(to, rail, to.residual_flexibility, 64, d);
   // The flexible wheel with its lateral motion, Kalker's linear lateral creep at the static point
   // loads (f22 = sum G a_i b_i c22_i, a b scaling with N^(2/3)) and the rail's lateral receptance.
   std::vector<FlatImpactInputs::Point> points;
@@ -292,15 +293,15 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   lateral_inputs.rail_receptance = exact_track;
   lateral_inputs.lateral = lateral;
   const SleeperPassingEstimate flexible_lateral = estimate_sleeper_passing(lateral_inputs);
-  lateral_inputs.rail_receptance = truncated_track;
-  const SleeperPassingEstimate flexible_lateral_truncated = estimate_sleeper_passing(lateral_inputs);
+  lateral_inputs.rail_receptance = model_track;
+  const SleeperPassingEstimate flexible_lateral_model = estimate_sleeper_passing(lateral_inputs);
   out.report("estimate_flexible_with_lateral_creep_first_harmonic_N", flexible_lateral.amplitude_N(1), "N");
   out.report("estimate_flexible_with_lateral_creep_peak_to_peak_N", flexible_lateral.peak_to_peak_N(), "N");
   out.report("estimate_flexible_with_lateral_creep_lateral_over_vertical_first_harmonic",
              std::abs(flexible_lateral.lateral_force_N[1] / flexible_lateral.force_N[1]), "-");
   out.report("lateral_creep_coefficient_f22_N", f22, "N");
-  const SleeperPassingEstimate rigid_truncated = estimate(rigid_wheel, truncated_track);
-  const SleeperPassingEstimate rigid_residual = estimate(rigid_wheel, model_track_receptance(to, rail, true, 64, d));
+  const SleeperPassingEstimate rigid_model = estimate(rigid_wheel, model_track);
+  const SleeperPassingEstimate rigid_truncated = estimate(rigid_wheel, model_track_receptance(to, rail, false, 64, d));
   ctx.progress(0.2);
 
   const SmoothRun rigid = smooth_run(ctx, true);
@@ -334,14 +335,14 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   }
   check("rigid", rigid, rigid_exact);
   check("flexible", flexible, flexible_lateral);
-  check("rigid_on_truncated_rail", rigid, rigid_truncated);
-  check("flexible_on_truncated_rail", flexible, flexible_lateral_truncated);
+  check("rigid_on_model_rail", rigid, rigid_model);
+  check("flexible_on_model_rail", flexible, flexible_lateral_model);
   out.report("estimate_rigid_first_harmonic_N", rigid_exact.amplitude_N(1), "N");
   out.report("estimate_rigid_peak_to_peak_N", rigid_exact.peak_to_peak_N(), "N");
   out.report("estimate_flexible_vertical_only_first_harmonic_N", flexible_exact.amplitude_N(1), "N");
   out.report("estimate_flexible_vertical_only_peak_to_peak_N", flexible_exact.peak_to_peak_N(), "N");
-  out.report("estimate_rigid_with_residual_flexibility_peak_to_peak_N", rigid_residual.peak_to_peak_N(), "N");
-  out.report("estimate_rigid_with_residual_flexibility_first_harmonic_N", rigid_residual.amplitude_N(1), "N");
+  out.report("estimate_rigid_without_residual_flexibility_peak_to_peak_N", rigid_truncated.peak_to_peak_N(), "N");
+  out.report("estimate_rigid_without_residual_flexibility_first_harmonic_N", rigid_truncated.amplitude_N(1), "N");
   out.report("estimate_first_harmonic_change_6_to_12_harmonics_rel",
              std::abs(rigid_exact_coarse.amplitude_N(1) / rigid_exact.amplitude_N(1) - 1.0), "-");
   out.report("estimate_peak_to_peak_change_6_to_12_harmonics_rel",
@@ -350,19 +351,21 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   out.report("unsprung_mass_per_wheel_kg", 0.5 * ws_rigid.section().integrals(s.wheelset.material.density_kg_per_m3).mass_kg, "kg");
   out.report("static_receptance_over_sleeper_m_per_N", exact_track(0.0, 0.0).real(), "m/N");
   out.report("static_receptance_mid_span_m_per_N", exact_track(0.5 * d, 0.0).real(), "m/N");
-  out.report("truncated_rail_static_receptance_over_sleeper_m_per_N", truncated_track(0.0, w_static).real(), "m/N");
-  out.report("truncated_rail_static_receptance_mid_span_m_per_N", truncated_track(0.5 * d, w_static).real(), "m/N");
+  out.report("model_rail_static_receptance_over_sleeper_m_per_N", model_track(0.0, w_static).real(), "m/N");
+  out.report("model_rail_static_receptance_mid_span_m_per_N", model_track(0.5 * d, w_static).real(), "m/N");
   out.report("rigid_run_time_step_s", rigid.step_s, "s");
 
   harness::Table table{"sleeper_passing_harmonics",
                        "Sleeper-passing force harmonics 2|F_k|, outer wheel [N]: the estimates (exact periodic rail; the model's "
-                       "truncated rail) and the model (fast path)",
-                       {"harmonic", "f [Hz]", "estimate rigid, exact rail", "estimate rigid, truncated rail", "model rigid",
+                       "rail with and without its residual flexibility) and the model (fast path)",
+                       {"harmonic", "f [Hz]", "estimate rigid, exact rail", "estimate rigid, model's rail",
+                        "estimate rigid, model's rail without residual", "model rigid",
                         "estimate flexible vertical only, exact rail", "estimate flexible with lateral creep, exact rail", "model flexible"},
                        {}};
   for (int k = 1; k <= 8; ++k)
     table.rows.push_back({std::to_string(k), fixed(k * V / d, 1), fixed(rigid_exact.amplitude_N(k), 1),
-                          fixed(rigid_truncated.amplitude_N(k), 1), fixed(2.0 * std::abs(harmonic(rigid, d, k)), 1),
+                          fixed(rigid_model.amplitude_N(k), 1), fixed(rigid_truncated.amplitude_N(k), 1),
+                          fixed(2.0 * std::abs(harmonic(rigid, d, k)), 1),
                           fixed(flexible_exact.amplitude_N(k), 1), fixed(flexible_lateral.amplitude_N(k), 1),
                           fixed(2.0 * std::abs(harmonic(flexible, d, k)), 1)});
   out.add_table(std::move(table));
@@ -382,7 +385,8 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
     fig.series.push_back(std::move(series));
   }
   for (const auto& [label, e] : {std::pair{"estimate, rigid, exact rail", &rigid_exact},
-                                 std::pair{"estimate, rigid, truncated rail", &rigid_truncated},
+                                 std::pair{"estimate, rigid, model's rail", &rigid_model},
+                                 std::pair{"estimate, rigid, model's rail without residual", &rigid_truncated},
                                  std::pair{"estimate, flexible, vertical only, exact rail", &flexible_exact},
                                  std::pair{"estimate, flexible with lateral creep, exact rail", &flexible_lateral}}) {
     harness::Series series{label, {}, {}, harness::Series::Style::lines};

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 #include <ceres/covariance.h>
 #include <ceres/dynamic_numeric_diff_cost_function.h>
+#include <ceres/manifold.h>
 
 #include <algorithm>
 #include <array>
@@ -196,6 +197,19 @@ BoundaryCalibration calibrate_boundary(const simulation::CoupledModel& model, co
   cost->AddParameterBlock(5);
   cost->SetNumResiduals(static_cast<int>(targets.targets.size()));
   problem.AddResidualBlock(cost, nullptr, x);
+  // Fewer targets than unknowns leave directions that no residual sees, along which the trust
+  // region would wander onto boundaries without a steady state: an unknown whose quantity has no
+  // target keeps its start (each vertical seat force its wheel's vertical target, the lateral force
+  // the lateral sum, the two bogie offsets the longitudinal targets).
+  std::vector<int> held;
+  if (!targets.target("outer_vertical_N")) held.push_back(0);
+  if (!targets.target("inner_vertical_N")) held.push_back(1);
+  if (!targets.target("lateral_sum_N")) held.push_back(2);
+  if (!targets.target("outer_longitudinal_N") && !targets.target("inner_longitudinal_N")) {
+    held.push_back(3);
+    held.push_back(4);
+  }
+  if (!held.empty()) problem.SetManifold(x, new ceres::SubsetManifold(5, held));
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = o.max_iterations;

@@ -10,7 +10,9 @@
 //   std::cout << c.summary();   // fitted boundary, residuals, covariance of the estimate
 //
 // Unknowns are scaled (kN, mm) and residuals are in kN, so the trust region sees a well
-// conditioned square problem; the derivatives are central differences of the steady state.
+// conditioned problem; an unknown whose quantity has no target keeps its start value, so that
+// fewer targets leave no direction that no residual sees (but the common bogie offset, which only
+// moves the wheelset along the track); the derivatives are central differences of the steady state.
 #pragma once
 
 #include <Eigen/Dense>

@@ -1,5 +1,7 @@
 #include "model/simulation/coupled_model.hpp"
 
+#include "model/track/rail_residual.hpp"
+
 #include "model/simulation/contact_patches.hpp"
 #include "model/simulation/vehicle_boundary.hpp"
 #include "model/wheelset/modal_receptance.hpp"
@@ -131,11 +133,11 @@ void CoupledModel::evaluate_wheel(Side wheel, CoupledState& state, WheelRail& ou
   shapes.slope.resize(5, modes);
   track_->rail(side).shapes(rail_position_m(wheel, state.t_s), shapes);
   const track::RailMotion rail = track::motion(shapes, state.track.q[j], state.track.qdot[j]);
-  const track::AxisVector rail_load = evaluate_contact(wheel, state, rail, out, ws.generalised_force, ws);
-  ws.rail_force[j].noalias() += shapes.value.transpose() * rail_load;
+  ws.rail_load[j] = evaluate_contact(wheel, state, rail, out, ws.generalised_force, ws);
+  ws.rail_force[j].noalias() += shapes.value.transpose() * ws.rail_load[j];
 }
 
-track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state, const track::RailMotion& rail,
+track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state, const track::RailMotion& modal_rail,
                                                  WheelRail& out, Eigen::VectorXd& Q_wheelset, EvaluationWorkspace& ws,
                                                  ContactInputs* inputs) const {
   const int j = geometry::index(wheel);
@@ -143,6 +145,11 @@ track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state
   const double v_rail = rail_speed_m_s(wheel);
   out.rail_position_m = x;
   out.yaw_rad = yaw_rad(state.q);
+  // The rail's modes plus the residual flexibility of the dropped ones under the last evaluation's
+  // loads (quasi-static: the displacement only; docs/modelling.md#the-rails-residual-flexibility).
+  track::RailMotion rail = modal_rail;
+  if (const track::RailResidual* residual = dynamics_->residual(); residual && state.track.residual_loads[j].station.size() != 0)
+    rail.axis.head<3>() += residual->at_contact(wheel, x, state.track.residual_loads[j]);
 
   // The table's input: the wheel's lateral displacement at its taping line relative to the rail head.
   const double s_w = scenario_->contact.layout.taping_half_distance_m();
@@ -275,7 +282,25 @@ void CoupledModel::evaluate(CoupledState& state, Evaluation& out) const {
   // noalias: Eigen then assigns Q and subtracts each product in place; without it, it evaluates
   // the expression into a temporary first (the same arithmetic).
   out.qdd.noalias() = ws.generalised_force - damping_ * state.qd - stiffness_ * state.q;
+  const bool residual = dynamics_->residual() != nullptr;
+  if (residual) {
+    for (Side w : geometry::kSides) record_contact_load(w, out.wheels[geometry::index(w)].rail_position_m, ws.rail_load[geometry::index(w)], state);
+  }
   dynamics_->rates(state.track, ws.rail_force, out.track);
+  if (residual) {
+    for (Side w : geometry::kSides) record_support_loads(w, out.track.support_harmonics[geometry::index(w)], state);
+  }
+}
+
+void CoupledModel::record_contact_load(Side wheel, double contact_x_m, const track::AxisVector& rail_load, CoupledState& state) const {
+  track::RailLoads& loads = state.track.residual_loads[geometry::index(wheel)];
+  loads.contact_x_m = contact_x_m;
+  loads.contact = rail_load.head<3>();
+}
+
+void CoupledModel::record_support_loads(Side wheel, const Eigen::Ref<const Eigen::MatrixXd>& support_harmonics,
+                                        CoupledState& state) const {
+  state.track.residual_loads[geometry::index(wheel)].station = support_harmonics;
 }
 
 void CoupledModel::add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q) const {

@@ -92,6 +92,7 @@ struct EvaluationWorkspace {
   Eigen::VectorXd configuration;                      // CoupledModel::configuration(q)
   Eigen::VectorXd generalised_force;                  // on the wheelset
   std::array<Eigen::VectorXd, 2> rail_force;          // on each rail's modes, [geometry::index(side)]
+  std::array<track::AxisVector, 2> rail_load{};       // on each rail's axis at its contact (eq. 33's E^T F)
   std::array<track::ModeShapes, 2> rail_shapes{track::ModeShapes(0), track::ModeShapes(0)};  // at the contact's x
 };
 
@@ -146,7 +147,7 @@ class CoupledModel {
   // instead (steady_state.hpp).
   CoupledState initial_state() const;
   // Forces and accelerations at `state`; advances the penetrations of eq. (38) to this state
-  // (or starts them, on the first call). Throws std::runtime_error when the wheelset leaves the
+  // (or starts them, on the first call) and records the loads for the rails' residual flexibility. Throws std::runtime_error when the wheelset leaves the
   // contact table's lateral range.
   void evaluate(CoupledState& state, Evaluation& out) const;
 
@@ -162,6 +163,13 @@ class CoupledModel {
                                      Eigen::VectorXd& Q_wheelset, EvaluationWorkspace& workspace,
                                      ContactInputs* inputs = nullptr) const;
   void add_seat_forces(const CoupledState& state, Evaluation& out, Eigen::VectorXd& Q_wheelset) const;
+  // The loads on wheel's rail that its residual flexibility responds to (TrackState::residual_loads,
+  // docs/modelling.md#the-rails-residual-flexibility). The contact's load at x is recorded before the
+  // supports are solved, which see it at once; the contact point sees it, and the supports' forces
+  // (station harmonics), at the next evaluation. evaluate() does both; an integrator that evaluates
+  // the parts calls them in that order.
+  void record_contact_load(Side wheel, double contact_x_m, const track::AxisVector& rail_load, CoupledState& state) const;
+  void record_support_loads(Side wheel, const Eigen::Ref<const Eigen::MatrixXd>& support_harmonics, CoupledState& state) const;
 
   // Rail coordinate of the contact on `wheel`'s rail at time t.
   double rail_position_m(Side wheel, double t_s) const;

@@ -1,5 +1,7 @@
 #include "model/simulation/fast_integrator.hpp"
 
+#include "model/track/rail_residual.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
@@ -70,6 +72,20 @@ FastIntegratorOptions checked(const FastIntegratorOptions& o) {
   return o;
 }
 
+// The stations' static compliance the supports carry (none without the rails' residual flexibility).
+Eigen::MatrixXd residual_compliance(const track::TrackDynamics& dynamics) {
+  return dynamics.residual() ? dynamics.residual()->harmonic_compliance() : Eigen::MatrixXd();
+}
+
+// The residual flexibility at a rail's contact point under the contact's own load.
+Eigen::Matrix<double, 5, 5> residual_at_contact(const track::TrackDynamics& dynamics, track::Side side) {
+  Eigen::Matrix<double, 5, 5> g = Eigen::Matrix<double, 5, 5>::Zero();
+  if (const track::RailResidual* residual = dynamics.residual()) {
+    for (int a = 0; a < 3; ++a) g(a, a) = residual->compliance(side, track::kFamilies[a], 0.0);
+  }
+  return g;
+}
+
 }  // namespace
 
 FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState initial, const FastIntegratorOptions& options)
@@ -80,17 +96,27 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
       start_steps_(checked(options).start_steps),
       start_substeps_(options.start_substeps),
       wheelset_(model.stiffness().diagonal(), model.damping().diagonal(), h),
-      supports_(std::make_unique<track::BlochSupports>(model.track())),
+      supports_(std::make_unique<track::BlochSupports>(model.track(), residual_compliance(model.track_dynamics()))),
       rails_{FastRail(model.track().rail(track::Side::outer), track::Side::outer, *supports_, h),
              FastRail(model.track().rail(track::Side::inner), track::Side::inner, *supports_, h)},
       sleepers_(Eigen::VectorXd::Zero(3 * model.track().sleepers()), Eigen::VectorXd::Zero(3 * model.track().sleepers()), h),
       coupling_off_(off_diagonal(model)),
       wheelset_position_ramp_(position_ramp_without_spin(wheelset_, model.spin_mode())),
       wheel_compliance_({&model.surface_table(Side::outer), &model.surface_table(Side::inner)}, wheelset_position_ramp_,
-                        wheelset_.velocity_ramp()) {
+                        wheelset_.velocity_ramp()),
+      residual_at_contact_{residual_at_contact(model.track_dynamics(), track::Side::outer),
+                           residual_at_contact(model.track_dynamics(), track::Side::inner)} {
   supports_->set_step_response({rails_[0].oscillators().position_ramp(), rails_[1].oscillators().position_ramp()},
                                {rails_[0].oscillators().velocity_ramp(), rails_[1].oscillators().velocity_ramp()},
                                sleepers_.position_ramp()(0), sleepers_.velocity_ramp()(0));
+  if (const track::RailResidual* residual = model.track_dynamics().residual()) {
+    support_change_ = residual->no_loads();
+    contact_change_ = residual->no_loads();
+    station_change_.setZero(9, model.track().sleepers());
+  }
+  if (const track::RailResidual* residual = model.track_dynamics().residual()) {
+    for (track::Side side : track::kSides) support_loop_[geometry::index(side)] = residual->support_loop(side, *supports_);
+  }
   station_u_.resize(9, model.track().sleepers());
   station_v_.resize(9, model.track().sleepers());
   start_from_state();
@@ -170,11 +196,22 @@ FastIntegrator::ContactSolved FastIntegrator::finish_contact(Forces forces, Supp
       const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
       sys.jacobian[k] = contact_jacobian(model_, w, e.wheels[k], contact_inputs_[k].input);
       primary_y[k] = contact_inputs_[k].primary_surface_y_m;
-      sys.rail_position[k] = rails_[k].point_compliance()[0];
+      // The residual moves the contact at once under the step's load change (the predicted state
+      // carries it under the last step's load, CoupledModel::evaluate_contact).
+      sys.rail_position[k] = rails_[k].point_compliance()[0] + residual_at_contact_[k];
+      if (!support_loop_[k].empty())
+        sys.rail_position[k].topLeftCorner<3, 3>() +=
+            model_.track_dynamics().residual()->support_loop_at(w, e.wheels[k].rail_position_m, support_loop_[k]);
       sys.rail_velocity[k] = rails_[k].point_compliance()[1];
       // The supports' step moves the rail at the contact too (solved first, solve_supports).
       track::AxisVector du, dv;
       rails_[k].support_response(du, dv);
+      if (const track::RailResidual* residual = model_.track_dynamics().residual()) {
+        // and, through the residual flexibility, at once by the change of the supports' forces
+        // (the predicted state carries the last step's).
+        support_change_.station = support_force_.middleRows(3 * k, 3) - state_.track.residual_loads[k].station;
+        du.head<3>() += residual->at_contact(w, e.wheels[k].rail_position_m, support_change_);
+      }
       for (int i = 0; i < kPoints; ++i) {
         const contact::PointForce& f = e.wheels[k].forces.points[i];
         sys.in_contact[k][i] = f.in_contact;
@@ -216,6 +253,17 @@ FastIntegrator::SupportsSolved FastIntegrator::solve_supports(Forces forces, Eva
   const auto t0 = now(phase_timing_);
   station_u_.bottomRows(3) = sleeper_;
   station_v_.bottomRows(3) = sleeper_rate_;
+  // The rails' residual flexibility under the contact's load at the step's start (the stations'
+  // displacement, not their rates): its change over the step is the implicit contact's
+  // (support_loop_, finish_supports); the supports' own part is in supports_ (as TrackDynamics::rates).
+  if (const track::RailResidual* residual = model_.track_dynamics().residual()) {
+    for (Side w : geometry::kSides) {
+      const int j = geometry::index(w);
+      // (at the contact's position now: the load moves with it, RailResidual::at_contact)
+      if (implicit) state_.track.residual_loads[j].contact_x_m = evaluation_.wheels[j].rail_position_m;
+      residual->add_contact_at_stations(w, state_.track.residual_loads[j], station_u_.middleRows(3 * j, 3));
+    }
+  }
   if (implicit) {
     supports_->implicit_forces(support_force_old_, station_u_, station_v_, support_force_);
   } else {
@@ -229,10 +277,31 @@ FastIntegrator::SupportsSolved FastIntegrator::solve_supports(Forces forces, Eva
 void FastIntegrator::finish_supports(Forces forces, ContactSolved) {
   const bool correct = forces == Forces::step;
   const auto t0 = now(phase_timing_);
+  // A step's loads only: a (re)start's state carries its own (the steady state's, or the last step's).
+  const bool residual = correct && model_.track_dynamics().residual() != nullptr;
+  if (residual) {
+    // The supports were solved under the contact's load at the step's start, which the residual
+    // flexibility carries to the stations at once: the load's change over the step moves them too,
+    // and the support forces answer it as their implicit step would have (the implicit contact
+    // counted this answer in, support_loop_).
+    station_change_.setZero();
+    for (Side w : geometry::kSides) {
+      const int k = geometry::index(w);
+      contact_change_.contact_x_m = evaluation_.wheels[k].rail_position_m;
+      contact_change_.contact = rail_load_[k].head<3>() - state_.track.residual_loads[k].contact;
+      model_.track_dynamics().residual()->add_contact_at_stations(w, contact_change_, station_change_.middleRows(3 * k, 3));
+    }
+    supports_->add_displacement_response(station_change_, support_force_);
+    for (FastRail& rail : rails_) rail.support_forces(support_force_);
+  }
   supports_->sleeper_accelerations(support_force_, sleeper_force_);
   for (Side w : geometry::kSides) {
     const int k = geometry::index(w);  // wheel k rolls on rail k (one Side)
     rails_[k].load(rail_load_[k], correct);
+    if (residual) {
+      model_.record_contact_load(w, evaluation_.wheels[k].rail_position_m, rail_load_[k], state_);
+      model_.record_support_loads(w, support_force_.middleRows(3 * k, 3), state_);
+    }
   }
   timing_.track_s += seconds(t0, now(phase_timing_));
 }

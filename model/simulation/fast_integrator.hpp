@@ -62,6 +62,8 @@
 #include "model/simulation/coupled_model.hpp"
 #include "model/simulation/exact_oscillators.hpp"
 #include "model/simulation/fast_rail.hpp"
+#include "model/track/rail_loads.hpp"
+#include "model/track/rail_residual.hpp"
 #include "model/simulation/implicit_contact.hpp"
 #include "model/simulation/integrator.hpp"
 #include "model/simulation/wheel_compliance.hpp"
@@ -161,6 +163,17 @@ class FastIntegrator {
   Eigen::ArrayXd wheelset_position_ramp_;
   // The wheel's step compliance at both primary points (through wheelset_position_ramp_).
   WheelCompliance wheel_compliance_;
+  // Per rail: the rails' residual flexibility at the contact under its own load (g(0) of each
+  // family on the diagonal of the axis's (w_y, w_z, psi_x); zero without it), which the implicit
+  // contact carries beside the modes' step compliance.
+  std::array<Eigen::Matrix<double, 5, 5>, 2> residual_at_contact_;
+  // Per rail: the contact's compliance through the supports the residual ties it to
+  // (RailResidual::support_loop), at this step; empty without the residual.
+  std::array<track::RailResidual::SupportLoop, 2> support_loop_;
+  // The change of one rail's support forces over the step, as loads (no contact load); the
+  // change of a contact's load from its predicted value, and the station displacement it causes.
+  track::RailLoads support_change_, contact_change_;
+  Eigen::MatrixXd station_change_;
   // f_n, kept for the velocity ramp.
   Eigen::VectorXd wheelset_force_old_;
   // The sleepers in station harmonics (3 x N): coordinates, rates, explicit accelerations.

@@ -48,26 +48,56 @@ track::TrackState StaticTrack::unflatten(const Eigen::VectorXd& x) const {
   return s;
 }
 
+Eigen::VectorXd StaticTrack::flatten_forces(const track::TrackRates& r) const {
+  const Eigen::Vector3d m = dynamics_.track().station().sleeper_inertia();
+  Eigen::VectorXd f(diagonal_.size());
+  f << r.qddot[0], r.qddot[1], Eigen::VectorXd::Zero(3 * sleepers_);
+  for (int i = 0; i < sleepers_; ++i) {
+    f.segment<3>(modes_[0] + modes_[1] + 3 * i) = m.cwiseProduct(r.sleeper_acceleration.col(i));
+  }
+  return f;
+}
+
 Eigen::VectorXd StaticTrack::apply(const Eigen::VectorXd& x) const {
   const std::array<Eigen::VectorXd, 2> none{Eigen::VectorXd::Zero(modes_[0]), Eigen::VectorXd::Zero(modes_[1])};
-  const track::TrackRates r = dynamics_.rates(unflatten(x), none);
-  const Eigen::Vector3d m = dynamics_.track().station().sleeper_inertia();
-  Eigen::VectorXd Kx(x.size());
-  Kx << -r.qddot[0], -r.qddot[1], Eigen::VectorXd::Zero(3 * sleepers_);
-  for (int i = 0; i < sleepers_; ++i) {
-    Kx.segment<3>(modes_[0] + modes_[1] + 3 * i) = -m.cwiseProduct(r.sleeper_acceleration.col(i));
-  }
-  return Kx;
+  return -flatten_forces(dynamics_.rates(unflatten(x), none));
 }
 
 track::TrackState StaticTrack::solve(const std::array<Eigen::VectorXd, 2>& rail_forces) const {
   Eigen::VectorXd b = Eigen::VectorXd::Zero(diagonal_.size());
   b.head(modes_[0]) = rail_forces[0];
   b.segment(modes_[0], modes_[1]) = rail_forces[1];
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(b.size());
+  return unflatten(solve_linear(b, Eigen::VectorXd::Zero(b.size())));
+}
+
+track::TrackState StaticTrack::solve(const std::array<Eigen::VectorXd, 2>& rail_forces,
+                                     const std::array<track::RailLoads, 2>& contacts) const {
+  if (dynamics_.residual() == nullptr) return solve(rail_forces);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(diagonal_.size());
+  b.head(modes_[0]) = rail_forces[0];
+  b.segment(modes_[0], modes_[1]) = rail_forces[1];
+  const std::array<Eigen::VectorXd, 2> none{Eigen::VectorXd::Zero(modes_[0]), Eigen::VectorXd::Zero(modes_[1])};
+  track::TrackState rest = dynamics_.rest_state();
+  for (int j = 0; j < 2; ++j) {
+    rest.residual_loads[j].contact_x_m = contacts[j].contact_x_m;
+    rest.residual_loads[j].contact = contacts[j].contact;
+  }
+  // The supports' own loop through the residual is inside K (TrackDynamics::rates solves it), so
+  // K x is linear and the contacts' residual displaces the pads as an imposed offset: its forces are
+  // the rates at x = 0 under the loads (the affine part).
+  const Eigen::VectorXd offset = flatten_forces(dynamics_.rates(rest, none));
+  track::TrackState s = unflatten(solve_linear(b + offset, Eigen::VectorXd::Zero(b.size())));
+  s.residual_loads = rest.residual_loads;
+  const track::TrackRates r = dynamics_.rates(s, none);
+  for (int j = 0; j < 2; ++j) s.residual_loads[j].station = r.support_harmonics[j];
+  return s;
+}
+
+Eigen::VectorXd StaticTrack::solve_linear(const Eigen::VectorXd& b, Eigen::VectorXd x) const {
   const double b_norm = b.norm();
-  if (b_norm == 0.0) return unflatten(x);
-  Eigen::VectorXd r = b, z = r.cwiseQuotient(diagonal_), p = z;
+  if (b_norm == 0.0) return Eigen::VectorXd::Zero(b.size());
+  Eigen::VectorXd r = b - apply(x), z = r.cwiseQuotient(diagonal_), p = z;
+  if (r.norm() <= options_.relative_tolerance * b_norm) return x;
   double rz = r.dot(z);
   for (int it = 1; it <= options_.max_iterations; ++it) {
     const Eigen::VectorXd Ap = apply(p);
@@ -76,7 +106,7 @@ track::TrackState StaticTrack::solve(const std::array<Eigen::VectorXd, 2>& rail_
     r -= alpha * Ap;
     if (r.norm() <= options_.relative_tolerance * b_norm) {
       last_iterations_ = it;
-      return unflatten(x);
+      return x;
     }
     z = r.cwiseQuotient(diagonal_);
     const double rz_new = r.dot(z);

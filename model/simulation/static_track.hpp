@@ -28,12 +28,22 @@ class StaticTrack {
   explicit StaticTrack(const track::TrackDynamics& dynamics, StaticTrackOptions options = {});
   // Throws std::runtime_error when conjugate gradients do not converge.
   track::TrackState solve(const std::array<Eigen::VectorXd, 2>& rail_forces) const;
+  // The same with the rails' residual flexibility (TrackDynamics::residual()): `contacts` are the
+  // point loads behind rail_forces (RailLoads::contact_x_m, contact; their station part is ignored).
+  // The supports' forces feed the residual, which moves the stations (solved with them in
+  // TrackDynamics::rates); the contacts' residual is an imposed offset. The state carries the
+  // loads (TrackState::residual_loads), so that a run starting from it starts in equilibrium.
+  track::TrackState solve(const std::array<Eigen::VectorXd, 2>& rail_forces, const std::array<track::RailLoads, 2>& contacts) const;
   int last_iterations() const { return last_iterations_; }
 
  private:
+  Eigen::VectorXd solve_linear(const Eigen::VectorXd& b, Eigen::VectorXd x) const;  // K x = b from x
   Eigen::VectorXd flatten(const track::TrackState& s) const;
   track::TrackState unflatten(const Eigen::VectorXd& x) const;
   Eigen::VectorXd apply(const Eigen::VectorXd& x) const;  // K x
+  // The generalised forces of rates (M times the accelerations: the rails' modes are
+  // mass-normalised), flattened as x.
+  Eigen::VectorXd flatten_forces(const track::TrackRates& r) const;
 
   const track::TrackDynamics& dynamics_;
   StaticTrackOptions options_;

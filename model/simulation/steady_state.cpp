@@ -31,9 +31,17 @@ std::string SteadyState::summary() const {
 
 namespace {
 
+// acc += c x; the loads of the rails' residual flexibility superpose too (the static track is
+// linear in them); their contact positions are the caller's.
 void add_scaled(track::TrackState& acc, const track::TrackState& x, double c) {
   for (int k = 0; k < 2; ++k) acc.q[k] += c * x.q[k];
   acc.sleeper += c * x.sleeper;
+  for (int k = 0; k < 2; ++k) {
+    if (x.residual_loads[k].station.size() == 0) continue;
+    track::RailLoads& a = acc.residual_loads[k];
+    a.station += c * x.residual_loads[k].station;
+    a.contact += c * x.residual_loads[k].contact;
+  }
 }
 
 // The rigid-body + rail-force problem at fixed elastic coordinates. u = [the rigid modes'
@@ -51,12 +59,17 @@ class RigidProblem {
       const track::Side side = w;
       const track::CyclicRail& rail = t.rail(side);
       track::ModeShapes phi(rail.mode_count());
-      rail.shapes(m.rail_position_m(w, 0.0), phi);
+      const double x = m.rail_position_m(w, 0.0);
+      rail.shapes(x, phi);
       for (int c = 0; c < track::RailAxis::size; ++c) {
         std::array<Eigen::VectorXd, 2> Q{Eigen::VectorXd::Zero(t.rail(track::Side::outer).mode_count()),
                                          Eigen::VectorXd::Zero(t.rail(track::Side::inner).mode_count())};
         Q[geometry::index(side)] = phi.value.row(c).transpose();
-        unit_[geometry::index(w)][c] = statics.solve(Q);
+        // The same unit load as a point load, for the residual flexibility (its three components).
+        std::array<track::RailLoads, 2> contacts{};
+        contacts[geometry::index(side)].contact_x_m = x;
+        if (c < 3) contacts[geometry::index(side)].contact(c) = 1.0;
+        unit_[geometry::index(w)][c] = statics.solve(Q, contacts);
       }
     }
   }
@@ -83,18 +96,41 @@ class RigidProblem {
     }
     base_.track = m_.track_dynamics().rest_state();
     for (int j = 0; j < 2; ++j) {
-      const track::AxisVector load = offset_[j].transpose() * u.segment<3>(nr + 3 * j);
+      const track::AxisVector load = offset_[j].transpose() * u.segment<3>(nr + 3 * j) + correction_[j];
       for (int c = 0; c < track::RailAxis::size; ++c) add_scaled(base_.track, unit_[j][c], load(c));
     }
+    for (Side w : geometry::kSides) base_.track.residual_loads[geometry::index(w)].contact_x_m = m_.rail_position_m(w, 0.0);
     base_.penetration_started = false;
     base_.t_s = 0.0;
     // The suspension's lateral and vertical springs act about the steady state itself.
     for (int j = 0; j < 2; ++j) base_.seat_reference[j] = m_.seat_displacement_m(static_cast<Side>(j), base_.q);
+    // evaluate() records the evaluation's own loads for the rails' residual flexibility; keep the
+    // superposed ones, with which the static track is in equilibrium, so that a run from this state
+    // starts from the same evaluation.
+    const std::array<track::RailLoads, 2> loads = base_.track.residual_loads;
     m_.evaluate(base_, e_);
+    base_.track.residual_loads = loads;
     Eigen::VectorXd r(size());
     for (int k = 0; k < nr; ++k) r(k) = scale_ * e_.qdd(rigid_[k]);
     for (int j = 0; j < 2; ++j) r.segment<3>(nr + 3 * j) = u.segment<3>(nr + 3 * j) + e_.wheels[j].forces.on_wheel_N;
     return r;
+  }
+
+  // The rail load is applied as the primary point's force at its offset; the evaluation loads the
+  // rail per point (each at its own offset, the table's slope force at the nominal point), which
+  // moves the torsion moment (by 185 N m on the small test deck). The difference at u, kept as a
+  // correction to the applied load, so that the static track carries the evaluation's own load (the
+  // residual flexibility answers it at once, so a start on another load starts with a jump).
+  // Returns whether it moved by more than tolerance_N (N, or N m).
+  bool correct_loads(const Eigen::VectorXd& u, double tolerance_N) {
+    const int nr = static_cast<int>(rigid_.size());
+    double change = 0.0;
+    for (int j = 0; j < 2; ++j) {
+      const track::AxisVector c = e_.workspace.rail_load[j] - offset_[j].transpose() * u.segment<3>(nr + 3 * j);
+      change = std::max(change, (c - correction_[j]).cwiseAbs().maxCoeff());
+      correction_[j] = c;
+    }
+    return change > tolerance_N;
   }
 
   // The fraction of du that keeps each unknown's change within its trust bound.
@@ -127,6 +163,7 @@ class RigidProblem {
   Evaluation e_;
   std::array<std::array<track::TrackState, track::RailAxis::size>, 2> unit_;
   std::array<Eigen::Matrix<double, 3, 5>, 2> offset_;
+  std::array<track::AxisVector, 2> correction_{track::AxisVector::Zero(), track::AxisVector::Zero()};
   std::array<double, 2> eta_{};
 };
 
@@ -247,6 +284,7 @@ SteadyState solve_steady_state(const CoupledModel& m, const SteadyStateOptions& 
       problem.set_contacts(eta);
       continue;
     }
+    if (problem.correct_loads(u, o.force_tolerance_N)) continue;
     if (rigid_residual <= 100.0 * o.force_tolerance_N && elastic_residual <= o.force_tolerance_N) {
       result.state = problem.base();
       result.evaluation = e;

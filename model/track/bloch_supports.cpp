@@ -25,13 +25,14 @@ Eigen::MatrixXd station_harmonics(int N) {
 
 }  // namespace
 
-BlochSupports::BlochSupports(const Track& track)
+BlochSupports::BlochSupports(const Track& track, const Eigen::MatrixXd& static_compliance)
     : N_(track.sleepers()),
       W_(station_harmonics(track.sleepers())),
       D_((W_.transpose() * W_).diagonal()),
       K_(track.station().stiffness()),
       C_(track.station().damping()),
-      inverse_sleeper_inertia_(track.station().sleeper_inertia().cwiseInverse()) {
+      inverse_sleeper_inertia_(track.station().sleeper_inertia().cwiseInverse()),
+      G_(static_compliance) {
   constexpr Family row_family[3] = {Family::lateral, Family::vertical, Family::torsion};
   // Where each Bloch index p lands among the harmonics: p and N - p meet in one, the sine's with
   // opposite signs (sin(2 pi (N - p) i / N) = -sin(2 pi p i / N)); the sine vanishes at every
@@ -76,6 +77,11 @@ BlochSupports::BlochSupports(const Track& track)
       f.weight = Eigen::Map<Eigen::ArrayXd>(weight.data(), static_cast<Eigen::Index>(weight.size()));
     }
   }
+  if (G_.size() != 0) {
+    if (G_.rows() != 9 || G_.cols() != N_) throw std::logic_error("BlochSupports: the static compliance is not 9 x N");
+    static_solve_.resize(half + 1);
+    for (int p = 0; p <= half; ++p) static_solve_[p] = (Matrix9d::Identity() + K_ * G_.col(p).asDiagonal()).inverse();
+  }
 }
 
 Eigen::MatrixXd BlochSupports::to_harmonics(const Eigen::MatrixXd& station_rows) const {
@@ -100,6 +106,17 @@ void BlochSupports::harmonic_forces(const Eigen::MatrixXd& U, const Eigen::Matri
   for (int p = 0; p < N_; ++p) {
     const Eigen::Map<const Eigen::Matrix<double, 9, 1>> u(U.col(p).data()), v(V.col(p).data());
     Eigen::Map<Eigen::Matrix<double, 9, 1>>(F.col(p).data()).noalias() = -(K_ * u + C_ * v);
+  }
+  add_static_compliance(F);
+}
+
+void BlochSupports::add_static_compliance(Eigen::MatrixXd& F) const {
+  if (static_solve_.empty()) return;
+  const int half = N_ / 2;
+  for (int c = 0; c < N_; ++c) {
+    Eigen::Map<Eigen::Matrix<double, 9, 1>> f(F.col(c).data());
+    const Eigen::Matrix<double, 9, 1> free = f;
+    f.noalias() = static_solve_[c <= half ? c : c - half] * free;
   }
 }
 
@@ -144,6 +161,7 @@ void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_
   }
   gq.bottomRows(3).colwise() = sleeper_position * inverse_sleeper_inertia_;
   gv.bottomRows(3).colwise() = sleeper_velocity * inverse_sleeper_inertia_;
+  const Eigen::MatrixXd g = G_.size() != 0 ? G_ : Eigen::MatrixXd::Zero(9, N_);
   // The cos and the sin harmonic of one Bloch index p gather the same modes (each wavenumber's cos /
   // sin pair, one frequency: CyclicRail's header) with the same D, so they share the step's matrix:
   // one per p = 0..N/2, which halves what the kernel streams through the cache per step.
@@ -157,10 +175,10 @@ void BlochSupports::set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_
   }
   implicit_.resize(static_cast<std::size_t>(kImplicitSize) * (half + 1));
   for (int p = 0; p <= half; ++p) {
-    const Matrix9d A = Matrix9d::Identity() + K_ * gq.col(p).asDiagonal() + C_ * gv.col(p).asDiagonal();
+    const Matrix9d A = Matrix9d::Identity() + K_ * (gq.col(p) + g.col(p)).asDiagonal() + C_ * gv.col(p).asDiagonal();
     const Matrix9d M = A.inverse();
     Eigen::Map<Eigen::Matrix<double, 9, 27>> T(implicit_.data() + static_cast<std::size_t>(kImplicitSize) * p);
-    T << Matrix9d::Identity() - M, -M * K_, -M * C_;
+    T << Matrix9d::Identity() - M - M * K_ * g.col(p).asDiagonal(), -M * K_, -M * C_;
   }
 }
 
@@ -205,6 +223,19 @@ void BlochSupports::implicit_forces(const Eigen::MatrixXd& old, const Eigen::Mat
   }
   F.resize(9, N_);
   implicit_kernel(N_, implicit_.data(), old.data(), U.data(), V.data(), F.data());
+}
+
+void BlochSupports::add_displacement_response(const Eigen::MatrixXd& dU, Eigen::MatrixXd& F) const {
+  if (static_cast<int>(implicit_.size()) != kImplicitSize * (N_ / 2 + 1)) {
+    throw std::logic_error("BlochSupports::add_displacement_response before set_step_response");
+  }
+  const int half = N_ / 2;
+  for (int c = 0; c < N_; ++c) {
+    const int p = c <= half ? c : c - half;
+    // T_p's middle block, -M K.
+    const Eigen::Map<const Eigen::Matrix<double, 9, 9>> MK(implicit_.data() + static_cast<std::size_t>(kImplicitSize) * p + 81);
+    Eigen::Map<Eigen::Matrix<double, 9, 1>>(F.col(c).data()).noalias() += MK * Eigen::Map<const Eigen::Matrix<double, 9, 1>>(dU.col(c).data());
+  }
 }
 
 }  // namespace railvv::track

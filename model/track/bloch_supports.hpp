@@ -36,9 +36,17 @@ namespace railvv::track {
 
 class BlochSupports {
  public:
-  explicit BlochSupports(const Track& track);
+  // `static_compliance` (9 x N harmonics, or empty: none): a displacement of the stations that
+  // follows their forces at once, the rails' residual flexibility (RailResidual::
+  // harmonic_compliance). Every force below then includes it: the station motion U, V given to
+  // them is without its share, and F = -(K (U + G F) + C V) is solved per harmonic.
+  explicit BlochSupports(const Track& track, const Eigen::MatrixXd& static_compliance = {});
 
   int sleepers() const { return N_; }
+  // The basis: W (N x N, harmonic column at station i: cos 2 pi p i / N for p = 0..N/2, then sin
+  // for 0 < p < N/2) and D = W^T W.
+  const Eigen::MatrixXd& harmonics() const { return W_; }
+  const Eigen::VectorXd& harmonic_norms() const { return D_; }
   // Rows of 3 x N station values to their station harmonics (s^ = s W D^-1) and back (s = s^ W^T).
   Eigen::MatrixXd to_harmonics(const Eigen::MatrixXd& station_rows) const;
   Eigen::MatrixXd to_stations(const Eigen::MatrixXd& harmonic_rows) const;
@@ -48,6 +56,9 @@ class BlochSupports {
   // The support forces in harmonics F (9 x N) from the station harmonics' motion U, V (9 x N:
   // rows 0..2 outer rail w_y, w_z, psi_x, 3..5 inner, 6..8 sleeper y, z, phi).
   void harmonic_forces(const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const;
+  // F <- (I + K G)^-1 F per harmonic: forces -(K U + C V) of a motion without the static
+  // compliance's share made to include it (nothing without a static compliance).
+  void add_static_compliance(Eigen::MatrixXd& F) const;
   // The folding by Bloch index, for kernels that sum the modes by wavenumber (FastRail):
   // `cosine` and `sine` hold, per Bloch index p = n mod N, the sums of A q over the cosine and
   // the sine modes; fold_row() writes row `row` of the harmonics from them (p and N - p meet in
@@ -61,15 +72,19 @@ class BlochSupports {
   // The step's responses: displacement and rate of each rail mode per unit generalised force
   // ramped in over the step, and of a free sleeper per unit acceleration (ExactOscillators'
   // position_ramp() and velocity_ramp()). Precomputes, per Bloch index (its cos and sin harmonics
-  // share it), the implicit step's matrix (I + K G_q + C G_v)^-1, G the station coordinates'
-  // response to a harmonic force increment. Throws std::logic_error where the two differ.
+  // share it), the implicit step's matrix (I + K (G_q + G) + C G_v)^-1, G_q and G_v the station
+  // coordinates' response to a harmonic force increment, G the static compliance. Throws
+  // std::logic_error where the two differ.
   void set_step_response(const std::array<Eigen::ArrayXd, 2>& rail_position, const std::array<Eigen::ArrayXd, 2>& rail_velocity,
                          double sleeper_position, double sleeper_velocity);
-  // F = F_n + M (F* - F_n), M = (I + K G_q + C G_v)^-1, F* = -(K U + C V): the forces at the end
-  // of the step (linear in the state) from the station harmonics' predicted motion U, V (9 x N)
-  // and the forces at the step's start F_n, as one 9 x 27 product per harmonic
-  // [I - M, -M K, -M C] [F_n; U; V].
+  // F = F_n + M (F* - F_n), M = (I + K (G_q + G) + C G_v)^-1, F* = -(K (U + G F_n) + C V): the
+  // forces at the end of the step (linear in the state) from the station harmonics' predicted
+  // motion U, V (9 x N) and the forces at the step's start F_n, as one 9 x 27 product per
+  // harmonic [I - M - M K G, -M K, -M C] [F_n; U; V].
   void implicit_forces(const Eigen::MatrixXd& old, const Eigen::MatrixXd& U, const Eigen::MatrixXd& V, Eigen::MatrixXd& F) const;
+  // F += -M K dU per harmonic: implicit_forces()' answer to a change dU (9 x N) of the predicted
+  // station displacement U, for a displacement known only after the forces were solved.
+  void add_displacement_response(const Eigen::MatrixXd& dU, Eigen::MatrixXd& F) const;
 
  private:
   struct RowFold {  // one rail's modes that move one axis row (one family)
@@ -89,8 +104,10 @@ class BlochSupports {
   Eigen::VectorXd D_;  // W^T W (diagonal)
   Matrix9d K_, C_;
   Eigen::Vector3d inverse_sleeper_inertia_;
-  // Per Bloch index p = 0..N/2 (its cos and sin harmonics share it), set_step_response(): [I - M,
-  // -M K, -M C] (9 x 27, column-major, p after p).
+  Eigen::MatrixXd G_;                  // the static compliance (9 x N), or empty
+  std::vector<Matrix9d> static_solve_;  // per Bloch index p = 0..N/2: (I + K G_p)^-1, with G_
+  // Per Bloch index p = 0..N/2 (its cos and sin harmonics share it), set_step_response(): [I - M
+  // - M K G, -M K, -M C] (9 x 27, column-major, p after p).
   static constexpr int kImplicitSize = 9 * 27;
   std::vector<double> implicit_;
 };

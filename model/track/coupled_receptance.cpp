@@ -127,8 +127,8 @@ void CoupledReceptance::add_residual_flexibility(int order, Residual& r) {
 
 void CoupledReceptance::add_static_residual(Residual& r) {
   // The alias sums of the dropped modes' A^2 / omega^2 are the station DFTs of their kernel g
-  // (CyclicRail::residual_compliance, exact in closed form, no tail truncated;
-  // docs/modelling.md#the-rails-residual-flexibility): the sum over n = +-p (mod N) of
+  // (CyclicRail::residual_compliance, exact in closed form), which the time domain uses too
+  // (docs/modelling.md#the-rails-residual-flexibility): the sum over n = +-p (mod N) of
   // (N / 2) res[n] e^{-i k_n x} is the sum over stations m of g(m d - x) e^{-i 2 pi p m / N}.
   const int N = track_.sleepers();
   Eigen::FFT<double> fft;

@@ -10,7 +10,7 @@
 // wavenumbers n = +-p (mod N), so one frequency costs O(modes + 6^3 N). The rigid modes (omega = 0)
 // are kept apart as bordered unknowns of the p = 0 system, so that omega = 0 (static) is exact.
 // With options().residual_flexibility the quasi-static terms A^2/omega_r^2 of the dropped modes
-// (their exact kernel, CyclicRail::residual_compliance) and their
+// (their exact kernel, CyclicRail::residual_compliance, as the time domain uses it) and their
 // omega^2 terms A^2 omega^2/omega_r^4 (CyclicRail::residual_coefficients) join the modal
 // coefficients; their alias sums are formed once, in the constructor.
 //

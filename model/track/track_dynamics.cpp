@@ -1,5 +1,8 @@
 #include "model/track/track_dynamics.hpp"
 
+#include "model/track/bloch_supports.hpp"
+#include "model/track/rail_residual.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -43,6 +46,10 @@ TrackDynamics::TrackDynamics(const Track& track)
       two_xi_omega_[j](r) = 2.0 * rail.modal_damping() * w;
     }
   }
+  if (track.options().residual_flexibility) {
+    residual_ = std::make_shared<const RailResidual>(track, BlochSupports(track));
+    residual_supports_ = std::make_shared<const BlochSupports>(track, residual_->harmonic_compliance());
+  }
 }
 
 TrackState TrackDynamics::rest_state() const {
@@ -54,6 +61,7 @@ TrackState TrackDynamics::rest_state() const {
   }
   s.sleeper = Eigen::MatrixXd::Zero(3, track_.sleepers());
   s.sleeper_rate = s.sleeper;
+  if (residual_) s.residual_loads = {residual_->no_loads(), residual_->no_loads()};
   return s;
 }
 
@@ -95,6 +103,7 @@ void TrackDynamics::rates(const TrackState& s, const std::array<Eigen::VectorXd,
   w.KU.noalias() = K_ * w.U;
   w.CV.noalias() = C_ * w.V;
   w.F = -(w.KU + w.CV);
+  if (residual_) solve_residual(s, w);
   for (int j = 0; j < 2; ++j) {
     r.qddot[j] = modal_forces[j] - two_xi_omega_[j].cwiseProduct(s.qdot[j]) - omega2_[j].cwiseProduct(s.q[j]);
     for (int a = 0; a < 3; ++a) {
@@ -103,6 +112,27 @@ void TrackDynamics::rates(const TrackState& s, const std::array<Eigen::VectorXd,
     }
   }
   r.sleeper_acceleration = track_.station().sleeper_inertia().cwiseInverse().asDiagonal() * w.F.bottomRows(3);
+  if (residual_) {
+    for (int j = 0; j < 2; ++j) r.support_harmonics[j] = w.H.middleRows(3 * j, 3);
+  }
+}
+
+void TrackDynamics::solve_residual(const TrackState& s, TrackRates::Scratch& w) const {
+  // The rails' residual flexibility moves the stations by G~ F under the supports' own forces F
+  // and by the contact's load of the last evaluation (quasi-static: the displacements, not the
+  // rates). F = -(K (U + G~ F + u_c) + C V) is solved per station harmonic from F0 = -(K U + C V)
+  // as computed: F_p = (I + K G~_p)^-1 (F0_p - K u_c,p) (BlochSupports' static compliance).
+  const int N = track_.sleepers();
+  w.H.resize(9, N);
+  w.contact.setZero(9, N);
+  residual_->to_harmonics(w.F, w.H);
+  for (Side side : kSides) {
+    const int j = geometry::index(side);
+    if (s.residual_loads[j].station.size() != 0) residual_->add_contact_at_stations(side, s.residual_loads[j], w.contact.middleRows(3 * j, 3));
+  }
+  w.H.noalias() -= K_ * w.contact;
+  residual_supports_->add_static_compliance(w.H);
+  residual_->to_stations(w.H, w.F);
 }
 
 void TrackDynamics::step(TrackState& s, double dt,

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 #include <string>
@@ -56,20 +57,26 @@ ImpactRun run_impact(const simulation::Scenario& s, const harness::CaseContext& 
 // does not move ("no track", not the static track stiffness: the limit is the rigid track).
 // Coupled model in the matching limit: the rigid wheelset on the configured track with its supports
 // smeared eight times (eight times the sleepers at an eighth of the bay, each an eighth of the
-// sleeper's mass: verification/track_closed_forms.hpp smeared_supports) and its pads and track bed
-// 1e13 N/m (1e4 times Table 1's pad): the supports do not move, and the rail between supports 75 mm
-// apart bends and shears by d^3 / (48 EI) + d / (4 kGA) = 8e-11 m/N at most (mid-span; less in the
-// truncated modal rail, which carries little of the shear), against the Hertz compliance at the
-// impact (about 4e-10 m/N). On the Table 1 bay of 0.6 m with rigid supports the span's own compliance (1.3e-9 m/N at
-// mid-span) exceeds the Hertz one and modulates it at V / d: the wheel enters the flat at 48-65 kN
-// instead of 60 (measured), so no 0.6 m deck is the rigid limit. The flat is the deck's radial
-// deviation (the default flat_form), depth l^2/(16 R0), entering 0.2 m after the start.
-std::string rigid_track_deck(double flat_angle_rad, double duration_s) {
+// sleeper's mass: verification/track_closed_forms.hpp smeared_supports), its pads and track bed
+// 1e13 N/m (1e4 times Table 1's pad), so the supports do not move, and a rail of UIC60's mass and
+// inertia whose Young's modulus is 100 times steel's (references/verification/simulation/
+// flat-impact-rigid-rail.csv): between supports 75 mm apart it bends and shears by
+// d^3 / (48 EI) + d / (4 kGA) = 8e-13 m/N at most (mid-span), against the Hertz compliance at the
+// impact (about 4e-10 m/N). The steel rail's 8e-11 m/N is no rigid limit once the rail's residual
+// flexibility carries it exactly: it lowered the peak by 5 %. On the Table 1 bay of 0.6 m with rigid
+// supports the span's own compliance (1.3e-9 m/N at mid-span) exceeds the Hertz one and modulates it
+// at V / d: the wheel enters the flat at 48-65 kN instead of 60 (measured), so no 0.6 m deck is the
+// rigid limit. The flat is the deck's radial deviation (the default flat_form), depth l^2/(16 R0),
+// entering 0.2 m after the start.
+std::string rigid_track_deck(const std::filesystem::path& rail_file, double flat_angle_rad, double duration_s) {
   return R"([run]
 integrator = "fast"
 speed_kmh = 150.0
 output_step_s = 2e-6
 duration_s = )" + number(duration_s) + R"(
+
+[track]
+rail = ")" + rail_file.generic_string() + R"("
 
 [wheelset]
 model = "rigid"
@@ -85,7 +92,8 @@ constexpr double kRigidTrackFlatAngle_rad = 0.5;
 harness::Outcome flat_impact_rigid_track(const harness::CaseContext& ctx) {
   harness::Outcome out;
   const std::string name = "verification/simulation/flat-impact-rigid-track";
-  const simulation::Scenario base = deck::read_scenario(ctx.parse_deck(rigid_track_deck(kRigidTrackFlatAngle_rad, 0.01), name));
+  const std::filesystem::path rail = ctx.reference("verification/simulation/flat-impact-rigid-rail.csv");
+  const simulation::Scenario base = deck::read_scenario(ctx.parse_deck(rigid_track_deck(rail, kRigidTrackFlatAngle_rad, 0.01), name));
   const wheelset::WheelsetModel ws = wheelset::WheelsetModel::build(base.wheelset, ctx.cache_dir);
   const contact::ContactTable table = contact::ContactTable::build(base.contact);
   contact::WheelContactGeometry g;
@@ -108,7 +116,7 @@ harness::Outcome flat_impact_rigid_track(const harness::CaseContext& ctx) {
   const FlatImpactResult ref = simulate_flat_impact(in);
   ctx.progress(0.1);
 
-  simulation::Scenario s = deck::read_scenario(ctx.parse_deck(rigid_track_deck(in.flat_angle_rad, in.duration_s), name));
+  simulation::Scenario s = deck::read_scenario(ctx.parse_deck(rigid_track_deck(rail, in.flat_angle_rad, in.duration_s), name));
   s.track = track_cf::smeared_supports(8, s.track);
   s.track.pad_stiffness_N_per_m = s.track.ballast_stiffness_N_per_m = 1e13;
   const ImpactRun model = run_impact(s, ctx);
@@ -135,7 +143,7 @@ harness::Outcome flat_impact_rigid_track(const harness::CaseContext& ctx) {
   fig.x_label = "t [ms]";
   fig.y_label = "outer vertical contact force [kN]";
   const double from = ref.loss_s - 0.5e-3, to = ref.peak_s + 1.5e-3;
-  harness::Series m{"coupled model (supports 75 mm apart, pads and bed 1e13 N/m)", {}, {}, harness::Series::Style::lines};
+  harness::Series m{"coupled model (supports 75 mm apart, pads and bed 1e13 N/m, rail E x 100)", {}, {}, harness::Series::Style::lines};
   for (std::size_t i = 0; i < model.t_s.size(); ++i)
     if (model.t_s[i] > from && model.t_s[i] < to) m.x.push_back(1e3 * model.t_s[i]), m.y.push_back(1e-3 * model.force_N[i]);
   harness::Series r{"small model (mass, suspension, Hertz, fixed rail; RK4)", {}, {}, harness::Series::Style::lines};

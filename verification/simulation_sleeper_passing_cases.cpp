@@ -1,6 +1,10 @@
 #include "bench/case.hpp"
 
 #include <algorithm>
+#include <vector>
+#include <string>
+#include <functional>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -10,8 +14,10 @@
 #include <memory>
 #include <stdexcept>
 
+#include "bench/number_format.hpp"
 #include "model/contact/contact_table.hpp"
 #include "model/deck/scenario_deck.hpp"
+#include "model/simulation/agreement.hpp"
 #include "model/simulation/simulation.hpp"
 #include "model/simulation/steady_state.hpp"
 #include "model/track/coupled_receptance.hpp"
@@ -55,6 +61,8 @@ namespace {
 
 using cd = std::complex<double>;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
+// Where the rails' "static" receptance is taken (estimate_basis says why 1 Hz stands for 0).
+constexpr double kStaticOmega_rad_s = kTwoPi * 1.0;
 
 // The smooth tangent run: the paper's tangent case (Table 1, 150 km/h, validation/cases/tangent-wheel-flat.toml's
 // run keys) without the flat, on the fast path. 0.25 s: the start's transient (the P2-like bounce of
@@ -67,19 +75,24 @@ duration_s = 0.25
 output_step_s = 2e-5
 )";
 constexpr int kPeriods = 10;
+constexpr const char* kCaseId = "verification/simulation/sleeper-passing-force";
 
 struct SmoothRun {
   std::vector<double> x_m, force_N;  // the outer wheel's rail position and vertical force, last kPeriods bays
   std::vector<double> wheel_up_m;     // the wheel's vertical displacement at the contact (+Z_T)
   std::vector<double> lateral_N;
   double step_s = 0.0;
+  double real_time_factor = 0.0;
   std::string summary;
 };
 
-SmoothRun smooth_run(const harness::CaseContext& ctx, bool rigid) {
-  deck::Deck deck = ctx.parse_deck(std::string(kDeck) + "[wheelset]\nmodel = \"" + (rigid ? "rigid" : "flexible") + "\"\n",
-                                   "verification/simulation/sleeper-passing-force");
-  const simulation::Scenario s = deck::read_scenario(deck);
+// The smooth run's scenario as case `case_id` reads it (the deck above over the paper's defaults, or the user's).
+simulation::Scenario smooth_scenario(const harness::CaseContext& ctx, bool rigid, const std::string& case_id) {
+  return deck::read_scenario(
+      ctx.parse_deck(std::string(kDeck) + "[wheelset]\nmodel = \"" + (rigid ? "rigid" : "flexible") + "\"\n", case_id));
+}
+
+SmoothRun smooth_run(const simulation::Scenario& s, const harness::CaseContext& ctx) {
   const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
   const simulation::SimulationResult r = simulation::simulate(model, simulation::solve_steady_state(model).state);
   const double bay_s = s.track.sleeper_spacing_m / s.run.speed_m_s;
@@ -89,6 +102,7 @@ SmoothRun smooth_run(const harness::CaseContext& ctx, bool rigid) {
   const auto& fl = r.signals["outer_lateral_N"];
   SmoothRun out;
   out.step_s = r.time_step_s;
+  out.real_time_factor = r.real_time_factor();
   out.summary = r.summary();
   const double from_s = t.back() - kPeriods * bay_s;
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -217,60 +231,79 @@ std::function<cd(double)> rail_lateral_receptance(const track::TrackOptions& o, 
   };
 }
 
-harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
-  harness::Outcome out;
-  const auto scenario = [&](bool rigid) {
-    return deck::read_scenario(ctx.parse_deck(std::string(kDeck) + "[wheelset]\nmodel = \"" + (rigid ? "rigid" : "flexible") + "\"\n",
-                                              "verification/simulation/sleeper-passing-force"));
-  };
-  // The estimate's inputs, from the same configuration as the runs (the deck above over the paper's
-  // defaults, or the user's).
-  const simulation::Scenario s = scenario(true);
+// The harmonic balance's inputs common to every estimate of a smooth run's configuration `s`: the bay,
+// the speed, half the axle load, the Hertz spring linearised at it (the contact table's C at the
+// centred wheelset's primary point), and the exact periodic rail's receptance.
+struct EstimateBasis {
+  SleeperPassingInputs inputs;  // without the wheel and the rail: 12 harmonics, 64 samples of the bay
+  std::function<cd(double, double)> exact_track;
+  contact::WheelContactGeometry contact;  // the centred wheelset's outer wheel
+  int primary = 0;                        // its primary point
+};
+
+EstimateBasis estimate_basis(const simulation::Scenario& s) {
+  EstimateBasis b;
   const track::TrackOptions& to = s.track;
   const track::RailSection rail = to.load_rail_section();
   const track_cf::Beam beam = track_cf::vertical_beam(rail);
   const track_cf::Foundation support = track_cf::support_per_rail(to);
-  const double d = to.sleeper_spacing_m, V = s.run.speed_m_s;
+  const double d = to.sleeper_spacing_m;
   const double P = 0.5 * s.wheelset.axle_load_N;
-  const contact::ContactTable contact_table = contact::ContactTable::build(s.contact);
-  contact::WheelContactGeometry g;
-  contact_table.interpolate(geometry::Side::outer, 0.0, g);
-  const double C = g.points[contact::primary_point(g)].hertz_C;
-  const double k_H = 1.5 * std::pow(C, 2.0 / 3.0) * std::cbrt(P);
-  out.report("contact_angle_rad", g.points[contact::primary_point(g)].gamma_rad, "rad");
-  out.report("contact_y_wheel_m", g.points[contact::primary_point(g)].y_wheel_m, "m");
+  contact::ContactTable::build(s.contact).interpolate(geometry::Side::outer, 0.0, b.contact);
+  b.primary = contact::primary_point(b.contact);
+  const double C = b.contact.points[b.primary].hertz_C;
   // The rail's modal viscous damping (ratio zeta) as the beam's loss factor 2 zeta (as the
   // pinned-pinned case). The Floquet sum needs omega > 0 (the free rail's static Green's function
   // diverges): the static term is taken at 1 Hz on the ring of the track's own N bays, where the
   // track is quasi-static (its lowest resonance is above 100 Hz: the 1 Hz receptance is the static
   // one within 1e-4) and the ring's sum is direct.
   const double eta = 2.0 * to.rail_modal_damping;
-  const double w_static = kTwoPi * 1.0;
-  const auto exact_track = [&](double x, double w) {
+  const double w_static = kStaticOmega_rad_s;
+  const int sleepers = to.sleepers;
+  b.exact_track = [beam, support, eta, d, w_static, sleepers](double x, double w) {
     return w > 0.0 ? track_cf::periodic_support_receptance(beam, eta, d, support.stiffness(w), w, x, x)
-                   : track_cf::periodic_support_receptance_ring(beam, eta, d, support.stiffness(w_static), w_static, x, x, to.sleepers);
+                   : track_cf::periodic_support_receptance_ring(beam, eta, d, support.stiffness(w_static), w_static, x, x, sleepers);
   };
-  SleeperPassingInputs in;
-  in.bay_m = d;
-  in.speed_m_s = V;
-  in.static_load_N = P;
-  in.contact_stiffness_N_per_m = k_H;
-  in.harmonics = 12;
-  in.bay_samples = 64;
+  b.inputs.bay_m = d;
+  b.inputs.speed_m_s = s.run.speed_m_s;
+  b.inputs.static_load_N = P;
+  b.inputs.contact_stiffness_N_per_m = 1.5 * std::pow(C, 2.0 / 3.0) * std::cbrt(P);
+  b.inputs.harmonics = 12;
+  b.inputs.bay_samples = 64;
+  return b;
+}
+
+SleeperPassingEstimate estimate(const EstimateBasis& b, const std::function<cd(double)>& wheel,
+                                const std::function<cd(double, double)>& track, int harmonics = 12, int samples = 64) {
+  SleeperPassingInputs i = b.inputs;
+  i.wheel_dynamic_stiffness = wheel;
+  i.rail_receptance = track;
+  i.harmonics = harmonics;
+  i.bay_samples = samples;
+  return estimate_sleeper_passing(i);
+}
+
+harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const auto scenario = [&](bool rigid) { return smooth_scenario(ctx, rigid, kCaseId); };
+  const simulation::Scenario s = scenario(true);
+  const track::TrackOptions& to = s.track;
+  const track::RailSection rail = to.load_rail_section();
+  const EstimateBasis basis = estimate_basis(s);
+  const SleeperPassingInputs& in = basis.inputs;
+  const auto& exact_track = basis.exact_track;
+  const contact::WheelContactGeometry& g = basis.contact;
+  const double d = in.bay_m, V = in.speed_m_s, P = in.static_load_N, k_H = in.contact_stiffness_N_per_m;
+  const double w_static = kStaticOmega_rad_s;
+  out.report("contact_angle_rad", g.points[basis.primary].gamma_rad, "rad");
+  out.report("contact_y_wheel_m", g.points[basis.primary].y_wheel_m, "m");
   const wheelset::WheelsetModel ws_rigid = wheelset::WheelsetModel::build(s.wheelset, ctx.cache_dir);
   const simulation::Scenario s_flexible = scenario(false);
   const wheelset::WheelsetModel ws_flexible = wheelset::WheelsetModel::build(s_flexible.wheelset, ctx.cache_dir);
-  const double contact_y_m = g.points[contact::primary_point(g)].y_wheel_m;
+  const double contact_y_m = g.points[basis.primary].y_wheel_m;
   const auto rigid_wheel = wheel_dynamic_stiffness(ws_rigid, s, contact_y_m), flexible_wheel = wheel_dynamic_stiffness(ws_flexible, s_flexible, contact_y_m);
-  const auto estimate = [&](const std::function<cd(double)>& wheel, const std::function<cd(double, double)>& track,
-                            int harmonics = 12, int samples = 64) {
-    SleeperPassingInputs i = in;
-    i.wheel_dynamic_stiffness = wheel;
-    i.rail_receptance = track;
-    i.harmonics = harmonics;
-    i.bay_samples = samples;
-    return estimate_sleeper_passing(i);
-  };
+  const auto estimate = [&basis](const std::function<cd(double)>& wheel, const std::function<cd(double, double)>& track,
+                                 int harmonics = 12, int samples = 64) { return verification::estimate(basis, wheel, track, harmonics, samples); };
   const SleeperPassingEstimate rigid_exact = estimate(rigid_wheel, exact_track);
   const SleeperPassingEstimate flexible_exact = estimate(flexible_wheel, exact_track);
   const SleeperPassingEstimate rigid_exact_coarse = estimate(rigid_wheel, exact_track, 6, 32);
@@ -304,9 +337,9 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   const SleeperPassingEstimate rigid_truncated = estimate(rigid_wheel, model_track_receptance(to, rail, false, 64, d));
   ctx.progress(0.2);
 
-  const SmoothRun rigid = smooth_run(ctx, true);
+  const SmoothRun rigid = smooth_run(s, ctx);
   ctx.progress(0.6);
-  const SmoothRun flexible = smooth_run(ctx, false);
+  const SmoothRun flexible = smooth_run(s_flexible, ctx);
   ctx.progress(1.0);
 
   const auto check = [&](const std::string& name, const SmoothRun& run, const SleeperPassingEstimate& e) {
@@ -402,6 +435,228 @@ harness::Outcome sleeper_passing_force(const harness::CaseContext& ctx) {
   return out;
 }
 
+
+// ---- The rail's cut-off, with and without its residual flexibility --------------------------
+//
+// The rail keeps its modes to a cut-off (`[track] max_frequency_Hz`) and adds the static
+// flexibility of those above it at the contact and the stations (docs/modelling.md#the-rails-residual-flexibility).
+// Three views against the cut-off, with the residual and without:
+//   - the smooth tangent run's sleeper-passing force, rigid wheelset (the parametric excitation
+//     alone): peak-to-peak and first harmonic, beside the exact periodic rail's estimate (as
+//     sleeper-passing-force reads it);
+//   - the rails' vertical point receptance, both rails in phase, over a sleeper and mid-span,
+//     50-1500 Hz: the largest relative difference from the model at 1.5 times the configured cut-off
+//     with the residual (the converged reference of verification/track/modal-truncation);
+//   - the paper's four runs (validation/cases: tangent and curve wheel flat, curve corrugation and
+//     random roughness; flexible wheelset, fast path): every contact force's peak and RMS difference
+//     from the run at the configured cut-off with the residual, against the bar the fast path is
+//     held to against the reference (0.5 % of the peaks, 1 % RMS): the lowest cut-off within it is
+//     the one the step can afford to drop to.
+constexpr std::array<double, 5> kCutoffs_Hz{1500.0, 2000.0, 3000.0, 4000.0, 6000.0};  // and the configured one
+// The paper's runs at two of them only: each cut-off costs four flexible runs (the bench's time).
+constexpr std::array<double, 2> kRunCutoffs_Hz{3000.0, 6000.0};
+constexpr std::array<const char*, 4> kPaperDecks{"tangent-wheel-flat.toml", "curve-wheel-flat.toml", "curve-corrugation.toml",
+                                                 "curve-random-roughness.toml"};
+constexpr double kPeakBar = 0.005, kRmsBar = 0.01;
+
+// The swept cut-offs below the configured one, then the configured one.
+template <std::size_t n>
+std::vector<double> swept_cutoffs_Hz(const std::array<double, n>& sweep, double configured_Hz) {
+  std::vector<double> c;
+  for (double f : sweep)
+    if (f < configured_Hz) c.push_back(f);
+  c.push_back(configured_Hz);
+  return c;
+}
+
+track::TrackOptions with_cutoff(track::TrackOptions o, double cutoff_Hz, bool residual) {
+  o.max_frequency_Hz = cutoff_Hz;
+  o.residual_flexibility = residual;
+  return o;
+}
+
+// The largest |alpha - alpha_ref| / |alpha_ref| of the rails' vertical point receptance over a sleeper
+// and mid-span, 60 log-spaced frequencies in [50, 1500] Hz.
+double receptance_difference(const track::TrackOptions& o, const track::RailSection& rail,
+                             const std::function<cd(double, double)>& reference) {
+  const double d = o.sleeper_spacing_m;
+  const auto a = model_track_receptance(o, rail, o.residual_flexibility, 2, d);
+  const auto& b = reference;
+  double worst = 0.0;
+  for (int i = 0; i < 60; ++i) {
+    const double w = kTwoPi * 50.0 * std::pow(30.0, i / 59.0);
+    for (double x : {0.0, 0.5 * d}) worst = std::max(worst, std::abs(a(x, w) - b(x, w)) / std::abs(b(x, w)));
+  }
+  return worst;
+}
+
+// The worst peak and RMS difference over the contact forces of the paper's four runs at a cut-off,
+// from the runs at the configured cut-off (`reference`, filled on the first call).
+struct DeckAgreement {
+  double peak_relative = 0.0, rms_relative = 0.0;
+  std::string worst;  // "deck: channel" of the largest peak difference
+  double curve_flat_real_time_factor = 0.0;
+};
+
+DeckAgreement paper_decks_at(const harness::CaseContext& ctx, double cutoff_Hz, bool residual,
+                             std::vector<simulation::Signals>& reference) {
+  DeckAgreement a;
+  for (std::size_t k = 0; k < kPaperDecks.size(); ++k) {
+    simulation::Scenario s = deck::read_scenario(ctx.load_deck(std::string("validation/cases/") + kPaperDecks[k]));
+    s.track = with_cutoff(s.track, cutoff_Hz, residual);
+    const simulation::CoupledModel model = simulation::CoupledModel::build(s, ctx.cache_dir);
+    const simulation::SimulationResult r = simulation::simulate(model, simulation::solve_steady_state(model).state);
+    if (std::string(kPaperDecks[k]) == "curve-wheel-flat.toml") a.curve_flat_real_time_factor = r.real_time_factor();
+    if (reference.size() <= k) {
+      reference.push_back(r.signals);
+      continue;
+    }
+    for (const char* wheel : {"outer", "inner"}) {
+      for (const char* force : {"vertical", "lateral", "longitudinal"}) {
+        const std::string ch = std::string(wheel) + "_" + force + "_N";
+        const simulation::ChannelAgreement c = simulation::agreement(reference[k], r.signals, ch);
+        if (c.peak_relative > a.peak_relative) a.peak_relative = c.peak_relative, a.worst = std::string(kPaperDecks[k]) + ": " + ch;
+        a.rms_relative = std::max(a.rms_relative, c.rms_relative);
+      }
+    }
+  }
+  return a;
+}
+
+std::string cutoff_name(double f_Hz) { return fixed(f_Hz, 0) + "Hz"; }
+
+harness::Outcome rail_cutoff_convergence(const harness::CaseContext& ctx) {
+  constexpr const char* id = "verification/simulation/rail-cutoff-convergence";
+  harness::Outcome out;
+  const simulation::Scenario s = smooth_scenario(ctx, true, id);
+  const track::RailSection rail = s.track.load_rail_section();
+  const double configured_Hz = s.track.max_frequency_Hz;
+  const std::vector<double> cutoffs = swept_cutoffs_Hz(kCutoffs_Hz, configured_Hz);
+  const std::vector<double> run_cutoffs = swept_cutoffs_Hz(kRunCutoffs_Hz, configured_Hz);
+  const EstimateBasis basis = estimate_basis(s);
+  const wheelset::WheelsetModel ws = wheelset::WheelsetModel::build(s.wheelset, ctx.cache_dir);
+  const SleeperPassingEstimate exact =
+      estimate(basis, wheel_dynamic_stiffness(ws, s, basis.contact.points[basis.primary].y_wheel_m), basis.exact_track);
+  const double d = s.track.sleeper_spacing_m;
+  const auto refined = model_track_receptance(with_cutoff(s.track, 1.5 * configured_Hz, true), rail, true, 2, d);
+
+  struct Row {
+    double p2p_N[2], first_N[2], receptance_rel[2];
+  };
+  std::vector<Row> rows(cutoffs.size());
+  double worst_p2p_with_residual = exact.peak_to_peak_N();
+  const std::size_t runs = 2 * cutoffs.size();
+  for (std::size_t i = 0; i < cutoffs.size(); ++i) {
+    for (int r = 0; r < 2; ++r) {  // r = 0: with the residual
+      simulation::Scenario si = s;
+      si.track = with_cutoff(s.track, cutoffs[i], r == 0);
+      const SmoothRun run = smooth_run(si, ctx);
+      rows[i].p2p_N[r] = peak_to_peak(run);
+      rows[i].first_N[r] = 2.0 * std::abs(harmonic(run, d, 1));
+      rows[i].receptance_rel[r] = receptance_difference(si.track, rail, refined);
+      if (r == 0 && std::abs(rows[i].p2p_N[0] - exact.peak_to_peak_N()) > std::abs(worst_p2p_with_residual - exact.peak_to_peak_N()))
+        worst_p2p_with_residual = rows[i].p2p_N[0];
+      ctx.progress(0.5 * double(2 * i + r + 1) / double(runs));
+    }
+  }
+  out.measure("worst_rigid_peak_to_peak_with_residual_N", worst_p2p_with_residual, exact.peak_to_peak_N());
+  out.report("exact_rail_estimate_rigid_peak_to_peak_N", exact.peak_to_peak_N(), "N");
+  out.report("exact_rail_estimate_rigid_first_harmonic_N", exact.amplitude_N(1), "N");
+
+  std::vector<simulation::Signals> reference;
+  paper_decks_at(ctx, configured_Hz, true, reference);
+  std::vector<DeckAgreement> decks;
+  for (std::size_t i = 0; i + 1 < run_cutoffs.size(); ++i) {
+    decks.push_back(paper_decks_at(ctx, run_cutoffs[i], true, reference));
+    ctx.progress(0.5 + 0.45 * double(i + 1) / double(run_cutoffs.size()));
+  }
+  const DeckAgreement without = paper_decks_at(ctx, configured_Hz, false, reference);
+  ctx.progress(1.0);
+
+  double lowest_within_Hz = configured_Hz;
+  for (std::size_t i = decks.size(); i-- > 0;) {
+    if (decks[i].peak_relative > kPeakBar || decks[i].rms_relative > kRmsBar) break;
+    lowest_within_Hz = run_cutoffs[i];
+  }
+  out.report("lowest_run_cutoff_within_0.5_percent_peaks_1_percent_rms_Hz", lowest_within_Hz, "Hz");
+  out.report("paper_decks_without_residual_at_" + cutoff_name(configured_Hz) + "_peak_difference_rel", without.peak_relative, "-");
+  out.report("paper_decks_without_residual_at_" + cutoff_name(configured_Hz) + "_rms_difference_rel", without.rms_relative, "-");
+  for (std::size_t i = 0; i < cutoffs.size(); ++i) {
+    const std::string c = cutoff_name(cutoffs[i]);
+    out.report("rigid_peak_to_peak_at_" + c + "_with_residual_N", rows[i].p2p_N[0], "N");
+    out.report("rigid_peak_to_peak_at_" + c + "_without_residual_N", rows[i].p2p_N[1], "N");
+    out.report("rigid_first_harmonic_at_" + c + "_with_residual_N", rows[i].first_N[0], "N");
+    out.report("rigid_first_harmonic_at_" + c + "_without_residual_N", rows[i].first_N[1], "N");
+    out.report("receptance_difference_at_" + c + "_with_residual_rel", rows[i].receptance_rel[0], "-");
+    out.report("receptance_difference_at_" + c + "_without_residual_rel", rows[i].receptance_rel[1], "-");
+  }
+  for (std::size_t i = 0; i < decks.size(); ++i) {
+    const std::string c = cutoff_name(run_cutoffs[i]);
+    out.report("paper_decks_at_" + c + "_peak_difference_rel", decks[i].peak_relative, "-");
+    out.report("paper_decks_at_" + c + "_rms_difference_rel", decks[i].rms_relative, "-");
+    out.report_timing("curve_flat_real_time_factor_at_" + c, decks[i].curve_flat_real_time_factor, "x");
+    out.note(c + ": largest peak difference " + decks[i].worst);
+  }
+
+  harness::Table table{"rail_cutoff",
+                       "Against the rail's cut-off: the rigid wheelset's sleeper-passing force on smooth tangent track, the "
+                       "rails' point receptance's largest difference from the model at 1.5 times the configured cut-off, and the "
+                       "paper's four runs' largest contact-force differences from the configured cut-off (fast path)",
+                       {"cut-off [Hz]", "p2p with residual [N]", "p2p without [N]", "1st harmonic with [N]", "1st harmonic without [N]",
+                        "receptance diff. with", "receptance diff. without", "runs' peak diff.", "runs' RMS diff."},
+                       {}};
+  for (std::size_t i = 0; i < cutoffs.size(); ++i) {
+    const auto run = std::find(run_cutoffs.begin(), run_cutoffs.end(), cutoffs[i]);
+    const std::size_t r = static_cast<std::size_t>(run - run_cutoffs.begin());
+    const auto runs_column = [&](double DeckAgreement::*field) {
+      return r < decks.size() ? harness::format_number(decks[r].*field) : run_cutoffs.back() == cutoffs[i] ? "(reference)" : "-";
+    };
+    table.rows.push_back({fixed(cutoffs[i], 0), fixed(rows[i].p2p_N[0], 1), fixed(rows[i].p2p_N[1], 1), fixed(rows[i].first_N[0], 1),
+                          fixed(rows[i].first_N[1], 1), harness::format_number(rows[i].receptance_rel[0]),
+                          harness::format_number(rows[i].receptance_rel[1]), runs_column(&DeckAgreement::peak_relative),
+                          runs_column(&DeckAgreement::rms_relative)});
+  }
+  out.add_table(std::move(table));
+
+  const auto against_cutoff = [](std::string label, const std::vector<double>& x_Hz, const std::function<double(std::size_t)>& y,
+                                  harness::Series::Style style = harness::Series::Style::linespoints) {
+    harness::Series series{std::move(label), {}, {}, style};
+    for (std::size_t i = 0; i < x_Hz.size(); ++i) series.x.push_back(1e-3 * x_Hz[i]), series.y.push_back(y(i));
+    return series;
+  };
+  harness::Figure force;
+  force.name = "sleeper_passing_against_cutoff";
+  force.title = "Sleeper-passing force (rigid wheelset, smooth tangent, 150 km/h) against the rail's cut-off";
+  force.x_label = "rail modes kept to [kHz]";
+  force.y_label = "peak-to-peak vertical force [kN]";
+  force.series.push_back(against_cutoff("model, with the residual", cutoffs, [&](std::size_t i) { return 1e-3 * rows[i].p2p_N[0]; }));
+  force.series.push_back(against_cutoff("model, without", cutoffs, [&](std::size_t i) { return 1e-3 * rows[i].p2p_N[1]; }));
+  force.series.push_back(against_cutoff("estimate, exact periodic rail", cutoffs, [&](std::size_t) { return 1e-3 * exact.peak_to_peak_N(); },
+                                          harness::Series::Style::lines));
+  out.add_figure(std::move(force));
+  harness::Figure receptance;
+  receptance.name = "receptance_against_cutoff";
+  receptance.title = "Rails' vertical point receptance, 50-1500 Hz: largest relative difference from 1.5 times the configured cut-off";
+  receptance.x_label = "rail modes kept to [kHz]";
+  receptance.y_label = "max |alpha - alpha_ref| / |alpha_ref|";
+  receptance.axes = harness::Figure::Axes::log_y;
+  receptance.series.push_back(against_cutoff("with the residual", cutoffs, [&](std::size_t i) { return rows[i].receptance_rel[0]; }));
+  receptance.series.push_back(against_cutoff("without", cutoffs, [&](std::size_t i) { return rows[i].receptance_rel[1]; }));
+  out.add_figure(std::move(receptance));
+  harness::Figure paper_runs;
+  paper_runs.name = "paper_runs_against_cutoff";
+  paper_runs.title = "The paper's four runs (fast path, residual on): largest contact-force difference from the configured cut-off";
+  paper_runs.x_label = "rail modes kept to [kHz]";
+  paper_runs.y_label = "relative difference";
+  paper_runs.axes = harness::Figure::Axes::log_y;
+  const std::vector<double> swept(run_cutoffs.begin(), run_cutoffs.end() - 1);
+  paper_runs.series.push_back(against_cutoff("peak", swept, [&](std::size_t i) { return decks[i].peak_relative; }));
+  paper_runs.series.push_back(against_cutoff("RMS", swept, [&](std::size_t i) { return decks[i].rms_relative; }));
+  paper_runs.series.push_back(against_cutoff("bar: 0.5 % of the peaks", swept, [](std::size_t) { return kPeakBar; }, harness::Series::Style::lines));
+  paper_runs.series.push_back(against_cutoff("bar: 1 % RMS", swept, [](std::size_t) { return kRmsBar; }, harness::Series::Style::lines));
+  out.add_figure(std::move(paper_runs));
+  return out;
+}
 }  // namespace
 
 harness::CaseTable simulation_sleeper_passing_cases() {
@@ -409,6 +664,11 @@ harness::CaseTable simulation_sleeper_passing_cases() {
       {"verification/simulation/sleeper-passing-force",
        "Sleeper-passing force on smooth tangent track against a harmonic balance over the periodic track's receptance",
        false, sleeper_passing_force},
+      {"verification/simulation/rail-cutoff-convergence",
+       "Sleeper-passing force, rail receptance and the paper's runs against the rail's cut-off, with and without its residual",
+       false, rail_cutoff_convergence,
+       {"validation/cases/tangent-wheel-flat.toml", "validation/cases/curve-wheel-flat.toml", "validation/cases/curve-corrugation.toml",
+        "validation/cases/curve-random-roughness.toml"}},
   };
 }
 

@@ -12,8 +12,9 @@
 // compliance; both integrators). The rest is the last step's loads (RailLoads, kept with the
 // track's state): the contact's load at the stations (add_contact_at_stations) and the supports'
 // forces and the contact's load at the contact point (at_contact), added before the forces they
-// move. That lag's loop gain per step is about k g(0) for the Hertz spring (0.07 at 8 kHz), far
-// from the 1 at which a lagged loop goes unstable.
+// move. In the reference path that lag's loop gain per step is about k g(0) for the Hertz spring
+// (0.07 at 8 kHz), far from the 1 at which a lagged loop goes unstable; the fast path takes g(0) and
+// the loop through the supports (support_loop) into its implicit contact solve.
 //
 // A point at x = j d + xi (bay d) sees the stations through weights that are the bay's tables
 // C_p(xi), S_p(xi) turned by the phase 2 pi p j / N: a few hundred flops per point and rail.

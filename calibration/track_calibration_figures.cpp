@@ -20,7 +20,7 @@ harness::Figure convergence_figure(const CalibrationResult& r) {
   harness::Series local{"local stage", {}, {}, harness::Series::Style::points};
   harness::Series best{"best so far", {}, {}, harness::Series::Style::lines};
   for (std::size_t i = 0; i < r.history.size(); ++i) {
-    auto& s = r.history[i].stage == Evaluation::Stage::global ? global : local;
+    auto& s = r.history[i].stage == FitEvaluation::Stage::global ? global : local;
     s.x.push_back(static_cast<double>(i + 1));
     s.y.push_back(r.history[i].misfit);
     best.x.push_back(static_cast<double>(i + 1));

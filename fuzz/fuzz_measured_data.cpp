@@ -9,7 +9,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   using namespace railvv::calibration;
   return railvv::fuzz::read_file<MeasuredDataError>(data, size, ".csv", [](const std::filesystem::path& p) {
     const FrequencyLimits limits;
-    if (measured_data_kind(p) == "receptance") {
+    if (measured_data_kind(p) == MeasuredDataKind::receptance) {
       read_receptance_csv(p, limits);
     } else {
       read_decay_csv(p, limits);

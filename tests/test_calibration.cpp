@@ -136,8 +136,19 @@ BOOST_AUTO_TEST_CASE(other_bad_values) {
   BOOST_TEST(contains(data_error([&] { read_receptance_csv("/nonexistent/x.csv", kLimits); }), "not found"));
   const auto e = temp_file("kind.csv", "a,b\n1,2\n");
   BOOST_TEST(contains(data_error([&] { measured_data_kind(e); }), "neither"));
-  BOOST_TEST(measured_data_kind(a) == "receptance");
-  BOOST_TEST(measured_data_kind(c) == "decay");
+  BOOST_TEST((measured_data_kind(a) == MeasuredDataKind::receptance));
+  BOOST_TEST((measured_data_kind(c) == MeasuredDataKind::decay));
+}
+
+// `both` is a name in the position and direction tables (a receptance sweep's), never one row's:
+// the readers refuse it like a misspelling, naming the file, the line and the single values.
+BOOST_AUTO_TEST_CASE(both_is_no_row_value) {
+  const auto p = temp_file("both_pos.csv", "f_Hz,receptance_m_per_N,position\n100,1e-9,over_sleeper\n200,1e-9,both\n");
+  const std::string mp = data_error([&] { read_receptance_csv(p, kLimits); });
+  BOOST_TEST(contains(mp, "both_pos.csv:3: column 'position': expected mid_span or over_sleeper, got \"both\""), mp);
+  const auto d = temp_file("both_dir.csv", "f_Hz,decay_dB_per_m,direction\n100,3,lateral\n200,3,both\n");
+  const std::string md = data_error([&] { read_decay_csv(d, kLimits); });
+  BOOST_TEST(contains(md, "both_dir.csv:3: column 'direction': expected vertical or lateral, got \"both\""), md);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

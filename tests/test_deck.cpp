@@ -104,6 +104,18 @@ BOOST_AUTO_TEST_CASE(bad_choice_lists_choices) {
   BOOST_TEST(contains(m, "expected one of \"flexible\", \"rigid\", got \"elastic\""), m);
 }
 
+// [receptance] rail reads a geometry::Side through the sides' one table of names (default outer,
+// as docs/deck-reference.md#receptance gives it); a wrong name's message lists the table.
+BOOST_AUTO_TEST_CASE(the_receptance_rail_is_a_side) {
+  const auto rail = [](const std::string& text) { return deck::read_receptance(deck::Deck::parse(text, "r.toml").root()).rail; };
+  BOOST_TEST((rail("[receptance]\n") == geometry::Side::outer));
+  BOOST_TEST((rail("[receptance]\nrail = \"inner\"\n") == geometry::Side::inner));
+  BOOST_TEST((rail("[receptance]\nrail = \"outer\"\n") == geometry::Side::outer));
+  const auto m = error_of([&] { rail("[receptance]\nrail = \"left\"\n"); });
+  BOOST_TEST(contains(m, "r.toml:2:"), m);
+  BOOST_TEST(contains(m, "expected one of \"outer\", \"inner\", got \"left\""), m);
+}
+
 BOOST_AUTO_TEST_CASE(missing_files) {
   BOOST_TEST(contains(error_of([] { deck::Deck::load("/nonexistent/case.toml"); }),
                       "/nonexistent/case.toml: cannot open"));

@@ -220,6 +220,21 @@ BOOST_AUTO_TEST_CASE(bad_specs_name_the_argument) {
                  .find("twice") != std::string::npos);
 }
 
+// A design's words are its kind's name in kDesignKindNames (with :N where it takes a count): each
+// reads back as written, and an unknown one's message lists every kind in the table's form.
+BOOST_AUTO_TEST_CASE(design_words_come_from_the_kind_table) {
+  for (const auto& [kind, name] : uncertainty::kDesignKindNames) {
+    const std::string text = std::string(name) + (Design::counted(kind) ? ":7" : "");
+    const Design d = Design::parse(text);
+    BOOST_TEST((d.kind == kind), text);
+    BOOST_TEST(d.text() == text);
+  }
+  const std::string m = test::error_of<uncertainty::SweepError>([] { Design::parse("montecarlo"); });
+  BOOST_TEST(m.find("expected oat, grid, lhs:N or sobol:N") != std::string::npos, m);
+  BOOST_TEST(test::error_of<uncertainty::SweepError>([] { Design::parse("grid:3"); }).find("takes no point count") !=
+             std::string::npos);
+}
+
 // An oat sweep's tornado: a horizontal bar per key (its range over the key's points and the
 // nominal one), named on the y axis with the key and its values, the largest swing on top, the
 // nominal value a vertical line; the bars one colour and one key entry.

@@ -32,7 +32,7 @@ std::vector<StudyPoint> study_points(const StudyOptions& o) {
     d.kind = Design::Kind::lhs;
     d.points = o.lhs_points;
     d.seed = o.seed;
-    for (Point& lhs : make_points(o.factors, d)) {
+    for (DesignPoint& lhs : make_points(o.factors, d)) {
       StudyPoint p;
       p.kind = StudyPoint::Kind::lhs;
       p.overrides = std::move(lhs.overrides);
@@ -86,13 +86,13 @@ std::optional<double> Study::nominal(const std::string& quantity) const {
   return it->second;
 }
 
-std::optional<Band> Study::band(const std::string& quantity) const {
-  std::optional<Band> b;
+std::optional<QuantityBand> Study::band(const std::string& quantity) const {
+  std::optional<QuantityBand> b;
   for (const StudyPoint& p : points) {
     if (!p.ok) continue;
     const auto it = p.quantities.find(quantity);
     if (it == p.quantities.end() || !std::isfinite(it->second)) continue;
-    if (!b) b = Band{it->second, it->second, 0};
+    if (!b) b = QuantityBand{it->second, it->second, 0};
     b->min = std::min(b->min, it->second);
     b->max = std::max(b->max, it->second);
     ++b->points;

@@ -53,7 +53,8 @@ struct StudyPoint {
   double wall_s = 0.0;
 };
 
-struct Band {
+// The band of one quantity: its smallest and largest value over the study's points that ran.
+struct QuantityBand {
   double min = 0.0;
   double max = 0.0;
   int points = 0;  // that gave the quantity
@@ -76,7 +77,7 @@ struct Study {
 
   int failed() const;
   std::optional<double> nominal(const std::string& quantity) const;
-  std::optional<Band> band(const std::string& quantity) const;
+  std::optional<QuantityBand> band(const std::string& quantity) const;
   std::vector<Swing> swings(const std::string& quantity) const;  // largest first
 };
 

@@ -112,7 +112,7 @@ ConsistentReading search_consistent_reading(const std::vector<Factor>& factors, 
   lhs.points = o.lhs_points;
   lhs.seed = o.seed;
   std::size_t best_lhs = 0;
-  for (Point& p : make_points(factors, lhs)) {
+  for (DesignPoint& p : make_points(factors, lhs)) {
     for (auto& x : p.overrides) x.origin = "consistent reading (hypercube)";
     const double objective = run(ReadingEvaluation::Stage::lhs, std::move(p.overrides)).objective;
     if (best_lhs == 0 || objective < r.evaluations[best_lhs].objective) best_lhs = r.evaluations.size() - 1;
@@ -134,7 +134,7 @@ ConsistentReading search_consistent_reading(const std::vector<Factor>& factors, 
     const auto to_point = [&](const std::vector<double>& x) {
       deck::Overrides point = fixed_point;
       for (std::size_t j = 0; j < free.size(); ++j) {
-        const Range& range = *factors[free[j]].range;
+        const FactorRange& range = *factors[free[j]].range;
         for (auto& ov : point) {
           if (ov.key != factors[free[j]].key) continue;
           ov.value = range.lo + std::clamp(x[j], 0.0, 1.0) * (range.hi - range.lo);
@@ -145,7 +145,7 @@ ConsistentReading search_consistent_reading(const std::vector<Factor>& factors, 
     };
     std::vector<double> x0;
     for (std::size_t k : free) {
-      const Range& range = *factors[k].range;
+      const FactorRange& range = *factors[k].range;
       const double v = std::get<double>(override_of(fixed_point, factors[k].key).value);
       x0.push_back(std::clamp((v - range.lo) / (range.hi - range.lo), 0.0, 1.0));
     }

@@ -25,6 +25,17 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
+// "oat, grid, lhs:N or sobol:N": every design kind as written.
+std::string design_forms() {
+  std::string forms;
+  for (std::size_t i = 0; i < kDesignKindNames.size(); ++i) {
+    const auto& [kind, name] = kDesignKindNames[i];
+    forms += (i == 0 ? "" : i + 1 == kDesignKindNames.size() ? " or " : ", ") + std::string(name) +
+             (Design::counted(kind) ? ":N" : "");
+  }
+  return forms;
+}
+
 std::optional<double> number(const std::string& text) {
   double v = 0.0;
   const char* end = text.data() + text.size();
@@ -73,7 +84,7 @@ Factor Factor::parse(const std::string& argument) {
                        "'); give a string key its values as a list v1,v2,...");
     }
     if (!(*lo < *hi)) throw SweepError(where + ": a range lo:hi needs lo < hi");
-    f.range = Range{*lo, *hi, std::nullopt};
+    f.range = FactorRange{*lo, *hi, std::nullopt};
     if (parts.size() == 3) {
       f.range->levels = positive_count(parts[2], where + ": levels N of lo:hi:N");
       if (*f.range->levels < 2) throw SweepError(where + ": a range needs at least 2 levels");
@@ -118,37 +129,30 @@ deck::Override::Value Factor::at(double u) const {
 }
 
 Design Design::parse(const std::string& text) {
-  Design d;
   const auto colon = text.find(':');
   const std::string name = text.substr(0, colon);
-  if (name == "oat" || name == "grid") {
+  const std::optional<Kind> kind = parsing::value_named(kDesignKindNames, name);
+  if (!kind) throw SweepError("--design '" + text + "': expected " + design_forms());
+  Design d;
+  d.kind = *kind;
+  if (!counted(d.kind)) {
     if (colon != std::string::npos) throw SweepError("--design " + text + ": " + name + " takes no point count");
-    d.kind = name == "oat" ? Kind::oat : Kind::grid;
     return d;
   }
-  if (name == "lhs" || name == "sobol") {
-    if (colon == std::string::npos) throw SweepError("--design " + text + ": expected " + name + ":N (N points)");
-    d.kind = name == "lhs" ? Kind::lhs : Kind::sobol;
-    d.points = positive_count(text.substr(colon + 1), "--design " + text + ": N");
-    return d;
-  }
-  throw SweepError("--design '" + text + "': expected oat, grid, lhs:N or sobol:N");
+  if (colon == std::string::npos) throw SweepError("--design " + text + ": expected " + name + ":N (N points)");
+  d.points = positive_count(text.substr(colon + 1), "--design " + text + ": N");
+  return d;
 }
 
 std::string Design::text() const {
-  switch (kind) {
-    case Kind::oat: return "oat";
-    case Kind::grid: return "grid";
-    case Kind::lhs: return "lhs:" + std::to_string(points);
-    case Kind::sobol: return "sobol:" + std::to_string(points);
-  }
-  return "?";
+  const std::string name = parsing::name_of(kDesignKindNames, kind);
+  return counted(kind) ? name + ":" + std::to_string(points) : name;
 }
 
 namespace {
 
-std::vector<Point> oat(const std::vector<Factor>& factors, int levels) {
-  std::vector<Point> points{{0, {}}};
+std::vector<DesignPoint> oat(const std::vector<Factor>& factors, int levels) {
+  std::vector<DesignPoint> points{{0, {}}};
   for (const Factor& f : factors) {
     for (auto& v : f.levels(levels)) {
       points.push_back({static_cast<int>(points.size()), {make_override(f, std::move(v))}});
@@ -157,16 +161,16 @@ std::vector<Point> oat(const std::vector<Factor>& factors, int levels) {
   return points;
 }
 
-std::vector<Point> grid(const std::vector<Factor>& factors, int levels) {
+std::vector<DesignPoint> grid(const std::vector<Factor>& factors, int levels) {
   std::vector<std::vector<deck::Override::Value>> values;
   std::size_t count = 1;
   for (const Factor& f : factors) {
     values.push_back(f.levels(levels));
     count *= values.back().size();
   }
-  std::vector<Point> points;
+  std::vector<DesignPoint> points;
   for (std::size_t i = 0; i < count; ++i) {
-    Point p{static_cast<int>(i), {}};
+    DesignPoint p{static_cast<int>(i), {}};
     std::size_t rest = i;
     for (std::size_t k = factors.size(); k-- > 0;) {
       p.overrides.insert(p.overrides.begin(), make_override(factors[k], values[k][rest % values[k].size()]));
@@ -178,10 +182,10 @@ std::vector<Point> grid(const std::vector<Factor>& factors, int levels) {
 }
 
 // u[i][k]: the unit coordinate of point i along factor k.
-std::vector<Point> from_unit_coordinates(const std::vector<Factor>& factors, const std::vector<std::vector<double>>& u) {
-  std::vector<Point> points;
+std::vector<DesignPoint> from_unit_coordinates(const std::vector<Factor>& factors, const std::vector<std::vector<double>>& u) {
+  std::vector<DesignPoint> points;
   for (std::size_t i = 0; i < u.size(); ++i) {
-    Point p{static_cast<int>(i), {}};
+    DesignPoint p{static_cast<int>(i), {}};
     for (std::size_t k = 0; k < factors.size(); ++k) p.overrides.push_back(make_override(factors[k], factors[k].at(u[i][k])));
     points.push_back(std::move(p));
   }
@@ -216,7 +220,7 @@ std::vector<std::vector<double>> sobol_points(std::size_t dimensions, int n, std
 
 }  // namespace
 
-std::vector<Point> make_points(const std::vector<Factor>& factors, const Design& d) {
+std::vector<DesignPoint> make_points(const std::vector<Factor>& factors, const Design& d) {
   if (d.kind == Design::Kind::sobol && d.seed < 1) throw SweepError("--seed for sobol: the first point's index, >= 1");
   if (factors.empty()) throw SweepError("a sweep needs at least one --vary KEY=SPEC");
   for (std::size_t i = 0; i < factors.size(); ++i) {

@@ -6,7 +6,7 @@
 //   std::vector<uncertainty::Factor> f{uncertainty::Factor::parse("excitation.flat_length_m=0.03:0.07:5"),
 //                                      uncertainty::Factor::parse("run.speed_kmh=100,150,200")};
 //   uncertainty::Design d = uncertainty::Design::parse("oat");
-//   std::vector<uncertainty::Point> points = uncertainty::make_points(f, d);  // point 0: the nominal decks
+//   std::vector<uncertainty::DesignPoint> points = uncertainty::make_points(f, d);  // point 0: the nominal decks
 //
 // SPEC is a list `v1,v2,...` (numbers, true/false or strings: deck::Override::parse_value) or a
 // range `lo:hi` of numbers, optionally `lo:hi:N`. Designs:
@@ -33,6 +33,7 @@
 
 #include "model/deck/deck.hpp"
 #include "model/io/input_error.hpp"
+#include "model/parsing/name_table.hpp"
 
 namespace railvv::uncertainty {
 
@@ -42,7 +43,8 @@ class SweepError : public InputError {
   using InputError::InputError;
 };
 
-struct Range {
+// A factor given as a range of numbers, `lo:hi` or `lo:hi:N`.
+struct FactorRange {
   double lo = 0.0;
   double hi = 0.0;
   std::optional<int> levels;  // from `lo:hi:N`
@@ -51,7 +53,7 @@ struct Range {
 struct Factor {
   std::string key;                            // dotted deck key
   std::vector<deck::Override::Value> values;  // a list (empty for a range)
-  std::optional<Range> range;
+  std::optional<FactorRange> range;
 
   static Factor parse(const std::string& argument);  // "KEY=SPEC"
   // The spec as given back: "0.03:0.07" or "100,150,200" (for sweep.json).
@@ -71,14 +73,20 @@ struct Design {
 
   static Design parse(const std::string& text);  // "oat", "grid", "lhs:N", "sobol:N"
   std::string text() const;
+  // Whether a kind takes a point count, written NAME:N.
+  static bool counted(Kind k) { return k == Kind::lhs || k == Kind::sobol; }
 };
 
-struct Point {
+inline constexpr parsing::NameTable<Design::Kind, 4> kDesignKindNames{
+    {{Design::Kind::oat, "oat"}, {Design::Kind::grid, "grid"}, {Design::Kind::lhs, "lhs"}, {Design::Kind::sobol, "sobol"}}};
+
+// One point of a design: the overrides that make its decks.
+struct DesignPoint {
   int index = 0;
   deck::Overrides overrides;  // one per factor (none for the oat nominal point)
 };
 
-std::vector<Point> make_points(const std::vector<Factor>& factors, const Design& design);
+std::vector<DesignPoint> make_points(const std::vector<Factor>& factors, const Design& design);
 
 // The unit of a deck key from its suffix (`flat_length_m` -> "m", `speed_kmh` -> "km/h"); "-"
 // for a dimensionless or a string key.

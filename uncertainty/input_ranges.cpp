@@ -62,7 +62,7 @@ std::vector<InputRange> read_input_ranges(const std::filesystem::path& file) {
         if (!(*lo < *hi)) fail("high", "a range needs low < high");
         const auto n = parsing::parse_finite(oat_levels);
         if (!n || *n < 2 || *n != static_cast<int>(*n)) fail("oat_levels", "a range needs a whole number of OAT levels >= 2, got \"" + oat_levels + "\"");
-        r.factor.range = Range{*lo, *hi, static_cast<int>(*n)};
+        r.factor.range = FactorRange{*lo, *hi, static_cast<int>(*n)};
       } else {
         if (!oat_levels.empty()) fail("oat_levels", "readings take no OAT levels (each reading is one)");
         for (const std::string& v : split_list(readings)) {

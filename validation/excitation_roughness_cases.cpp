@@ -114,7 +114,7 @@ Spread spread_of(const std::vector<double>& v) {
 // mean, the estimate of the band level of the random process), in dB re `reference`.
 std::vector<double> mean_band_levels(const std::vector<RoughnessRun>& runs,
                                      const std::function<const std::vector<double>&(const RoughnessRun&)>& channel,
-                                     const std::vector<signal::Band>& bands, double reference) {
+                                     const std::vector<signal::ThirdOctaveBand>& bands, double reference) {
   std::vector<double> ms(bands.size(), 0.0);
   for (const RoughnessRun& run : runs) {
     const double fs = run.signals.sample_rate_Hz();
@@ -128,7 +128,7 @@ std::vector<double> mean_band_levels(const std::vector<RoughnessRun>& runs,
 
 // Mean absolute level difference over the bands below (`above` false) or from 1 kHz up.
 double mean_abs_difference_dB(const std::vector<double>& a, const std::vector<double>& b,
-                              const std::vector<signal::Band>& bands, bool above) {
+                              const std::vector<signal::ThirdOctaveBand>& bands, bool above) {
   double sum = 0.0;
   int n = 0;
   for (std::size_t k = 0; k < bands.size(); ++k) {
@@ -188,7 +188,7 @@ harness::Figure force_histories(const RoughnessRun& flexible, const RoughnessRun
 
 // Figs. 8-9: band levels of the vertical force (dB re 1 kN) of both models and of the roughness
 // under the wheel (dB re 1 um), all against frequency.
-harness::Figure band_spectrum_figure(Side w, const std::vector<signal::Band>& bands, const std::vector<double>& flexible,
+harness::Figure band_spectrum_figure(Side w, const std::vector<signal::ThirdOctaveBand>& bands, const std::vector<double>& flexible,
                                      const std::vector<double>& flexible_added, const std::vector<double>& rigid,
                                      const std::vector<double>& roughness) {
   const std::string wheel(geometry::name(w));
@@ -218,7 +218,7 @@ harness::Figure band_spectrum_figure(Side w, const std::vector<signal::Band>& ba
 
 const std::vector<double>& vertical_of(const RoughnessRun& r, Side w) { return r.signals[vertical(w)]; }
 
-double peak_band_Hz(const std::vector<double>& levels, const std::vector<signal::Band>& bands) {
+double peak_band_Hz(const std::vector<double>& levels, const std::vector<signal::ThirdOctaveBand>& bands) {
   return bands[std::max_element(levels.begin(), levels.end()) - levels.begin()].nominal();
 }
 

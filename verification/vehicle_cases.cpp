@@ -22,6 +22,7 @@
 #include "model/contact/contact_table.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/simulation/vehicle_boundary.hpp"
+#include "model/vehicle/deck_vehicle.hpp"
 #include "model/vehicle/steady_curving.hpp"
 
 namespace railvv::verification {
@@ -29,42 +30,13 @@ namespace railvv::verification {
 namespace {
 
 using geometry::Side;
+using vehicle::CreepForces;
 using vehicle::CurvingConditions;
+using vehicle::DeckVehicle;
 using vehicle::SteadyCurving;
 using vehicle::VehicleOptions;
 
 constexpr double kGravity_m_s2 = 9.81;  // VehicleModel::gravity_m_s2: the carbody's mass follows from it
-
-// A creep force model and the contact options it is built from (a vehicle model keeps pointers to
-// both, so neither moves).
-struct CreepForces {
-  explicit CreepForces(const contact::ContactOptions& o) : options(o), model(options) {}
-  CreepForces(const CreepForces&) = delete;
-  CreepForces& operator=(const CreepForces&) = delete;
-  const contact::ContactOptions options;
-  const contact::ContactForceModel model;
-};
-
-// A deck's vehicle on the deck's contact table and creep force model, built as the coupled model
-// builds its own (model/simulation/coupled_model.cpp), so that the cases see the run's contact.
-class DeckVehicle {
- public:
-  explicit DeckVehicle(simulation::Scenario s)
-      : scenario(std::move(s)), table(contact::ContactTable::build(scenario.contact)), creep(scenario.contact) {}
-  DeckVehicle(const DeckVehicle&) = delete;
-  DeckVehicle& operator=(const DeckVehicle&) = delete;
-
-  // The vehicle with other options or another creep force model on the same table (the table
-  // does not depend on the friction).
-  vehicle::VehicleModel model(const VehicleOptions& options, const CreepForces& c) const {
-    return vehicle::VehicleModel(options, table, c.model, c.options);
-  }
-  vehicle::VehicleModel model() const { return model(scenario.vehicle, creep); }
-
-  const simulation::Scenario scenario;
-  const contact::ContactTable table;
-  const CreepForces creep;
-};
 
 // --- The bodies, from vehicle_model.hpp's header ------------------------------------------------
 
@@ -248,21 +220,21 @@ harness::Table wheelset_table(const std::string& name, const std::string& title,
 }
 
 harness::Outcome equilibrium(const harness::CaseContext& ctx) {
-  const DeckVehicle v(deck::read_scenario(ctx.load_deck("validation/cases/paper-curve.toml")));
-  const vehicle::VehicleModel model = v.model();
-  const CurvingConditions curve = simulation::curving_conditions(v.scenario);
-  const SteadyCurving s = vehicle::solve_steady_curving(model, curve);
+  const simulation::Scenario scenario = deck::read_scenario(ctx.load_deck("validation/cases/paper-curve.toml"));
+  const DeckVehicle v(scenario.vehicle, scenario.contact);
+  const CurvingConditions curve = simulation::curving_conditions(scenario);
+  const SteadyCurving s = vehicle::solve_steady_curving(v.model, curve);
   ctx.progress(1.0 / 3.0);
-  const SteadyCurving tangent = vehicle::solve_steady_curving(model, tangent_track(curve));
+  const SteadyCurving tangent = vehicle::solve_steady_curving(v.model, tangent_track(curve));
   ctx.progress(2.0 / 3.0);
-  const SteadyCurving mirror = vehicle::solve_steady_curving(model, mirrored(curve));
+  const SteadyCurving mirror = vehicle::solve_steady_curving(v.model, mirrored(curve));
 
   harness::Outcome out;
   const LargestResiduals r = largest_residuals(s.state);
   out.measure("max_force_residual_N", r.force_N);
   out.measure("max_moment_residual_Nm", r.moment_Nm);
 
-  const VehicleBalance b = whole_vehicle_balance(s, v.scenario.vehicle);
+  const VehicleBalance b = whole_vehicle_balance(s, scenario.vehicle);
   out.measure("vehicle_longitudinal_balance_N", b.sum_N.x());
   out.measure("vehicle_lateral_balance_N", b.sum_N.y());
   out.measure("vehicle_vertical_balance_N", b.sum_N.z());
@@ -601,8 +573,8 @@ struct LimitSolutions {
 };
 
 LimitSolutions solve_limit(const DeckVehicle& v, const CreepForces& creep, const VehicleOptions& free_options, const CurvingConditions& c) {
-  return {vehicle::solve_steady_curving(v.model(v.scenario.vehicle, creep), c),
-          vehicle::solve_steady_curving(v.model(free_options, creep), c)};
+  return {vehicle::solve_steady_curving(v.model_with(v.options, creep), c),
+          vehicle::solve_steady_curving(v.model_with(free_options, creep), c)};
 }
 
 void measure_against_linear(harness::Outcome& out, const std::string& prefix, const LimitSolutions& s, const LinearCurving& linear,
@@ -633,11 +605,12 @@ harness::Table linear_limit_table(const LimitSolutions& at_friction, const Limit
 }
 
 harness::Outcome linear_limit(const harness::CaseContext& ctx) {
-  const DeckVehicle v(deck::read_scenario(ctx.parse_deck(linear_limit_deck(), "verification/vehicle/linear-limit")));
-  const CurvingConditions curve = simulation::curving_conditions(v.scenario);
-  VehicleOptions free_options = v.scenario.vehicle;
+  const simulation::Scenario scenario = deck::read_scenario(ctx.parse_deck(linear_limit_deck(), "verification/vehicle/linear-limit"));
+  const DeckVehicle v(scenario.vehicle, scenario.contact);
+  const CurvingConditions curve = simulation::curving_conditions(scenario);
+  VehicleOptions free_options = scenario.vehicle;
   free_options.primary.longitudinal_N_per_m = kFreeLongitudinalStiffness_N_per_m;
-  contact::ContactOptions unsaturated_contact = v.scenario.contact;
+  contact::ContactOptions unsaturated_contact = scenario.contact;
   unsaturated_contact.friction = kUnsaturatedFriction;
   const CreepForces unsaturated_creep(unsaturated_contact);
 
@@ -648,16 +621,16 @@ harness::Outcome linear_limit(const harness::CaseContext& ctx) {
   // One linearisation for every comparison, over the rows all four solutions occupy.
   const double range_m = std::max({largest_lateral_m(at_friction.vehicle), largest_lateral_m(at_friction.free),
                                    largest_lateral_m(unsaturated.vehicle), largest_lateral_m(unsaturated.free)});
-  const LinearWheelset contact = linear_wheelset(v.table, static_wheel_load_N(v.scenario.vehicle, curve), range_m);
-  const LinearCurving linear(v.scenario.vehicle, contact, curve);
-  const double pure_rolling_m = contact.r0_m * v.scenario.contact.layout.taping_half_distance_m() * curve.curvature_1_per_m / contact.conicity;
+  const LinearWheelset contact = linear_wheelset(v.table, static_wheel_load_N(scenario.vehicle, curve), range_m);
+  const LinearCurving linear(scenario.vehicle, contact, curve);
+  const double pure_rolling_m = contact.r0_m * scenario.contact.layout.taping_half_distance_m() * curve.curvature_1_per_m / contact.conicity;
 
   harness::Outcome out;
   measure_against_linear(out, "", at_friction, linear, pure_rolling_m);
   measure_against_linear(out, "unsaturated_", unsaturated, linear, pure_rolling_m);
 
-  out.report("friction", v.scenario.contact.friction, "-");
-  out.report("max_creep_utilisation", largest_utilisation(at_friction.vehicle, v.scenario.contact.friction), "-");
+  out.report("friction", scenario.contact.friction, "-");
+  out.report("max_creep_utilisation", largest_utilisation(at_friction.vehicle, scenario.contact.friction), "-");
   out.report("unsaturated_max_creep_utilisation", largest_utilisation(unsaturated.vehicle, kUnsaturatedFriction), "-");
   out.report("linearised_range_m", range_m, "m");
   out.report("linearised_rows", contact.rows_fitted, "-");

@@ -33,27 +33,27 @@ constexpr const char* kPaperCurveDeck = "validation/cases/paper-curve.toml";
 // on its outer flange root (no curve of this profile pair puts it on the flange itself: the
 // contact table jumps from 0.62 to 1.22 rad within one 50 um interval at y = 6.25 mm, where the
 // vehicle's wheelset stops); and a wide curve with cant excess, on the treads.
-struct Curve {
+struct RunningCondition {
   const char* name;
   double radius_m;
   double cant_m;
   double speed_kmh;
 };
-constexpr std::array<Curve, 3> kCurves = {{
+constexpr std::array<RunningCondition, 3> kConditions = {{
     {"paper", 1000.0, 0.150, 150.0},
     {"tight", 600.0, 0.100, 100.0},
     {"wide", 3000.0, 0.150, 100.0},
 }};
 
-// paper-curve.toml as the context reads it (wheelset, track, contact, friction), on `curve`, with
+// paper-curve.toml as the context reads it (wheelset, track, contact, friction), at `condition`, with
 // the boundary that `[boundary] source = "vehicle"` without numbers reads. Deck overrides set keys
 // but cannot remove the deck's calibrated numbers (nor may a source = "table2" deck leave the
 // paper's running condition), so the running condition and the boundary are set here.
-simulation::Scenario vehicle_driven(const harness::CaseContext& ctx, const Curve& curve, bool rigid) {
+simulation::Scenario vehicle_driven(const harness::CaseContext& ctx, const RunningCondition& condition, bool rigid) {
   simulation::Scenario s = deck::read_scenario(ctx.load_deck(kPaperCurveDeck));
-  s.curve.radius_m = curve.radius_m;
-  s.curve.cant_m = curve.cant_m;
-  s.run.speed_m_s = curve.speed_kmh / 3.6;
+  s.curve.radius_m = condition.radius_m;
+  s.curve.cant_m = condition.cant_m;
+  s.run.speed_m_s = condition.speed_kmh / 3.6;
   s.boundary = simulation::BoundaryConditions{};
   s.boundary.source = simulation::BoundarySource::vehicle;
   s.wheelset.rigid = rigid;
@@ -71,8 +71,8 @@ struct DrivenRun {
   const vehicle::WheelsetCurving& driving() const { return curving->state.wheelsets[wheelset - 1]; }
 };
 
-DrivenRun run_driven(const harness::CaseContext& ctx, const Curve& curve, bool rigid) {
-  const simulation::CoupledModel model = simulation::CoupledModel::build(vehicle_driven(ctx, curve, rigid), ctx.cache_dir);
+DrivenRun run_driven(const harness::CaseContext& ctx, const RunningCondition& condition, bool rigid) {
+  const simulation::CoupledModel model = simulation::CoupledModel::build(vehicle_driven(ctx, condition, rigid), ctx.cache_dir);
   DrivenRun r;
   r.curving = *model.vehicle_curving();
   r.wheelset = model.scenario().vehicle.wheelset;
@@ -97,12 +97,12 @@ harness::Outcome flexible_agreement(const harness::CaseContext& ctx) {
                        "Contact forces of the wheel on the rail [kN]: the vehicle's wheelset and the single wheelset it drives",
                        {"curve", "wheel", "force", "vehicle", "flexible wheelset", "difference [%]", "rigid wheelset", "difference [%]"},
                        {}};
-  for (std::size_t k = 0; k < kCurves.size(); ++k) {
-    const Curve& curve = kCurves[k];
-    const DrivenRun flexible = run_driven(ctx, curve, false);
-    const DrivenRun rigid = run_driven(ctx, curve, true);
+  for (std::size_t k = 0; k < kConditions.size(); ++k) {
+    const RunningCondition& condition = kConditions[k];
+    const DrivenRun flexible = run_driven(ctx, condition, false);
+    const DrivenRun rigid = run_driven(ctx, condition, true);
     const vehicle::WheelsetCurving& driving = flexible.driving();
-    const std::string name(curve.name);
+    const std::string name(condition.name);
     out.measure(name + "_steady_state_found", flexible.steady ? 1.0 : 0.0);
     for (Side side : geometry::kSides) {
       const int j = geometry::index(side);
@@ -136,7 +136,7 @@ harness::Outcome flexible_agreement(const harness::CaseContext& ctx) {
       const std::string which = name + (run == &flexible ? ", flexible wheelset: " : ", rigid wheelset: ");
       out.note(which + (run->steady ? run->steady->summary() : run->failure));
     }
-    ctx.progress(double(k + 1) / kCurves.size());
+    ctx.progress(double(k + 1) / kConditions.size());
   }
   out.add_table(std::move(table));
   return out;

@@ -41,8 +41,7 @@ calibration::MeasuredData read_measured(const std::vector<std::string>& files,
                                         const calibration::FrequencyLimits& limits) {
   calibration::MeasuredData data;
   for (const auto& f : files) {
-    const std::string kind = calibration::measured_data_kind(f);
-    if (kind == "receptance") {
+    if (calibration::measured_data_kind(f) == calibration::MeasuredDataKind::receptance) {
       if (data.receptance) throw UsageError("--data " + f + ": a second receptance file (give one, with all positions)");
       data.receptance = calibration::read_receptance_csv(f, limits);
     } else {

@@ -33,13 +33,13 @@
 #include "harness/commands.hpp"
 #include "harness/exit_codes.hpp"
 #include "model/contact/contact_forces.hpp"
-#include "model/contact/contact_table.hpp"
 #include "model/deck/deck.hpp"
 #include "model/deck/scenario_deck.hpp"
 #include "model/io/atomic_file.hpp"
 #include "model/io/input_error.hpp"
 #include "model/parsing/parse_number.hpp"
 #include "model/simulation/vehicle_boundary.hpp"
+#include "model/vehicle/deck_vehicle.hpp"
 #include "model/vehicle/steady_curving.hpp"
 #include "reports/plot.hpp"
 
@@ -118,18 +118,10 @@ struct CurvingPoint {
   std::string status = "ok";
 };
 
-// The contact table, force model and vehicle of one deck, built once for all its points.
-struct DeckVehicle {
-  contact::ContactTable table;
-  contact::ContactForceModel forces;
-  vehicle::VehicleModel model;
-  explicit DeckVehicle(const simulation::Scenario& s)
-      : table(contact::ContactTable::build(s.contact)), forces(s.contact), model(s.vehicle, table, forces, s.contact) {}
-};
-
-std::unique_ptr<DeckVehicle> build_vehicle(const simulation::Scenario& s) {
+// The deck's vehicle on its contact table, built once for all its points.
+std::unique_ptr<vehicle::DeckVehicle> build_vehicle(const simulation::Scenario& s) {
   try {
-    return std::make_unique<DeckVehicle>(s);
+    return std::make_unique<vehicle::DeckVehicle>(s.vehicle, s.contact);
   } catch (const std::exception& e) {  // the table's and the vehicle's own messages, which name no deck
     throw InputError(s.deck_name + ": " + e.what());
   }
@@ -279,7 +271,7 @@ std::string point_summary(const CurvingPoint& p) {
   return s.str();
 }
 
-CurvingPoint solve_point(const DeckVehicle& v, const simulation::Scenario& s) {
+CurvingPoint solve_point(const vehicle::DeckVehicle& v, const simulation::Scenario& s) {
   CurvingPoint p{s, simulation::curving_conditions(s), std::nullopt};
   try {
     p.curving = vehicle::solve_steady_curving(v.model, p.conditions);
@@ -296,7 +288,7 @@ void run_curving(const CurvingArgs& a) {
   const Sweep sweep = a.radius ? Sweep::radius : a.speed ? Sweep::speed : Sweep::none;
   const SweepRange range = a.radius ? parse_range(kRadiusOption, *a.radius) : a.speed ? parse_range(kSpeedOption, *a.speed) : SweepRange{};
   const simulation::Scenario deck = deck::read_scenario(deck::Deck::load(a.deck));
-  const std::unique_ptr<DeckVehicle> vehicle = build_vehicle(deck);
+  const std::unique_ptr<vehicle::DeckVehicle> vehicle = build_vehicle(deck);
   std::vector<CurvingPoint> points;
   for (const simulation::Scenario& s : sweep_points(deck, sweep, range)) {
     points.push_back(solve_point(*vehicle, s));

@@ -64,7 +64,7 @@ void run_spectrum(const SpectrumArgs& a) {
 
   // Bands narrower than the record's frequency resolution 1/T hold no periodogram bin: left out.
   const double resolution_Hz = fs / static_cast<double>(x.size());
-  std::vector<signal::Band> bands;
+  std::vector<signal::ThirdOctaveBand> bands;
   for (const auto& b : signal::third_octave_bands(a.f_min_Hz, std::min(a.f_max_Hz, 0.5 * fs))) {
     if (b.upper - b.lower >= resolution_Hz) bands.push_back(b);
   }

@@ -10,6 +10,8 @@
 #include "harness/exit_codes.hpp"
 #include "harness/sweep/mpi_world.hpp"
 #include "harness/sweep/sweep.hpp"
+#include "model/parsing/name_table.hpp"
+#include "model/simulation/run_options.hpp"
 
 namespace railvv::harness {
 
@@ -19,7 +21,7 @@ struct SweepArguments {
   std::string case_id;
   std::vector<std::string> vary;
   std::string design = "oat";
-  std::string integrator = "fast";
+  std::string integrator = simulation::to_string(simulation::Integrator::fast);  // a kIntegratorNames name
   std::string out;
   int jobs = 0;  // 0: the number of cores, or 1 per rank under MPI
   std::uint64_t seed = 1;
@@ -41,8 +43,8 @@ void add_sweep_command(CLI::App& app, int argc, char** argv) {
   cmd->add_option("--jobs", a->jobs, "Points in parallel on this process (default: the cores; 1 per rank under MPI)")
       ->check(CLI::Range(1, 256));
   cmd->add_option("--integrator", a->integrator, "Set as run.integrator in every deck")
-      ->check(CLI::IsMember({"fast", "reference"}))
-      ->default_val("fast");
+      ->check(CLI::IsMember(parsing::names_of(simulation::kIntegratorNames)))
+      ->capture_default_str();
   cmd->add_option("--seed", a->seed, "lhs: the generator's seed; sobol: the first point of the sequence (1-based)")->default_val(1);
   cmd->add_option("--levels", a->levels, "oat, grid: levels of a range lo:hi without its own :N")
       ->check(CLI::Range(2, 1000))
@@ -58,7 +60,7 @@ void add_sweep_command(CLI::App& app, int argc, char** argv) {
     o.design = sweep::Design::parse(a->design);
     o.design.seed = a->seed;
     o.design.levels = a->levels;
-    o.integrator = a->integrator;
+    o.integrator = *parsing::value_named(simulation::kIntegratorNames, a->integrator);
     o.out_dir = std::filesystem::absolute(a->out);
     o.jobs = a->jobs > 0 ? a->jobs : (world ? 1 : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
     o.figures = a->figures;

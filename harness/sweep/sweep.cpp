@@ -36,10 +36,7 @@ const Case& find_case(const CaseRegistry& registry, const std::string& id) {
 }
 
 deck::Override integrator_override(const SweepOptions& o) {
-  if (o.integrator != "fast" && o.integrator != "reference") {
-    throw SweepError("--integrator '" + o.integrator + "': expected fast or reference");
-  }
-  return {"run.integrator", o.integrator, "--integrator"};
+  return {"run.integrator", std::string(simulation::to_string(o.integrator)), "--integrator"};
 }
 
 // Every override at each of its ends or values, alone, through the scenario reader of every deck
@@ -62,7 +59,7 @@ json command_json(const SweepOptions& o) {
   json vary = json::array();
   for (const Factor& f : o.factors) vary.push_back(f.key + "=" + f.spec_text());
   return {{"case", o.case_id}, {"vary", vary}, {"design", o.design.text()}, {"seed", o.design.seed},
-          {"levels", o.design.levels}, {"integrator", o.integrator}};
+          {"levels", o.design.levels}, {"integrator", simulation::to_string(o.integrator)}};
 }
 
 std::string read_text(const std::filesystem::path& file) {
@@ -88,7 +85,7 @@ std::string value_text(const deck::Override::Value& v) {
   return deck::Override{"", v, ""}.value_text();
 }
 
-PointResult run_point(const Case& c, const Point& p, const SweepOptions& o, const std::filesystem::path& source) {
+PointResult run_point(const Case& c, const DesignPoint& p, const SweepOptions& o, const std::filesystem::path& source) {
   PointResult r;
   r.index = p.index;
   for (const Factor& f : o.factors) {
@@ -253,7 +250,7 @@ std::vector<Quantity> quantities_of(const CaseResult& result) {
 
 std::string SweepOptions::summary() const {
   std::ostringstream s;
-  s << "sweep of " << case_id << " (" << design.text() << ", " << integrator << " integrator, " << jobs << " job"
+  s << "sweep of " << case_id << " (" << design.text() << ", " << simulation::to_string(integrator) << " integrator, " << jobs << " job"
     << (jobs == 1 ? "" : "s") << ") into " << out_dir.string() << "\n";
   for (const Factor& f : factors) s << "  vary " << f.key << " [" << unit_of_key(f.key) << "] = " << f.spec_text() << "\n";
   return s.str();
@@ -266,7 +263,7 @@ SweepSummary run_sweep(const CaseRegistry& registry, const SweepOptions& o, MpiW
   const std::filesystem::path source = o.source_dir.empty() ? deck::source_dir() : o.source_dir;
   SweepOptions opts = o;
   if (opts.cache_dir.empty()) opts.cache_dir = source / "build" / "cache";
-  const std::vector<Point> points = make_points(o.factors, o.design);
+  const std::vector<DesignPoint> points = make_points(o.factors, o.design);
   check_overrides(c, opts, source);
   std::filesystem::create_directories(opts.cache_dir);
 
@@ -290,7 +287,7 @@ SweepSummary run_sweep(const CaseRegistry& registry, const SweepOptions& o, MpiW
   SweepSummary summary;
   summary.points = static_cast<int>(points.size());
   std::vector<int> todo;
-  for (const Point& p : points) {
+  for (const DesignPoint& p : points) {
     if (!folder->finished().count(p.index)) todo.push_back(p.index);
   }
   summary.skipped = summary.points - static_cast<int>(todo.size());

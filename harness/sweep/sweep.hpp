@@ -36,15 +36,16 @@
 
 #include "bench/case_registry.hpp"
 #include "bench/case_result.hpp"
+#include "model/simulation/run_options.hpp"
 #include "uncertainty/design.hpp"
 
 namespace railvv::harness::sweep {
 
 // The factors and designs live below the harness, where the cases' own bands use them too.
 using uncertainty::Design;
+using uncertainty::DesignPoint;
 using uncertainty::Factor;
 using uncertainty::make_points;
-using uncertainty::Point;
 using uncertainty::SweepError;
 using uncertainty::unit_of_key;
 
@@ -54,7 +55,7 @@ struct SweepOptions {
   std::string case_id;
   std::vector<Factor> factors;
   Design design;
-  std::string integrator = "fast";   // set as run.integrator in every deck: "fast" or "reference"
+  simulation::Integrator integrator = simulation::Integrator::fast;  // set as run.integrator in every deck
   std::filesystem::path out_dir;     // required
   int jobs = 1;                      // threads on this process (under MPI: per rank)
   std::filesystem::path source_dir;  // repository root; empty: deck::source_dir()

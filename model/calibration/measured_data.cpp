@@ -1,5 +1,6 @@
 #include "model/calibration/measured_data.hpp"
 
+#include "model/parsing/name_table.hpp"
 #include "model/parsing/parse_number.hpp"
 
 #include <libfccp/csv.h>
@@ -42,18 +43,28 @@ void require_column(const Csv& csv, const char* column, const std::filesystem::p
          std::string("header: missing column '") + column + "' (expected " + format + ")");
 }
 
-geometry::Direction parse_direction(const std::string& text, const std::filesystem::path& file,
-                                           long line) {
-  if (text.empty() || text == "vertical") return geometry::Direction::vertical;
-  if (text == "lateral") return geometry::Direction::lateral;
-  fail(file, line, "column 'direction': expected vertical or lateral, got \"" + text + "\"");
+// A cell naming a value of an enum's table; an empty cell is `absent`. `both` names a sweep's
+// pair of values, never one row's, so it is refused like a misspelling.
+template <class Enum, std::size_t N>
+Enum parse_name(const std::string& text, const parsing::NameTable<Enum, N>& names, Enum absent, Enum both,
+                const char* column, const std::filesystem::path& file, long line) {
+  if (text.empty()) return absent;
+  if (const std::optional<Enum> v = parsing::value_named(names, text); v && *v != both) return *v;
+  std::string expected;
+  for (const auto& [value, name] : names) {
+    if (value != both) expected += (expected.empty() ? "" : " or ") + std::string(name);
+  }
+  fail(file, line, std::string("column '") + column + "': expected " + expected + ", got \"" + text + "\"");
 }
 
-track::ReceptancePosition parse_position(const std::string& text, const std::filesystem::path& file,
-                                         long line) {
-  if (text.empty() || text == "mid_span") return track::ReceptancePosition::mid_span;
-  if (text == "over_sleeper") return track::ReceptancePosition::over_sleeper;
-  fail(file, line, "column 'position': expected mid_span or over_sleeper, got \"" + text + "\"");
+geometry::Direction parse_direction(const std::string& text, const std::filesystem::path& file, long line) {
+  return parse_name(text, geometry::kDirectionNames, geometry::Direction::vertical, geometry::Direction::both,
+                    "direction", file, line);
+}
+
+track::ReceptancePosition parse_position(const std::string& text, const std::filesystem::path& file, long line) {
+  return parse_name(text, track::kReceptancePositionNames, track::ReceptancePosition::mid_span,
+                    track::ReceptancePosition::both, "position", file, line);
 }
 
 // Frequency checks shared by both readers: inside the model's range, increasing within a series.
@@ -178,7 +189,7 @@ DecayData read_decay_csv(const std::filesystem::path& file, const FrequencyLimit
   return data;
 }
 
-std::string measured_data_kind(const std::filesystem::path& file) {
+MeasuredDataKind measured_data_kind(const std::filesystem::path& file) {
   require_file(file);
   std::ifstream in(file);
   std::string line;
@@ -186,8 +197,8 @@ std::string measured_data_kind(const std::filesystem::path& file) {
   while (std::getline(in, line)) {
     ++n;
     if (line.empty() || line[0] == '#') continue;
-    if (line.find("receptance_m_per_N") != std::string::npos) return "receptance";
-    if (line.find("decay_dB_per_m") != std::string::npos) return "decay";
+    if (line.find("receptance_m_per_N") != std::string::npos) return MeasuredDataKind::receptance;
+    if (line.find("decay_dB_per_m") != std::string::npos) return MeasuredDataKind::decay;
     fail(file, n, "header: neither a receptance (f_Hz,receptance_m_per_N,...) nor a decay-rate "
                   "(f_Hz,decay_dB_per_m,...) file: \"" + line + "\"");
   }

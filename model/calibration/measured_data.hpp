@@ -81,7 +81,10 @@ struct DecayData {
 ReceptanceData read_receptance_csv(const std::filesystem::path& file, const FrequencyLimits& limits);
 DecayData read_decay_csv(const std::filesystem::path& file, const FrequencyLimits& limits);
 
-// Which of the two a CSV holds, from its header: "receptance" or "decay" (MeasuredDataError otherwise).
-std::string measured_data_kind(const std::filesystem::path& file);
+// Which of the two a CSV holds.
+enum class MeasuredDataKind { receptance, decay };
+
+// The kind of a CSV, from its header (MeasuredDataError when it is neither).
+MeasuredDataKind measured_data_kind(const std::filesystem::path& file);
 
 }  // namespace railvv::calibration

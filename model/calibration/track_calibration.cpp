@@ -54,19 +54,19 @@ class LogSpaceProblem {
   Eigen::VectorXd residuals(const std::vector<double>& x) const {
     return objective_.residuals(options_at(x));
   }
-  double evaluate(const std::vector<double>& x, Evaluation::Stage stage) {
+  double evaluate(const std::vector<double>& x, FitEvaluation::Stage stage) {
     const double m = rms(residuals(x));
     best_ = history_.empty() ? m : std::min(best_, m);
     history_.push_back({stage, m, best_});
     return m * m;
   }
-  std::vector<Evaluation>& history() { return history_; }
+  std::vector<FitEvaluation>& history() { return history_; }
 
  private:
   const TrackObjective& objective_;
   const std::vector<FittedParameter>& params_;
   track::TrackOptions start_;
-  std::vector<Evaluation> history_;
+  std::vector<FitEvaluation> history_;
   double best_ = 0.0;
 };
 
@@ -77,7 +77,7 @@ struct StageResult {
   std::string stop;
 };
 
-StageResult run_stage(nlopt::algorithm algorithm, LogSpaceProblem& problem, Evaluation::Stage stage,
+StageResult run_stage(nlopt::algorithm algorithm, LogSpaceProblem& problem, FitEvaluation::Stage stage,
                       std::vector<double> x0, const std::vector<double>& lo,
                       const std::vector<double>& hi, int max_evaluations, double x_tolerance,
                       double f_tolerance) {
@@ -85,7 +85,7 @@ StageResult run_stage(nlopt::algorithm algorithm, LogSpaceProblem& problem, Eval
   opt.set_lower_bounds(lo);
   opt.set_upper_bounds(hi);
   opt.set_maxeval(max_evaluations);
-  if (stage == Evaluation::Stage::local) {
+  if (stage == FitEvaluation::Stage::local) {
     opt.set_xtol_abs(x_tolerance);
     opt.set_ftol_rel(f_tolerance);
     opt.set_initial_step(0.1);  // 10 % in every parameter
@@ -93,7 +93,7 @@ StageResult run_stage(nlopt::algorithm algorithm, LogSpaceProblem& problem, Eval
   // NLopt's C++ wrapper swallows the message of an exception thrown in the callback: keep it.
   struct Context {
     LogSpaceProblem* problem;
-    Evaluation::Stage stage;
+    FitEvaluation::Stage stage;
     std::exception_ptr error;
     nlopt::opt* opt;
     int evaluations = 0;
@@ -174,14 +174,14 @@ CalibrationResult calibrate_track(const TrackObjective& objective, const Calibra
   double J_best = res.start_misfit * res.start_misfit;
   if (options.global != GlobalAlgorithm::none) {
     if (options.global == GlobalAlgorithm::crs2_lm) nlopt::srand(options.seed);
-    const auto g = run_stage(nlopt_algorithm(options.global), problem, Evaluation::Stage::global, x0, lo, hi,
+    const auto g = run_stage(nlopt_algorithm(options.global), problem, FitEvaluation::Stage::global, x0, lo, hi,
                              options.global_max_evaluations, 0.0, 0.0);
     res.global_evaluations = g.evaluations;
     res.global_stop = g.stop;
     if (g.J < J_best) x_best = g.x, J_best = g.J;
   }
   if (options.local != LocalAlgorithm::none) {
-    const auto l = run_stage(nlopt_algorithm(options.local), problem, Evaluation::Stage::local, x_best, lo, hi,
+    const auto l = run_stage(nlopt_algorithm(options.local), problem, FitEvaluation::Stage::local, x_best, lo, hi,
                              options.local_max_evaluations, options.x_tolerance, options.f_tolerance);
     res.local_evaluations = l.evaluations;
     res.local_stop = l.stop;

@@ -64,7 +64,8 @@ struct CalibrationOptions {
   void validate() const;  // std::invalid_argument naming the [calibration] key
 };
 
-struct Evaluation {
+// One evaluation of the objective by the optimiser (CalibrationResult::history, in call order).
+struct FitEvaluation {
   enum class Stage { global, local } stage;
   double misfit = 0.0;  // sqrt(J) of this evaluation
   double best = 0.0;    // best sqrt(J) so far
@@ -100,7 +101,7 @@ struct CalibrationResult {
   std::vector<FittedParameter> parameters;  // what was fitted, with its bounds
   double start_misfit = 0.0;  // sqrt(J) at the start
   double misfit = 0.0;        // sqrt(J) at the optimum
-  std::vector<Evaluation> history;
+  std::vector<FitEvaluation> history;
   int global_evaluations = 0, local_evaluations = 0;
   std::string global_stop, local_stop;  // NLopt's result codes; empty: no such stage
   Identifiability identifiability;      // at the optimum; its parameters carry the start values

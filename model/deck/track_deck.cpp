@@ -67,7 +67,7 @@ track::ReceptanceOptions read_receptance(DeckTable root) {
   o.direction = t.choice("direction", o.direction, geometry::kDirectionNames);
   o.loading = t.choice("loading", o.loading, kReceptanceLoadingNames);
   o.response = t.choice("response", o.response, kRailReceptanceResponseNames);
-  o.rail = t.choice("rail", "outer", {"outer", "inner"}) == "outer" ? Side::outer : Side::inner;
+  o.rail = t.choice("rail", o.rail, geometry::kSideNames);
   o.transfer_distance_m =
       t.number("transfer_distance_m", o.transfer_distance_m, Range::non_negative("m"));
   const FrequencyGrid g = read_frequency_grid(t, {o.f_min_Hz, o.f_max_Hz, o.points}, LowestFrequency::zero_allowed);

@@ -26,6 +26,8 @@
 
 #include <array>
 
+#include "model/parsing/name_table.hpp"
+
 namespace railvv::geometry {
 
 // The two sides of the track, naming its wheels and its rails alike: the outer wheel runs on the
@@ -40,7 +42,10 @@ constexpr double side_sign(Side s) { return s == Side::outer ? 1.0 : -1.0; }
 // 0 outer, 1 inner: the index of a side's entry in the per-side arrays.
 constexpr int index(Side s) { return static_cast<int>(s); }
 
-constexpr const char* name(Side s) { return s == Side::outer ? "outer" : "inner"; }
+// The sides' names, for a deck (a [receptance] `rail`), a written file and a message.
+inline constexpr parsing::NameTable<Side, 2> kSideNames{{{Side::outer, "outer"}, {Side::inner, "inner"}}};
+
+constexpr const char* name(Side s) { return parsing::name_of(kSideNames, s); }
 
 // The other side: the rail across the track, the wheel at the axle's other end.
 constexpr Side opposite(Side s) { return s == Side::outer ? Side::inner : Side::outer; }

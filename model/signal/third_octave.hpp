@@ -17,7 +17,7 @@
 
 namespace railvv::signal {
 
-struct Band {
+struct ThirdOctaveBand {
   int index = 0;           // x in 10^(x/10)
   double centre = 0.0;     // exact mid-band value
   double lower = 0.0;
@@ -26,17 +26,17 @@ struct Band {
 };
 
 // The band of index x (centre 10^(x/10)). The wavelength band of a wavenumber band x is -x.
-Band third_octave_band(int index);
+ThirdOctaveBand third_octave_band(int index);
 // Bands whose centre lies in [lowest, highest], inclusive to 1.4 % so that nominal limits
 // (20 Hz for the exact 19.95 Hz) select their band.
-std::vector<Band> third_octave_bands(double lowest, double highest);
+std::vector<ThirdOctaveBand> third_octave_bands(double lowest, double highest);
 // The band that contains a value (its index x = round(10 log10(value))).
-Band band_containing(double value);
+ThirdOctaveBand band_containing(double value);
 
 // Mean square of `samples` in each band; `sample_rate` in samples per unit (Hz or 1/m).
 // Needs at least 2 samples; bands above Nyquist receive 0.
 std::vector<double> band_mean_square(const std::vector<double>& samples, double sample_rate,
-                                     const std::vector<Band>& bands);
+                                     const std::vector<ThirdOctaveBand>& bands);
 
 // 10 log10(mean_square / reference²); -inf for a zero mean square.
 double level_dB(double mean_square, double reference);

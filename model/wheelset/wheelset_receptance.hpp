@@ -70,7 +70,7 @@ struct WheelsetReceptanceRow {
 // A point on a wheel's running surface at the bottom of the wheel, in meridian coordinates.
 struct TreadPoint {
   double y_m = 0.0, r_m = 0.0;
-  std::optional<ContactPatch> patch;  // set: the shapes there are the mean over this ellipse
+  std::optional<ContactPatch> patch = std::nullopt;  // set: the shapes there are the mean over this ellipse
 };
 // Throws WheelsetError naming receptance.contact_y_m where the point is off the wheel's running
 // surface (outside the outline's part above 0.9 R0 around the taping line).

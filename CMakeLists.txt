@@ -163,6 +163,9 @@ add_test(NAME add_case COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DI
 set_tests_properties(add_case PROPERTIES TIMEOUT 900)
 # What tests/support.hpp reads: the binary under test and the source tree (see ccache above).
 set(RAILVV_TEST_ENVIRONMENT "RAILVV_BINARY=$<TARGET_FILE:railvv>;RAILVV_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+# A simpler, independent track code for the tests to judge (tests/independent_model/).
+add_subdirectory(tests/independent_model)
+list(APPEND RAILVV_TEST_ENVIRONMENT "RAILVV_INDEPENDENT_TRACK=$<TARGET_FILE:railvv_independent_track>")
 file(GLOB RAILVV_TEST_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/test_*.cpp)
 foreach(test_source ${RAILVV_TEST_SOURCES})
   get_filename_component(test_name ${test_source} NAME_WE)
@@ -185,3 +188,4 @@ foreach(test_source ${RAILVV_TEST_SOURCES})
     set_tests_properties(${test_name} PROPERTIES ENVIRONMENT "${RAILVV_TEST_ENVIRONMENT}")
   endif()
 endforeach()
+add_dependencies(test_independent_model railvv_independent_track)

@@ -92,10 +92,10 @@ deck::Deck CaseContext::parse_deck(std::string_view text, const std::string& nam
 }
 
 ResultTables CaseContext::results(const std::function<ResultTables()>& model) const {
-  if (results_route.supplied) return *results_route.supplied;
+  if (results_route.supplied && !results_route.kept) return *results_route.supplied;
   ResultTables tables = model();
   if (results_route.kept) *results_route.kept = tables;
-  return tables;
+  return results_route.supplied ? *results_route.supplied : tables;
 }
 
 void Outcome::measure(std::string quantity, double value) {

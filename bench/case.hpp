@@ -96,7 +96,7 @@ struct Figure {
   std::vector<Series> series;
   std::vector<Band> bands;
   // Labelled positions drawn on the y axis in place of its numbers (a tornado's inputs).
-  std::vector<std::pair<double, std::string>> y_ticks;
+  std::vector<std::pair<double, std::string>> y_ticks = {};
 };
 
 // A table shown in the report (e.g. a convergence table). Cells are preformatted text.
@@ -203,7 +203,9 @@ struct CaseContext {
   // A deck written in code, with the overrides.
   deck::Deck parse_deck(std::string_view text, const std::string& name) const;
   // The tables of the case's request: the external code's under `bench --results`, else
-  // `model()`'s (kept for the export when it asks). `model` is not called on external results.
+  // `model()`'s. `model()` runs when its tables are to be kept: for the export, or under --results
+  // as the reference solution of the code-to-code comparison (so a case keeps nothing of its own
+  // from inside `model` to tell the two apart: it asks external()).
   ResultTables results(const std::function<ResultTables()>& model) const;
   // Whether the results are an external code's (the case then reports no model-only quantity).
   bool external() const { return results_route.supplied != nullptr; }

@@ -51,6 +51,9 @@ struct CaseResult {
   double duration_s = 0.0;
   std::string error;  // the message of a case that threw, or of a malformed check table
   std::vector<CheckResult> checks;
+  // bench --results: the external results against railvv's own on the same scenario
+  // (bench/code_to_code.hpp); shown beside the checks, never part of `status`. Empty otherwise.
+  std::vector<CheckResult> code_to_code;
   std::vector<Reported> reported;
   std::vector<Table> tables;
   std::vector<std::string> notes;

@@ -24,6 +24,13 @@ double ResultsGrid::end_slack() const { return 1e-9 * std::max(std::abs(from), s
 
 bool ResultsGrid::covers(double x) const { return x >= from - end_slack() && x <= to + end_slack(); }
 
+std::vector<std::string> ExportedScenario::file_names() const {
+  std::vector<std::string> names;
+  for (const auto& f : data_files) names.push_back(f.second);
+  for (const auto& f : written_files) names.push_back(f.first);
+  return names;
+}
+
 const ResultsFile& ResultsRequest::file(const std::string& name) const {
   for (const ResultsFile& f : files)
     if (f.name == name) return f;

@@ -27,13 +27,27 @@
 
 namespace railvv::harness {
 
+// How far the results of two correct codes of this model may differ on one column: the tolerance
+// of the code-to-code comparison with railvv's own results on the same scenario (bench/code_to_code.hpp,
+// docs/external-results.md#code-to-code-comparison). The allowed deviation is max(abs, rel x scale),
+// the scale being railvv's value (a one-row file) or railvv's largest |value| over the grid's range
+// (a grid: a receptance's real part crosses zero). `why` argues it: grid, mode cut-off, the accuracy
+// of a located peak.
+struct CodeToCodeTolerance {
+  double rel = 0.0;
+  double abs = 0.0;  // in the column's unit
+  std::string why;
+};
+
 // One column of a results file. Its header is `<quantity>_<unit>` (docs/conventions.md#units-and-names):
-// a header with the same quantity and another unit is rejected as such.
+// a header with the same quantity and another unit is rejected as such. Every column but a grid's
+// first declares its code-to-code tolerance.
 struct ResultsColumn {
   std::string quantity;  // the name without its unit: "f", "mid_span_vertical_real"
   std::string unit;      // the header's unit suffix: "Hz", "m_per_N", "1"
   std::string unit_text;  // the unit as a person reads it: "Hz", "m/N", "-"
   std::string meaning;   // what the value is: position, direction, sign convention
+  CodeToCodeTolerance code_to_code = {};
 
   std::string header() const { return quantity + "_" + unit; }
 };
@@ -68,12 +82,16 @@ struct ResultsFile {
   std::string grid_of = {};            // another file of the request whose grid this one repeats row by row
 };
 
-// A deck of the exported scenario, every key written out, and the data files it names.
+// A deck of the exported scenario, every key written out, and the data files it names: copied from
+// the repository, or written from text where the case makes them in code (a cylinder's section).
 struct ExportedScenario {
   std::string deck;  // file name in DIR/<case id>/
   std::string text;  // TOML
   std::string what;  // how it differs from the case's configured deck
   std::vector<std::pair<std::filesystem::path, std::string>> data_files;  // copied from, as name
+  std::vector<std::pair<std::string, std::string>> written_files = {};   // name, text
+
+  std::vector<std::string> file_names() const;  // of the data files, copied and written
 };
 
 struct ResultsRequest {
@@ -102,8 +120,9 @@ class ResultsTable {
 using ResultTables = std::map<std::string, ResultsTable>;
 
 // Where a case's results come from other than its model (CaseContext::results): the tables an
-// external code supplied, already read against the case's request, or a place to keep the model's
-// for `railvv export --railvv-results`. Both null: an ordinary run.
+// external code supplied, already read against the case's request, and a place to keep the model's:
+// for `railvv export --railvv-results`, or beside supplied ones for the code-to-code comparison
+// (the model then runs on the same scenario, its tables judged by nothing). Both null: an ordinary run.
 struct ResultsRoute {
   std::shared_ptr<const ResultTables> supplied;
   std::shared_ptr<ResultTables> kept;

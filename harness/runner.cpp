@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "bench/checks.hpp"
+#include "bench/code_to_code.hpp"
 #include "bench/external_results.hpp"
 #include "harness/sweep/sweep_report.hpp"
 #include "model/deck/deck.hpp"
@@ -52,6 +53,24 @@ void draw_figures(CaseResult& r, const std::vector<Figure>& figures, const Bench
       r.error += (r.error.empty() ? "" : "; ") + std::string("figure '") + f.name + "': " + e.what();
     }
   }
+}
+
+// Rows as aligned columns, the numeric ones (`right`) right-aligned, the last column unpadded.
+std::string aligned_text(const std::vector<std::vector<std::string>>& rows, const std::vector<std::size_t>& right) {
+  std::vector<std::size_t> width(rows.front().size(), 0);
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
+  }
+  std::ostringstream s;
+  for (const auto& r : rows) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const bool numeric = std::find(right.begin(), right.end(), i) != right.end();
+      s << (numeric ? std::right : std::left) << std::setw(static_cast<int>(i + 1 < r.size() ? width[i] : 0))
+        << r[i] << (i + 1 < r.size() ? "  " : "");
+    }
+    s << "\n";
+  }
+  return s.str();
 }
 
 }  // namespace
@@ -95,6 +114,9 @@ CaseResult run_case(const Case& c, const BenchOptions& o, const std::function<vo
     }
     r.checks = evaluate_checks(table, outcome);
     r.status = overall_status(r.checks);
+    if (route.supplied && route.kept && !route.kept->empty()) {
+      r.code_to_code = compare_codes(c.external_request(ctx), *route.supplied, *route.kept);
+    }
     r.reported = outcome.reported();
     r.tables = outcome.tables();
     r.notes = outcome.notes();
@@ -137,7 +159,9 @@ BenchSummary run_cases(const CaseRegistry& registry, const BenchOptions& o) {
         continue;
       }
       const ResultsRequest request = c->external_request(context_for(*c, o, false));
-      routes.push_back({std::make_shared<const ResultTables>(read_results(o.results_dir / c->id, request)), nullptr});
+      // railvv's model runs beside them as the reference solution of the code-to-code comparison.
+      routes.push_back({std::make_shared<const ResultTables>(read_results(o.results_dir / c->id, request)),
+                        std::make_shared<ResultTables>()});
       applicable.push_back(c);
     }
     selected = std::move(applicable);
@@ -199,6 +223,26 @@ std::string BenchSummary::external_text() const {
   return s + (not_applicable.empty() ? " none\n" : "\n");
 }
 
+std::string BenchSummary::code_to_code_text() const {
+  if (!system_under_test) return "";
+  std::vector<std::vector<std::string>> rows{{"case", "quantity", system_under_test->code + " (supplied)", "railvv", "tolerance", "margin", "code to code"}};
+  std::vector<std::string> differing;
+  for (const auto& c : cases) {
+    for (const auto& k : c.code_to_code) {
+      const bool judged = k.status != Status::error;
+      rows.push_back({c.id, k.quantity + " [" + k.unit + "]", format_number(k.measured), format_number(k.reference),
+                      k.tolerance_text(), judged && std::isfinite(k.margin) ? format_fixed(100.0 * k.margin, 0) + " %" : "-",
+                      std::string(agreement_text(k)) + (k.message.empty() ? "" : ": " + k.message)});
+      if (k.status != Status::pass) differing.push_back(c.id + ": " + k.quantity);
+    }
+  }
+  std::ostringstream s;
+  s << "code-to-code comparison with railvv's own results on the same scenarios (not part of the verdicts):\n"
+    << aligned_text(rows, {2, 3, 5}) << "code to code: " << rows.size() - 1 - differing.size() << " of " << rows.size() - 1 << " quantities agree with railvv";
+  for (std::size_t i = 0; i < differing.size(); ++i) s << (i ? ", " : "; differ: ") << differing[i];
+  return s.str() + "\n";
+}
+
 int BenchSummary::exit_code() const {
   const bool regressed = regression && regression->regressions() > 0;
   return cases.empty() || count(Status::pass) != cases.size() || regressed ? 1 : 0;
@@ -224,21 +268,7 @@ std::string BenchSummary::table() const {
            std::string(to_string(k.status)) + (k.message.empty() ? "" : ": " + k.message)});
     }
   }
-  std::vector<std::size_t> width(rows.front().size(), 0);
-  for (const auto& r : rows) {
-    for (std::size_t i = 0; i < r.size(); ++i) width[i] = std::max(width[i], r[i].size());
-  }
-  std::ostringstream s;
-  for (const auto& r : rows) {
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      // measured, reference and margin are numbers: right-aligned.
-      const bool right = i == 2 || i == 3 || i == 5;
-      s << (right ? std::right : std::left) << std::setw(static_cast<int>(i + 1 < r.size() ? width[i] : 0))
-        << r[i] << (i + 1 < r.size() ? "  " : "");
-    }
-    s << "\n";
-  }
-  return s.str();
+  return aligned_text(rows, {2, 3, 5});  // measured, reference, margin
 }
 
 std::string BenchSummary::bands() const {

@@ -17,7 +17,9 @@
 //
 // With `results_dir` (bench --results) the cases that take external results judge those
 // (docs/external-results.md): the manifest and every case's files are read before any case runs,
-// an InputError (exit 2) on the first bad one; the others are listed as not applicable.
+// an InputError (exit 2) on the first bad one; the others are listed as not applicable. Each
+// applicable case's model also runs on the same scenario, and its tables are the reference of the
+// code-to-code comparison (bench/code_to_code.hpp), shown beside the verdicts, not part of them.
 #pragma once
 
 #include <filesystem>
@@ -77,6 +79,9 @@ struct BenchSummary {
   // bench --results: the system under test and the cases not applicable to external results
   // (empty otherwise)
   std::string external_text() const;
+  // bench --results: the code-to-code comparison with railvv's own results, a row per quantity,
+  // and the quantities that differ; not part of the verdicts (empty otherwise)
+  std::string code_to_code_text() const;
   // "runs: N computed, N shared": what the cases asked of the memo
   std::string runs_text() const;
 };

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "bench/code_to_code.hpp"
 #include "model/io/atomic_file.hpp"
 #include "reports/claim_bands.hpp"
 #include "bench/number_format.hpp"
@@ -69,6 +70,46 @@ const char* css_class(Status s) {
   return "";
 }
 
+// bench --results: the case's external results against railvv's own, a distinct kind of record:
+// not a check, no part of the case's status.
+nlohmann::json code_to_code_json(const CaseResult& r) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& k : r.code_to_code) {
+    out.push_back({{"kind", "code_to_code"},
+                   {"quantity", k.quantity},
+                   {"unit", k.unit},
+                   {"external", json_number(k.measured)},
+                   {"railvv", json_number(k.reference)},
+                   {"abs_tol", k.abs_tol},
+                   {"rel_tol", k.rel_tol},
+                   {"allowed", json_number(k.allowed)},
+                   {"deviation", json_number(k.deviation)},
+                   {"margin", json_number(k.margin)},
+                   {"agreement", harness::agreement_text(k)},
+                   {"message", k.message},
+                   {"rationale", k.rationale},
+                   {"provenance", k.provenance}});
+  }
+  return out;
+}
+
+// "case: quantity" of every code-to-code comparison that does not agree.
+std::vector<std::string> differing_codes(const std::vector<CaseResult>& results) {
+  std::vector<std::string> out;
+  for (const auto& r : results) {
+    for (const auto& k : r.code_to_code) {
+      if (k.status != Status::pass) out.push_back(r.id + ": " + k.quantity);
+    }
+  }
+  return out;
+}
+
+std::size_t code_to_code_count(const std::vector<CaseResult>& results) {
+  std::size_t n = 0;
+  for (const auto& r : results) n += r.code_to_code.size();
+  return n;
+}
+
 }  // namespace
 
 nlohmann::json to_json(const CaseResult& r) {
@@ -101,6 +142,7 @@ nlohmann::json to_json(const CaseResult& r) {
                            {"rationale", k.rationale},
                            {"provenance", k.provenance}});
   }
+  if (!r.code_to_code.empty()) j["code_to_code"] = code_to_code_json(r);
   j["reported"] = nlohmann::json::array();
   for (const auto& p : r.reported) {
     j["reported"].push_back({{"quantity", p.quantity}, {"value", json_number(p.value)}, {"unit", p.unit}});
@@ -320,6 +362,30 @@ std::string references_text(const CaseResult& r) {
   return s;
 }
 
+// With `bench --results`: the external results against railvv's own on the same scenarios.
+void write_code_to_code(std::ostringstream& h, const std::vector<CaseResult>& results, const RunContext& run) {
+  if (!run.system_under_test) return;
+  const std::vector<std::string> differing = differing_codes(results);
+  h << "<h2 id=\"code-to-code\">Code-to-code comparison with railvv</h2>\n<p>Not a verdict: "
+    << xml_escape(run.system_under_test->code) << "'s results against railvv's own on the same scenarios, with the "
+    << "tolerance each case argues for two correct codes of this model. " << code_to_code_count(results) - differing.size()
+    << " of " << code_to_code_count(results) << " quantities agree";
+  for (std::size_t i = 0; i < differing.size(); ++i) h << (i ? ", " : "; differ: ") << xml_escape(differing[i]);
+  h << ".</p>\n<table><tr><th>case</th><th>quantity</th><th>" << xml_escape(run.system_under_test->code)
+    << " (supplied)</th><th>railvv</th><th>tolerance</th><th>margin</th><th>code to code</th><th>why this tolerance</th></tr>\n";
+  for (const auto& r : results) {
+    for (const auto& k : r.code_to_code) {
+      h << "<tr class=\"" << css_class(k.status) << "\"><td>" << case_link(r) << "</td><td>" << xml_escape(k.quantity)
+        << " [" << xml_escape(k.unit) << "]</td><td class=\"num\">" << harness::format_number(k.measured)
+        << "</td><td class=\"num\">" << harness::format_number(k.reference) << "</td><td>"
+        << xml_escape(k.tolerance_text()) << "</td><td class=\"num\">" << margin_text(k) << "</td><td>"
+        << harness::agreement_text(k) << (k.message.empty() ? "" : ": " + xml_escape(k.message)) << "</td><td>"
+        << xml_escape(k.rationale) << "</td></tr>\n";
+    }
+  }
+  h << "</table>\n";
+}
+
 void write_all_checks(std::ostringstream& h, const std::vector<CaseResult>& results) {
   h << "<h2 id=\"checks\">Every check</h2>\n<p>Margin is the fraction of the tolerance left: 100 % is an exact "
        "match, below 0 a failure. References: analytic (closed forms and exact properties of the configuration "
@@ -406,7 +472,8 @@ std::string system_under_test_html(const RunContext& run) {
   std::string h = "<p class=\"sut\"><b>System under test:</b> " + xml_escape(s.code) + " " + xml_escape(s.version) +
                   ", run by " + xml_escape(s.run_by) + " (results " + xml_escape(s.folder.string()) + ")" +
                   (s.notes.empty() ? "" : ". " + xml_escape(s.notes)) +
-                  ". The checks judge its results; railvv's model did not run.</p>\n<p>Not applicable to external "
+                  ". The checks judge its results; railvv's model ran on the same scenarios only as the reference "
+                  "of the code-to-code comparison, which is no part of the verdicts.</p>\n<p>Not applicable to external "
                   "results (not run, not failed): ";
   for (std::size_t i = 0; i < run.not_applicable.size(); ++i) h += (i ? ", " : "") + xml_escape(run.not_applicable[i]);
   return h + (run.not_applicable.empty() ? "none" : "") + ".</p>\n";
@@ -451,6 +518,27 @@ std::string markdown_check_row(const CaseResult& r, const CheckResult& k) {
          (k.status != Status::error ? harness::format_number(k.reference) : "-") + " | " +
          md_escape(k.tolerance_text()) + " | " + margin_text(k) + " | " + md_escape(references_text(r)) + " | " +
          md_escape(status_text(k)) + " |\n";
+}
+
+// With `bench --results`: the external results against railvv's own on the same scenarios.
+std::string markdown_code_to_code(const std::vector<CaseResult>& results, const RunContext& run) {
+  const std::vector<std::string> differing = differing_codes(results);
+  std::ostringstream m;
+  m << "## Code-to-code comparison with railvv\n\nNot a verdict: " << md_escape(run.system_under_test->code)
+    << "'s results against railvv's own on the same scenarios. " << code_to_code_count(results) - differing.size()
+    << " of " << code_to_code_count(results) << " quantities agree";
+  for (std::size_t i = 0; i < differing.size(); ++i) m << (i ? ", " : "; differ: ") << md_escape(differing[i]);
+  m << ".\n\n| case | quantity | " << md_escape(run.system_under_test->code)
+    << " (supplied) | railvv | tolerance | margin | code to code |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : results) {
+    for (const auto& k : r.code_to_code) {
+      m << "| " << r.id << " | " << md_escape(k.quantity) << " [" << md_escape(k.unit) << "] | "
+        << harness::format_number(k.measured) << " | " << harness::format_number(k.reference) << " | "
+        << md_escape(k.tolerance_text()) << " | " << margin_text(k) << " | " << harness::agreement_text(k)
+        << (k.message.empty() ? "" : ": " + md_escape(k.message)) << " |\n";
+    }
+  }
+  return m.str() + "\n";
 }
 
 }  // namespace
@@ -603,6 +691,7 @@ std::string markdown_summary(const std::vector<CaseResult>& results, const RunCo
     m << "| claim | case | paper | model (nominal) | band under uncertainty | verdict |\n|---|---|---|---|---|---|\n"
       << claim_rows.str() << "\n";
   }
+  if (run.system_under_test) m << markdown_code_to_code(results, run);
   m << "## Every check\n\n" << kMarkdownChecksHeader;
   for (const auto& r : results) {
     if (!r.error.empty()) m << markdown_error_row(r);
@@ -631,11 +720,13 @@ std::string html_index(const std::vector<CaseResult>& results, const RunContext&
     << " checks pass. Run in " << harness::format_number(run.duration_s, 3) << " s.</p>\n"
     << system_under_test_html(run) << user_deck_line(results, run) << "<nav><a href=\"#failing\">failing checks</a>"
     << (run.regression ? "<a href=\"#regressions\">regressions</a>" : "")
-    << "<a href=\"#claims\">the paper's claims</a><a href=\"#checks\">every check</a><a href=\"#cases\">cases</a></nav>\n";
+    << "<a href=\"#claims\">the paper's claims</a>"
+    << (run.system_under_test ? "<a href=\"#code-to-code\">code to code</a>" : "") << "<a href=\"#checks\">every check</a><a href=\"#cases\">cases</a></nav>\n";
   write_kind_summary(h, results);
   if (run.regression) write_regressions(h, *run.regression);
   write_failing(h, results);
   write_claims(h, results);
+  write_code_to_code(h, results, run);
   write_all_checks(h, results);
   h << "<h2 id=\"cases\">Cases</h2>\n";
   for (const auto& r : results) {
@@ -663,6 +754,7 @@ void write_report(const std::vector<CaseResult>& results, const RunContext& run,
     all["system_under_test"] = {{"code", s.code}, {"version", s.version}, {"run_by", s.run_by}, {"notes", s.notes},
                                 {"results", s.folder.string()}};
     all["not_applicable_to_external_results"] = run.not_applicable;
+    all["code_to_code"] = {{"compared", code_to_code_count(results)}, {"differing", differing_codes(results)}};
   }
   all["cases"] = nlohmann::json::array();
   for (const auto& r : results) {

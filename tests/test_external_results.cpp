@@ -1,24 +1,32 @@
 // Another code's results on the bench (docs/external-results.md): the strict readers of results
 // files and the manifest, the writer railvv's own results go through, the exported track deck, and
 // the round trip through the binary: `railvv export --railvv-results`, then `railvv bench
-// --results` gives the ordinary bench's verdicts and measured values; a receptance shifted 5 % in
-// frequency fails exactly the checks whose tolerance that exceeds; a missing file is exit 2.
+// --results` gives the ordinary bench's verdicts and measured values and code-to-code agreement with
+// railvv everywhere; a receptance shifted 5 % in frequency fails exactly the checks whose tolerance
+// that exceeds and differs from railvv on exactly the quantities moved, the verdicts staying those of
+// the ordinary checks; a missing file is exit 2. The same round on the wheelset's free-free cylinder
+// and on Hertz's solutions, each with a perturbation that fails exactly what its tolerances say.
 #define BOOST_TEST_MODULE external_results
 #include <boost/test/unit_test.hpp>
 
 #include "tests/support.hpp"
+#include "tests/results_json.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "bench/code_to_code.hpp"
 #include "bench/external_results.hpp"
 #include "model/deck/deck.hpp"
 #include "model/deck/track_deck.hpp"
@@ -28,6 +36,9 @@
 #include "model/track/track.hpp"
 
 namespace {
+
+using railvv::test::case_of;
+using railvv::test::results_of;
 
 using namespace railvv;
 using harness::ResultsColumn;
@@ -87,6 +98,24 @@ std::string read_error(const std::string& name, const std::string& text, const R
 
 bool has(const std::string& message, const std::string& part) { return message.find(part) != std::string::npos; }
 
+// "case: quantity" of each code-to-code comparison of the report that does not agree, in case order.
+std::vector<std::string> differing_of(const nlohmann::json& results) {
+  std::vector<std::string> out;
+  for (const auto& c : results["cases"]) {
+    for (const auto& k : c["code_to_code"]) {
+      if (k["agreement"] != "agrees") out.push_back(c["id"].get<std::string>() + ": " + k["quantity"].get<std::string>());
+    }
+  }
+  return out;
+}
+
+// The code-to-code tolerance the report shows for one quantity of a case.
+const nlohmann::json& code_to_code_of(const nlohmann::json& c, const std::string& quantity) {
+  for (const auto& k : c["code_to_code"])
+    if (k["quantity"] == quantity) return k;
+  throw std::logic_error("no code-to-code comparison " + quantity);
+}
+
 int run_railvv(const std::string& args, const std::string& log) {
   const std::string command = test::railvv_binary() + " " + args + " > " + scratch(log).string() + " 2>&1";
   const int status = std::system(command.c_str());
@@ -100,13 +129,7 @@ std::string text_of(const std::filesystem::path& p) {
   return s.str();
 }
 
-nlohmann::json results_of(const std::filesystem::path& report) { return nlohmann::json::parse(text_of(report / "results.json")); }
 
-const nlohmann::json* case_of(const nlohmann::json& results, const std::string& id) {
-  for (const auto& c : results["cases"])
-    if (c["id"] == id) return &c;
-  return nullptr;
-}
 
 }  // namespace
 
@@ -220,6 +243,49 @@ BOOST_AUTO_TEST_CASE(a_file_that_must_repeat_another_grid_does) {
   BOOST_TEST(has(m, "refined.csv: data row 5, column 'f_Hz': the case needs the grid of receptance.csv row by row"), m);
 }
 
+// railvv's columns on the requested grid, the other code's on a grid four times as fine; both
+// linear in f, so that interpolating the finer one is exact to rounding.
+harness::ResultsTable linear_table(const std::vector<double>& f, double imag_offset_m_per_N) {
+  harness::ResultsTable t;
+  std::vector<double> re, im;
+  for (double x : f) {
+    re.push_back(1e-9 * (2.0 - x / 1500.0));
+    im.push_back(1e-10 * (x / 1500.0 - 0.5) + imag_offset_m_per_N);  // crosses zero at 750 Hz
+  }
+  t.add_column("f_Hz", f);
+  t.add_column("a_real_m_per_N", re);
+  t.add_column("a_imag_m_per_N", im);
+  return t;
+}
+
+BOOST_AUTO_TEST_CASE(code_to_code_compares_at_railvv_grid_points_against_the_largest_value) {
+  ResultsFile spec = receptance_spec();
+  harness::ResultsRequest request;
+  request.files = {spec};
+  const std::vector<double> ours = spec.grid->values();
+  const std::vector<double> finer = ResultsGrid{ResultsGrid::Spacing::logarithmic, 40.0, 1600.0, 1200}.values();
+  const harness::ResultTables railvv{{spec.name, linear_table(ours, 0.0)}};
+  // A column without a declared tolerance is the case's error, not a silent pass.
+  BOOST_CHECK_THROW(harness::compare_codes(request, railvv, railvv), std::logic_error);
+  for (std::size_t i = 1; i < spec.columns.size(); ++i) spec.columns[i].code_to_code = {0.02, 0.0, "two codes"};
+  request.files = {spec};
+  const auto same = harness::compare_codes(request, {{spec.name, linear_table(finer, 0.0)}}, railvv);
+  BOOST_REQUIRE(same.size() == 2u);  // the grid's column is the abscissa, not compared
+  for (const auto& k : same) {
+    BOOST_TEST(std::string(harness::agreement_text(k)) == "agrees", k.quantity);
+    BOOST_TEST(std::abs(k.deviation) < 1e-12 * k.allowed, k.quantity);
+  }
+  // The imaginary part 3 % of its largest |value| (0.5e-10 m/N, at 1500 Hz) off everywhere: it
+  // differs against 2 % of that, the real part agrees.
+  const auto moved = harness::compare_codes(request, {{spec.name, linear_table(finer, 0.03 * 0.5e-10)}}, railvv);
+  BOOST_TEST(moved[0].quantity == "receptance.csv/a_real_m_per_N");
+  BOOST_TEST(std::string(harness::agreement_text(moved[0])) == "agrees");
+  BOOST_TEST(moved[1].quantity == "receptance.csv/a_imag_m_per_N");
+  BOOST_TEST(std::string(harness::agreement_text(moved[1])) == "differs");
+  BOOST_TEST(moved[1].allowed == 0.02 * 0.5e-10, boost::test_tools::tolerance(1e-12));
+  BOOST_TEST(moved[1].deviation == 0.03 * 0.5e-10, boost::test_tools::tolerance(1e-9));
+}
+
 BOOST_AUTO_TEST_CASE(the_manifest_is_strict) {
   std::filesystem::create_directories(scratch("manifest"));
   BOOST_TEST(has(test::error_of<InputError>([] { harness::read_manifest(scratch("manifest")); }), "manifest.toml: missing"));
@@ -302,7 +368,23 @@ BOOST_AUTO_TEST_CASE(railvv_results_judged_as_external_give_the_ordinary_bench) 
                  c["id"] << " " << c["checks"][i]["quantity"]);  // exactly: the same doubles
       BOOST_TEST(c["checks"][i]["status"] == (*o)["checks"][i]["status"]);
     }
+    // railvv against itself: every requested column but a grid's compared, and equal.
+    BOOST_TEST(!c["code_to_code"].empty(), c["id"]);
+    for (const auto& k : c["code_to_code"]) {
+      BOOST_TEST(k["kind"] == "code_to_code");
+      BOOST_TEST(k["agreement"] == "agrees", c["id"] << " " << k["quantity"]);
+      BOOST_TEST(k["deviation"].get<double>() == 0.0, c["id"] << " " << k["quantity"]);
+      BOOST_TEST(!k["rationale"].get<std::string>().empty());
+    }
+    BOOST_TEST(!o->contains("code_to_code"), c["id"]);  // an ordinary bench shows none
   }
+  BOOST_TEST(!a.contains("code_to_code"));
+  // 3 located frequencies, 2 + 2 x 8 receptance columns, 3 static receptances, 2 P2 frequencies.
+  BOOST_TEST(b["code_to_code"]["compared"] == 26);
+  BOOST_TEST(b["code_to_code"]["differing"].empty());
+  BOOST_TEST(has(text_of(judged / "summary.md"), "## Code-to-code comparison with railvv"));
+  BOOST_TEST(has(text_of(judged / "summary.md"), "26 of 26 quantities agree"));
+  BOOST_TEST(has(text_of(scratch("judged.log")), "code to code: 26 of 26 quantities agree with railvv"));
 
   // Perturbed: the continuous-limit receptance 5 % higher in frequency, alpha'(f) = alpha(f / 1.05),
   // computed on the exported deck; the pinned-pinned frequencies 5 % higher.
@@ -316,6 +398,10 @@ BOOST_AUTO_TEST_CASE(railvv_results_judged_as_external_give_the_ordinary_bench) 
   shifted.f_max_Hz = 1500.0 / 1.05;
   shifted.points = 300;
   const auto rows = track::receptance_curve(smeared, shifted);
+  track::ReceptanceOptions unshifted = shifted;
+  unshifted.f_min_Hz = 50.0;
+  unshifted.f_max_Hz = 1500.0;
+  const auto unshifted_rows = track::receptance_curve(smeared, unshifted);
   {
     std::ofstream out(cl / "receptance.csv");
     out << "f_Hz,mid_span_vertical_real_m_per_N,mid_span_vertical_imag_m_per_N\n" << std::setprecision(17);
@@ -352,13 +438,139 @@ BOOST_AUTO_TEST_CASE(railvv_results_judged_as_external_give_the_ordinary_bench) 
                                         << k["reference"] << ": " << k["status"]);
       BOOST_TEST(k["status"] == expected, c["id"] << " " << k["quantity"]);
     }
+    // The code-to-code comparison is no verdict: the status is the ordinary checks'.
+    const bool all_pass = std::all_of(c["checks"].begin(), c["checks"].end(), [](const auto& k) { return k["status"] == "PASS"; });
+    BOOST_TEST(c["status"] == (all_pass ? "PASS" : "FAIL"), c["id"]);
   }
+  // Code to code, derived from the declared tolerances: the pinned-pinned frequencies moved 5 %
+  // against their relative tolerance; each part of the shifted receptance by its largest change on
+  // the grid against the tolerance times the part's largest |value|. Nothing else moved.
+  std::vector<std::string> expected_differing;
+  const nlohmann::json& pinned_p = *case_of(p, "verification/track/pinned-pinned");
+  for (const char* q : {"track_rigid_peaks.csv/mid_span_peak_Hz", "track_peaks.csv/mid_span_peak_Hz",
+                        "track_peaks.csv/over_sleeper_antiresonance_Hz"}) {
+    if (0.05 > code_to_code_of(pinned_p, q)["rel_tol"].get<double>()) expected_differing.push_back("verification/track/pinned-pinned: " + std::string(q));
+  }
+  const nlohmann::json& cl_p = *case_of(p, "verification/track/continuous-limit");
+  for (const bool real : {true, false}) {
+    const std::string q = std::string("receptance.csv/mid_span_vertical_") + (real ? "real" : "imag") + "_m_per_N";
+    auto part = [real](const auto& row) { return real ? row.receptance_m_per_N.real() : row.receptance_m_per_N.imag(); };
+    double change = 0.0, scale = 0.0;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      change = std::max(change, std::abs(part(rows[i]) - part(unshifted_rows[i])));
+      scale = std::max(scale, std::abs(part(unshifted_rows[i])));
+    }
+    const double rel_tol = 0.02;  // kReceptanceCurve of verification/track_cases.cpp, shown as abs_tol = rel_tol x scale
+    BOOST_TEST(code_to_code_of(cl_p, q)["abs_tol"].get<double>() == rel_tol * scale, boost::test_tools::tolerance(1e-3));
+    BOOST_TEST_MESSAGE("perturbed code to code: " << q << " changes by " << change / scale << " of its largest |value|");
+    if (change > rel_tol * scale) expected_differing.push_back("verification/track/continuous-limit: " + q);
+  }
+  BOOST_TEST(differing_of(p) == expected_differing, boost::test_tools::per_element());
+  BOOST_TEST(expected_differing.size() == 5u);  // the perturbation is far outside every tolerance it meets
+  BOOST_TEST(p["code_to_code"]["differing"] == nlohmann::json(expected_differing));
+  for (const std::string& q : expected_differing) BOOST_TEST(has(text_of(scratch("perturbed-report") / "summary.md"), q), q);
 
   // Unreadable: a missing results file stops the bench with exit 2, naming it.
   std::filesystem::remove(cl / "receptance.csv");
   BOOST_TEST(run_railvv("bench --quick --no-figures --only " + cases + " --results " + perturbed.string() + " --report " +
                             scratch("missing-report").string(), "missing.log") == 2);
   BOOST_TEST(has(text_of(scratch("missing.log")), "continuous-limit/receptance.csv: missing"), text_of(scratch("missing.log")));
+}
+
+// One case's round: exported with railvv's results and judged as external, which gives the ordinary
+// bench's verdicts and measured values and code-to-code agreement everywhere; then the one-row
+// `file` with the columns `moved` picks scaled by `factor`, judged again.
+struct Round {
+  nlohmann::json ordinary, judged, perturbed;  // the case's record in each report
+};
+
+Round one_case_round(const std::string& id, const std::string& file, const std::function<bool(const std::string&)>& moved,
+                     double factor) {
+  const std::string stem = harness::slug(id);
+  const std::filesystem::path exported = scratch(stem), folder = exported / id;
+  BOOST_REQUIRE(run_railvv("export " + id + " --out " + exported.string() + " --railvv-results", stem + "-export.log") == 0);
+  BOOST_REQUIRE(run_railvv("bench --quick --no-figures --only " + id + " --report " + scratch(stem + "-ordinary").string(),
+                           stem + "-ordinary.log") == 0);
+  auto judge = [&](const std::string& report) {
+    run_railvv("bench --quick --no-figures --only " + id + " --results " + exported.string() + " --report " +
+                   scratch(report).string(), report + ".log");
+    return *case_of(results_of(scratch(report)), id);
+  };
+  Round r{*case_of(results_of(scratch(stem + "-ordinary")), id), judge(stem + "-judged"), {}};
+  BOOST_TEST(r.judged["status"] == r.ordinary["status"]);
+  BOOST_REQUIRE(r.judged["checks"].size() == r.ordinary["checks"].size());
+  for (std::size_t i = 0; i < r.judged["checks"].size(); ++i) {
+    const auto &j = r.judged["checks"][i], &o = r.ordinary["checks"][i];
+    BOOST_TEST(j["measured"].get<double>() == o["measured"].get<double>(), j["quantity"]);  // the same doubles
+    BOOST_TEST(j["status"] == o["status"], j["quantity"]);
+  }
+  BOOST_TEST(!r.judged["code_to_code"].empty());
+  for (const auto& k : r.judged["code_to_code"]) BOOST_TEST(k["agreement"] == "agrees", k["quantity"]);
+  // railvv wrote the file as a header and one row.
+  std::istringstream text(text_of(folder / file));
+  std::string header, row;
+  std::getline(text, header);
+  std::getline(text, row);
+  std::istringstream headers(header), cells(row);
+  std::ostringstream out;
+  out << header << "\n" << std::setprecision(17);
+  const char* separator = "";
+  for (std::string h, cell; std::getline(headers, h, ',') && std::getline(cells, cell, ','); separator = ",")
+    out << separator << (moved(h) ? factor : 1.0) * std::stod(cell);
+  std::ofstream(folder / file) << out.str() << "\n";
+  r.perturbed = judge(stem + "-perturbed");
+  return r;
+}
+
+// The status a perturbed run's case must have: that of its checks, the code-to-code comparison no part of it.
+std::string status_of_checks(const nlohmann::json& c) {
+  const bool all_pass = std::all_of(c["checks"].begin(), c["checks"].end(), [](const auto& k) { return k["status"] == "PASS"; });
+  return all_pass ? "PASS" : "FAIL";
+}
+
+// The wheelset's free-free cylinder, its bending frequencies 2 % higher: the checks whose tolerance
+// that exceeds fail, and the code-to-code comparison names exactly those columns.
+BOOST_AUTO_TEST_CASE(the_cylinder_frequencies_round_trip_and_a_perturbation_fails_what_it_should) {
+  const auto bending = [](const std::string& h) { return h.rfind("bending_", 0) == 0; };
+  const Round r = one_case_round("verification/wheelset/cylinder", "cylinder_frequencies.csv", bending, 1.02);
+  BOOST_TEST(r.judged["code_to_code"].size() == 6u);
+  for (const char* f : {"cylinder.toml", "cylinder.csv", "request.json", "REQUEST.md"})
+    BOOST_TEST(std::filesystem::is_regular_file(scratch("verification.wheelset.cylinder") / "verification/wheelset/cylinder" / f), f);
+  const nlohmann::json& p = r.perturbed;
+  for (std::size_t i = 0; i < p["checks"].size(); ++i) {
+    const auto& k = p["checks"][i];
+    const bool bent = bending(k["quantity"]);
+    const double moved = std::abs((bent ? 1.02 : 1.0) * r.ordinary["checks"][i]["measured"].get<double>() - k["reference"].get<double>());
+    BOOST_TEST(k["status"] == (moved > k["allowed"].get<double>() ? "FAIL" : "PASS"), k["quantity"]);
+    const auto& c = p["code_to_code"][i];  // the request's columns in the checks' order
+    BOOST_TEST(c["quantity"] == "cylinder_frequencies.csv/" + k["quantity"].get<std::string>());
+    BOOST_TEST(c["agreement"] == ((bent ? 0.02 : 0.0) > c["rel_tol"].get<double>() ? "differs" : "agrees"), c["quantity"]);
+  }
+  BOOST_TEST(p["status"] == status_of_checks(p));
+  BOOST_TEST(p["status"] == "FAIL");  // 2 % is outside the bending checks' 1 %
+}
+
+// Hertz's ellipses, every semi-axis ratio 1 % higher: the ratio check (1e-6) fails, the others pass,
+// and the code-to-code comparison names exactly the nine ratios.
+BOOST_AUTO_TEST_CASE(the_hertz_solutions_round_trip_and_a_perturbation_fails_what_it_should) {
+  const auto ratio = [](const std::string& h) { return h.find("_b_over_a_") != std::string::npos; };
+  const Round r = one_case_round("verification/contact/hertz", "ellipses.csv", ratio, 1.01);
+  BOOST_TEST(r.judged["code_to_code"].size() == 4u + 2u * 9u + 1u);  // circles, 9 ellipses, the worked example
+  const nlohmann::json& p = r.perturbed;
+  for (std::size_t i = 0; i < p["checks"].size(); ++i) {
+    const auto& k = p["checks"][i];
+    // The largest |b/a / k' - 1| grows from round-off to 1 %; no other measured value moves.
+    const double moved = k["quantity"] == "ellipse_ratio_max_relative_error" ? 0.01 : 0.0;
+    const double deviation = std::abs(r.ordinary["checks"][i]["deviation"].get<double>()) + moved;
+    BOOST_TEST(k["status"] == (deviation > k["allowed"].get<double>() ? "FAIL" : "PASS"), k["quantity"]);
+  }
+  for (const auto& c : p["code_to_code"]) {
+    const std::string file_header = c["quantity"];
+    const bool moved = ratio(file_header.substr(file_header.find('/') + 1));
+    BOOST_TEST(c["agreement"] == ((moved ? 0.01 : 0.0) > c["rel_tol"].get<double>() ? "differs" : "agrees"), file_header);
+  }
+  BOOST_TEST(p["status"] == status_of_checks(p));
+  BOOST_TEST(p["status"] == "FAIL");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

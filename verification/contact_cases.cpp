@@ -1,9 +1,13 @@
 // The wheel-rail contact's verification cases (docs/modelling.md#contact), ids
-// verification/contact/<name>: profiles, geometry, flange-jump, hertz, creep, conicity.
+// verification/contact/<name>: profiles, geometry, flange-jump, hertz, creep, conicity. Hertz also
+// judges another code's Hertz solutions of its shapes (docs/external-results.md).
 #include "bench/case.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include <boost/math/special_functions/ellint_1.hpp>
 #include <boost/math/special_functions/ellint_2.hpp>
@@ -370,54 +374,149 @@ contact::ContactOptions configured_contact(const harness::CaseContext& ctx, cons
   return deck::read_scenario(ctx.parse_deck("", name)).contact;
 }
 
+// The Hertz case also judges another code's Hertz solutions of the same shapes (docs/external-results.md):
+// the request names each shape by its curvatures; railvv's own come from contact::hertz_contact.
+struct HertzShapes {
+  double sphere_radius_m = 0.3, cylinder_radius_m = 0.46;
+  std::vector<double> ellipse_b_over_a;  // the chosen k' = b/a, closed forms forwards
+  std::vector<double> ellipse_B_over_A;  // their exact B/A (A = 1 1/m)
+};
+
+HertzShapes hertz_shapes() {
+  HertzShapes h;
+  for (double kp : {1.0, 0.95, 0.8, 0.6, 0.45, 0.3, 0.2, 0.12, 0.08, 0.05, 0.035, 0.026}) {
+    const double e = std::sqrt(1 - kp * kp);
+    const double K = kp < 1 ? boost::math::ellint_1(e) : kPi / 2, Ee = kp < 1 ? boost::math::ellint_2(e) : kPi / 2;
+    const double ratio = kp < 1 ? (Ee / (kp * kp) - K) / (K - Ee) : 1.0;
+    if (ratio > 100.0) continue;
+    h.ellipse_b_over_a.push_back(kp);
+    h.ellipse_B_over_A.push_back(ratio);
+  }
+  return h;
+}
+
+// The worked example of contact_formulas.md, with its own inputs (R_w 0.46, crown 0.30, 100 kN,
+// E 210 GPa, nu 0.3).
+constexpr double kWorkedWheelRadius_m = 0.46, kWorkedCrownRadius_m = 0.30, kWorkedLoad_N = 100e3;
+
+// Two correct codes of Hertz's solution evaluate the same closed form: only the accuracy of the
+// elliptic integrals and of inverting B/A separates them (docs/external-results.md#code-to-code-comparison).
+const harness::CodeToCodeTolerance kHertzSolution{
+    1e-6, 0.0,
+    "1e-6: the same closed form on the same shape, steel and load; what separates two codes is the accuracy "
+    "of their elliptic integrals and of the inversion of B/A, which the case holds railvv's to (1e-6)"};
+
+std::string shortest(double v) {
+  char buffer[32];
+  return std::string(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
+}
+
+std::string ellipse_name(std::size_t i) { return "ellipse_" + std::to_string(i + 1); }
+
+harness::ResultsRequest hertz_request(const harness::CaseContext& ctx) {
+  const contact::ContactOptions o = configured_contact(ctx, "verification/contact/hertz");
+  const HertzShapes shapes = hertz_shapes();
+  const std::string steel = ", both bodies of the scenario's steel, under its reference_load_N";
+  auto column = [](std::string quantity, std::string unit, std::string unit_text, std::string meaning) {
+    return harness::ResultsColumn{std::move(quantity), std::move(unit), std::move(unit_text), std::move(meaning), kHertzSolution};
+  };
+  const std::string sphere = "an elastic sphere of radius " + shortest(shapes.sphere_radius_m) + " m on an elastic half-space" + steel;
+  harness::ResultsRequest r;
+  r.summary = "Hertz's solution: the contact circle of a sphere on a plane and of two equal crossed cylinders, the "
+              "semi-axis ratio and the stiffness C (N = C p^1.5) of ellipses with B/A from 1 to 100, and the worked "
+              "example of references/contact/contact_formulas.md, against the closed forms.";
+  r.scenarios = {{"hertz.toml",
+                  "# the steel and load of Hertz's problems; each results column names its shape\n[contact]\n"
+                  "youngs_modulus_Pa = " + shortest(o.youngs_modulus_Pa) + "\npoisson_ratio = " + shortest(o.poisson_ratio) +
+                      "\nreference_load_N = " + shortest(o.reference_load_N) + "\n",
+                  "the configured steel and reference load ([contact]); the shapes are the closed forms' own", {}}};
+  harness::ResultsFile circles{"circles.csv", "hertz.toml", "one row", {}};
+  circles.columns = {
+      column("sphere_on_plane_a", "m", "m", "radius of the contact circle of " + sphere),
+      column("sphere_on_plane_approach", "m", "m", "normal approach (the two bodies' centres come closer by it) of " + sphere),
+      column("sphere_on_plane_C", "N_per_m1p5", "N/m^1.5", "the stiffness C in N = C p^1.5 (p the approach) of " + sphere),
+      column("crossed_cylinders_b", "m", "m", "radius of the contact circle of two elastic cylinders of radius " +
+                                                   shortest(shapes.cylinder_radius_m) + " m crossed at right angles" + steel)};
+  harness::ResultsFile ellipses{"ellipses.csv", "hertz.toml", "one row", {}};
+  for (std::size_t i = 0; i < shapes.ellipse_B_over_A.size(); ++i) {
+    const std::string shape = " of the Hertz ellipse of the gap A x^2 + B y^2, A = 1 1/m, B = " +
+                              shortest(shapes.ellipse_B_over_A[i]) + " 1/m" + steel;
+    ellipses.columns.push_back(column(ellipse_name(i) + "_b_over_a", "1", "-", "semi-axis b (along y) over a (along x)" + shape));
+    ellipses.columns.push_back(column(ellipse_name(i) + "_C", "N_per_m1p5", "N/m^1.5", "the stiffness C in N = C p^1.5" + shape));
+  }
+  harness::ResultsFile worked{"worked_example.csv", "hertz.toml", "one row",
+                              {column("worked_example_C", "N_per_m1p5", "N/m^1.5",
+                                      "the stiffness C in N = C p^1.5 of a wheel of rolling radius 0.46 m on a rail crown of "
+                                      "radius 0.30 m (A = 0.5/0.46, B = 0.5/0.30 1/m), E 210 GPa, nu 0.3, 100 kN: its own "
+                                      "inputs, not the scenario's")}};
+  r.files = {circles, ellipses, worked};
+  return r;
+}
+
+// railvv's Hertz solutions of the request's shapes.
+harness::ResultTables hertz_tables(const contact::ContactOptions& o, const HertzShapes& shapes) {
+  const double es = contact::plane_strain_modulus(o.youngs_modulus_Pa, o.poisson_ratio), N = o.reference_load_N;
+  auto solve = [&](double A, double B, double e_star, double load) {
+    return contact::hertz_contact(contact::hertz_shape(A, B), A, B, e_star, load);
+  };
+  harness::ResultsTable circles, ellipses, worked;
+  const double As = 0.5 / shapes.sphere_radius_m, Ac = 0.5 / shapes.cylinder_radius_m;
+  const contact::HertzContact sphere = solve(As, As, es, N);
+  circles.add_column("sphere_on_plane_a_m", {sphere.a_m});
+  circles.add_column("sphere_on_plane_approach_m", {sphere.approach_m});
+  circles.add_column("sphere_on_plane_C_N_per_m1p5", {sphere.stiffness_C});
+  circles.add_column("crossed_cylinders_b_m", {solve(Ac, Ac, es, N).b_m});
+  for (std::size_t i = 0; i < shapes.ellipse_B_over_A.size(); ++i) {
+    const contact::HertzContact h = solve(1.0, shapes.ellipse_B_over_A[i], es, N);
+    ellipses.add_column(ellipse_name(i) + "_b_over_a_1", {h.b_m / h.a_m});
+    ellipses.add_column(ellipse_name(i) + "_C_N_per_m1p5", {h.stiffness_C});
+  }
+  worked.add_column("worked_example_C_N_per_m1p5",
+                    {solve(0.5 / kWorkedWheelRadius_m, 0.5 / kWorkedCrownRadius_m, contact::plane_strain_modulus(210e9, 0.3),
+                           kWorkedLoad_N).stiffness_C});
+  return {{"circles.csv", circles}, {"ellipses.csv", ellipses}, {"worked_example.csv", worked}};
+}
+
 harness::Outcome hertz(const harness::CaseContext& ctx) {
   harness::Outcome out;
   // The configured steel and reference load; the shapes are the closed forms' own.
   const contact::ContactOptions o = configured_contact(ctx, "verification/contact/hertz");
   const double N = o.reference_load_N;
   const double es = contact::plane_strain_modulus(o.youngs_modulus_Pa, o.poisson_ratio);
+  const HertzShapes shapes = hertz_shapes();
+  const harness::ResultTables results = ctx.results([&] { return hertz_tables(o, shapes); });
+  const harness::ResultsTable &circles = results.at("circles.csv"), &ellipses = results.at("ellipses.csv");
   // Sphere of radius R on a plane: a = (3 N R / (4 E*))^(1/3), p = a^2 / R, C = (4/3) E* sqrt(R).
-  {
-    const double R = 0.3, A = 0.5 / R;
-    const auto h = contact::hertz_contact(contact::hertz_shape(A, A), A, A, es, N);
-    const double a = std::cbrt(3 * N * R / (4 * es));
-    out.measure("sphere_on_plane_a_m", h.a_m, a);
-    out.measure("sphere_on_plane_approach_m", h.approach_m, a * a / R);
-    out.measure("sphere_on_plane_C", h.stiffness_C, 4.0 / 3.0 * es * std::sqrt(R));
-  }
+  const double R = shapes.sphere_radius_m, a = std::cbrt(3 * N * R / (4 * es));
+  out.measure("sphere_on_plane_a_m", circles.value("sphere_on_plane_a_m"), a);
+  out.measure("sphere_on_plane_approach_m", circles.value("sphere_on_plane_approach_m"), a * a / R);
+  out.measure("sphere_on_plane_C", circles.value("sphere_on_plane_C_N_per_m1p5"), 4.0 / 3.0 * es * std::sqrt(R));
   // Two equal cylinders crossed at right angles: the gap is (x^2 + y^2) / (2R), a circle of radius
   // (3 N R / (4 E*))^(1/3) as for a sphere of radius R.
-  {
-    const double R = 0.46;
-    const auto h = contact::hertz_contact(contact::hertz_shape(0.5 / R, 0.5 / R), 0.5 / R, 0.5 / R, es, N);
-    out.measure("crossed_cylinders_b_m", h.b_m, std::cbrt(3 * N * R / (4 * es)));
-  }
+  out.measure("crossed_cylinders_b_m", circles.value("crossed_cylinders_b_m"),
+              std::cbrt(3 * N * shapes.cylinder_radius_m / (4 * es)));
   // Ellipses: for k' = b/a, B/A = (E/k'^2 - K)/(K - E) (forward, exact), m = (2E/(pi k'^2))^(1/3),
   // r = 2K/(pi m), C = (4E*/3)/(r^1.5 sqrt(A+B)); the model inverts the ratio.
   double worst_ratio = 0.0, worst_c = 0.0;
-  harness::Table table{"ellipses", "Hertz ellipse against exact elliptic integrals", {"B/A", "b/a exact", "b/a model", "C exact", "C model"}, {}};
-  for (double kp : {1.0, 0.95, 0.8, 0.6, 0.45, 0.3, 0.2, 0.12, 0.08, 0.05, 0.035, 0.026}) {
+  const std::string judged = ctx.external() ? "supplied" : "model";
+  harness::Table table{"ellipses", "Hertz ellipse against exact elliptic integrals",
+                       {"B/A", "b/a exact", "b/a " + judged, "C exact", "C " + judged}, {}};
+  for (std::size_t i = 0; i < shapes.ellipse_b_over_a.size(); ++i) {
+    const double kp = shapes.ellipse_b_over_a[i], ratio = shapes.ellipse_B_over_A[i];
     const double e = std::sqrt(1 - kp * kp);
     const double K = kp < 1 ? boost::math::ellint_1(e) : kPi / 2, Ee = kp < 1 ? boost::math::ellint_2(e) : kPi / 2;
-    const double ratio = kp < 1 ? (Ee / (kp * kp) - K) / (K - Ee) : 1.0;
-    if (ratio > 100.0) continue;
-    const double A = 1.0, B = ratio;
     const double m = std::cbrt(2 * Ee / (kPi * kp * kp)), r = 2 * K / (kPi * m);
-    const double C = (4 * es / 3) / (std::pow(r, 1.5) * std::sqrt(A + B));
-    const auto shape = contact::hertz_shape(A, B);
-    const auto h = contact::hertz_contact(shape, A, B, es, N);
-    const double model_ratio = h.b_m / h.a_m;
-    worst_ratio = std::max(worst_ratio, std::abs(model_ratio / kp - 1));
-    worst_c = std::max(worst_c, std::abs(h.stiffness_C / C - 1));
-    table.rows.push_back({harness::format_fixed(ratio, 3), harness::format_fixed(kp, 6), harness::format_fixed(model_ratio, 6), harness::format_fixed(C * 1e-9, 4) + "e9", harness::format_fixed(h.stiffness_C * 1e-9, 4) + "e9"});
+    const double C = (4 * es / 3) / (std::pow(r, 1.5) * std::sqrt(1.0 + ratio));
+    const double ratio_ab = ellipses.value(ellipse_name(i) + "_b_over_a_1");
+    const double c = ellipses.value(ellipse_name(i) + "_C_N_per_m1p5");
+    worst_ratio = std::max(worst_ratio, std::abs(ratio_ab / kp - 1));
+    worst_c = std::max(worst_c, std::abs(c / C - 1));
+    table.rows.push_back({harness::format_fixed(ratio, 3), harness::format_fixed(kp, 6), harness::format_fixed(ratio_ab, 6),
+                          harness::format_fixed(C * 1e-9, 4) + "e9", harness::format_fixed(c * 1e-9, 4) + "e9"});
   }
   out.measure("ellipse_ratio_max_relative_error", worst_ratio);
   out.measure("hertz_C_max_relative_error", worst_c);
-  // The worked example of contact_formulas.md, with its own inputs (R_w 0.46, crown 0.30, 100 kN,
-  // E 210 GPa, nu 0.3).
-  const auto we = contact::hertz_contact(contact::hertz_shape(0.5 / 0.46, 0.5 / 0.3), 0.5 / 0.46, 0.5 / 0.3,
-                                         contact::plane_strain_modulus(210e9, 0.3), 100e3);
-  out.measure("worked_example_C", we.stiffness_C);
+  out.measure("worked_example_C", results.at("worked_example.csv").value("worked_example_C_N_per_m1p5"));
   out.add_table(std::move(table));
   return out;
 }
@@ -516,7 +615,7 @@ harness::CaseTable contact_cases() {
       {"verification/contact/flange-jump", "Jump of the contact point to the flange root, with secondary points",
        true, flange_jump},
       {"verification/contact/hertz", "Hertz: sphere on plane, crossed cylinders, ellipses for B/A 1..100",
-       true, hertz},
+       true, hertz, {}, hertz_request},
       {"verification/contact/creep", "Kalker linear limit, Shen-Hedrick-Elkins saturation, FASTSIM",
        true, creep},
       {"verification/contact/conicity", "Equivalent conicity of S1002 / UIC60 1:40 / 1435 / 1360",

@@ -109,6 +109,30 @@ const std::string kBothRails =
     "rail head on the rail axis; lateral: along +Y_T at the gauge point, 14 mm below the top), the displacement "
     "of the loaded point of the outer rail along the force, time factor e^{i omega t} (docs/conventions.md#receptances)";
 
+// How far two correct codes of this track model may differ on what the cases read: the tolerances
+// of the code-to-code comparison with railvv's own results (docs/external-results.md#code-to-code-comparison).
+// Both codes compute the same scenario, so what separates them is the discretisation of the rail
+// (railvv: cyclic-rail modes to the cut-off with residual flexibility; another code: its mesh) and,
+// for a located frequency, the search; a 5 % change is another model, not another discretisation.
+const harness::CodeToCodeTolerance kLocatedFrequency{
+    0.01, 0.0,
+    "1 %: located to 1e-6 (the request) on the same rail and supports; what remains is each code's rail "
+    "discretisation, which moves railvv's receptances 0.05 % from an 8 to a 12 kHz cut-off (modal-truncation) and "
+    "leaves its rigid-support pinned-pinned peak 0.01 % from the simply supported span; 1 % is twenty times that "
+    "and a third of the 3 % the pinned-pinned case allows the model"};
+const harness::CodeToCodeTolerance kStaticReceptance{
+    0.01, 0.0,
+    "1 %: the static receptance of the same rail and supports; a modal code needs the flexibility of the modes "
+    "above its cut-off (without railvv's residual flexibility its receptances change 20 % from an 8 to a 12 kHz "
+    "cut-off); with it what remains is the rail discretisation, within the 1 % the static-deflection case allows "
+    "the smeared track against its closed form"};
+const harness::CodeToCodeTolerance kReceptanceCurve{
+    0.02, 0.0,
+    "2 % of railvv's largest |value| over the range (a real or imaginary part crosses zero): the same scenario on "
+    "the same grid; what remains is each code's rail discretisation (railvv's receptances move 0.05 % from an 8 "
+    "to a 12 kHz cut-off, the 1 % the modal-truncation case allows); two codes each within 1 % of the converged "
+    "receptance differ by 2 % at most"};
+
 std::string position_text(ReceptancePosition p) {
   return p == ReceptancePosition::mid_span ? "at mid-span (x = d/2 from a sleeper)" : "over a sleeper (x = 0)";
 }
@@ -124,8 +148,8 @@ harness::ResultsFile receptance_file(const std::string& name, const std::string&
   harness::ResultsFile file{name, scenario, "a row per frequency of the grid", {{"f", "Hz", "Hz", "frequency"}}, grid};
   for (const Probe& p : probes) {
     const std::string what = std::string(geometry::name(p.direction)) + " " + kBothRails + ", " + position_text(p.position);
-    file.columns.push_back({p.name() + "_real", "m_per_N", "m/N", "real part of the " + what});
-    file.columns.push_back({p.name() + "_imag", "m_per_N", "m/N", "imaginary part of the " + what});
+    file.columns.push_back({p.name() + "_real", "m_per_N", "m/N", "real part of the " + what, kReceptanceCurve});
+    file.columns.push_back({p.name() + "_imag", "m_per_N", "m/N", "imaginary part of the " + what, kReceptanceCurve});
   }
   return file;
 }
@@ -259,11 +283,13 @@ harness::ResultsRequest pinned_pinned_request(const harness::CaseContext& ctx) {
                  track_scenario("track_rigid.toml", rigid_supports(configured.options),
                                 "the configured track with pads and ballast 1e13 N/m (rigid supports)")};
   r.files = {{"track_rigid_peaks.csv", "track_rigid.toml", "one row",
-              {{"mid_span_peak", "Hz", "Hz", "frequency of the largest |receptance| of the " + vertical + ", at mid-span," + window}}},
+              {{"mid_span_peak", "Hz", "Hz", "frequency of the largest |receptance| of the " + vertical + ", at mid-span," + window,
+                kLocatedFrequency}}},
              {"track_peaks.csv", "track.toml", "one row",
-              {{"mid_span_peak", "Hz", "Hz", "frequency of the largest |receptance| of the " + vertical + ", at mid-span," + window},
+              {{"mid_span_peak", "Hz", "Hz", "frequency of the largest |receptance| of the " + vertical + ", at mid-span," + window,
+                kLocatedFrequency},
                {"over_sleeper_antiresonance", "Hz", "Hz",
-                "frequency of the smallest |receptance| of the " + vertical + ", over a sleeper," + window}}}};
+                "frequency of the smallest |receptance| of the " + vertical + ", over a sleeper," + window, kLocatedFrequency}}}};
   return r;
 }
 
@@ -339,7 +365,7 @@ harness::Outcome pinned_pinned(const harness::CaseContext& ctx) {
            "48 EI/d^3 = 1.4 GN/m) raises it above the span frequency. The infinite Timoshenko beam on "
            "periodic supports (Floquet receptance method, verification/track_closed_forms.hpp) puts it "
            "at the same frequency as the ring model.");
-  if (!model) return out;  // the supplied results are frequencies: no curve to draw
+  if (ctx.external()) return out;  // the supplied results are frequencies: no curve to draw
   auto fig = receptance_figure("pinned_pinned_receptance",
                                "Vertical point receptance, both rails loaded, Table 1 and rigid supports");
   const auto f = log_frequencies(100.0, 3000.0, 300);
@@ -423,10 +449,10 @@ harness::ResultsRequest static_deflection_request(const harness::CaseContext& ct
                                 "the pad, sleeper and ballast values"),
                  track_scenario("track.toml", configured.options, "the configured track (default Table 1)")};
   r.files = {{"smeared_static.csv", "track_smeared.toml", "one row",
-              {{"mid_span_static_receptance", "m_per_N", "m/N", statics + ", at mid-span"}}},
+              {{"mid_span_static_receptance", "m_per_N", "m/N", statics + ", at mid-span", kStaticReceptance}}},
              {"track_static.csv", "track.toml", "one row",
-              {{"mid_span_static_receptance", "m_per_N", "m/N", statics + ", at mid-span"},
-               {"over_sleeper_static_receptance", "m_per_N", "m/N", statics + ", over a sleeper"}}}};
+              {{"mid_span_static_receptance", "m_per_N", "m/N", statics + ", at mid-span", kStaticReceptance},
+               {"over_sleeper_static_receptance", "m_per_N", "m/N", statics + ", over a sleeper", kStaticReceptance}}}};
   return r;
 }
 
@@ -474,7 +500,8 @@ harness::ResultsRequest p2_request(const harness::CaseContext& ctx) {
               "Timoshenko beam on the continuous two-layer foundation; over a sleeper, reported.";
   r.scenarios = {track_scenario("track.toml", configured.options, "the configured track (default Table 1)")};
   r.files = {{"p2.csv", "track.toml", "one row",
-              {{"p2_mid_span", "Hz", "Hz", p2 + ", at mid-span"}, {"p2_over_sleeper", "Hz", "Hz", p2 + ", over a sleeper"}}}};
+              {{"p2_mid_span", "Hz", "Hz", p2 + ", at mid-span", kLocatedFrequency},
+               {"p2_over_sleeper", "Hz", "Hz", p2 + ", over a sleeper", kLocatedFrequency}}}};
   return r;
 }
 
@@ -504,7 +531,7 @@ harness::Outcome p2(const harness::CaseContext& ctx) {
   out.measure("p2_mid_span_Hz", results.at("p2.csv").value("p2_mid_span_Hz"), f_closed);
   out.report("p2_over_sleeper_Hz", results.at("p2.csv").value("p2_over_sleeper_Hz"), "Hz");
   out.report("p2_continuous_Hz", f_closed, "Hz");
-  if (!model) return out;  // the supplied results are frequencies: no curve to draw
+  if (ctx.external()) return out;  // the supplied results are frequencies: no curve to draw
   harness::Figure fig;
   fig.name = "p2_force_response";
   fig.title = "Wheel (687.5 kg) on track: 1/|alpha_track - 1/(m w^2)|";

@@ -2,7 +2,8 @@
 // inertia against the exact polygon integrals, rigid-body modes, mesh convergence (with mode-shape
 // figures), a free-free cylinder against closed forms, the structure of the eq. (26) matrices,
 // gyroscopic splitting, energy conservation in a constant curve, and the rigid option. References
-// and tolerances: references/verification/wheelset/<name>.csv.
+// and tolerances: references/verification/wheelset/<name>.csv. The cylinder also judges another
+// code's free-free frequencies of the same cylinder (docs/external-results.md).
 #include "bench/case.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -10,12 +11,14 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <numbers>
 
 #include "bench/number_format.hpp"
 #include "model/deck/wheelset_deck.hpp"
+#include "model/geometry/wheelset_section.hpp"
 #include "model/wheelset/eulerian_integrals.hpp"
 #include "model/wheelset/fe_assembly.hpp"
 #include "model/wheelset/wheelset_model.hpp"
@@ -363,13 +366,69 @@ harness::Outcome mesh_convergence(const harness::CaseContext& ctx) {
 }
 
 // 4. Free-free solid cylinder against Timoshenko bending, Love's axial rod and Saint-Venant torsion.
-harness::Outcome cylinder(const harness::CaseContext& ctx) {
-  harness::Outcome out;
-  const wheelset_cf::Cylinder c{0.05, 1.0, 210e9, 0.3, 7850.0};
-  WheelsetOptions o = paper_options(ctx);  // the cylinder's own steel: the closed forms use c
-  o.max_frequency_Hz = 3500.0;
-  o.mesh.element_size_m = 0.01;
-  const auto ws = WheelsetModel::build(geometry::cylinder_section(c.radius_m, c.length_m), o, ctx.cache_dir);
+// It also judges another code's frequencies of the same cylinder (docs/external-results.md): the
+// request names each mode, railvv's own come from its modal basis.
+const wheelset_cf::Cylinder kCylinder{0.05, 1.0, 210e9, 0.3, 7850.0};
+constexpr double kCylinderMaxFrequency_Hz = 3500.0, kCylinderElement_m = 0.01;
+
+// How far two correct codes of this model (3D elasticity of the solid of revolution) may differ on
+// the cylinder's frequencies: the tolerance of the code-to-code comparison
+// (docs/external-results.md#code-to-code-comparison).
+const harness::CodeToCodeTolerance kFreeFreeFrequency{
+    0.005, 0.0,
+    "0.5 %: both codes solve the elasticity of the same solid, so only their meshes separate them; railvv's "
+    "10 mm mesh leaves its torsion modes, exact 3D solutions, within 1e-6 of Saint-Venant's closed form, and "
+    "0.5 % (the case's tolerance where only the mesh error remains) leaves another code's coarser mesh room"};
+
+// The shortest text that reads back as the same double.
+std::string exact(double v) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  return std::string(buffer, end);
+}
+
+harness::ResultsRequest cylinder_request(const harness::CaseContext&) {
+  const wheelset_cf::Cylinder& c = kCylinder;
+  std::string section = "# meridian half-section of the cylinder: y along the axis, r from it (m)\ny_m,r_m\n";
+  const auto outline = geometry::cylinder_section(c.radius_m, c.length_m).vertices;
+  for (std::size_t i = 0; i <= outline.size(); ++i) {
+    const Eigen::Vector2d& p = outline[i % outline.size()];  // the last row repeats the first
+    section += exact(p.x()) + "," + exact(p.y()) + "\n";
+  }
+  const std::string deck =
+      "# a free-free solid steel cylinder, R = " + exact(c.radius_m) + " m, L = " + exact(c.length_m) +
+      " m: the solid of revolution of cylinder.csv, no support, not rotating\n[wheelset]\nsection = \"cylinder.csv\"\n"
+      "youngs_modulus_Pa = " + exact(c.youngs_modulus_Pa) + "\npoisson_ratio = " + exact(c.poisson_ratio) +
+      "\ndensity_kg_per_m3 = " + exact(c.density_kg_per_m3) +
+      "\n# railvv's discretisation (yours is your own: say it in the manifest's notes)\nmax_frequency_Hz = " +
+      exact(kCylinderMaxFrequency_Hz) + "\nelement_size_m = " + exact(kCylinderElement_m) + "\n";
+  const std::string accuracy = ", below 3500 Hz, to 6 significant digits of the code's converged value";
+  auto bending = [&](int k) {
+    return harness::ResultsColumn{"bending_" + std::to_string(k), "Hz", "Hz",
+                                  "frequency of free-free bending mode " + std::to_string(k) + " in ascending order "
+                                  "(circumferential order n = 1: the axis bends; a pair of equal frequencies in two "
+                                  "planes, counted once)" + accuracy, kFreeFreeFrequency};
+  };
+  auto torsion = [&](int k) {
+    return harness::ResultsColumn{"torsion_" + std::to_string(k), "Hz", "Hz",
+                                  "frequency of torsion mode " + std::to_string(k) + " in ascending order (n = 0, circumferential "
+                                  "displacement: the sections turn about the axis)" + accuracy, kFreeFreeFrequency};
+  };
+  harness::ResultsRequest r;
+  r.summary = "The first free-free frequencies of a solid steel cylinder (L/D = 10): three bending, two torsion and "
+              "one axial, against the Timoshenko beam, Saint-Venant torsion and Love's rod.";
+  r.scenarios = {{"cylinder.toml", deck, "a solid cylinder in place of the wheelset section, free-free", {},
+                  {{"cylinder.csv", section}}}};
+  r.files = {{"cylinder_frequencies.csv", "cylinder.toml", "one row",
+              {bending(1), bending(2), bending(3), torsion(1), torsion(2),
+               {"axial_1", "Hz", "Hz", "frequency of the first axial mode (n = 0, axial displacement: the ends move "
+                                       "apart)" + accuracy, kFreeFreeFrequency}}}};
+  return r;
+}
+
+// railvv's frequencies of the cylinder by mode family (harmonic n and dominant displacement), in
+// ascending order; a mode the basis lacks is 0 Hz, which fails its check.
+harness::ResultTables cylinder_tables(const WheelsetModel& ws) {
   std::vector<double> bending, torsion, axial;
   for (const auto& h : ws.basis().shapes) {
     if (h.rigid) continue;
@@ -378,19 +437,48 @@ harness::Outcome cylinder(const harness::CaseContext& ctx) {
     if (h.n == 0 && a.row(1).squaredNorm() > 0.5 * a.squaredNorm()) torsion.push_back(h.frequency_Hz);
     if (h.n == 0 && a.row(2).squaredNorm() > 0.5 * a.squaredNorm()) axial.push_back(h.frequency_Hz);
   }
-  std::sort(bending.begin(), bending.end());
-  std::sort(torsion.begin(), torsion.end());
-  std::sort(axial.begin(), axial.end());
+  harness::ResultsTable t;
+  auto add = [&t](const std::string& family, std::vector<double> f, int count) {
+    std::sort(f.begin(), f.end());
+    for (int k = 0; k < count; ++k)
+      t.add_column(family + "_" + std::to_string(k + 1) + "_Hz", {k < static_cast<int>(f.size()) ? f[k] : 0.0});
+  };
+  add("bending", bending, 3);
+  add("torsion", torsion, 2);
+  add("axial", axial, 1);
+  return {{"cylinder_frequencies.csv", t}};
+}
+
+harness::Outcome cylinder(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const wheelset_cf::Cylinder& c = kCylinder;
+  WheelsetOptions o = paper_options(ctx);  // the cylinder's own steel: the closed forms use c
+  o.material.youngs_modulus_Pa = c.youngs_modulus_Pa;
+  o.material.poisson_ratio = c.poisson_ratio;
+  o.material.density_kg_per_m3 = c.density_kg_per_m3;
+  o.max_frequency_Hz = kCylinderMaxFrequency_Hz;
+  o.mesh.element_size_m = kCylinderElement_m;
+  std::string mesh;
+  const harness::ResultTables results = ctx.results([&] {
+    const auto ws = WheelsetModel::build(geometry::cylinder_section(c.radius_m, c.length_m), o, ctx.cache_dir);
+    mesh = ws.basis().mesh.summary();
+    return cylinder_tables(ws);
+  });
+  const harness::ResultsTable& f = results.at("cylinder_frequencies.csv");
   const auto timo = wheelset_cf::timoshenko_free_free_bending_Hz(c, 3);
-  for (int k = 0; k < 3; ++k)
-    out.measure("bending_" + std::to_string(k + 1) + "_Hz", k < static_cast<int>(bending.size()) ? bending[k] : 0.0, timo[k]);
-  for (int k = 0; k < 2; ++k)
-    out.measure("torsion_" + std::to_string(k + 1) + "_Hz", k < static_cast<int>(torsion.size()) ? torsion[k] : 0.0,
-                wheelset_cf::torsion_Hz(c, k + 1));
-  out.measure("axial_1_Hz", axial.empty() ? 0.0 : axial[0], wheelset_cf::love_axial_Hz(c, 1));
+  for (int k = 0; k < 3; ++k) {
+    const std::string q = "bending_" + std::to_string(k + 1) + "_Hz";
+    out.measure(q, f.value(q), timo[k]);
+  }
+  for (int k = 0; k < 2; ++k) {
+    const std::string q = "torsion_" + std::to_string(k + 1) + "_Hz";
+    out.measure(q, f.value(q), wheelset_cf::torsion_Hz(c, k + 1));
+  }
+  out.measure("axial_1_Hz", f.value("axial_1_Hz"), wheelset_cf::love_axial_Hz(c, 1));
   const double eb = std::pow(4.730040745, 2) / (kTwoPi * c.length_m * c.length_m) * std::sqrt(210e9 * c.radius_m * c.radius_m / (4 * 7850.0));
   out.report("euler_bernoulli_bending_1_Hz", eb, "Hz");
-  out.note("Cylinder R = 0.05 m, L = 1 m (L/D = 10), steel; mesh " + ws.basis().mesh.summary() +
+  out.note("Cylinder R = 0.05 m, L = 1 m (L/D = 10), steel; " +
+           (ctx.external() ? std::string("supplied frequencies") : "mesh " + mesh) +
            "; Timoshenko shear coefficient (Cowper) " + harness::format_number(wheelset_cf::cowper_shear_coefficient(0.3), 4) + ".");
   return out;
 }
@@ -672,7 +760,7 @@ harness::CaseTable wheelset_cases() {
       {"verification/wheelset/table1-mass", "The shipped wheelset section's mass against Table 1 of the paper", true, table1_mass},
       {"verification/wheelset/rigid-modes", "Six rigid-body modes: near-zero eigenvalues, exact translations and rotations", true, rigid_modes},
       {"verification/wheelset/mesh-convergence", "First 30 elastic frequencies: default mesh against the mesh refined twice in each direction", false, mesh_convergence},
-      {"verification/wheelset/cylinder", "Free-free cylinder: Timoshenko bending, Love axial and Saint-Venant torsion modes", true, cylinder},
+      {"verification/wheelset/cylinder", "Free-free cylinder: Timoshenko bending, Love axial and Saint-Venant torsion modes", true, cylinder, {}, cylinder_request},
       {"verification/wheelset/matrix-structure", "Eq. (26) matrices: skew V, P, R; symmetric A - C, S, B; signs; D = diag(omega^2)", true, matrix_structure},
       {"verification/wheelset/gyroscopic-splitting", "Eigenvalues of the homogeneous eq. (26) at 150 and 300 km/h: travelling-wave splitting", true, gyroscopic_splitting},
       {"verification/wheelset/energy", "Energy conservation of the undamped elastic modes over 1 s in a constant curve", true, energy},

@@ -80,6 +80,7 @@ void add_bench_command(CLI::App& app) {
     const BenchSummary summary = run_cases(registry, *opts);
     if (const std::string external = summary.external_text(); !external.empty()) std::cout << external << "\n";
     std::cout << summary.table() << "\n";
+    if (const std::string codes = summary.code_to_code_text(); !codes.empty()) std::cout << codes << "\n";
     if (const std::string bands = summary.bands(); !bands.empty()) std::cout << bands << "\n";
     if (summary.regression) std::cout << summary.regression->table() << "\n";
     if (!opts->report_dir.empty()) {

@@ -40,9 +40,7 @@ nlohmann::json request_json(const Case& c, const ResultsRequest& r) {
   j["manifest"] = "manifest.toml at the top of the results folder: code, version, run_by, notes";
   j["scenarios"] = nlohmann::json::array();
   for (const ExportedScenario& s : r.scenarios) {
-    nlohmann::json files = nlohmann::json::array();
-    for (const auto& [from, name] : s.data_files) files.push_back(name);
-    j["scenarios"].push_back({{"deck", s.deck}, {"what", s.what}, {"data_files", files}});
+    j["scenarios"].push_back({{"deck", s.deck}, {"what", s.what}, {"data_files", s.file_names()}});
   }
   j["files"] = nlohmann::json::array();
   for (const ResultsFile& f : r.files) {
@@ -73,7 +71,7 @@ std::string request_markdown(const Case& c, const ResultsRequest& r) {
        "`railvv bench --results DIR --only '" << c.id << "'` (docs/external-results.md).\n\n## Scenarios\n\n";
   for (const ExportedScenario& s : r.scenarios) {
     m << "- `" << s.deck << "`: " << s.what;
-    for (const auto& [from, name] : s.data_files) m << "; reads `" << name << "`";
+    for (const std::string& name : s.file_names()) m << "; reads `" << name << "`";
     m << "\n";
   }
   m << "\n## Files to write\n";
@@ -106,6 +104,7 @@ void export_case(const Case& c, const ResultsRequest& request, const std::filesy
     for (const auto& [from, name] : s.data_files) {
       std::filesystem::copy_file(from, folder / name, std::filesystem::copy_options::overwrite_existing);
     }
+    for (const auto& [name, text] : s.written_files) io::write_file_atomically(folder / name, text);
   }
   io::write_file_atomically(folder / "request.json", request_json(c, request).dump(2) + "\n");
   io::write_file_atomically(folder / "REQUEST.md", request_markdown(c, request));

@@ -100,9 +100,14 @@ double CoupledModel::rail_speed_m_s(Side wheel) const {
 }
 
 Eigen::VectorXd CoupledModel::configuration(const Eigen::VectorXd& q) const {
-  Eigen::VectorXd c = q;
-  c(spin_mode_) = 0.0;
+  Eigen::VectorXd c;
+  configuration(q, c);
   return c;
+}
+
+void CoupledModel::configuration(const Eigen::VectorXd& q, Eigen::VectorXd& out) const {
+  out = q;
+  out(spin_mode_) = 0.0;
 }
 
 double CoupledModel::lateral_displacement_m(Side wheel, const Eigen::VectorXd& q) const {
@@ -168,8 +173,7 @@ track::AxisVector CoupledModel::evaluate_contact(Side wheel, CoupledState& state
 
   const int n = wheelset_modes();
   Eigen::VectorXd& q = ws.configuration;
-  q = state.q;
-  q(spin_mode_) = 0.0;  // configuration(state.q), into the workspace
+  configuration(state.q, q);
   const double sigma = geometry::side_sign(wheel);
   // The wheel's own rolled distance since t = 0, not its track position: flat_angle_rad is counted
   // from the contact at the start (docs/conventions.md#excitation), wherever the run starts.

@@ -139,8 +139,10 @@ class CoupledModel {
   // docs/modelling.md#terms-of-eq-26 makes every other entry of its row and column of A - C
   // vanish; docs/modelling.md#the-spin-coordinate-is-cyclic). The
   // stiffness row and column of the spin mode are therefore zero, and every position-dependent
-  // term reads configuration(q).
+  // term reads configuration(q). The second form writes into `out` (resized only when its size
+  // differs: a workspace's vector, no allocation in a step).
   Eigen::VectorXd configuration(const Eigen::VectorXd& q) const;
+  void configuration(const Eigen::VectorXd& q, Eigen::VectorXd& out) const;
 
   // At rest: no deformation, the centred wheelset touching undeformed rails (q = 0 puts the axle
   // at the contact table's centred contact height). Runs start from solve_steady_state()

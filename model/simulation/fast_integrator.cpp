@@ -45,12 +45,10 @@ BlockSparseMatrix off_diagonal(const CoupledModel& model) {
   return BlockSparseMatrix(off, row_group, col_group);
 }
 
-// The wheelset's position ramp with the spin mode's entry zero: the spin mode's coordinate moves
+// The wheelset's position ramp as the configuration sees it: the spin mode's coordinate moves
 // nothing (CoupledModel::configuration), so it adds no compliance.
-Eigen::ArrayXd position_ramp_without_spin(const ExactOscillators& wheelset, int spin_mode) {
-  Eigen::ArrayXd r = wheelset.position_ramp();
-  r(spin_mode) = 0.0;
-  return r;
+Eigen::ArrayXd position_ramp_without_spin(const ExactOscillators& wheelset, const CoupledModel& model) {
+  return model.configuration(wheelset.position_ramp().matrix()).array();
 }
 
 double positive_step(double h) {
@@ -101,7 +99,7 @@ FastIntegrator::FastIntegrator(const CoupledModel& model, double h, CoupledState
              FastRail(model.track().rail(track::Side::inner), track::Side::inner, *supports_, h)},
       sleepers_(Eigen::VectorXd::Zero(3 * model.track().sleepers()), Eigen::VectorXd::Zero(3 * model.track().sleepers()), h),
       coupling_off_(off_diagonal(model)),
-      wheelset_position_ramp_(position_ramp_without_spin(wheelset_, model.spin_mode())),
+      wheelset_position_ramp_(position_ramp_without_spin(wheelset_, model)),
       wheel_compliance_({&model.surface_table(Side::outer), &model.surface_table(Side::inner)}, wheelset_position_ramp_,
                         wheelset_.velocity_ramp()),
       residual_at_contact_{residual_at_contact(model.track_dynamics(), track::Side::outer),

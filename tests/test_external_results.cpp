@@ -5,7 +5,8 @@
 // railvv everywhere; a receptance shifted 5 % in frequency fails exactly the checks whose tolerance
 // that exceeds and differs from railvv on exactly the quantities moved, the verdicts staying those of
 // the ordinary checks; a missing file is exit 2. The same round on the wheelset's free-free cylinder
-// and on Hertz's solutions, each with a perturbation that fails exactly what its tolerances say.
+// on Hertz's solutions and on the creep forces, each with a perturbation that fails exactly what its
+// tolerances say.
 #define BOOST_TEST_MODULE external_results
 #include <boost/test/unit_test.hpp>
 
@@ -571,6 +572,36 @@ BOOST_AUTO_TEST_CASE(the_hertz_solutions_round_trip_and_a_perturbation_fails_wha
   }
   BOOST_TEST(p["status"] == status_of_checks(p));
   BOOST_TEST(p["status"] == "FAIL");
+}
+
+// The creep forces, Shen-Hedrick-Elkins' linear-range forces 1 % larger: the linear-limit checks
+// (0.1 %) fail, the saturation and FASTSIM checks, which read other columns, pass, and the
+// code-to-code comparison names exactly the two moved columns.
+BOOST_AUTO_TEST_CASE(the_creep_forces_round_trip_and_a_perturbation_fails_what_it_should) {
+  const auto linear = [](const std::string& h) { return h.rfind("linear_", 0) == 0; };
+  const Round r = one_case_round("verification/contact/creep", "she_forces.csv", linear, 1.01);
+  BOOST_TEST(r.judged["code_to_code"].size() == 6u + 4u);  // Shen-Hedrick-Elkins', FASTSIM's
+  for (const char* f : {"creep.toml", "contact_ellipse.csv", "request.json", "REQUEST.md"})
+    BOOST_TEST(std::filesystem::is_regular_file(scratch("verification.contact.creep") / "verification/contact/creep" / f), f);
+  const nlohmann::json& p = r.perturbed;
+  for (std::size_t i = 0; i < p["checks"].size(); ++i) {
+    const auto& k = p["checks"][i];
+    // The two linear-limit checks read the moved columns (their measured value is -F); no other moves.
+    const bool moved = k["quantity"] == "she_longitudinal_at_1e-6_N" || k["quantity"] == "she_lateral_at_1e-6_N";
+    const double measured = (moved ? 1.01 : 1.0) * r.ordinary["checks"][i]["measured"].get<double>();
+    BOOST_TEST(k["measured"].get<double>() == measured, boost::test_tools::tolerance(1e-12));
+    BOOST_TEST(k["status"] == (std::abs(measured - k["reference"].get<double>()) > k["allowed"].get<double>() ? "FAIL" : "PASS"),
+               k["quantity"]);
+  }
+  for (const auto& c : p["code_to_code"]) {
+    const std::string file_header = c["quantity"];
+    const bool moved = file_header.rfind("she_forces.csv/", 0) == 0 && linear(file_header.substr(file_header.find('/') + 1));
+    BOOST_TEST(c["agreement"] == ((moved ? 0.01 : 0.0) > c["rel_tol"].get<double>() ? "differs" : "agrees"), file_header);
+  }
+  BOOST_TEST(std::count_if(p["code_to_code"].begin(), p["code_to_code"].end(),
+                           [](const auto& c) { return c["agreement"] == "differs"; }) == 2);
+  BOOST_TEST(p["status"] == status_of_checks(p));
+  BOOST_TEST(p["status"] == "FAIL");  // 1 % is outside the linear limit's 0.1 %
 }
 
 BOOST_AUTO_TEST_SUITE_END()

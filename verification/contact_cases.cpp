@@ -1,6 +1,7 @@
 // The wheel-rail contact's verification cases (docs/modelling.md#contact), ids
 // verification/contact/<name>: profiles, geometry, flange-jump, hertz, creep, conicity. Hertz also
-// judges another code's Hertz solutions of its shapes (docs/external-results.md).
+// judges another code's Hertz solutions of its shapes, creep another code's creep forces on a given
+// contact (docs/external-results.md).
 #include "bench/case.hpp"
 
 #include <algorithm>
@@ -523,38 +524,140 @@ harness::Outcome hertz(const harness::CaseContext& ctx) {
 
 // --- 5. Kalker, saturation and FASTSIM ---------------------------------------------------------
 
-harness::Outcome creep(const harness::CaseContext& ctx) {
-  harness::Outcome out;
+// The creep case also judges another code's creep forces (docs/external-results.md): the contact is
+// the scenario's input (the centred contact of the configured table, its ellipse and Kalker's
+// coefficients written out), so that what is judged is the tangential problem alone, against the
+// closed forms of references/verification/contact/creep.csv.
+struct CreepProblem {
+  contact::EllipticContact contact;
+  double youngs_modulus_Pa = 0.0, poisson_ratio = 0.0, G = 0.0, mu = 0.0;
+  int fastsim_cells = 0;
+};
+
+CreepProblem creep_problem(const harness::CaseContext& ctx) {
   const ContactTable t = ContactTable::build(configured_contact(ctx, "verification/contact/creep"));
   const auto& o = t.options();
   const auto& row = t.rows()[t.rows().size() / 2];
   const auto& p = row.wheels[0].points[row.primary[0]];
-  const double G = o.shear_modulus_Pa(), mu = o.friction, N = o.reference_load_N;
-  const contact::EllipticContact c{p.a_ref_m, p.b_ref_m, N, {p.c11, p.c22, p.c23}};
-  const contact::Fastsim fastsim(o.fastsim_cells, o.fastsim_cells);
-  // Linear range.
-  const double xi = 1e-6;
-  const auto she = contact::shen_hedrick_elkins(c, {xi, 0, 0}, G, mu);
-  out.measure("she_longitudinal_at_1e-6_N", -she.longitudinal_N, G * c.a_m * c.b_m * c.kalker.c11 * xi);
-  const auto she_y = contact::shen_hedrick_elkins(c, {0, xi, 0}, G, mu);
-  out.measure("she_lateral_at_1e-6_N", -she_y.lateral_N, G * c.a_m * c.b_m * c.kalker.c22 * xi);
-  const auto fs_small = fastsim.solve(c, {xi, xi, 0}, G, mu);
-  const auto lin_small = contact::kalker_linear(c, {xi, xi, 0}, G);
+  return {{p.a_ref_m, p.b_ref_m, o.reference_load_N, {p.c11, p.c22, p.c23}},
+          o.youngs_modulus_Pa, o.poisson_ratio, o.shear_modulus_Pa(), o.friction, o.fastsim_cells};
+}
+
+// The creepages the checks read, by the name their columns carry: 1e-6 is deep in Kalker's linear
+// range (beta ~ 1e-3); 0.01 and the spun state lie beyond beta = 3 (beta 6 to 15 on the default
+// contact), where Shen-Hedrick-Elkins gives mu N.
+struct NamedCreepage {
+  const char* name;
+  contact::Creepage xi;
+  const char* text;
+};
+constexpr NamedCreepage kLinearX{"linear_x", {1e-6, 0, 0}, "xi_x = 1e-6, xi_y = 0, phi = 0"};
+constexpr NamedCreepage kLinearY{"linear_y", {0, 1e-6, 0}, "xi_x = 0, xi_y = 1e-6, phi = 0"};
+constexpr NamedCreepage kLinearXY{"linear_xy", {1e-6, 1e-6, 0}, "xi_x = xi_y = 1e-6, phi = 0"};
+constexpr NamedCreepage kSpun{"saturated_spin", {0.02, 0.01, 0.5}, "xi_x = 0.02, xi_y = 0.01, phi = 0.5 1/m"};
+constexpr NamedCreepage kSaturated[] = {{"saturated_x", {0.01, 0, 0}, "xi_x = 0.01, xi_y = 0, phi = 0"},
+                                        {"saturated_y", {0, 0.01, 0}, "xi_x = 0, xi_y = 0.01, phi = 0"},
+                                        {"saturated_xy", {0.01, 0.01, 0}, "xi_x = xi_y = 0.01, phi = 0"}};
+
+double resultant_N(const contact::CreepForce& f) { return std::hypot(f.longitudinal_N, f.lateral_N); }
+
+// Shen-Hedrick-Elkins is a closed form on the given ellipse, coefficients, G, mu and N: two correct
+// codes differ by rounding only.
+const harness::CodeToCodeTolerance kCreepClosedForm{
+    1e-6, 0.0,
+    "1e-6: Kalker's linear forces and Shen-Hedrick-Elkins' cubic saturation are closed forms on the scenario's "
+    "ellipse, coefficients, G, mu and N (written out exactly); only rounding separates two codes"};
+// FASTSIM on the same 30 x 30 cells: codes may lay the cells out differently (strip positions, where
+// a cell's traction is sampled). railvv's resultant lies 6e-4 from Kalker's linear theory at 1e-6
+// and from Shen-Hedrick-Elkins at 0.01 on this grid, its discretisation error; 1 % leaves another
+// layout's error an order above that.
+const harness::CodeToCodeTolerance kFastsimCells{
+    0.01, 0.0,
+    "1 %: FASTSIM on the scenario's cells, another code's cell layout (strip positions, traction sampling); "
+    "railvv's resultant lies 6e-4 from the linear theory and from SHE on this grid"};
+
+harness::ResultsRequest creep_request(const harness::CaseContext& ctx) {
+  const CreepProblem q = creep_problem(ctx);
+  const contact::EllipticContact& c = q.contact;
+  const std::string on = ", on the wheel from the rail, in the contact frame of docs/conventions.md (x rolling "
+                         "direction, y lateral, z into the wheel), creepages of the wheel relative to the rail, ";
+  auto she = [&](const NamedCreepage& k, const std::string& what, const std::string& meaning) {
+    return harness::ResultsColumn{std::string(k.name) + "_" + what, "N", "N",
+                                  meaning + " of Shen-Hedrick-Elkins" + on + k.text, kCreepClosedForm};
+  };
+  auto fastsim = [&](const NamedCreepage& k) {
+    return harness::ResultsColumn{std::string(k.name) + "_resultant", "N", "N",
+                                  "the resultant |F| = hypot(Fx, Fy) of FASTSIM" + on + k.text, kFastsimCells};
+  };
+  harness::ResultsRequest r;
+  r.summary = "The tangential problem of one elliptic contact (the configured table's centred contact, given): Kalker's "
+              "linear limit and the mu N saturation of Shen-Hedrick-Elkins, and FASTSIM against both.";
+  r.scenarios = {{"creep.toml",
+                  "# the tangential problem of one given contact, its ellipse and Kalker coefficients in\n"
+                  "# contact_ellipse.csv; G = E / (2 (1 + nu)); Shen-Hedrick-Elkins: Kalker's linear forces scaled so that their resultant\n"
+                  "# F_R becomes mu N (beta - beta^2/3 + beta^3/27), beta = F_R / (mu N), for beta <= 3, mu N beyond\n"
+                  "[contact]\nyoungs_modulus_Pa = " + shortest(q.youngs_modulus_Pa) + "\npoisson_ratio = " + shortest(q.poisson_ratio) +
+                      "\nfriction = " + shortest(q.mu) +
+                      "\nreference_load_N = " + shortest(c.normal_N) + "\nfastsim_cells = " + std::to_string(q.fastsim_cells) +
+                      "  # along x and strips along y\n",
+                  "the configured table's centred contact (outer wheel, y = 0) at the reference load, given rather than "
+                  "computed: the steel, friction, load and FASTSIM's cells ([contact]) and contact_ellipse.csv",
+                  {},
+                  {{"contact_ellipse.csv", "a_m,b_m,normal_N,c11_1,c22_1,c23_1\n" + shortest(c.a_m) + "," + shortest(c.b_m) +
+                                               "," + shortest(c.normal_N) + "," + shortest(c.kalker.c11) + "," +
+                                               shortest(c.kalker.c22) + "," + shortest(c.kalker.c23) + "\n"}}}};
+  harness::ResultsFile she_file{"she_forces.csv", "creep.toml", "one row", {}};
+  she_file.columns = {she(kLinearX, "longitudinal", "the longitudinal force Fx (negative: it opposes xi_x)"),
+                      she(kLinearY, "lateral", "the lateral force Fy (negative: it opposes xi_y)"),
+                      she(kSpun, "resultant", "the resultant |F| = hypot(Fx, Fy)")};
+  for (const NamedCreepage& k : kSaturated) she_file.columns.push_back(she(k, "resultant", "the resultant |F| = hypot(Fx, Fy)"));
+  harness::ResultsFile fastsim_file{"fastsim_forces.csv", "creep.toml", "one row", {fastsim(kLinearXY)}};
+  for (const NamedCreepage& k : kSaturated) fastsim_file.columns.push_back(fastsim(k));
+  r.files = {she_file, fastsim_file};
+  return r;
+}
+
+// railvv's creep forces on the request's creepages.
+harness::ResultTables creep_tables(const CreepProblem& q) {
+  const contact::Fastsim fastsim(q.fastsim_cells, q.fastsim_cells);
+  auto she = [&](const NamedCreepage& k) { return contact::shen_hedrick_elkins(q.contact, k.xi, q.G, q.mu); };
+  auto column = [](const NamedCreepage& k, const char* what) { return std::string(k.name) + "_" + what + "_N"; };
+  harness::ResultsTable s, f;
+  s.add_column(column(kLinearX, "longitudinal"), {she(kLinearX).longitudinal_N});
+  s.add_column(column(kLinearY, "lateral"), {she(kLinearY).lateral_N});
+  s.add_column(column(kSpun, "resultant"), {resultant_N(she(kSpun))});
+  for (const NamedCreepage& k : kSaturated) s.add_column(column(k, "resultant"), {resultant_N(she(k))});
+  f.add_column(column(kLinearXY, "resultant"), {resultant_N(fastsim.solve(q.contact, kLinearXY.xi, q.G, q.mu))});
+  for (const NamedCreepage& k : kSaturated) f.add_column(column(k, "resultant"), {resultant_N(fastsim.solve(q.contact, k.xi, q.G, q.mu))});
+  return {{"she_forces.csv", s}, {"fastsim_forces.csv", f}};
+}
+
+harness::Outcome creep(const harness::CaseContext& ctx) {
+  harness::Outcome out;
+  const CreepProblem q = creep_problem(ctx);
+  const contact::EllipticContact& c = q.contact;
+  const double G = q.G, mu = q.mu, N = c.normal_N;
+  const harness::ResultTables results = ctx.results([&] { return creep_tables(q); });
+  const harness::ResultsTable &she = results.at("she_forces.csv"), &fs = results.at("fastsim_forces.csv");
+  auto force = [](const harness::ResultsTable& t, const NamedCreepage& k, const char* what) {
+    return t.value(std::string(k.name) + "_" + what + "_N");
+  };
+  // Linear range: Fx = -G a b C11 xi_x, Fy = -G a b C22 xi_y.
+  out.measure("she_longitudinal_at_1e-6_N", -force(she, kLinearX, "longitudinal"), G * c.a_m * c.b_m * c.kalker.c11 * kLinearX.xi.longitudinal);
+  out.measure("she_lateral_at_1e-6_N", -force(she, kLinearY, "lateral"), G * c.a_m * c.b_m * c.kalker.c22 * kLinearY.xi.lateral);
   out.measure("fastsim_over_linear_small_creepage",
-              std::hypot(fs_small.longitudinal_N, fs_small.lateral_N) / std::hypot(lin_small.longitudinal_N, lin_small.lateral_N));
+              force(fs, kLinearXY, "resultant") / resultant_N(contact::kalker_linear(c, kLinearXY.xi, G)));
   // Saturation.
-  const auto big = contact::shen_hedrick_elkins(c, {0.02, 0.01, 0.5}, G, mu);
-  out.measure("she_resultant_over_mu_N_large_creepage", std::hypot(big.longitudinal_N, big.lateral_N) / (mu * N));
+  out.measure("she_resultant_over_mu_N_large_creepage", force(she, kSpun, "resultant") / (mu * N));
   double worst = 0.0;
-  for (const contact::Creepage k : {contact::Creepage{0.01, 0, 0}, contact::Creepage{0, 0.01, 0}, contact::Creepage{0.01, 0.01, 0}}) {
-    const auto f = fastsim.solve(c, k, G, mu);
-    const auto s = contact::shen_hedrick_elkins(c, k, G, mu);
-    worst = std::max(worst, std::abs(std::hypot(f.longitudinal_N, f.lateral_N) / std::hypot(s.longitudinal_N, s.lateral_N) - 1));
-  }
+  for (const NamedCreepage& k : kSaturated) worst = std::max(worst, std::abs(force(fs, k, "resultant") / force(she, k, "resultant") - 1));
   out.measure("fastsim_vs_she_large_creepage_max_relative_difference", worst);
   out.report("contact_a_m", c.a_m, "m");
   out.report("contact_b_m", c.b_m, "m");
   out.report("kalker_c11", c.kalker.c11, "-");
+  // The curve is railvv's model's own: left out when another code's forces are judged.
+  if (ctx.external()) return out;
+  const contact::Fastsim fastsim(q.fastsim_cells, q.fastsim_cells);
   harness::Figure fig{"creep_curve", "Longitudinal creep force, centred contact at the reference load", "creepage [-]",
                       "F / (mu N)", harness::Figure::Axes::linear, {}, {}};
   harness::Series l{"Kalker linear", {}, {}, harness::Series::Style::lines}, sh{"Shen-Hedrick-Elkins", {}, {}, harness::Series::Style::lines},
@@ -617,7 +720,7 @@ harness::CaseTable contact_cases() {
       {"verification/contact/hertz", "Hertz: sphere on plane, crossed cylinders, ellipses for B/A 1..100",
        true, hertz, {}, hertz_request},
       {"verification/contact/creep", "Kalker linear limit, Shen-Hedrick-Elkins saturation, FASTSIM",
-       true, creep},
+       true, creep, {}, creep_request},
       {"verification/contact/conicity", "Equivalent conicity of S1002 / UIC60 1:40 / 1435 / 1360",
        true, conicity},
   };
